@@ -1,0 +1,30 @@
+cmake_minimum_required(VERSION 3.25)
+project(acc-attack VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Stealthy sensor-falsification attacks on ACC vehicles in SUMO")
+
+list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
+
+option(ACC_ATTACK_WITH_SUMO "Build the SUMO engine (needs the Debian package sumo)" ON)
+option(ACC_ATTACK_BUILD_TESTS "Build the test suite" ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+include(AccAttackWarnings)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(muparser REQUIRED CONFIG)
+find_package(pugixml REQUIRED CONFIG)
+find_package(CLI11 REQUIRED CONFIG)
+find_package(nlohmann_json 3.10 REQUIRED CONFIG)
+if(ACC_ATTACK_WITH_SUMO)
+  find_package(SUMO REQUIRED CONFIG PATHS /usr/share/sumo/cmake)
+endif()
+
+add_subdirectory(plugin)
+
+if(ACC_ATTACK_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,46 @@
+# accattack::core: models, attacks, metrics, I/O. No simulator types.
+add_library(accattack_core
+  util/error.cpp
+  model/validate.cpp
+  model/ovrv.cpp
+  model/idm.cpp
+  model/actuator.cpp
+  model/acc_controller.cpp
+  attack/expression.cpp
+  attack/sensor_attack.cpp
+  metrics/metrics.cpp
+  io/xml_file.cpp
+  io/attack_loader.cpp
+  io/sumo_scenario.cpp
+  io/experiment.cpp
+  io/run_dir.cpp
+  io/recorder.cpp
+  io/summary.cpp
+)
+add_library(accattack::core ALIAS accattack_core)
+target_include_directories(accattack_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_features(accattack_core PUBLIC cxx_std_20)
+target_compile_definitions(accattack_core PUBLIC ACC_ATTACK_VERSION="${PROJECT_VERSION}")
+target_link_libraries(accattack_core
+  PUBLIC Eigen3::Eigen pugixml::pugixml nlohmann_json::nlohmann_json
+  PRIVATE muparser::muparser)
+accattack_set_warnings(accattack_core)
+
+if(ACC_ATTACK_WITH_SUMO)
+  # accattack::sumo: the thin SUMO adapter (the only code that includes libsumo) + engine loop.
+  add_library(accattack_sumo
+    engine/sumo/sumo_embedded.cpp
+    engine/sumo_engine.cpp
+  )
+  add_library(accattack::sumo ALIAS accattack_sumo)
+  target_link_libraries(accattack_sumo PUBLIC accattack::core PRIVATE SUMO::libsumocpp)
+  accattack_set_warnings(accattack_sumo)
+endif()
+
+add_executable(acc-attack cli/main.cpp)
+target_link_libraries(acc-attack PRIVATE accattack::core CLI11::CLI11)
+if(ACC_ATTACK_WITH_SUMO)
+  target_link_libraries(acc-attack PRIVATE accattack::sumo)
+endif()
+set_target_properties(acc-attack PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+accattack_set_warnings(acc-attack)

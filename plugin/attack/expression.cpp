@@ -1,0 +1,72 @@
+#include "attack/expression.h"
+
+#include <muParser.h>
+
+#include <set>
+
+#include "util/error.h"
+
+namespace accattack {
+
+struct Expression::Impl {
+  std::string text;
+  std::string variable;
+  mutable double x = 0.0;  // the variable's storage; muParser holds its address
+  mu::Parser parser;
+};
+
+namespace {
+// Collects every identifier muParser did not know, so unknown names can be reported by name.
+double* CollectUnknown(const char* name, void* user_data) {
+  auto* unknown = static_cast<std::map<std::string, double>*>(user_data);
+  return &(*unknown)[name];
+}
+}  // namespace
+
+Expression Expression::Compile(const std::string& text, const std::string& variable,
+                               const std::map<std::string, double>& constants) {
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos) {
+    throw InvalidInput("empty expression");
+  }
+  auto impl = std::make_unique<Impl>();
+  impl->text = text;
+  impl->variable = variable;
+  std::map<std::string, double> unknown;
+  try {
+    impl->parser.DefineVar(variable, &impl->x);
+    for (const auto& [name, value] : constants) {
+      if (name == variable) {
+        throw InvalidInput("parameter '" + name + "' has the name of the variable of '" + text +
+                           "'");
+      }
+      impl->parser.DefineConst(name, value);
+    }
+    impl->parser.SetVarFactory(CollectUnknown, &unknown);
+    impl->parser.SetExpr(text);
+    impl->parser.Eval();  // forces the parse; evaluation at x = 0 may be non-finite, that is fine
+  } catch (const mu::Parser::exception_type& e) {
+    throw InvalidInput("cannot parse expression '" + text + "': " + e.GetMsg());
+  }
+  if (!unknown.empty()) {
+    std::string allowed = variable;
+    for (const auto& [name, value] : constants) allowed += ", " + name;
+    throw InvalidInput("unknown variable '" + unknown.begin()->first + "' in expression '" + text +
+                       "' (allowed: " + allowed + ")");
+  }
+  return Expression(std::move(impl));
+}
+
+Expression::Expression(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Expression::Expression(Expression&&) noexcept = default;
+Expression& Expression::operator=(Expression&&) noexcept = default;
+Expression::~Expression() = default;
+
+double Expression::operator()(double x) const {
+  impl_->x = x;
+  return impl_->parser.Eval();
+}
+
+const std::string& Expression::text() const { return impl_->text; }
+const std::string& Expression::variable() const { return impl_->variable; }
+
+}  // namespace accattack

@@ -1,0 +1,35 @@
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+
+namespace accattack {
+
+// A scalar function of one variable written as a muParser expression, e.g. "0.4*sin(s) - 0.5*s".
+// Named constants (study parameters such as r1) may be supplied at compile time; any other
+// identifier is rejected. Movable, not copyable; not thread-safe (one per thread).
+class Expression {
+ public:
+  // Throws InvalidInput: "cannot parse expression '<text>': <reason> at position N" or
+  // "unknown variable 'x' in expression '<text>' (allowed: s)".
+  static Expression Compile(const std::string& text, const std::string& variable,
+                            const std::map<std::string, double>& constants = {});
+
+  Expression(Expression&&) noexcept;
+  Expression& operator=(Expression&&) noexcept;
+  ~Expression();
+
+  // Value at x. May be non-finite (e.g. 1/s at s = 0); callers decide what that means.
+  double operator()(double x) const;
+
+  const std::string& text() const;
+  const std::string& variable() const;
+
+ private:
+  struct Impl;
+  explicit Expression(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace accattack

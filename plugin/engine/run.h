@@ -1,0 +1,27 @@
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "io/experiment.h"
+
+namespace accattack {
+
+struct RunOptions {
+  std::filesystem::path out_dir;       // receives trajectories.csv and summary.json
+  std::optional<double> end_override;  // --end [s]
+  bool simulator_warnings = false;     // let SUMO print its warnings
+  std::string command_line;            // recorded in summary.json
+};
+
+class SumoAdapter;
+
+// Runs the experiment with SUMO driving the humans and the ACC controllers driving the ACC
+// vehicles (one step: read all vehicles, falsify, control, impose speeds, step). Writes the
+// run folder atomically and returns summary.json. A collision is a result, not an error.
+nlohmann::ordered_json RunOnSumo(const Experiment& exp, SumoAdapter& sumo, const RunOptions& opt);
+
+}  // namespace accattack

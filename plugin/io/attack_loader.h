@@ -1,0 +1,30 @@
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "attack/sensor_attack.h"
+
+namespace accattack {
+
+// The attacks of one attack file (seed eq. 3.1/3.20), with where each was written.
+struct AttackSet {
+  std::filesystem::path file;  // empty when there are no attacks
+  std::vector<std::unique_ptr<SensorAttack>> attacks;
+  std::vector<std::string> where;  // "file:line" of attacks[i]
+
+  // The attack targeting `vehicle` (at most one per vehicle), or null.
+  const SensorAttack* ForVehicle(const std::string& vehicle) const;
+};
+
+// Loads <attacks><attack id type spacing relativeSpeed vehicles begin end/>...</attacks>.
+// `constants` are named parameters the expressions may use (sweeps). Throws InvalidInput with
+// file:line for malformed XML, unknown elements/attributes, bad expressions, end <= begin,
+// duplicate ids and a vehicle targeted by two attacks.
+AttackSet LoadAttacks(const std::filesystem::path& file,
+                      const std::map<std::string, double>& constants = {});
+
+}  // namespace accattack

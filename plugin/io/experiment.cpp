@@ -1,0 +1,232 @@
+#include "io/experiment.h"
+
+#include <set>
+
+#include "io/sumo_scenario.h"
+#include "io/xml_file.h"
+#include "util/error.h"
+
+namespace accattack {
+
+const AccController* Experiment::ControllerFor(const std::string& vehicle) const {
+  for (const auto& a : acc) {
+    for (const auto& v : a.vehicles) {
+      if (v == vehicle) return controllers.at(a.controller).controller.get();
+    }
+  }
+  return nullptr;
+}
+
+const SpeedProfile* Experiment::ProfileFor(const std::string& vehicle) const {
+  for (const auto& p : profiles) {
+    for (const auto& v : p.vehicles) {
+      if (v == vehicle) return &p;
+    }
+  }
+  return nullptr;
+}
+
+namespace {
+
+ControllerSpec ReadController(const ElementReader& head, const XmlFile& xml, pugi::xml_node node) {
+  const std::string model = head.String("model");
+  ControllerSpec spec;
+  spec.id = head.String("id");
+  spec.model = model;
+  spec.where = head.Where();
+  std::shared_ptr<const CarFollowingLaw> law;
+  ActuatorLimits lim;
+  double range = 200.0;
+  const auto read_common = [&](const ElementReader& r) {
+    lim.accel_max = r.Double("accelMax", lim.accel_max);
+    lim.decel_max = r.Double("decelMax", lim.decel_max);
+    lim.speed_max = r.Double("speedMax", lim.speed_max);
+    range = r.Double("sensorRange", range);
+  };
+  try {
+    if (model == "OVRV") {
+      ElementReader r(xml, node,
+                      {"id", "model", "k1", "k2", "eta", "tau", "cruiseSpeed", "cruiseGain",
+                       "accelMax", "decelMax", "speedMax", "sensorRange"});
+      read_common(r);
+      OvrvParams p;
+      p.k1 = r.Double("k1", p.k1);
+      p.k2 = r.Double("k2", p.k2);
+      p.eta = r.Double("eta", p.eta);
+      p.tau = r.Double("tau", p.tau);
+      p.cruise_speed = r.Double("cruiseSpeed", lim.speed_max);
+      p.cruise_gain = r.Double("cruiseGain", p.cruise_gain);
+      law = std::make_shared<OvrvLaw>(p);
+    } else if (model == "IDM") {
+      ElementReader r(xml, node,
+                      {"id", "model", "v0", "T", "s0", "a", "b", "delta", "accelMax", "decelMax",
+                       "speedMax", "sensorRange"});
+      read_common(r);
+      IdmParams p;
+      p.v0 = r.Double("v0", p.v0);
+      p.T = r.Double("T", p.T);
+      p.s0 = r.Double("s0", p.s0);
+      p.a = r.Double("a", p.a);
+      p.b = r.Double("b", p.b);
+      p.delta = r.Double("delta", p.delta);
+      law = std::make_shared<IdmLaw>(p);
+    } else {
+      head.Fail("attribute model=\"" + model + "\": expected OVRV or IDM");
+    }
+    spec.controller = std::make_shared<AccController>(law, lim, range);
+  } catch (const InvalidInput& e) {
+    const std::string msg = e.what();
+    if (msg.rfind(xml.path().string(), 0) == 0) throw;  // already located
+    head.Fail(msg);
+  }
+  return spec;
+}
+
+void CheckVehicles(const Experiment& exp) {
+  const SumoScenario sc = LoadSumoScenario(exp.sumo_config);
+  for (const auto& m : exp.mentions) {
+    if (!sc.Defines(m.vehicle)) {
+      throw InvalidInput(m.where + ": vehicle '" + m.vehicle + "' is not defined by the scenario " +
+                         exp.sumo_config.string());
+    }
+  }
+}
+
+void AddAttackMentions(Experiment& exp) {
+  for (size_t i = 0; i < exp.attacks.attacks.size(); ++i) {
+    for (const auto& v : exp.attacks.attacks[i]->vehicles()) {
+      exp.mentions.push_back({v, exp.attacks.where[i]});
+    }
+  }
+}
+
+}  // namespace
+
+Experiment LoadExperiment(const std::filesystem::path& file,
+                          const std::optional<std::filesystem::path>& attacks_override,
+                          const std::map<std::string, double>& constants) {
+  const XmlFile xml = XmlFile::Load(file);
+  const pugi::xml_node root = xml.Root("experiment");
+  ElementReader(xml, root, {});
+  RejectUnknownChildren(xml, root, {"sumo", "controller", "acc", "profile", "attacks", "metrics"});
+  Experiment exp;
+  exp.file = file;
+
+  const auto single = [&](const char* name, bool required) -> pugi::xml_node {
+    pugi::xml_node first = root.child(name);
+    if (!first && required) {
+      throw InvalidInput(xml.Where(root) + ": <experiment> needs a <" + name + "> element");
+    }
+    if (first && first.next_sibling(name)) {
+      throw InvalidInput(xml.Where(first.next_sibling(name)) + ": second <" + name +
+                         "> element; only one is allowed");
+    }
+    return first;
+  };
+
+  {
+    const pugi::xml_node node = single("sumo", true);
+    ElementReader r(xml, node, {"config", "step-length", "end", "seed"});
+    RejectUnknownChildren(xml, node, {});
+    exp.sumo_config = xml.Resolve(r.String("config"));
+    if (!std::filesystem::is_regular_file(exp.sumo_config)) {
+      r.Fail("config=\"" + r.String("config") + "\": SUMO config " + exp.sumo_config.string() +
+             " does not exist");
+    }
+    exp.step_length = r.Double("step-length", exp.step_length);
+    if (!(exp.step_length > 0.0)) {
+      r.Fail("step-length=" + FormatNumber(exp.step_length) + ", expected > 0");
+    }
+    exp.end = r.Double("end");
+    if (!(exp.end > 0.0)) r.Fail("end=" + FormatNumber(exp.end) + ", expected > 0");
+    exp.seed = r.Integer("seed", exp.seed);
+  }
+
+  for (const pugi::xml_node& node : root.children("controller")) {
+    ElementReader head(xml, node,
+                       {"id", "model", "k1", "k2", "eta", "tau", "cruiseSpeed", "cruiseGain",
+                        "v0", "T", "s0", "a", "b", "delta", "accelMax", "decelMax", "speedMax",
+                        "sensorRange"});
+    RejectUnknownChildren(xml, node, {});
+    ControllerSpec spec = ReadController(head, xml, node);
+    if (exp.controllers.count(spec.id)) head.Fail("duplicate controller id '" + spec.id + "'");
+    exp.controllers.emplace(spec.id, std::move(spec));
+  }
+
+  std::map<std::string, std::string> claimed;  // vehicle -> where it got its driver
+  const auto claim = [&](const ElementReader& r, const std::string& v) {
+    auto [it, fresh] = claimed.emplace(v, r.Where());
+    if (!fresh) r.Fail("vehicle '" + v + "' is already controlled (" + it->second + ")");
+    exp.mentions.push_back({v, r.Where()});
+  };
+
+  for (const pugi::xml_node& node : root.children("acc")) {
+    ElementReader r(xml, node, {"vehicles", "controller"});
+    RejectUnknownChildren(xml, node, {});
+    AccAssignment a{r.IdList("vehicles"), r.String("controller"), r.Where()};
+    if (!exp.controllers.count(a.controller)) {
+      r.Fail("controller=\"" + a.controller + "\" is not defined by a <controller> element");
+    }
+    for (const auto& v : a.vehicles) claim(r, v);
+    exp.acc.push_back(std::move(a));
+  }
+
+  for (const pugi::xml_node& node : root.children("profile")) {
+    ElementReader r(xml, node, {"vehicles", "speed"});
+    RejectUnknownChildren(xml, node, {});
+    SpeedProfile p;
+    p.vehicles = r.IdList("vehicles");
+    try {
+      p.speed = std::make_shared<Expression>(Expression::Compile(r.String("speed"), "t", constants));
+    } catch (const InvalidInput& e) {
+      r.Fail(std::string("attribute speed: ") + e.what());
+    }
+    p.where = r.Where();
+    for (const auto& v : p.vehicles) claim(r, v);
+    exp.profiles.push_back(std::move(p));
+  }
+
+  if (const pugi::xml_node node = single("metrics", false)) {
+    ElementReader r(xml, node, {"asvVehicles", "asvBegin", "asvEnd", "referenceSpeed"});
+    RejectUnknownChildren(xml, node, {});
+    MetricsSpec m;
+    m.asv_vehicles = r.IdList("asvVehicles");
+    m.asv_begin = r.Double("asvBegin", 0.0);
+    m.asv_end = r.Double("asvEnd", exp.end);
+    m.reference_speed = r.Double("referenceSpeed");
+    m.where = r.Where();
+    if (!(m.asv_end > m.asv_begin)) {
+      r.Fail("asvEnd=" + FormatNumber(m.asv_end) + " must be greater than asvBegin=" +
+             FormatNumber(m.asv_begin));
+    }
+    if (m.asv_end > exp.end) {
+      r.Fail("asvEnd=" + FormatNumber(m.asv_end) + " is after the end of the run (" +
+             FormatNumber(exp.end) + ")");
+    }
+    for (const auto& v : m.asv_vehicles) exp.mentions.push_back({v, r.Where()});
+    exp.metrics = std::move(m);
+  }
+
+  const pugi::xml_node attacks_node = single("attacks", false);
+  std::optional<std::filesystem::path> attacks_file = attacks_override;
+  if (attacks_node) {
+    ElementReader r(xml, attacks_node, {"file"});
+    RejectUnknownChildren(xml, attacks_node, {});
+    if (!attacks_file) attacks_file = xml.Resolve(r.String("file"));
+  }
+  if (attacks_file) exp.attacks = LoadAttacks(*attacks_file, constants);
+  AddAttackMentions(exp);
+  for (size_t i = 0; i < exp.attacks.attacks.size(); ++i) {
+    for (const auto& v : exp.attacks.attacks[i]->vehicles()) {
+      if (exp.ControllerFor(v) == nullptr) {
+        throw InvalidInput(exp.attacks.where[i] + ": attack '" + exp.attacks.attacks[i]->id() +
+                           "' targets vehicle '" + v +
+                           "', which is not an ACC vehicle of the experiment " + file.string());
+      }
+    }
+  }
+  CheckVehicles(exp);
+  return exp;
+}
+
+}  // namespace accattack

@@ -1,0 +1,29 @@
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "metrics/trajectory.h"
+
+namespace accattack {
+
+// Average speed variation, seed eq. 4.1:
+//   ASV = 1 / (N (t2 - t1)) * sum_i integral_{t1}^{t2} |v_i(t) - v*| dt
+// over the N named vehicles; the integral uses the trapezoidal rule over each vehicle's
+// samples inside [t1, t2]. Throws InvalidInput if a vehicle is unknown, has fewer than two
+// samples in the window, or t2 <= t1.
+double AverageSpeedVariation(const Trajectory& traj, const std::vector<std::string>& vehicles,
+                             double t1, double t2, double v_ref);
+
+// VT-Micro instantaneous fuel rate [L/s], seed eq. 4.2 with the L/M matrices of
+// shared/VT-MICRO.md (Ahn et al. 2002). Inputs in SI units; converted to km/h and km/h/s.
+double VtMicroFuelRate(double speed_mps, double accel_mps2);
+
+// Fuel used by one vehicle over its whole series [L]: trapezoidal integral of the VT-Micro rate.
+double FuelLitres(const VehicleSeries& series);
+
+// Smallest recorded speed [m/s].
+double MinSpeed(const VehicleSeries& series);
+
+}  // namespace accattack

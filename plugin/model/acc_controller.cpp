@@ -1,0 +1,38 @@
+#include "model/acc_controller.h"
+
+#include <cmath>
+
+#include "attack/sensor_attack.h"
+#include "model/validate.h"
+
+namespace accattack {
+
+AccController::AccController(std::shared_ptr<const CarFollowingLaw> law, ActuatorLimits limits,
+                             double sensor_range_m)
+    : law_(std::move(law)), limits_(limits), sensor_range_m_(sensor_range_m) {
+  limits_.Validate();
+  RequirePositive("controller", "sensorRange", sensor_range_m_);
+}
+
+ControlStep AccController::Step(double t, double dt, const Observation& measured,
+                                const SensorAttack* attack) const {
+  ControlStep out;
+  out.truth = measured;
+  if (out.truth.has_leader && out.truth.s > sensor_range_m_) out.truth.has_leader = false;
+  out.perceived = out.truth;
+  if (attack != nullptr && attack->ActiveAt(t)) {
+    out.attack_active = true;
+    const Observation falsified = attack->Falsify(t, out.truth);
+    if (std::isfinite(falsified.s) && std::isfinite(falsified.dv)) {
+      out.perceived = falsified;
+    } else {
+      out.nonfinite_perceived = true;  // never let NaN/inf reach the plant
+    }
+  }
+  out.accel_law = law_->Accel(out.perceived);
+  out.accel_applied = SaturateAccel(out.accel_law, limits_);
+  out.next_speed = NextSpeed(out.truth.v, out.accel_law, dt, limits_);
+  return out;
+}
+
+}  // namespace accattack

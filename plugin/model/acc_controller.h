@@ -1,0 +1,45 @@
+#pragma once
+
+#include <memory>
+
+#include "model/actuator.h"
+#include "model/car_following.h"
+#include "model/observation.h"
+
+namespace accattack {
+
+class SensorAttack;
+
+// Everything one control step decided, for the recorder.
+struct ControlStep {
+  Observation truth;      // after the sensor range was applied
+  Observation perceived;  // what the law was fed
+  bool attack_active = false;
+  bool nonfinite_perceived = false;  // falsified value was NaN/inf: the truth was used instead
+  double accel_law = 0.0;      // output of the car-following law [m/s^2]
+  double accel_applied = 0.0;  // after the actuator stage [m/s^2]
+  double next_speed = 0.0;     // speed to impose for the end of the step [m/s]
+};
+
+// sensor -> attack -> car-following law -> actuator limits. The same object drives a vehicle
+// in SUMO (embedded or TraCI) and in the reference ODE engine.
+class AccController {
+ public:
+  AccController(std::shared_ptr<const CarFollowingLaw> law, ActuatorLimits limits,
+                double sensor_range_m);
+
+  // One step of length dt [s] at time t [s]; `attack` may be null (not attacked).
+  ControlStep Step(double t, double dt, const Observation& measured,
+                   const SensorAttack* attack) const;
+
+  const CarFollowingLaw& law() const { return *law_; }
+  const ActuatorLimits& limits() const { return limits_; }
+  double sensor_range_m() const { return sensor_range_m_; }
+
+ private:
+  std::shared_ptr<const CarFollowingLaw> law_;
+  ActuatorLimits limits_;
+  double sensor_range_m_;
+};
+
+}  // namespace accattack

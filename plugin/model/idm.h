@@ -1,0 +1,27 @@
+#pragma once
+
+#include "model/observation.h"
+
+namespace accattack {
+
+// Intelligent driver model, seed eq. 3.4-3.5 (defaults: seed Table 1).
+struct IdmParams {
+  double v0 = 30.0;    // desired speed [m/s], > 0
+  double T = 1.5;      // desired time gap [s], >= 0
+  double s0 = 2.0;     // minimum spacing [m], >= 0
+  double a = 1.4;      // maximum acceleration [m/s^2], > 0
+  double b = 2.0;      // comfortable deceleration [m/s^2], > 0
+  double delta = 4.0;  // acceleration exponent [-], > 0
+
+  void Validate() const;
+};
+
+// seed eq. 3.4: a [1 - (v/v0)^delta - (s*(v,dv)/s)^2], with s* from eq. 3.5.
+// Without a leader the interaction term is dropped (free road).
+double IdmAccel(const Observation& obs, const IdmParams& p);
+
+// Equilibrium spacing at speed v (dv = 0): (s0 + v T) / sqrt(1 - (v/v0)^delta) [m].
+// Requires 0 <= v < v0.
+double IdmEquilibriumSpacing(double v, const IdmParams& p);
+
+}  // namespace accattack

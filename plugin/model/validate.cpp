@@ -1,0 +1,38 @@
+#include "model/validate.h"
+
+#include <cmath>
+#include <string>
+
+#include "util/error.h"
+
+namespace accattack {
+namespace {
+[[noreturn]] void Fail(std::string_view what, std::string_view field, double value,
+                       const std::string& expected) {
+  throw InvalidInput(std::string(what) + ": " + std::string(field) + " = " + FormatNumber(value) +
+                     ", expected " + expected);
+}
+}  // namespace
+
+void RequireFinite(std::string_view what, std::string_view field, double value) {
+  if (!std::isfinite(value)) Fail(what, field, value, "a finite number");
+}
+
+void RequirePositive(std::string_view what, std::string_view field, double value) {
+  if (!(std::isfinite(value) && value > 0.0)) Fail(what, field, value, "a finite number > 0");
+}
+
+void RequireNonNegative(std::string_view what, std::string_view field, double value) {
+  if (!(std::isfinite(value) && value >= 0.0)) Fail(what, field, value, "a finite number >= 0");
+}
+
+void RequireInRange(std::string_view what, std::string_view field, double value, double lo,
+                    double hi, bool upper_open) {
+  const bool ok = std::isfinite(value) && value >= lo && (upper_open ? value < hi : value <= hi);
+  if (!ok) {
+    Fail(what, field, value,
+         "a value in [" + FormatNumber(lo) + ", " + FormatNumber(hi) + (upper_open ? ")" : "]"));
+  }
+}
+
+}  // namespace accattack
