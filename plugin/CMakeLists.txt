@@ -37,10 +37,23 @@ if(ACC_ATTACK_WITH_SUMO)
   accattack_set_warnings(accattack_sumo)
 endif()
 
-add_executable(acc-attack cli/main.cpp)
+# The CLI's sources; optional components append their subcommands to this list.
+set(ACC_ATTACK_CLI_SOURCES cli/main.cpp cli/run_command.cpp)
+
+# Optional components, each owning its folder and CMakeLists.txt. A component adds its
+# library sources with target_sources(accattack_core ...) or its own target, and CLI sources
+# with list(APPEND ACC_ATTACK_CLI_SOURCES ...) + set(... PARENT_SCOPE).
+foreach(component analysis engine/ode)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
+    add_subdirectory(${component})
+  endif()
+endforeach()
+
+add_executable(acc-attack ${ACC_ATTACK_CLI_SOURCES})
 target_link_libraries(acc-attack PRIVATE accattack::core CLI11::CLI11)
 if(ACC_ATTACK_WITH_SUMO)
   target_link_libraries(acc-attack PRIVATE accattack::sumo)
+  target_compile_definitions(acc-attack PRIVATE ACC_ATTACK_HAVE_SUMO=1)
 endif()
 set_target_properties(acc-attack PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 accattack_set_warnings(acc-attack)

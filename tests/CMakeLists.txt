@@ -1,1 +1,47 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+# accattack_add_gtest(<name> SOURCES ... [LIBS ...] [LABELS ...])
+# A GoogleTest executable; every TEST becomes a ctest case. Tests find the repository through
+# ACC_ATTACK_SOURCE_DIR and the CLI through ACC_ATTACK_BINARY.
+function(accattack_add_gtest name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE accattack::core GTest::gtest_main ${ARG_LIBS})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_compile_definitions(${name} PRIVATE
+    ACC_ATTACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    ACC_ATTACK_BINARY="$<TARGET_FILE:acc-attack>")
+  add_dependencies(${name} acc-attack)
+  accattack_set_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
+endfunction()
+
+accattack_add_gtest(unit_tests
+  SOURCES
+    unit/ovrv_test.cpp
+    unit/idm_test.cpp
+    unit/actuator_test.cpp
+    unit/expression_test.cpp
+    unit/sensor_attack_test.cpp
+    unit/acc_controller_test.cpp
+    unit/metrics_test.cpp
+    unit/xml_loader_test.cpp
+  LABELS unit)
+
+if(ACC_ATTACK_WITH_SUMO)
+  accattack_add_gtest(sumo_integration_tests
+    SOURCES
+      integration/paper_cases_test.cpp
+      integration/sumo_contract_test.cpp
+      integration/cli_test.cpp
+    LIBS accattack::sumo
+    LABELS integration)
+endif()
+
+# Optional components' tests, each owning its folder.
+foreach(component analysis ode)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
+    add_subdirectory(${component})
+  endif()
+endforeach()

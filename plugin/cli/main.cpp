@@ -1,12 +1,8 @@
-// acc-attack: command-line entry point.
-#include <CLI/CLI.hpp>
-
+// acc-attack: command-line entry point. Subcommands live in cli/<name>_command.cpp.
 #include <iostream>
 #include <sstream>
 
-#include "engine/run.h"
-#include "engine/sumo/sumo_adapter.h"
-#include "io/experiment.h"
+#include "cli/commands.h"
 #include "util/error.h"
 #include "util/version.h"
 
@@ -28,40 +24,19 @@ int main(int argc, char** argv) {
   CLI::App app{"acc-attack: malicious-yet-stealthy sensor attacks on ACC vehicles in SUMO"};
   app.set_version_flag("--version", std::string("acc-attack ") + kVersion);
   app.require_subcommand(1);
+  const std::string command_line = JoinArgs(argc, argv);
 
-  std::string experiment_path;
-  std::string attacks_path;
-  std::string out_dir = "out";
-  std::optional<double> end;
-  bool sumo_warnings = false;
-  CLI::App* run = app.add_subcommand("run", "Run an experiment and write DIR/trajectories.csv, DIR/summary.json");
-  run->add_option("experiment", experiment_path, "Experiment XML file")->required();
-  run->add_option("--attacks", attacks_path, "Attack XML file replacing the experiment's <attacks>");
-  run->add_option("--out", out_dir, "Output folder (replaced as a whole)")->capture_default_str();
-  run->add_option("--end", end, "Simulated end time [s], overriding <sumo end>");
-  run->add_flag("--sumo-warnings", sumo_warnings, "Show SUMO's own warnings");
+  std::vector<cli::Command> commands;
+  commands.push_back(cli::AddRunCommand(app, command_line));
 
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   }
-
   try {
-    if (*run) {
-      std::optional<std::filesystem::path> override_attacks;
-      if (!attacks_path.empty()) override_attacks = attacks_path;
-      const Experiment exp = LoadExperiment(experiment_path, override_attacks);
-      RunOptions opt;
-      opt.out_dir = out_dir;
-      opt.end_override = end;
-      opt.simulator_warnings = sumo_warnings;
-      opt.command_line = JoinArgs(argc, argv);
-      auto sumo = MakeEmbeddedSumo();
-      const auto summary = RunOnSumo(exp, *sumo, opt);
-      std::cout << "wrote " << out_dir << "/summary.json: asv_mps=" << summary["asv_mps"].dump()
-                << " fuel_mean_l=" << summary["fuel_mean_l"].dump()
-                << " collisions=" << summary["collisions"].size() << "\n";
+    for (const auto& c : commands) {
+      if (c.app->parsed()) return c.action();
     }
   } catch (const InvalidInput& e) {
     std::cerr << "acc-attack: error: " << e.what() << "\n";
@@ -70,5 +45,5 @@ int main(int argc, char** argv) {
     std::cerr << "acc-attack: simulation failed: " << e.what() << "\n";
     return kExitSimulation;
   }
-  return 0;
+  return 1;
 }

@@ -26,6 +26,10 @@ nlohmann::ordered_json RunOnSumo(const Experiment& exp, SumoAdapter& sumo, const
   const double end = opt.end_override.value_or(exp.end);
   if (!(end > 0.0) || !std::isfinite(end)) throw InvalidInput("--end " + Num(end) + ": expected > 0");
   const long steps = std::lround(end / dt);
+  if (exp.metrics && exp.metrics->asv_end > end + 1e-9) {
+    throw InvalidInput(exp.metrics->where + ": asvEnd=" + Num(exp.metrics->asv_end) +
+                       " is after the end of the run (" + Num(end) + " s)");
+  }
 
   double lookup = kMinLeaderLookup;
   for (const auto& [id, spec] : exp.controllers) {

@@ -216,6 +216,7 @@ Experiment LoadExperiment(const std::filesystem::path& file,
   }
   if (attacks_file) exp.attacks = LoadAttacks(*attacks_file, constants);
   AddAttackMentions(exp);
+  CheckVehicles(exp);
   for (size_t i = 0; i < exp.attacks.attacks.size(); ++i) {
     for (const auto& v : exp.attacks.attacks[i]->vehicles()) {
       if (exp.ControllerFor(v) == nullptr) {
@@ -225,7 +226,6 @@ Experiment LoadExperiment(const std::filesystem::path& file,
       }
     }
   }
-  CheckVehicles(exp);
   return exp;
 }
 

@@ -27,7 +27,7 @@ constexpr double kMpsToKmh = 3.6;
 
 double VtMicroFuelRate(double speed_mps, double accel_mps2) {
   const double v = speed_mps * kMpsToKmh;
-  const double u = accel_mps2 * kMpsToKmh;
+  const double u = std::abs(accel_mps2) < kFuelAccelDeadband ? 0.0 : accel_mps2 * kMpsToKmh;
   const auto& k = (u >= 0.0) ? kL : kM;
   double exponent = 0.0;
   double vp = 1.0;
@@ -82,9 +82,9 @@ double AverageSpeedVariation(const Trajectory& traj, const std::vector<std::stri
       }
       ++used;
     }
-    if (used < 2) {
-      throw InvalidInput("ASV vehicle '" + id + "' has fewer than two samples in [" +
-                         FormatNumber(t1) + ", " + FormatNumber(t2) + "]");
+    if (used < 2 || s.t.front() > t1 + eps || s.t.back() < t2 - eps) {
+      throw InvalidInput("ASV vehicle '" + id + "' was not recorded over the whole window [" +
+                         FormatNumber(t1) + ", " + FormatNumber(t2) + "] s");
     }
     sum += integral;
   }

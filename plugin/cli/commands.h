@@ -1,0 +1,22 @@
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace accattack::cli {
+
+// A subcommand and what to do when it was chosen. The action returns the exit code and may
+// throw InvalidInput (exit 2) or SimulationError (exit 3); main() maps those.
+struct Command {
+  CLI::App* app = nullptr;
+  std::function<int()> action;
+};
+
+// Each subcommand lives in its own cli/<name>_command.cpp and registers itself here
+// (explicitly, from main(): no self-registering statics).
+Command AddRunCommand(CLI::App& app, const std::string& command_line);
+
+}  // namespace accattack::cli

@@ -1,0 +1,160 @@
+// The acc-attack binary end to end: exit codes, messages, and the output folder contract.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+
+#include "test_util.h"
+
+namespace accattack {
+namespace {
+
+using testing::PaperDir;
+using testing::ReadText;
+using testing::RunCli;
+using testing::TempDir;
+using testing::WriteText;
+
+std::string Q(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
+
+// 1-based line of the first occurrence of `needle` in a file.
+int LineOf(const std::filesystem::path& p, const std::string& needle) {
+  const std::string text = ReadText(p);
+  const size_t at = text.find(needle);
+  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
+}
+
+TEST(Cli, VersionAndHelp) {
+  const auto v = RunCli("--version");
+  EXPECT_EQ(v.exit_code, 0);
+  EXPECT_NE(v.output.find("acc-attack 0."), std::string::npos) << v.output;
+  const auto h = RunCli("run --help");
+  EXPECT_EQ(h.exit_code, 0);
+  EXPECT_NE(h.output.find("--attacks"), std::string::npos);
+}
+
+TEST(Cli, CollisionIsAResultNotAnError) {
+  TempDir dir("cli");
+  const auto r = RunCli("run " + Q(PaperDir() / "experiment.xml") + " --attacks " +
+                        Q(PaperDir() / "attacks" / "case5.xml") + " --out " + Q(dir / "run"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto j = nlohmann::json::parse(ReadText(dir / "run" / "summary.json"));
+  EXPECT_GE(j["collisions"].size(), 1u);
+  EXPECT_TRUE(j["complete"].get<bool>());
+  for (const char* key : {"asv_mps", "fuel_l", "fuel_mean_l", "speed_min_mps", "collisions"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  EXPECT_TRUE(std::filesystem::exists(dir / "run" / "trajectories.csv"));
+}
+
+TEST(Cli, EndOverrideShortensTheRun) {
+  TempDir dir("cli");
+  const auto r = RunCli("run " + Q(PaperDir() / "experiment.xml") + " --end 60 --out " +
+                        Q(dir / "run"));
+  // The experiment's ASV window ends at 200 s: a 60 s run cannot provide it, and says so
+  // before running.
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  const std::string where =
+      "experiment.xml:" + std::to_string(LineOf(PaperDir() / "experiment.xml", "<metrics"));
+  EXPECT_NE(r.output.find(where + ": asvEnd=200 is after the end of the run (60 s)"),
+            std::string::npos)
+      << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "run"));
+}
+
+TEST(Cli, EndOverrideWithoutMetrics) {
+  TempDir dir("cli");
+  std::string xml = ReadText(PaperDir() / "experiment.xml");
+  xml.replace(xml.find("paper.sumocfg"), 13, (PaperDir() / "paper.sumocfg").string());
+  xml.replace(xml.find("attacks/baseline.xml"), 20,
+              (PaperDir() / "attacks" / "case3.xml").string());
+  xml.erase(xml.find("    <metrics"));
+  xml += "</experiment>\n";
+  WriteText(dir / "e.xml", xml);
+  const auto r = RunCli("run " + Q(dir / "e.xml") + " --end 60 --out " + Q(dir / "run"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto j = nlohmann::json::parse(ReadText(dir / "run" / "summary.json"));
+  EXPECT_DOUBLE_EQ(j["end_s"].get<double>(), 60.0);
+  EXPECT_TRUE(j["asv_mps"].is_null());
+  // Samples t = 50.0, 50.1, ..., 60.0: the last sample of the run is recorded too.
+  EXPECT_EQ(j["acc_vehicles"]["v2"]["attacked_steps"].get<int>(), 101);
+}
+
+TEST(Cli, RerunReplacesTheOutputFolderAsAWhole) {
+  TempDir dir("cli");
+  std::filesystem::create_directories(dir / "run");
+  WriteText(dir / "run" / "stale.txt", "old");
+  const auto r = RunCli("run " + Q(PaperDir() / "experiment.xml") + " --out " + Q(dir / "run"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "run" / "stale.txt"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "run" / "summary.json"));
+}
+
+// Bad input: exit 2, a message naming file:line and the value, and nothing written.
+void ExpectRejected(const TempDir& dir, const std::string& args, const std::string& message) {
+  const auto r = RunCli(args + " --out " + Q(dir / "run"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find(message), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "run")) << "output written for bad input";
+  for (const auto& e : std::filesystem::directory_iterator(dir.path())) {
+    EXPECT_EQ(e.path().filename().string().find("run.partial"), std::string::npos);
+  }
+}
+
+TEST(Cli, BadAttackFilesAreRejectedBeforeTheRun) {
+  TempDir dir("cli");
+  const std::string exp = "run " + Q(PaperDir() / "experiment.xml") + " --attacks ";
+  WriteText(dir / "malformed.xml", "<attacks>\n  <attack id='a'\n</attacks>");
+  ExpectRejected(dir, exp + Q(dir / "malformed.xml"), "malformed.xml:3: malformed XML");
+  WriteText(dir / "window.xml",
+            "<attacks>\n<attack id='a' type='additive' spacing='-s' vehicles='v2' begin='80' "
+            "end='50'/>\n</attacks>");
+  ExpectRejected(dir, exp + Q(dir / "window.xml"),
+                 "window.xml:2: <attack> end=50 must be greater than begin=80");
+  WriteText(dir / "var.xml",
+            "<attacks>\n<attack id='a' type='additive' spacing='-0.9*x' vehicles='v2' "
+            "begin='50' end='80'/>\n</attacks>");
+  ExpectRejected(dir, exp + Q(dir / "var.xml"), "unknown variable 'x' in expression '-0.9*x'");
+  WriteText(dir / "veh.xml",
+            "<attacks>\n<attack id='a' type='additive' spacing='-s' vehicles='v11' begin='50' "
+            "end='80'/>\n</attacks>");
+  ExpectRejected(dir, exp + Q(dir / "veh.xml"),
+                 "veh.xml:2: vehicle 'v11' is not defined by the scenario");
+  WriteText(dir / "attr.xml",
+            "<attacks>\n<attack id='a' type='additive' spacing='-s' vehicle='v2' begin='50' "
+            "end='80'/>\n</attacks>");
+  ExpectRejected(dir, exp + Q(dir / "attr.xml"), "attr.xml:2: <attack> unknown attribute 'vehicle'");
+}
+
+TEST(Cli, BadExperimentIsRejectedBeforeTheRun) {
+  TempDir dir("cli");
+  std::string xml = ReadText(PaperDir() / "experiment.xml");
+  const std::string cfg = (PaperDir() / "paper.sumocfg").string();
+  xml.replace(xml.find("paper.sumocfg"), 13, "missing.sumocfg");
+  WriteText(dir / "e1.xml", xml);
+  ExpectRejected(dir, "run " + Q(dir / "e1.xml"), "does not exist");
+  xml = ReadText(PaperDir() / "experiment.xml");
+  xml.replace(xml.find("paper.sumocfg"), 13, cfg);
+  xml.replace(xml.find("attacks/baseline.xml"), 20,
+              (PaperDir() / "attacks" / "baseline.xml").string());
+  xml.replace(xml.find("<acc "), 5, "<acd ");
+  WriteText(dir / "e2.xml", xml);
+  ExpectRejected(dir, "run " + Q(dir / "e2.xml"),
+                 "e2.xml:" + std::to_string(LineOf(dir / "e2.xml", "<acd ")) +
+                     ": unknown element <acd>");
+}
+
+TEST(Cli, BadInputLeavesAnExistingRunUntouched) {
+  TempDir dir("cli");
+  std::filesystem::create_directories(dir / "run");
+  WriteText(dir / "run" / "summary.json", "{\"previous\": true}");
+  WriteText(dir / "bad.xml", "<attacks><attack/></attacks>");
+  const auto r = RunCli("run " + Q(PaperDir() / "experiment.xml") + " --attacks " +
+                        Q(dir / "bad.xml") + " --out " + Q(dir / "run"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_EQ(ReadText(dir / "run" / "summary.json"), "{\"previous\": true}");
+}
+
+}  // namespace
+}  // namespace accattack

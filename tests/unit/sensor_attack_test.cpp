@@ -1,0 +1,57 @@
+#include <gtest/gtest.h>
+
+#include "attack/sensor_attack.h"
+
+namespace accattack {
+namespace {
+
+SensorAttack Make(AttackType type, const char* g1, const char* g2, double begin = 50.0,
+                  double end = 80.0) {
+  std::optional<Expression> e1, e2;
+  if (g1) e1 = Expression::Compile(g1, "s");
+  if (g2) e2 = Expression::Compile(g2, "dv");
+  return SensorAttack("a", type, std::move(e1), std::move(e2), {begin, end}, {"v2"});
+}
+
+TEST(SensorAttack, AdditiveIsEquation31) {
+  const auto a = Make(AttackType::kAdditive, "-0.9*s", "-0.9*dv");
+  const Observation p = a.Falsify(60.0, {50.0, 2.0, 20.0, true});
+  EXPECT_DOUBLE_EQ(p.s, 50.0 - 45.0);
+  EXPECT_DOUBLE_EQ(p.dv, 2.0 - 1.8);
+  EXPECT_DOUBLE_EQ(p.v, 20.0);  // own speed is never falsified
+}
+
+TEST(SensorAttack, MultiplicativeIsEquation320) {
+  const auto a = Make(AttackType::kMultiplicative, "1/s + 0.5", "2");
+  const Observation p = a.Falsify(60.0, {40.0, -1.0, 20.0, true});
+  EXPECT_DOUBLE_EQ(p.s, 40.0 * (1.0 / 40.0 + 0.5));
+  EXPECT_DOUBLE_EQ(p.dv, -2.0);
+}
+
+TEST(SensorAttack, OmittedFunctionLeavesMeasurementAlone) {
+  const auto a = Make(AttackType::kAdditive, "-0.5*s", nullptr);
+  const Observation p = a.Falsify(60.0, {40.0, -1.0, 20.0, true});
+  EXPECT_DOUBLE_EQ(p.s, 20.0);
+  EXPECT_DOUBLE_EQ(p.dv, -1.0);
+  const auto m = Make(AttackType::kMultiplicative, nullptr, "0.5");
+  EXPECT_DOUBLE_EQ(m.Falsify(60.0, {40.0, -1.0, 20.0, true}).s, 40.0);
+}
+
+TEST(SensorAttack, WindowIsHalfOpen) {
+  const auto a = Make(AttackType::kAdditive, "-0.9*s", nullptr);
+  const Observation truth{50.0, 0.0, 20.0, true};
+  EXPECT_DOUBLE_EQ(a.Falsify(49.999, truth).s, 50.0);
+  EXPECT_DOUBLE_EQ(a.Falsify(50.0, truth).s, 5.0);
+  EXPECT_DOUBLE_EQ(a.Falsify(79.999, truth).s, 5.0);
+  EXPECT_DOUBLE_EQ(a.Falsify(80.0, truth).s, 50.0);
+}
+
+TEST(SensorAttack, NothingToFalsifyWithoutLeader) {
+  const auto a = Make(AttackType::kAdditive, "s + 100", nullptr);
+  const Observation p = a.Falsify(60.0, {0.0, 0.0, 20.0, false});
+  EXPECT_FALSE(p.has_leader);
+  EXPECT_DOUBLE_EQ(p.s, 0.0);
+}
+
+}  // namespace
+}  // namespace accattack
