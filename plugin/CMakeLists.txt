@@ -16,6 +16,7 @@ add_library(accattack_core
   io/run_dir.cpp
   io/recorder.cpp
   io/summary.cpp
+  report/run_table.cpp
 )
 add_library(accattack::core ALIAS accattack_core)
 target_include_directories(accattack_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -38,7 +39,7 @@ if(ACC_ATTACK_WITH_SUMO)
 endif()
 
 # The CLI's sources; optional components append their subcommands to this list.
-set(ACC_ATTACK_CLI_SOURCES cli/main.cpp cli/run_command.cpp)
+set(ACC_ATTACK_CLI_SOURCES cli/main.cpp cli/run_command.cpp cli/table_command.cpp)
 
 # Optional components, each owning its folder and CMakeLists.txt. A component adds its
 # library sources with target_sources(accattack_core ...) or its own target, and CLI sources

@@ -1,0 +1,26 @@
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace accattack {
+
+// One finished run folder, as the table and the report read it.
+struct RunSummaryRow {
+  std::string name;  // folder name, e.g. "case3"
+  nlohmann::json summary;
+};
+
+// Reads DIR/summary.json of each folder. Throws InvalidInput naming the folder when it is
+// missing, unparsable, or marked incomplete.
+std::vector<RunSummaryRow> ReadRunSummaries(const std::vector<std::filesystem::path>& dirs);
+
+// A fixed-width text table: run, ASV, fuel of the first ACC vehicle and mean fuel with their
+// change over the first run, minimum speed of that vehicle, collisions. With markdown=true a
+// GitHub-flavoured Markdown table with the same columns.
+std::string FormatRunTable(const std::vector<RunSummaryRow>& runs, bool markdown = false);
+
+}  // namespace accattack

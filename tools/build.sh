@@ -1,0 +1,7 @@
+#!/usr/bin/env bash
+# Configures and builds acc-attack in build/ (Release). Usage: tools/build.sh [extra cmake args]
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cmake -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=Release "$@" > "$root/build.log" 2>&1 \
+  || { cat "$root/build.log"; exit 1; }
+cmake --build "$root/build" -j"${JOBS:-2}"

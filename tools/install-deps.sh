@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages acc-attack needs, only those that are missing.
+# Uses sudo when not run as root. Usage: tools/install-deps.sh
+set -euo pipefail
+
+packages=(
+  cmake g++ make pkg-config            # toolchain
+  sumo sumo-tools                      # SUMO 1.15: sumo, libsumocpp, libtracicpp, tools
+  libeigen3-dev libmuparser-dev libpugixml-dev libcli11-dev nlohmann-json3-dev
+  libgtest-dev libbenchmark-dev        # tests and benchmarks
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+sudo_cmd=()
+if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi
+echo "install-deps: installing ${missing[*]}"
+"${sudo_cmd[@]}" apt-get update -qq
+DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
