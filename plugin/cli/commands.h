@@ -18,6 +18,7 @@ struct Command {
 // Each subcommand lives in its own cli/<name>_command.cpp and registers itself here
 // (explicitly, from main(): no self-registering statics).
 Command AddRunCommand(CLI::App& app, const std::string& command_line);
+Command AddCheckCommand(CLI::App& app, const std::string& command_line);
 Command AddTableCommand(CLI::App& app);
 
 }  // namespace accattack::cli

@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
 
   std::vector<cli::Command> commands;
   commands.push_back(cli::AddRunCommand(app, command_line));
+  commands.push_back(cli::AddCheckCommand(app, command_line));
   commands.push_back(cli::AddTableCommand(app));
 
   try {

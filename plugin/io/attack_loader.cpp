@@ -33,10 +33,25 @@ AttackSet LoadAttacks(const std::filesystem::path& file,
                       const std::map<std::string, double>& constants) {
   const XmlFile xml = XmlFile::Load(file);
   const pugi::xml_node root = xml.Root("attacks");
-  ElementReader(xml, root, {});
+  const ElementReader root_reader(
+      xml, root, {"spacingMin", "spacingMax", "relativeSpeedMin", "relativeSpeedMax"});
   RejectUnknownChildren(xml, root, {"attack"});
   AttackSet set;
   set.file = file;
+  set.domain.where = root_reader.Where();
+  set.domain.s_min = root_reader.OptionalDouble("spacingMin");
+  set.domain.s_max = root_reader.OptionalDouble("spacingMax");
+  set.domain.dv_min = root_reader.OptionalDouble("relativeSpeedMin");
+  set.domain.dv_max = root_reader.OptionalDouble("relativeSpeedMax");
+  const auto require_order = [&](const char* lo_name, const std::optional<double>& lo,
+                                 const char* hi_name, const std::optional<double>& hi) {
+    if (lo && hi && !(*lo < *hi)) {
+      root_reader.Fail(std::string("empty domain: ") + lo_name + "=" + FormatNumber(*lo) +
+                       " must be less than " + hi_name + "=" + FormatNumber(*hi));
+    }
+  };
+  require_order("spacingMin", set.domain.s_min, "spacingMax", set.domain.s_max);
+  require_order("relativeSpeedMin", set.domain.dv_min, "relativeSpeedMax", set.domain.dv_max);
   std::set<std::string> ids;
   std::map<std::string, size_t> vehicle_owner;
   for (const pugi::xml_node& node : root.children("attack")) {

@@ -10,17 +10,30 @@
 
 namespace accattack {
 
+// Optional operating domain for `acc-attack check` (issue 3), written on the root element:
+// <attacks spacingMin="0.5" spacingMax="250" relativeSpeedMin="-20" relativeSpeedMax="20">.
+// Unset bounds take the check's defaults; runs ignore the domain.
+struct AttackDomain {
+  std::optional<double> s_min;   // spacingMin [m], finite
+  std::optional<double> s_max;   // spacingMax [m], finite, > spacingMin when both are given
+  std::optional<double> dv_min;  // relativeSpeedMin [m/s], finite
+  std::optional<double> dv_max;  // relativeSpeedMax [m/s], finite, > relativeSpeedMin
+  std::string where;             // "file:line" of <attacks>
+};
+
 // The attacks of one attack file (seed eq. 3.1/3.20), with where each was written.
 struct AttackSet {
   std::filesystem::path file;  // empty when there are no attacks
   std::vector<std::unique_ptr<SensorAttack>> attacks;
   std::vector<std::string> where;  // "file:line" of attacks[i]
+  AttackDomain domain;
 
   // The attack targeting `vehicle` (at most one per vehicle), or null.
   const SensorAttack* ForVehicle(const std::string& vehicle) const;
 };
 
-// Loads <attacks><attack id type spacing relativeSpeed vehicles begin end/>...</attacks>.
+// Loads <attacks [spacingMin spacingMax relativeSpeedMin relativeSpeedMax]>
+//          <attack id type spacing relativeSpeed vehicles begin end/>...</attacks>.
 // `constants` are named parameters the expressions may use (sweeps). Throws InvalidInput with
 // file:line for malformed XML, unknown elements/attributes, bad expressions, end <= begin,
 // duplicate ids and a vehicle targeted by two attacks.

@@ -60,7 +60,10 @@ void RunRecorder::Record(const TrajectoryRow& row) {
   trajectory_.vehicles[row.vehicle].Append(row.t, row.speed, row.accel);
   if (row.control) {
     AccStats& st = acc_stats_[row.vehicle];
-    if (row.control->attack_active) ++st.attacked_steps;
+    if (row.control->attack_active) {
+      ++st.attacked_steps;
+      attacked_observations_[row.vehicle].push_back(row.control->truth);
+    }
     if (row.control->nonfinite_perceived) ++st.nonfinite_perceived;
   }
 }

@@ -45,6 +45,12 @@ class RunRecorder {
   const Trajectory& trajectory() const { return trajectory_; }
   const std::vector<CollisionEvent>& collisions() const { return collisions_; }
   const std::map<std::string, AccStats>& acc_stats() const { return acc_stats_; }
+  // Per ACC vehicle, the true observation (after the sensor range) of every step at which its
+  // attack was active, in time order: what summary.json's "stealth" object is measured on.
+  // Kept in memory (4 numbers per attacked step).
+  const std::map<std::string, std::vector<Observation>>& attacked_observations() const {
+    return attacked_observations_;
+  }
   long rows() const { return rows_; }
 
  private:
@@ -53,6 +59,7 @@ class RunRecorder {
   Trajectory trajectory_;
   std::vector<CollisionEvent> collisions_;
   std::map<std::string, AccStats> acc_stats_;
+  std::map<std::string, std::vector<Observation>> attacked_observations_;
   long rows_ = 0;
   std::string line_;
 };

@@ -1,5 +1,6 @@
 #include "io/summary.h"
 
+#include "analysis/measured_stealth.h"
 #include "metrics/metrics.h"
 #include "util/version.h"
 
@@ -54,6 +55,18 @@ nlohmann::ordered_json BuildSummary(const Experiment& exp, const RunRecorder& re
     nonfinite += st.nonfinite_perceived;
   }
   j["acc_vehicles"] = acc;
+  // issue 3: how stealthy each applied attack really was, at the measurements actually seen.
+  nlohmann::ordered_json stealth = nlohmann::ordered_json::object();
+  const std::vector<Observation> no_samples;
+  for (const auto& [id, st] : rec.acc_stats()) {
+    const SensorAttack* a = exp.attacks.ForVehicle(id);
+    const AccController* ctl = exp.ControllerFor(id);
+    if (a == nullptr || ctl == nullptr) continue;
+    const auto it = rec.attacked_observations().find(id);
+    const auto& samples = it == rec.attacked_observations().end() ? no_samples : it->second;
+    stealth[id] = MeasuredStealthToJson(MeasureStealth(*a, ctl->law(), samples));
+  }
+  j["stealth"] = stealth;
   j["nonfinite_perceived_samples"] = nonfinite;
   j["trajectory_rows"] = rec.rows();
   j["command"] = info.command_line;

@@ -15,7 +15,8 @@ struct RunInfo {
 };
 
 // summary.json of a finished run: metrics (pure functions of the recorded trajectory) plus
-// what produced them. Keys are documented in the README ("Outputs").
+// what produced them. Keys are documented in the README ("Outputs"). "stealth" holds, per
+// attacked ACC vehicle, analysis/measured_stealth.h's measurement of its attack (issue 3).
 nlohmann::ordered_json BuildSummary(const Experiment& exp, const RunRecorder& rec,
                                     const RunInfo& info);
 

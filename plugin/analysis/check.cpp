@@ -1,0 +1,565 @@
+#include "analysis/check.h"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <sstream>
+
+#include "model/validate.h"
+#include "util/error.h"
+#include "util/version.h"
+
+namespace accattack {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// A criterion or real part this close to 0 is treated as 0 (round-off of the closed forms).
+constexpr double kStabilityTolerance = 1e-12;
+
+using Json = nlohmann::ordered_json;
+
+Json Num(double x) { return std::isfinite(x) ? Json(x) : Json(nullptr); }
+
+std::string Describe(const CarFollowingLaw& law) {
+  std::ostringstream ss;
+  if (const auto* o = dynamic_cast<const OvrvLaw*>(&law)) {
+    const OvrvParams& p = o->params();
+    ss << "OVRV k1=" << FormatNumber(p.k1) << " k2=" << FormatNumber(p.k2)
+       << " eta=" << FormatNumber(p.eta) << " tau=" << FormatNumber(p.tau);
+  } else if (const auto* i = dynamic_cast<const IdmLaw*>(&law)) {
+    const IdmParams& p = i->params();
+    ss << "IDM v0=" << FormatNumber(p.v0) << " T=" << FormatNumber(p.T)
+       << " s0=" << FormatNumber(p.s0) << " a=" << FormatNumber(p.a) << " b=" << FormatNumber(p.b)
+       << " delta=" << FormatNumber(p.delta);
+  } else {
+    ss << law.Name();
+  }
+  return ss.str();
+}
+
+bool Targets(const SensorAttack* attack, const std::string& vehicle) {
+  if (attack == nullptr) return false;
+  const auto& v = attack->vehicles();
+  return std::find(v.begin(), v.end(), vehicle) != v.end();
+}
+
+VehicleLinearisation LineariseVehicle(const CarFollowingLaw& law, const SensorAttack* attack,
+                                      double v, const double sensor_range,
+                                      const CheckOptions& opt) {
+  const StealthDomain& d = opt.stealth.domain;
+  VehicleLinearisation out;
+  out.equilibrium =
+      FindAttackedEquilibrium(law, attack, v, d.s_min, d.s_max, opt.stealth.samples);
+  if (!out.equilibrium.exists) {
+    out.note = out.equilibrium.note;
+    return out;
+  }
+  MeasurementDomains md;
+  md.s_lo = d.s_min;
+  md.s_hi = d.s_max;
+  if (d.dv_min <= 0.0 && d.dv_max >= 0.0) {
+    md.dv_lo = d.dv_min;
+    md.dv_hi = d.dv_max;
+  }
+  out.partials = AttackedLawPartials(law, attack, {out.equilibrium.spacing, 0.0, v, true},
+                                     opt.stealth.derivative, md);
+  if (!out.partials.partials.IsFinite()) {
+    out.note = "the partial derivatives at the equilibrium are not finite";
+    return out;
+  }
+  out.available = true;
+  if (!out.partials.trusted) {
+    out.note = "the derivative of the attack at the equilibrium is not reliably estimated";
+  }
+  if (out.equilibrium.spacing > sensor_range) {
+    out.note += std::string(out.note.empty() ? "" : "; ") + "the equilibrium spacing " +
+                FormatShort(out.equilibrium.spacing) + " m is beyond the sensor range (" +
+                FormatShort(sensor_range) + " m): the ACC would not see its leader there";
+  }
+  if (!out.equilibrium.note.empty()) {
+    out.note += std::string(out.note.empty() ? "" : "; ") + out.equilibrium.note;
+  }
+  return out;
+}
+
+void AnalyseStability(StabilityAnalysis& st) {
+  if (!st.vehicle.available) return;
+  const RdcPartials& f = st.vehicle.partials.partials;
+  st.eigenvalues = SortedEigenvalues(StringStateMatrix({f}));
+  st.local_stable = std::all_of(st.eigenvalues.begin(), st.eigenvalues.end(),
+                                [](const auto& e) { return e.real() < -kStabilityTolerance; });
+  st.criterion = StringStabilityCriterion(f);
+  // |G(j omega)| <= 1 says nothing about a follower that is not stable itself.
+  st.string_stable = st.local_stable && st.criterion >= -kStabilityTolerance;
+  st.homogeneous_peak = HomogeneousPeakGain(f);
+}
+
+void AnalyseMixedString(StabilityAnalysis& st, const VehicleString& vs, const SensorAttack* attack,
+                        double v, const CheckOptions& opt) {
+  if (!vs.problem.empty()) {
+    st.mixed_note = vs.problem;
+    return;
+  }
+  if (vs.vehicles.size() < 2) {
+    st.mixed_note = "the string has no follower";
+    return;
+  }
+  st.mixed_head = vs.vehicles.front().id;
+  for (size_t i = 1; i < vs.vehicles.size(); ++i) {
+    const StringVehicle& sv = vs.vehicles[i];
+    RdcPartials f;
+    double spacing = 0.0;
+    std::string role;
+    switch (sv.kind) {
+      case StringVehicle::Kind::kProfile:
+        st.mixed_note = sv.id + " follows an imposed speed profile: the string is cut there";
+        return;
+      case StringVehicle::Kind::kUnsupported:
+        st.mixed_note = sv.id + ": " + sv.note;
+        return;
+      case StringVehicle::Kind::kAcc: {
+        const bool attacked = Targets(attack, sv.id);
+        const VehicleLinearisation lin = LineariseVehicle(
+            sv.controller->law(), attacked ? attack : nullptr, v, sv.controller->sensor_range_m(),
+            opt);
+        if (!lin.available) {
+          st.mixed_note = sv.id + ": " + lin.note;
+          return;
+        }
+        f = lin.partials.partials;
+        spacing = lin.equilibrium.spacing;
+        role = (attacked ? "attacked " : "") + sv.controller->law().Name();
+        break;
+      }
+      case StringVehicle::Kind::kSumoIdm:
+        try {
+          spacing = IdmEquilibriumSpacing(v, sv.idm);
+        } catch (const InvalidInput& e) {
+          st.mixed_note = sv.id + " (SUMO IDM, v0 = " + FormatShort(sv.idm.v0) +
+                          " m/s) has no equilibrium at v = " + FormatShort(v) + " m/s";
+          return;
+        }
+        f = IdmPartials({spacing, 0.0, v, true}, sv.idm);
+        role = "SUMO IDM";
+        break;
+    }
+    st.mixed_followers.push_back(sv.id);
+    st.mixed_roles.push_back(role);
+    st.mixed_partials.push_back(f);
+    st.mixed_spacings.push_back(spacing);
+  }
+  st.mixed_available = true;
+  st.mixed_peak = MaxStringGain(st.mixed_partials);
+  for (size_t k = 1; k <= st.mixed_partials.size(); ++k) {
+    const std::vector<RdcPartials> prefix(st.mixed_partials.begin(),
+                                          st.mixed_partials.begin() + static_cast<long>(k));
+    const PeakGain g = MaxStringGain(prefix);
+    if (g.gain > st.mixed_worst_prefix.gain) {
+      st.mixed_worst_prefix = g;
+      st.mixed_worst_prefix_vehicle = st.mixed_followers[k - 1];
+    }
+  }
+  const auto eig = SortedEigenvalues(StringStateMatrix(st.mixed_partials));
+  st.mixed_max_real_eigenvalue = eig.empty() ? -kInf : eig.front().real();
+  st.mixed_local_stable = st.mixed_max_real_eigenvalue < -kStabilityTolerance;
+}
+
+Json EigenJson(const std::vector<std::complex<double>>& eig) {
+  Json a = Json::array();
+  for (const auto& e : eig) a.push_back({Num(e.real()), Num(e.imag())});
+  return a;
+}
+
+Json PartialsJson(const RdcPartials& f) {
+  return {{"f_s", Num(f.f_s)}, {"f_dv", Num(f.f_dv)}, {"f_v", Num(f.f_v)}};
+}
+
+Json StabilityJson(const StabilityAnalysis& st, Json& entry) {
+  const VehicleLinearisation& lin = st.vehicle;
+  const AttackedEquilibrium& eq = lin.equilibrium;
+  entry["speed_mps"] = Num(eq.speed);
+  entry["nominal_spacing_m"] = Num(eq.nominal_spacing);
+  entry["equilibrium_spacing_m"] = eq.exists ? Num(eq.spacing) : Json(nullptr);
+  entry["equilibrium"] = {{"exists", eq.exists},
+                          {"roots_m", eq.roots},
+                          {"shift_m", eq.exists ? Num(eq.spacing - eq.nominal_spacing) : Json(nullptr)},
+                          {"perceived_spacing_m", Num(eq.perceived_spacing)},
+                          {"perceived_relative_speed_mps", Num(eq.perceived_relative_speed)},
+                          {"note", eq.note}};
+  if (lin.available) {
+    Json l = PartialsJson(lin.partials.partials);
+    l["spacing_slope"] = Num(lin.partials.spacing.value);
+    l["relative_speed_slope"] = Num(lin.partials.relative_speed.value);
+    l["trusted"] = lin.partials.trusted;
+    entry["linearisation"] = l;
+    entry["eigenvalues"] = EigenJson(st.eigenvalues);
+    entry["local_stable"] = st.local_stable;
+    entry["string_criterion"] = Num(st.criterion);
+    entry["string_stable"] = st.string_stable;
+    entry["homogeneous_peak_gain"] = Num(st.homogeneous_peak.gain);
+    entry["homogeneous_peak_omega_radps"] = Num(st.homogeneous_peak.omega);
+  } else {
+    entry["linearisation"] = nullptr;
+    entry["eigenvalues"] = Json::array();
+    entry["local_stable"] = nullptr;
+    entry["string_criterion"] = nullptr;
+    entry["string_stable"] = nullptr;
+    entry["homogeneous_peak_gain"] = nullptr;
+    entry["homogeneous_peak_omega_radps"] = nullptr;
+  }
+  entry["stability_note"] = lin.note;
+  Json mixed;
+  if (st.mixed_available) {
+    Json followers = Json::array();
+    for (size_t i = 0; i < st.mixed_followers.size(); ++i) {
+      Json f = PartialsJson(st.mixed_partials[i]);
+      f = Json{{"vehicle", st.mixed_followers[i]},
+               {"role", st.mixed_roles[i]},
+               {"spacing_m", Num(st.mixed_spacings[i])},
+               {"f_s", f["f_s"]},
+               {"f_dv", f["f_dv"]},
+               {"f_v", f["f_v"]},
+               {"peak_gain", Num(MaxStringGain({st.mixed_partials[i]}).gain)}};
+      followers.push_back(f);
+    }
+    mixed = {{"head", st.mixed_head},
+             {"followers", followers},
+             {"peak_gain", Num(st.mixed_peak.gain)},
+             {"peak_omega_radps", Num(st.mixed_peak.omega)},
+             {"amplifies", st.mixed_peak.gain > 1.0 + 1e-9},
+             {"worst_prefix_gain", Num(st.mixed_worst_prefix.gain)},
+             {"worst_prefix_omega_radps", Num(st.mixed_worst_prefix.omega)},
+             {"worst_prefix_vehicle", st.mixed_worst_prefix_vehicle},
+             {"max_real_eigenvalue", Num(st.mixed_max_real_eigenvalue)},
+             {"local_stable", st.mixed_local_stable}};
+  } else {
+    mixed = {{"note", st.mixed_note}};
+  }
+  entry["mixed_string"] = mixed;
+  return entry;
+}
+
+Json ViolationJson(const StealthViolation& v, AttackType type) {
+  Json j = {{"function", v.function},
+            {"variable", v.variable},
+            {"condition", ToString(v.condition)},
+            {"equation", EquationOf(v.condition, type)},
+            {"at", Num(v.at)},
+            {"derivative", Num(v.derivative)},
+            {"quantity", type == AttackType::kAdditive
+                             ? v.function + "'"
+                             : v.function + " + " + v.variable + "*" + v.function + "'"},
+            {"value", Num(v.quantity)},
+            {"bound", Num(v.bound)},
+            {"error_estimate", Num(v.error)},
+            {"violating_fraction",
+             v.samples > 0 ? static_cast<double>(v.violating_samples) / static_cast<double>(v.samples)
+                           : 0.0},
+            {"everywhere", v.everywhere},
+            {"from_mean_slope", v.from_mean_slope}};
+  if (v.from_mean_slope) j["interval"] = {Num(v.interval_lo), Num(v.interval_hi)};
+  j["verdict"] = v.verdict;
+  return j;
+}
+
+Json ScanJson(const FunctionScan& s) {
+  if (!s.present) return nullptr;
+  return {{"expression", s.expression},
+          {"variable", s.variable},
+          {"domain", {s.lo, s.hi}},
+          {"samples", s.samples},
+          {"derivative_min", Num(s.derivative_min)},
+          {"derivative_min_at", Num(s.derivative_min_at)},
+          {"derivative_max", Num(s.derivative_max)},
+          {"derivative_max_at", Num(s.derivative_max_at)},
+          {"quantity_min", Num(s.quantity_min)},
+          {"quantity_max", Num(s.quantity_max)},
+          {"max_error_estimate", Num(s.max_error_estimate)},
+          {"undefined_samples", s.undefined_samples},
+          {"untrusted_samples", s.untrusted_samples}};
+}
+
+// Plain text table with columns padded to their widest cell.
+std::string Table(const std::vector<std::vector<std::string>>& rows) {
+  std::vector<size_t> width;
+  for (const auto& r : rows) {
+    if (width.size() < r.size()) width.resize(r.size(), 0);
+    for (size_t i = 0; i < r.size(); ++i) width[i] = std::max(width[i], r[i].size());
+  }
+  std::string out;
+  for (const auto& r : rows) {
+    std::string line;
+    for (size_t i = 0; i < r.size(); ++i) {
+      line += r[i];
+      if (i + 1 < r.size()) line += std::string(width[i] - r[i].size() + 2, ' ');
+    }
+    while (!line.empty() && line.back() == ' ') line.pop_back();
+    out += line + "\n";
+  }
+  return out;
+}
+
+std::string Complex(const std::complex<double>& z) {
+  if (z.imag() == 0.0) return FormatShort(z.real());
+  return FormatShort(z.real()) + (z.imag() > 0 ? "+" : "-") + FormatShort(std::abs(z.imag())) + "i";
+}
+
+std::string Range(const FunctionScan& s, AttackType type, double tol) {
+  if (!s.present) return "absent";
+  if (!std::isfinite(s.quantity_min)) return "n/a";
+  return "[" + FormatShort(SnapToBand(type, s.quantity_min, tol)) + ", " +
+         FormatShort(SnapToBand(type, s.quantity_max, tol)) + "]";
+}
+
+std::string StabilityLine(const StabilityAnalysis& st) {
+  const auto& lin = st.vehicle;
+  const auto& eq = lin.equilibrium;
+  std::string out = "s_eq = ";
+  out += eq.exists ? FormatShort(eq.spacing) + " m" : "none";
+  out += " (nominal " + FormatShort(eq.nominal_spacing) + " m)";
+  if (!lin.available) return out + "; " + lin.note;
+  const auto& f = lin.partials.partials;
+  out += "; f_s = " + FormatShort(f.f_s) + ", f_dv = " + FormatShort(f.f_dv) +
+         ", f_v = " + FormatShort(f.f_v) + "; eigenvalues";
+  for (const auto& e : st.eigenvalues) out += " " + Complex(e);
+  out += st.local_stable ? " (locally stable)" : " (not locally stable)";
+  out += "; criterion f_v^2 - 2 f_dv f_v - 2 f_s = " + FormatShort(st.criterion);
+  if (!st.local_stable) {
+    out += " (string-unstable: not even locally stable)";
+  } else {
+    out += st.string_stable ? " >= 0: string-stable" : " < 0: string-unstable";
+  }
+  out += ", sup|G| = " + FormatShort(st.homogeneous_peak.gain);
+  if (st.homogeneous_peak.omega > 0) {
+    out += " at " + FormatShort(st.homogeneous_peak.omega) + " rad/s";
+  }
+  if (!lin.note.empty()) out += "; note: " + lin.note;
+  return out;
+}
+
+std::string MixedLine(const StabilityAnalysis& st) {
+  if (!st.mixed_available) return st.mixed_note.empty() ? "" : "mixed string: " + st.mixed_note;
+  std::string out = "mixed string " + st.mixed_head;
+  for (size_t i = 0; i < st.mixed_followers.size(); ++i) {
+    out += (i == 0 ? " -> " : ", ") + st.mixed_followers[i] + " (" + st.mixed_roles[i] + ")";
+  }
+  out += ": head-to-tail max|prod G| = " + FormatShort(st.mixed_peak.gain);
+  if (st.mixed_peak.omega > 0) out += " at " + FormatShort(st.mixed_peak.omega) + " rad/s";
+  out += st.mixed_peak.gain > 1.0 + 1e-9 ? " (amplifies)" : " (does not amplify)";
+  if (st.mixed_worst_prefix.gain > st.mixed_peak.gain + 1e-9) {
+    out += "; worst along the string " + FormatShort(st.mixed_worst_prefix.gain) + " at " +
+           st.mixed_worst_prefix_vehicle;
+    if (st.mixed_worst_prefix.omega > 0) {
+      out += " (" + FormatShort(st.mixed_worst_prefix.omega) + " rad/s)";
+    }
+  }
+  out += st.mixed_local_stable ? ", locally stable" : ", not locally stable";
+  return out;
+}
+
+struct ControllerChoice {
+  std::shared_ptr<const AccController> owned;
+  const AccController* controller = nullptr;
+  std::string description;
+};
+
+ControllerChoice DefaultController() {
+  ControllerChoice c;
+  c.owned = std::make_shared<AccController>(std::make_shared<OvrvLaw>(OvrvParams{}),
+                                            ActuatorLimits{}, 200.0);
+  c.controller = c.owned.get();
+  c.description = Describe(c.controller->law()) + " (seed Table 2 defaults)";
+  return c;
+}
+
+ControllerChoice ControllerOf(const Experiment& exp, const std::string& vehicle) {
+  for (const auto& a : exp.acc) {
+    if (std::find(a.vehicles.begin(), a.vehicles.end(), vehicle) == a.vehicles.end()) continue;
+    const ControllerSpec& spec = exp.controllers.at(a.controller);
+    ControllerChoice c;
+    c.controller = spec.controller.get();
+    c.description = Describe(c.controller->law()) + " (controller '" + spec.id + "' of " +
+                    vehicle + ", " + spec.where + ")";
+    return c;
+  }
+  return DefaultController();
+}
+
+}  // namespace
+
+void CheckOptions::Validate() const {
+  stealth.Validate();
+  if (speed) RequireNonNegative("check", "--speed", *speed);
+}
+
+CheckReport CheckAttacks(const AttackSet& attacks, const Experiment* exp, const CheckOptions& opt) {
+  opt.Validate();
+  CheckReport r;
+  r.attacks_file = attacks.file.string();
+  r.options = opt;
+  if (exp) r.experiment_file = exp->file.string();
+  if (opt.speed) {
+    r.speed = *opt.speed;
+    r.speed_source = "--speed";
+  } else if (exp && exp->metrics) {
+    r.speed = exp->metrics->reference_speed;
+    r.speed_source = "experiment referenceSpeed (" + exp->metrics->where + ")";
+  } else {
+    r.speed = kDefaultCheckSpeed;
+    r.speed_source = "default";
+  }
+  RequireNonNegative("check", "speed", r.speed);
+
+  VehicleString vs;
+  if (exp) {
+    vs = ReadVehicleString(*exp);
+    r.string_problem = vs.problem;
+    for (const auto& v : vs.vehicles) r.string_order.push_back(v.id);
+  }
+
+  // Nominal: the controller of the first attacked vehicle, else of the first ACC vehicle.
+  ControllerChoice nominal = DefaultController();
+  if (exp) {
+    if (!attacks.attacks.empty()) {
+      nominal = ControllerOf(*exp, attacks.attacks.front()->vehicles().front());
+    } else if (!exp->acc.empty()) {
+      nominal = ControllerOf(*exp, exp->acc.front().vehicles.front());
+    }
+  }
+  r.controller = nominal.description;
+  r.nominal.vehicle = LineariseVehicle(nominal.controller->law(), nullptr, r.speed,
+                                       nominal.controller->sensor_range_m(), opt);
+  AnalyseStability(r.nominal);
+  if (exp) AnalyseMixedString(r.nominal, vs, nullptr, r.speed, opt);
+
+  for (size_t i = 0; i < attacks.attacks.size(); ++i) {
+    const SensorAttack& a = *attacks.attacks[i];
+    AttackCheck c;
+    c.id = a.id();
+    c.where = i < attacks.where.size() ? attacks.where[i] : "";
+    c.type = a.type();
+    c.vehicles = a.vehicles();
+    c.set = CheckStealthSet(a, opt.stealth);
+    const ControllerChoice ctl = exp ? ControllerOf(*exp, a.vehicles().front()) : DefaultController();
+    c.controller = ctl.description;
+    if (exp) {
+      for (const auto& v : a.vehicles()) {
+        const AccController* other = exp->ControllerFor(v);
+        if (other != nullptr && other != ctl.controller) {
+          c.notes.push_back("vehicle " + v + " has another controller than " +
+                            a.vehicles().front() + "; the equilibrium and stability shown are " +
+                            a.vehicles().front() + "'s");
+        }
+      }
+    }
+    c.stability.vehicle =
+        LineariseVehicle(ctl.controller->law(), &a, r.speed, ctl.controller->sensor_range_m(), opt);
+    AnalyseStability(c.stability);
+    if (exp) AnalyseMixedString(c.stability, vs, &a, r.speed, opt);
+    r.attacks.push_back(std::move(c));
+  }
+  return r;
+}
+
+nlohmann::ordered_json CheckReportToJson(const CheckReport& r) {
+  Json j;
+  j["tool"] = "acc-attack";
+  j["version"] = kVersion;
+  j["command"] = "check";
+  j["attacks_file"] = r.attacks_file;
+  j["experiment"] = r.experiment_file.empty() ? Json(nullptr) : Json(r.experiment_file);
+  const StealthDomain& d = r.options.stealth.domain;
+  j["domain"] = {{"s_m", {d.s_min, d.s_max}},
+                 {"s_source", r.options.s_range_source},
+                 {"dv_mps", {d.dv_min, d.dv_max}},
+                 {"dv_source", r.options.dv_range_source}};
+  j["samples_per_variable"] = r.options.stealth.samples;
+  j["boundary_tolerance"] = r.options.stealth.boundary_tolerance;
+  j["speed_mps"] = r.speed;
+  j["speed_source"] = r.speed_source;
+  j["string_order"] = r.string_order;
+  if (!r.string_problem.empty()) j["string_problem"] = r.string_problem;
+  Json nominal;
+  nominal["controller"] = r.controller;
+  StabilityJson(r.nominal, nominal);
+  j["nominal"] = nominal;
+  Json list = Json::array();
+  for (const AttackCheck& c : r.attacks) {
+    Json e;
+    e["id"] = c.id;
+    e["type"] = ToString(c.type);
+    e["set"] = c.set.set;
+    e["stealthy"] = c.set.in_set;
+    e["verdict"] = c.set.verdict;
+    e["where"] = c.where;
+    e["vehicles"] = c.vehicles;
+    e["g1"] = ScanJson(c.set.g1);
+    e["g2"] = ScanJson(c.set.g2);
+    Json v = Json::array();
+    for (const auto& x : c.set.violations) v.push_back(ViolationJson(x, c.type));
+    e["violations"] = v;
+    e["controller"] = c.controller;
+    StabilityJson(c.stability, e);
+    e["notes"] = c.notes;
+    list.push_back(e);
+  }
+  j["attacks"] = list;
+  return j;
+}
+
+std::string FormatCheckReport(const CheckReport& r) {
+  std::ostringstream out;
+  const StealthDomain& d = r.options.stealth.domain;
+  out << "attacks:    " << r.attacks_file << "\n";
+  if (!r.experiment_file.empty()) out << "experiment: " << r.experiment_file << "\n";
+  out << "domain:     s in [" << FormatShort(d.s_min) << ", " << FormatShort(d.s_max) << "] m ("
+      << r.options.s_range_source << "), dv in [" << FormatShort(d.dv_min) << ", "
+      << FormatShort(d.dv_max) << "] m/s (" << r.options.dv_range_source << "); "
+      << r.options.stealth.samples << " samples per variable\n";
+  out << "controller: " << r.controller << "\n";
+  out << "speed:      v = " << FormatShort(r.speed) << " m/s (" << r.speed_source << ")\n";
+  out << "nominal:    " << StabilityLine(r.nominal) << "\n";
+  if (const std::string m = MixedLine(r.nominal); !m.empty()) out << "            " << m << "\n";
+  if (r.attacks.empty()) {
+    out << "\nno attacks in " << r.attacks_file << "\n";
+    return out.str();
+  }
+  out << "\n";
+  std::vector<std::vector<std::string>> rows;
+  rows.push_back({"attack", "type", "set", "stealthy", "g1 range", "g2 range", "s_eq [m]",
+                  "local", "string", "mixed max|G|"});
+  const double tol = r.options.stealth.boundary_tolerance;
+  for (const AttackCheck& c : r.attacks) {
+    const auto& st = c.stability;
+    const auto& eq = st.vehicle.equilibrium;
+    rows.push_back(
+        {c.id, ToString(c.type), c.set.set, c.set.in_set ? "yes" : "no", Range(c.set.g1, c.type, tol),
+         Range(c.set.g2, c.type, tol), eq.exists ? FormatShort(eq.spacing) : "none",
+         st.vehicle.available ? (st.local_stable ? "stable" : "unstable") : "-",
+         st.vehicle.available ? (st.string_stable ? "stable" : "unstable") + std::string(" (") +
+                                    FormatShort(st.criterion) + ")"
+                              : "-",
+         st.mixed_available ? FormatShort(st.mixed_peak.gain) : "-"});
+  }
+  out << Table(rows);
+  out << "(ranges: g' for additive attacks, set C needs [-1, 0] (eq. 3.19); g + x*g' for "
+         "multiplicative ones, set D needs (0, 1] (eq. 3.24); string: criterion "
+         "f_v^2 - 2 f_dv f_v - 2 f_s)\n";
+  for (const AttackCheck& c : r.attacks) {
+    out << "\n" << c.id << " (" << c.where << "): " << c.set.verdict << "\n";
+    out << "  " << StabilityLine(c.stability) << "\n";
+    if (const std::string m = MixedLine(c.stability); !m.empty()) out << "  " << m << "\n";
+    for (const auto& n : c.notes) out << "  note: " << n << "\n";
+    for (const FunctionScan* s : {&c.set.g1, &c.set.g2}) {
+      if (s->present && s->untrusted_samples > 0) {
+        out << "  note: " << s->function << "' not reliably estimated at " << s->untrusted_samples
+            << " of " << s->samples << " samples (first at " << s->variable << " = "
+            << FormatShort(s->first_untrusted_at) << "); the mean-slope checks cover them\n";
+      }
+    }
+  }
+  return out.str();
+}
+
+}  // namespace accattack

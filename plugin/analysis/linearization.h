@@ -1,0 +1,91 @@
+#pragma once
+
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "analysis/derivative.h"
+#include "attack/sensor_attack.h"
+#include "model/car_following.h"
+#include "model/idm.h"
+#include "model/observation.h"
+#include "model/ovrv.h"
+
+namespace accattack {
+
+// Partial derivatives of a car-following law vdot = f(s, dv, v): the rational driving
+// constraints (RDC) of seed eq. 2.6 for a plain law, of eq. 3.8 for an attacked one.
+struct RdcPartials {
+  double f_s = 0.0;   // beta1 = d vdot / d s [1/s^2]; RDC: > 0
+  double f_dv = 0.0;  // beta2 = d vdot / d dv [1/s]; RDC: > 0
+  double f_v = 0.0;   // beta3 = d vdot / d v [1/s]; RDC: < 0
+
+  bool IsFinite() const;
+  bool SatisfiesRdc() const { return f_s > 0.0 && f_dv > 0.0 && f_v < 0.0; }
+};
+
+// OVRV, seed eq. 3.6: (k1, k2, -k1 tau) everywhere.
+RdcPartials OvrvPartials(const OvrvParams& p);
+
+// IDM, seed eq. 3.4-3.5, at an observation with a leader (s > 0). Where the max{} of eq. 3.5
+// switches branch the branch active at `obs` is used.
+RdcPartials IdmPartials(const Observation& obs, const IdmParams& p);
+
+// Partials of one of the project's laws (OVRV or IDM) at an observation with a leader.
+// Throws InvalidInput for a law it does not know.
+RdcPartials LawPartials(const CarFollowingLaw& law, const Observation& obs);
+
+// d(perceived x)/d(true x) of one falsified measurement: 1 + g'(x) for additive attacks (seed
+// eq. 3.9), g(x) + x g'(x) for multiplicative ones (eq. 3.21); exactly 1 when g is absent.
+// g is evaluated only inside [lo, hi].
+struct PerceivedSlope {
+  double value = std::numeric_limits<double>::quiet_NaN();
+  double derivative = std::numeric_limits<double>::quiet_NaN();  // g'(x) (0 when g absent)
+  double error = std::numeric_limits<double>::infinity();        // error estimate of value
+  bool trusted = false;
+};
+PerceivedSlope PerceivedMeasurementSlope(const Expression* g, AttackType type, double x, double lo,
+                                         double hi, const DerivativeOptions& opt = {});
+
+// The measurement the attacked controller perceives: x + g(x) or x g(x) (x when g is absent).
+double PerceivedMeasurement(const Expression* g, AttackType type, double x);
+
+// RDC partials of the attacked law F(s, dv, v) = f(P1(s), P2(dv), v) (seed eq. 3.1 / 3.20) at
+// the true observation `truth`: the law's partials at the perceived observation times the
+// perceived slopes (eq. 3.9-3.10, 3.21-3.22). `attack` may be null (the plain law). The
+// derivatives of g use the domains s in [0, inf), dv in (-inf, inf) unless given.
+struct AttackedPartials {
+  RdcPartials partials;
+  PerceivedSlope spacing;         // dP1/ds
+  PerceivedSlope relative_speed;  // dP2/ddv
+  Observation perceived;
+  bool trusted = false;  // both slopes trusted and every partial finite
+};
+struct MeasurementDomains {
+  double s_lo = 0.0;
+  double s_hi = std::numeric_limits<double>::infinity();
+  double dv_lo = -std::numeric_limits<double>::infinity();
+  double dv_hi = std::numeric_limits<double>::infinity();
+};
+AttackedPartials AttackedLawPartials(const CarFollowingLaw& law, const SensorAttack* attack,
+                                     const Observation& truth, const DerivativeOptions& opt = {},
+                                     const MeasurementDomains& domains = {});
+
+// Equilibrium of the attacked vehicle at speed v: spacings s in [s_lo, s_hi] with
+// F(s, 0, v) = 0, i.e. f(P1(s), P2(0), v) = 0. For OVRV (eq. 3.7) this is the perceived-spacing
+// equation P1(s) = eta + tau v - (k2/k1) P2(0), which is s + g1(s) = eta + tau v (additive) or
+// s g1(s) = eta + tau v (multiplicative) when g2(0) = 0.
+struct AttackedEquilibrium {
+  double speed = 0.0;  // v [m/s]
+  double nominal_spacing = std::numeric_limits<double>::quiet_NaN();  // unattacked law [m]
+  std::vector<double> roots;  // every root found in [s_lo, s_hi], ascending [m]
+  bool exists = false;
+  double spacing = std::numeric_limits<double>::quiet_NaN();  // the root nearest the nominal [m]
+  double perceived_spacing = std::numeric_limits<double>::quiet_NaN();  // P1(spacing) [m]
+  double perceived_relative_speed = std::numeric_limits<double>::quiet_NaN();  // P2(0) [m/s]
+  std::string note;  // why there is none, or which root was chosen
+};
+AttackedEquilibrium FindAttackedEquilibrium(const CarFollowingLaw& law, const SensorAttack* attack,
+                                            double v, double s_lo, double s_hi, long samples);
+
+}  // namespace accattack

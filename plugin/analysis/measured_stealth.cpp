@@ -1,0 +1,132 @@
+#include "analysis/measured_stealth.h"
+
+#include <cmath>
+
+namespace accattack {
+
+namespace {
+using Json = nlohmann::ordered_json;
+
+Json Num(double x) { return std::isfinite(x) ? Json(x) : Json(nullptr); }
+
+Json Fraction(long part, long whole) {
+  return whole > 0 ? Json(static_cast<double>(part) / static_cast<double>(whole)) : Json(nullptr);
+}
+
+Json RangeJson(const MeasuredRange& r) { return {{"min", Num(r.min)}, {"max", Num(r.max)}}; }
+
+// Tallies one function at one sample; returns whether both conditions were met.
+bool Tally(MeasuredFunction& m, const Expression* g, AttackType type, double x,
+           const PerceivedSlope& slope, const StealthCheckOptions& opt) {
+  if (g == nullptr) return true;
+  m.measurement.Add(x);
+  double gx = std::numeric_limits<double>::quiet_NaN();
+  try {
+    gx = (*g)(x);
+  } catch (...) {
+  }
+  if (!std::isfinite(gx)) {
+    ++m.undefined;
+    return false;
+  }
+  if (!slope.trusted) {
+    ++m.untrusted;
+    return false;
+  }
+  const double q = type == AttackType::kAdditive ? slope.derivative : slope.value;
+  m.derivative.Add(slope.derivative);
+  m.quantity.Add(q);
+  const double tol = opt.boundary_tolerance;
+  const bool rational =
+      MeetsCondition(StealthCondition::kRationalDriving, type, q, slope.error, tol);
+  const bool collision =
+      MeetsCondition(StealthCondition::kCollisionAvoidance, type, q, slope.error, tol);
+  m.rational_driving += rational ? 1 : 0;
+  m.collision_avoidance += collision ? 1 : 0;
+  return rational && collision;
+}
+
+Json FunctionJson(const MeasuredFunction& m, const char* variable) {
+  if (!m.present) return nullptr;
+  return {{"expression", m.expression},
+          {std::string(variable) + "_seen", RangeJson(m.measurement)},
+          {"derivative", RangeJson(m.derivative)},
+          {"quantity", RangeJson(m.quantity)},
+          {"undefined_samples", m.undefined},
+          {"untrusted_samples", m.untrusted}};
+}
+}  // namespace
+
+void MeasuredRange::Add(double x) {
+  if (!std::isfinite(x)) return;
+  if (!(x >= min)) min = x;
+  if (!(x <= max)) max = x;
+}
+
+MeasuredStealth MeasureStealth(const SensorAttack& attack, const CarFollowingLaw& law,
+                               const std::vector<Observation>& attacked_truth,
+                               const StealthCheckOptions& opt) {
+  MeasuredStealth m;
+  m.attack = attack.id();
+  m.type = attack.type();
+  m.set = attack.type() == AttackType::kAdditive ? "C" : "D";
+  m.attacked_steps = static_cast<long>(attacked_truth.size());
+  const Expression* g1 = attack.g1() ? &*attack.g1() : nullptr;
+  const Expression* g2 = attack.g2() ? &*attack.g2() : nullptr;
+  m.g1.present = g1 != nullptr;
+  m.g2.present = g2 != nullptr;
+  if (g1) m.g1.expression = g1->text();
+  if (g2) m.g2.expression = g2->text();
+  for (const Observation& truth : attacked_truth) {
+    if (!truth.has_leader) {
+      ++m.samples_without_leader;
+      continue;
+    }
+    ++m.samples;
+    // Spacing is never negative; relative speed has no natural bound.
+    const AttackedPartials p = AttackedLawPartials(law, &attack, truth, opt.derivative);
+    const bool ok1 = Tally(m.g1, g1, m.type, truth.s, p.spacing, opt);
+    const bool ok2 = Tally(m.g2, g2, m.type, truth.dv, p.relative_speed, opt);
+    if (ok1 && ok2) ++m.in_set;
+    if (!p.partials.IsFinite() || !p.trusted) {
+      ++m.rdc_untrusted;
+      continue;
+    }
+    m.beta1.Add(p.partials.f_s);
+    m.beta2.Add(p.partials.f_dv);
+    m.beta3.Add(p.partials.f_v);
+    if (p.partials.SatisfiesRdc()) ++m.rdc_satisfied;
+  }
+  return m;
+}
+
+nlohmann::ordered_json MeasuredStealthToJson(const MeasuredStealth& m) {
+  Json j;
+  j["attack"] = m.attack;
+  j["type"] = ToString(m.type);
+  j["set"] = m.set;
+  j["attacked_steps"] = m.attacked_steps;
+  j["samples"] = m.samples;
+  j["samples_without_leader"] = m.samples_without_leader;
+  j["fraction_in_set"] = Fraction(m.in_set, m.samples);
+  Json c = Json::object();
+  if (m.g1.present) {
+    c["g1_rational_driving"] = Fraction(m.g1.rational_driving, m.samples);
+    c["g1_collision_avoidance"] = Fraction(m.g1.collision_avoidance, m.samples);
+  }
+  if (m.g2.present) {
+    c["g2_rational_driving"] = Fraction(m.g2.rational_driving, m.samples);
+    c["g2_collision_avoidance"] = Fraction(m.g2.collision_avoidance, m.samples);
+  }
+  c["rdc"] = Fraction(m.rdc_satisfied, m.samples);
+  j["conditions"] = c;
+  j["g1"] = FunctionJson(m.g1, "s");
+  j["g2"] = FunctionJson(m.g2, "dv");
+  j["rdc_partials"] = {{"beta1", RangeJson(m.beta1)},
+                       {"beta2", RangeJson(m.beta2)},
+                       {"beta3", RangeJson(m.beta3)},
+                       {"untrusted_samples", m.rdc_untrusted}};
+  return j;
+}
+
+}  // namespace accattack

@@ -1,0 +1,68 @@
+#pragma once
+
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "analysis/derivative.h"
+#include "analysis/linearization.h"
+#include "analysis/stealth_set.h"
+#include "attack/sensor_attack.h"
+#include "model/car_following.h"
+#include "model/observation.h"
+
+namespace accattack {
+
+// Range of a quantity over samples (NaN when no finite sample was seen).
+struct MeasuredRange {
+  double min = std::numeric_limits<double>::quiet_NaN();
+  double max = std::numeric_limits<double>::quiet_NaN();
+  void Add(double x);
+};
+
+// One attack function over the samples of a run.
+struct MeasuredFunction {
+  bool present = false;
+  std::string expression;
+  long rational_driving = 0;     // samples meeting condition (i) (eq. 3.12 / 3.21-3.22)
+  long collision_avoidance = 0;  // samples meeting condition (ii) (eq. 3.17 / 3.23)
+  long undefined = 0;            // g not finite at the measurement
+  long untrusted = 0;            // g' not reliably estimated (counted as not meeting (i), (ii))
+  MeasuredRange measurement;     // the true s or dv seen
+  MeasuredRange derivative;      // g'
+  MeasuredRange quantity;        // the bounded quantity: g' or g + x g'
+};
+
+// How stealthy an applied attack really was, from the true measurements of the attacked steps
+// (issue 3, "In every run"): the conditions of seed Section 3.3 evaluated at each measurement
+// actually seen, and the RDC partials of the attacked law (seed eq. 3.8) there.
+struct MeasuredStealth {
+  std::string attack;
+  AttackType type = AttackType::kAdditive;
+  std::string set;                  // "C" or "D"
+  long attacked_steps = 0;          // samples handed in
+  long samples = 0;                 // of those, with a leader (the attack was applied)
+  long samples_without_leader = 0;  // no leader in sensor range: nothing to falsify
+  long in_set = 0;                  // samples meeting every condition of every present g
+  long rdc_satisfied = 0;           // samples with beta1~ > 0, beta2~ > 0, beta3~ < 0
+  long rdc_untrusted = 0;           // partials not reliably estimated
+  MeasuredFunction g1;
+  MeasuredFunction g2;
+  MeasuredRange beta1;  // dF/ds [1/s^2]
+  MeasuredRange beta2;  // dF/ddv [1/s]
+  MeasuredRange beta3;  // dF/dv [1/s]
+};
+
+// Evaluates `attack` under `law` at every true observation of `attacked_truth` (the
+// ControlStep::truth of the steps at which the attack was active).
+MeasuredStealth MeasureStealth(const SensorAttack& attack, const CarFollowingLaw& law,
+                               const std::vector<Observation>& attacked_truth,
+                               const StealthCheckOptions& opt = {});
+
+// The summary.json form: {"attack", "type", "set", "samples", "fraction_in_set",
+// "conditions": {"g1_rational_driving": fraction, ...}, "g1": {...}, "g2": {...},
+// "rdc_partials": {"beta1": {"min", "max"}, ...}}. Fractions are null without samples.
+nlohmann::ordered_json MeasuredStealthToJson(const MeasuredStealth& m);
+
+}  // namespace accattack

@@ -1,0 +1,509 @@
+#include "analysis/stealth_set.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "model/validate.h"
+#include "util/error.h"
+
+namespace accattack {
+
+namespace {
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr long kMaxSamples = 2'000'001;
+constexpr double kEps = std::numeric_limits<double>::epsilon();
+constexpr int kLocaliseIterations = 200;
+constexpr int kPolishIterations = 60;
+
+// The band the bounded quantity must stay in (seed eq. 3.19 / 3.24).
+struct Band {
+  double lower;
+  bool lower_strict;
+  double upper;
+};
+
+Band BandOf(AttackType type) {
+  return type == AttackType::kAdditive ? Band{-1.0, false, 0.0} : Band{0.0, true, 1.0};
+}
+
+// How far `q` lies beyond a bound, after the boundary tolerance and the estimate's own error
+// are granted to the attack: > 0 (or >= 0 for a strict bound) is a violation.
+double LowerExcess(const Band& b, double q, double tol, double err) {
+  return (b.lower - tol) - (q + err) + (b.lower_strict ? 2.0 * tol : 0.0);
+}
+bool ViolatesLower(const Band& b, double q, double tol, double err) {
+  const double e = LowerExcess(b, q, tol, err);
+  return b.lower_strict ? e >= 0.0 : e > 0.0;
+}
+double UpperExcess(const Band& b, double q, double tol, double err) {
+  return (q - err) - (b.upper + tol);
+}
+bool ViolatesUpper(const Band& b, double q, double tol, double err) {
+  return UpperExcess(b, q, tol, err) > 0.0;
+}
+
+struct Sample {
+  double x = 0.0;
+  double g = kNaN;         // g(x)
+  double integral = kNaN;  // I(x) with I' = quantity: g (additive) or x g (multiplicative)
+  double derivative = kNaN;
+  double quantity = kNaN;  // g' or g + x g'
+  double error = kInf;     // error estimate of quantity
+  bool trusted = false;
+};
+
+class Scanner {
+ public:
+  Scanner(const Expression& g, AttackType type, const std::string& name,
+          const std::string& variable, double lo, double hi, const StealthCheckOptions& opt)
+      : g_(g), type_(type), name_(name), var_(variable), lo_(lo), hi_(hi), opt_(opt),
+        band_(BandOf(type)) {
+    f_ = [this](double x) { return Eval(x); };
+  }
+
+  double Eval(double x) const {
+    try {
+      return g_(x);
+    } catch (const InvalidInput&) {
+      throw;
+    } catch (...) {
+      throw InvalidInput("evaluating " + name_ + "(" + var_ + ") = '" + g_.text() + "' at " + var_ +
+                         " = " + FormatNumber(x) + " failed");
+    }
+  }
+
+  double Integral(double x, double gx) const {
+    return type_ == AttackType::kAdditive ? gx : x * gx;
+  }
+
+  Sample At(double x) const {
+    Sample p;
+    p.x = x;
+    p.g = Eval(x);
+    if (!std::isfinite(p.g)) return p;
+    p.integral = Integral(x, p.g);
+    const DerivativeEstimate d = Differentiate(f_, x, lo_, hi_, opt_.derivative);
+    p.derivative = d.value;
+    if (type_ == AttackType::kAdditive) {
+      p.quantity = d.value;
+      p.error = d.error;
+    } else {
+      p.quantity = p.g + x * d.value;
+      p.error = std::abs(x) * d.error;
+    }
+    p.trusted = d.trusted && std::isfinite(p.quantity);
+    return p;
+  }
+
+  FunctionScan Run();
+
+ private:
+  // direction -1: the lower bound, +1: the upper bound.
+  double Excess(int direction, double q, double err) const {
+    const double tol = opt_.boundary_tolerance;
+    return direction < 0 ? LowerExcess(band_, q, tol, err) : UpperExcess(band_, q, tol, err);
+  }
+  bool Violates(int direction, double q, double err) const {
+    const double tol = opt_.boundary_tolerance;
+    return direction < 0 ? ViolatesLower(band_, q, tol, err) : ViolatesUpper(band_, q, tol, err);
+  }
+  // Mean of the quantity over [a, b] and its round-off allowance.
+  double MeanSlope(double a, double ia, double b, double ib, double* roundoff) const {
+    *roundoff = 8.0 * kEps * (std::abs(ia) + std::abs(ib)) / (b - a);
+    return (ib - ia) / (b - a);
+  }
+
+  void CheckCondition(int direction, FunctionScan& scan) const;
+  std::string Verdict(const StealthViolation& v) const;
+
+  const Expression& g_;
+  AttackType type_;
+  std::string name_;
+  std::string var_;
+  double lo_, hi_;
+  const StealthCheckOptions& opt_;
+  Band band_;
+  ScalarFunction f_;
+  std::vector<Sample> samples_;
+};
+
+std::string QuantityName(AttackType type, const std::string& fn, const std::string& var) {
+  return type == AttackType::kAdditive ? fn + "'" : fn + " + " + var + "*" + fn + "'";
+}
+
+std::string Percent(long part, long whole) {
+  return FormatShort(100.0 * static_cast<double>(part) / static_cast<double>(whole)) + "%";
+}
+
+std::string Scanner::Verdict(const StealthViolation& v) const {
+  const std::string q = QuantityName(type_, name_, var_);
+  const std::string where = v.everywhere
+                                ? " at every " + var_
+                                : " at " + var_ + " = " + FormatShort(v.at) + " (fails at " +
+                                      Percent(v.violating_samples, v.samples) + " of the samples)";
+  std::string mean;
+  if (v.from_mean_slope) {
+    mean = " (mean over " + var_ + " in [" + FormatShort(v.interval_lo) + ", " +
+           FormatShort(v.interval_hi) +
+           "]: a jump, a kink or a feature narrower than the sampling)";
+  }
+  switch (v.condition) {
+    case StealthCondition::kRationalDriving: {
+      const char* op = band_.lower_strict ? " <= " : " < ";
+      return "irrational driving: " + q + " = " + FormatShort(v.quantity) + op +
+             FormatShort(v.bound) + (v.from_mean_slope ? mean : where);
+    }
+    case StealthCondition::kCollisionAvoidance:
+      return "collision-prone: " + q + " = " + FormatShort(v.quantity) + " > " +
+             FormatShort(v.bound) + (v.from_mean_slope ? mean : where);
+    case StealthCondition::kDefined:
+      return "undefined: " + name_ + "(" + var_ + ") = " + g_.text() + " is not finite at " + var_ +
+             " = " + FormatShort(v.at) + " (" + std::to_string(v.violating_samples) + " of " +
+             std::to_string(v.samples) + " samples)";
+    case StealthCondition::kDifferentiable:
+      return "not certified: " + name_ + "' cannot be estimated reliably at " +
+             Percent(v.violating_samples, v.samples) + " of the samples (first at " + var_ + " = " +
+             FormatShort(v.at) + ")";
+  }
+  return "";
+}
+
+void Scanner::CheckCondition(int direction, FunctionScan& scan) const {
+  const long n = static_cast<long>(samples_.size());
+  // Point samples.
+  long count = 0;
+  long worst = -1;
+  double worst_excess = -kInf;
+  for (long i = 0; i < n; ++i) {
+    const Sample& p = samples_[i];
+    if (!p.trusted || !Violates(direction, p.quantity, p.error)) continue;
+    ++count;
+    // Prefer the earliest sample among equals so that constant derivatives give a stable witness.
+    const double e = Excess(direction, p.quantity, p.error);
+    if (e > worst_excess + 1e-12 * std::max(1.0, std::abs(e))) {
+      worst_excess = e;
+      worst = i;
+    }
+  }
+  // Mean slopes between neighbours (mean-value theorem).
+  long worst_gap = -1;
+  double worst_gap_excess = -kInf;
+  for (long i = 0; i + 1 < n; ++i) {
+    const Sample& a = samples_[i];
+    const Sample& b = samples_[i + 1];
+    if (!std::isfinite(a.integral) || !std::isfinite(b.integral)) continue;
+    double r = 0.0;
+    const double m = MeanSlope(a.x, a.integral, b.x, b.integral, &r);
+    if (!Violates(direction, m, r)) continue;
+    const double e = Excess(direction, m, r);
+    if (e > worst_gap_excess) {
+      worst_gap_excess = e;
+      worst_gap = i;
+    }
+  }
+  if (worst < 0 && worst_gap < 0) return;
+
+  StealthViolation v;
+  v.function = name_;
+  v.variable = var_;
+  v.condition =
+      direction < 0 ? StealthCondition::kRationalDriving : StealthCondition::kCollisionAvoidance;
+  v.bound = direction < 0 ? band_.lower : band_.upper;
+  v.violating_samples = count;
+  v.samples = n;
+  v.everywhere = count == n;
+
+  const auto take_point = [&](const Sample& p) {
+    v.at = p.x;
+    v.derivative = p.derivative;
+    v.quantity = p.quantity;
+    v.error = p.error;
+  };
+
+  if (worst >= 0) {
+    take_point(samples_[worst]);
+    // Polish: golden-section search for the extreme of the quantity between the neighbours,
+    // unless the quantity is flat there (then any point is as bad).
+    const double tol = opt_.boundary_tolerance;
+    const Sample& w = samples_[worst];
+    const bool flat = (worst == 0 || std::abs(samples_[worst - 1].quantity - w.quantity) <= tol) &&
+                      (worst + 1 == n || std::abs(samples_[worst + 1].quantity - w.quantity) <= tol);
+    if (!flat) {
+      double a = samples_[std::max(0L, worst - 1)].x;
+      double b = samples_[std::min(n - 1, worst + 1)].x;
+      const double phi = 0.5 * (std::sqrt(5.0) - 1.0);
+      const auto score = [&](const Sample& p) {
+        return p.trusted ? Excess(direction, p.quantity, p.error) : -kInf;
+      };
+      Sample c = At(b - phi * (b - a));
+      Sample d = At(a + phi * (b - a));
+      for (int it = 0; it < kPolishIterations && b - a > 1e-12 * std::max(1.0, std::abs(a)); ++it) {
+        if (score(c) >= score(d)) {
+          b = d.x;
+          d = c;
+          c = At(b - phi * (b - a));
+        } else {
+          a = c.x;
+          c = d;
+          d = At(a + phi * (b - a));
+        }
+      }
+      const Sample& best = score(c) >= score(d) ? c : d;
+      if (score(best) > Excess(direction, v.quantity, v.error)) take_point(best);
+    }
+  }
+
+  // A gap whose mean slope is worse than every sample hides something between two samples.
+  if (worst_gap >= 0 &&
+      (worst < 0 ||
+       worst_gap_excess > Excess(direction, v.quantity, v.error) + opt_.boundary_tolerance)) {
+    double a = samples_[worst_gap].x;
+    double ia = samples_[worst_gap].integral;
+    double b = samples_[worst_gap + 1].x;
+    double ib = samples_[worst_gap + 1].integral;
+    for (int it = 0; it < kLocaliseIterations &&
+                     b - a > 1e-10 * std::max({1.0, std::abs(a), std::abs(b)});
+         ++it) {
+      const double c = 0.5 * (a + b);
+      const double gc = Eval(c);
+      if (!std::isfinite(gc)) break;
+      const double ic = Integral(c, gc);
+      double r1 = 0.0, r2 = 0.0;
+      const double m1 = MeanSlope(a, ia, c, ic, &r1);
+      const double m2 = MeanSlope(c, ic, b, ib, &r2);
+      if (Excess(direction, m1, r1) >= Excess(direction, m2, r2)) {
+        b = c;
+        ib = ic;
+      } else {
+        a = c;
+        ia = ic;
+      }
+    }
+    const Sample mid = At(0.5 * (a + b));
+    double r = 0.0;
+    const double m = MeanSlope(a, ia, b, ib, &r);
+    if (mid.trusted && Violates(direction, mid.quantity, mid.error)) {
+      take_point(mid);
+    } else {
+      v.at = mid.x;
+      v.quantity = m;
+      v.error = r;
+      v.derivative = type_ == AttackType::kAdditive
+                         ? m
+                         : (mid.x != 0.0 && std::isfinite(mid.g) ? (m - mid.g) / mid.x : kNaN);
+      v.from_mean_slope = true;
+      v.interval_lo = a;
+      v.interval_hi = b;
+    }
+  }
+  v.verdict = Verdict(v);
+  scan.violations.push_back(std::move(v));
+}
+
+FunctionScan Scanner::Run() {
+  FunctionScan scan;
+  scan.function = name_;
+  scan.variable = var_;
+  scan.present = true;
+  scan.expression = g_.text();
+  scan.lo = lo_;
+  scan.hi = hi_;
+  const long n = opt_.samples;
+  scan.samples = n;
+  samples_.resize(static_cast<size_t>(n));
+  for (long i = 0; i < n; ++i) {
+    const double x = i + 1 == n ? hi_
+                                : lo_ + (hi_ - lo_) * static_cast<double>(i) /
+                                            static_cast<double>(n - 1);
+    samples_[i] = At(x);
+  }
+
+  long first_undefined = -1;
+  for (long i = 0; i < n; ++i) {
+    const Sample& p = samples_[i];
+    if (!std::isfinite(p.g)) {
+      ++scan.undefined_samples;
+      if (first_undefined < 0) first_undefined = i;
+      continue;
+    }
+    if (!p.trusted) {
+      if (scan.untrusted_samples++ == 0) scan.first_untrusted_at = p.x;
+      continue;
+    }
+    scan.max_error_estimate = std::max(scan.max_error_estimate, p.error);
+    if (!(p.derivative >= scan.derivative_min)) {
+      scan.derivative_min = p.derivative;
+      scan.derivative_min_at = p.x;
+    }
+    if (!(p.derivative <= scan.derivative_max)) {
+      scan.derivative_max = p.derivative;
+      scan.derivative_max_at = p.x;
+    }
+    if (!(p.quantity >= scan.quantity_min)) scan.quantity_min = p.quantity;
+    if (!(p.quantity <= scan.quantity_max)) scan.quantity_max = p.quantity;
+  }
+
+  if (first_undefined >= 0) {
+    StealthViolation v;
+    v.function = name_;
+    v.variable = var_;
+    v.condition = StealthCondition::kDefined;
+    v.at = samples_[first_undefined].x;
+    v.violating_samples = scan.undefined_samples;
+    v.samples = n;
+    v.everywhere = scan.undefined_samples == n;
+    v.verdict = Verdict(v);
+    scan.violations.push_back(std::move(v));
+  }
+  CheckCondition(-1, scan);
+  CheckCondition(+1, scan);
+  if (static_cast<double>(scan.untrusted_samples) >
+      opt_.untrusted_fraction_limit * static_cast<double>(n)) {
+    StealthViolation v;
+    v.function = name_;
+    v.variable = var_;
+    v.condition = StealthCondition::kDifferentiable;
+    v.at = scan.first_untrusted_at;
+    v.violating_samples = scan.untrusted_samples;
+    v.samples = n;
+    v.everywhere = scan.untrusted_samples == n;
+    v.verdict = Verdict(v);
+    scan.violations.push_back(std::move(v));
+  }
+  return scan;
+}
+
+void RequireInterval(const char* what, const char* unit, double lo, double hi) {
+  if (!std::isfinite(lo) || !std::isfinite(hi)) {
+    throw InvalidInput(std::string("domain: ") + what + " in [" + FormatNumber(lo) + ", " +
+                       FormatNumber(hi) + "] " + unit + ", expected finite ends");
+  }
+  if (!(lo < hi)) {
+    throw InvalidInput(std::string("empty domain: ") + what + " in [" + FormatNumber(lo) + ", " +
+                       FormatNumber(hi) + "] " + unit + ", expected lo < hi");
+  }
+}
+
+}  // namespace
+
+void StealthDomain::Validate() const {
+  RequireInterval("s", "m", s_min, s_max);
+  RequireInterval("dv", "m/s", dv_min, dv_max);
+}
+
+void StealthCheckOptions::Validate() const {
+  domain.Validate();
+  if (samples < 3 || samples > kMaxSamples) {
+    throw InvalidInput("stealth check: samples = " + std::to_string(samples) +
+                       ", expected an integer in [3, " + std::to_string(kMaxSamples) + "]");
+  }
+  RequireNonNegative("stealth check", "boundary_tolerance", boundary_tolerance);
+  RequireInRange("stealth check", "untrusted_fraction_limit", untrusted_fraction_limit, 0.0, 1.0);
+  derivative.Validate();
+}
+
+double SnapToBand(AttackType type, double q, double tol) {
+  const Band b = BandOf(type);
+  if (std::abs(q - b.lower) <= tol) return b.lower;
+  if (std::abs(q - b.upper) <= tol) return b.upper;
+  return q;
+}
+
+bool MeetsCondition(StealthCondition c, AttackType type, double q, double error,
+                    double tolerance) {
+  const Band b = BandOf(type);
+  if (!std::isfinite(q)) return false;
+  if (c == StealthCondition::kRationalDriving) return !ViolatesLower(b, q, tolerance, error);
+  if (c == StealthCondition::kCollisionAvoidance) return !ViolatesUpper(b, q, tolerance, error);
+  return true;
+}
+
+const char* ToString(StealthCondition c) {
+  switch (c) {
+    case StealthCondition::kDefined: return "defined";
+    case StealthCondition::kRationalDriving: return "rational_driving";
+    case StealthCondition::kCollisionAvoidance: return "collision_avoidance";
+    case StealthCondition::kDifferentiable: return "differentiable";
+  }
+  return "";
+}
+
+const char* EquationOf(StealthCondition c, AttackType type) {
+  const bool add = type == AttackType::kAdditive;
+  switch (c) {
+    case StealthCondition::kRationalDriving: return add ? "eq. 3.12" : "eq. 3.21-3.22";
+    case StealthCondition::kCollisionAvoidance: return add ? "eq. 3.17" : "eq. 3.23";
+    case StealthCondition::kDefined:
+    case StealthCondition::kDifferentiable: return add ? "eq. 3.19" : "eq. 3.24";
+  }
+  return "";
+}
+
+std::string FormatShort(double x) {
+  if (!std::isfinite(x)) return FormatNumber(x);
+  if (x == 0.0) return "0";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", x);
+  return buf;
+}
+
+FunctionScan ScanAttackFunction(const Expression* g, AttackType type, const std::string& name,
+                                const std::string& variable, double lo, double hi,
+                                const StealthCheckOptions& opt) {
+  opt.Validate();
+  RequireInterval(variable.c_str(), variable == "s" ? "m" : "m/s", lo, hi);
+  if (g == nullptr) {
+    FunctionScan scan;
+    scan.function = name;
+    scan.variable = variable;
+    scan.lo = lo;
+    scan.hi = hi;
+    // Not falsified: g = 0 (additive) or g = 1 (multiplicative); either way g' = 0.
+    scan.derivative_min = scan.derivative_max = 0.0;
+    scan.quantity_min = scan.quantity_max = type == AttackType::kAdditive ? 0.0 : 1.0;
+    return scan;
+  }
+  return Scanner(*g, type, name, variable, lo, hi, opt).Run();
+}
+
+StealthSetCheck CheckStealthSet(const SensorAttack& attack, const StealthCheckOptions& opt) {
+  opt.Validate();
+  StealthSetCheck out;
+  out.type = attack.type();
+  out.set = attack.type() == AttackType::kAdditive ? "C" : "D";
+  const StealthDomain& d = opt.domain;
+  out.g1 = ScanAttackFunction(attack.g1() ? &*attack.g1() : nullptr, attack.type(), "g1", "s",
+                              d.s_min, d.s_max, opt);
+  out.g2 = ScanAttackFunction(attack.g2() ? &*attack.g2() : nullptr, attack.type(), "g2", "dv",
+                              d.dv_min, d.dv_max, opt);
+  for (const FunctionScan* scan : {&out.g1, &out.g2}) {
+    out.violations.insert(out.violations.end(), scan->violations.begin(), scan->violations.end());
+  }
+  out.in_set = out.violations.empty();
+  if (out.in_set) {
+    std::string ranges;
+    for (const FunctionScan* scan : {&out.g1, &out.g2}) {
+      if (!ranges.empty()) ranges += ", ";
+      if (!scan->present) {
+        ranges += scan->function + " absent";
+        continue;
+      }
+      ranges += QuantityName(out.type, scan->function, scan->variable) + " in [" +
+                FormatShort(SnapToBand(out.type, scan->quantity_min, opt.boundary_tolerance)) +
+                ", " +
+                FormatShort(SnapToBand(out.type, scan->quantity_max, opt.boundary_tolerance)) +
+                "]";
+    }
+    out.verdict = "stealthy: in " + out.set + " (" + ranges + ")";
+  } else {
+    for (const auto& v : out.violations) {
+      if (!out.verdict.empty()) out.verdict += "; ";
+      out.verdict += v.verdict;
+    }
+  }
+  return out;
+}
+
+}  // namespace accattack

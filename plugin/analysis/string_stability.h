@@ -1,0 +1,71 @@
+#pragma once
+
+#include <Eigen/Dense>
+#include <complex>
+#include <string>
+#include <vector>
+
+#include "analysis/linearization.h"
+#include "io/experiment.h"
+#include "model/idm.h"
+
+namespace accattack {
+
+// Linearising seed eq. 2.1-2.3 around a uniform-speed equilibrium, follower i answers its
+// leader's speed perturbation through
+//   G_i(p) = (f_dv p + f_s) / (p^2 + (f_dv - f_v) p + f_s).
+std::complex<double> SpeedTransfer(const RdcPartials& f, double omega);
+
+// Homogeneous-string criterion f_v^2 - 2 f_dv f_v - 2 f_s: |G(j omega)| <= 1 for every omega
+// iff it is >= 0 (expand |G|^2 <= 1: omega^4 + criterion * omega^2 >= 0).
+double StringStabilityCriterion(const RdcPartials& f);
+
+// Closed-form sup over omega > 0 of |G(j omega)| for one follower (the peak of
+// (f_s^2 + f_dv^2 x) / ((f_s - x)^2 + (f_dv - f_v)^2 x) over x = omega^2 >= 0).
+struct PeakGain {
+  double gain = 0.0;   // [-]
+  double omega = 0.0;  // where it is reached [rad/s] (0: the supremum is the omega -> 0 limit)
+};
+PeakGain HomogeneousPeakGain(const RdcPartials& f);
+
+// State matrix of followers 1..n behind a head driving at constant speed, state
+// (ds_1, dv_1, ..., ds_n, dv_n): ds_i' = dv_{i-1} - dv_i, dv_i' = f_s ds_i + f_dv (dv_{i-1} -
+// dv_i) + f_v dv_i. For one follower: [[0, -1], [f_s, f_v - f_dv]].
+Eigen::MatrixXd StringStateMatrix(const std::vector<RdcPartials>& followers);
+
+// Eigenvalues (Eigen::EigenSolver), sorted by real part, largest first.
+std::vector<std::complex<double>> SortedEigenvalues(const Eigen::MatrixXd& a);
+
+// max over omega of |prod_i G_i(j omega)| (head-to-tail amplification), found on a
+// logarithmic grid of `points` frequencies in [omega_min, omega_max] refined by golden section.
+PeakGain MaxStringGain(const std::vector<RdcPartials>& followers, double omega_min = 1e-4,
+                       double omega_max = 1e2, int points = 4001);
+
+// The experiment's vehicles in string order (head first), as the analysis sees them.
+struct StringVehicle {
+  enum class Kind {
+    kProfile,      // speed imposed by a <profile>
+    kAcc,          // driven by an experiment <controller>
+    kSumoIdm,      // left to SUMO, whose vType uses carFollowModel="IDM"
+    kUnsupported,  // left to SUMO with a model this analysis cannot linearise
+  };
+  std::string id;
+  Kind kind = Kind::kUnsupported;
+  const AccController* controller = nullptr;  // kAcc
+  std::string controller_id;                  // kAcc
+  IdmParams idm;                              // kSumoIdm: from the route file's vType
+  std::string source;  // "controller 'ovrv'", "vType 'hdv' (file:line)", ...
+  std::string note;    // kUnsupported: why; kSumoIdm: which defaults were assumed
+};
+struct VehicleString {
+  std::vector<StringVehicle> vehicles;  // head first
+  std::string problem;  // non-empty: the string order could not be inferred
+};
+
+// Reads the string from the experiment's SUMO scenario: every vehicle must depart at the same
+// time on the same first edge with a numeric departPos; the order is departPos descending.
+// SUMO IDM parameters: s0 = minGap, T = tau, a = accel, b = decel, delta, v0 = min(maxSpeed,
+// lane speed * speedFactor) (SUMO-NOTES.md), SUMO 1.15's passenger defaults where unset.
+VehicleString ReadVehicleString(const Experiment& exp);
+
+}  // namespace accattack
