@@ -35,6 +35,7 @@ if(ACC_ATTACK_WITH_SUMO)
       integration/paper_cases_test.cpp
       integration/sumo_contract_test.cpp
       integration/cli_test.cpp
+      integration/report_test.cpp
     LIBS accattack::sumo
     LABELS integration)
 endif()

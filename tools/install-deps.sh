@@ -8,6 +8,7 @@ packages=(
   sumo sumo-tools                      # SUMO 1.15: sumo, libsumocpp, libtracicpp, tools
   libeigen3-dev libmuparser-dev libpugixml-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libbenchmark-dev        # tests and benchmarks
+  gnuplot-nox                          # figures (optional at run time: plot, reproduce)
 )
 
 missing=()

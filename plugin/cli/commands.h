@@ -20,5 +20,7 @@ struct Command {
 Command AddRunCommand(CLI::App& app, const std::string& command_line);
 Command AddCheckCommand(CLI::App& app, const std::string& command_line);
 Command AddTableCommand(CLI::App& app);
+Command AddPlotCommand(CLI::App& app);
+Command AddReproduceCommand(CLI::App& app, const std::string& command_line);
 
 }  // namespace accattack::cli

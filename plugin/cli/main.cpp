@@ -30,6 +30,8 @@ int main(int argc, char** argv) {
   commands.push_back(cli::AddRunCommand(app, command_line));
   commands.push_back(cli::AddCheckCommand(app, command_line));
   commands.push_back(cli::AddTableCommand(app));
+  commands.push_back(cli::AddPlotCommand(app));
+  commands.push_back(cli::AddReproduceCommand(app, command_line));
 
   try {
     app.parse(argc, argv);

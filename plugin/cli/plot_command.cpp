@@ -1,0 +1,38 @@
+// acc-attack plot RUN_DIR... [--out DIR]: the paper's kinds of figure for any finished runs.
+#include <iostream>
+#include <memory>
+
+#include "cli/commands.h"
+#include "report/report.h"
+
+namespace accattack::cli {
+
+Command AddPlotCommand(CLI::App& app) {
+  struct Args {
+    std::vector<std::string> dirs;
+    std::string out = "figures";
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* cmd = app.add_subcommand(
+      "plot",
+      "Draw speed and displacement profiles, ASV and fuel bars (PNG + SVG, needs gnuplot) for "
+      "finished runs; the first run is the fuel reference");
+  cmd->add_option("runs", args->dirs, "Run folders written by 'run'")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  cmd->add_option("--out", args->out, "Folder for the figures")->capture_default_str();
+  return {cmd, [args]() {
+            std::vector<RunData> runs;
+            for (const auto& d : args->dirs) runs.push_back(ReadRunData(d));
+            std::vector<size_t> all(runs.size());
+            for (size_t i = 0; i < all.size(); ++i) all[i] = i;
+            const FigureFiles f = DrawFigures(runs, all, args->out);
+            std::cout << "wrote " << 2 * (f.speed.size() + f.displacement.size()) +
+                                         2 * (!f.speed_panel.empty() + !f.displacement_panel.empty() +
+                                              !f.asv.empty() + !f.fuel.empty())
+                      << " figure files (PNG + SVG) to " << args->out << "\n";
+            return 0;
+          }};
+}
+
+}  // namespace accattack::cli

@@ -1,0 +1,125 @@
+// acc-attack reproduce SCENARIO_DIR [--out DIR]: runs the baseline and every attack case of a
+// scenario folder (experiment.xml + attacks/*.xml), then draws the figures and writes report.md.
+#include <algorithm>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "analysis/check.h"
+#include "cli/commands.h"
+#include "engine/run.h"
+#include "io/experiment.h"
+#include "io/run_dir.h"
+#include "report/figures.h"
+#include "report/report.h"
+#include "util/error.h"
+#ifdef ACC_ATTACK_HAVE_SUMO
+#include "engine/sumo/sumo_adapter.h"
+#endif
+
+namespace accattack::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// baseline first, then the other attack files in natural order (case2 before case10).
+std::vector<fs::path> CaseFiles(const fs::path& dir) {
+  std::vector<fs::path> files;
+  if (fs::is_directory(dir)) {
+    for (const auto& e : fs::directory_iterator(dir)) {
+      if (e.path().extension() == ".xml") files.push_back(e.path());
+    }
+  }
+  auto key = [](const fs::path& p) {
+    const std::string stem = p.stem().string();
+    size_t digits = stem.size();
+    while (digits > 0 && std::isdigit(static_cast<unsigned char>(stem[digits - 1]))) --digits;
+    const long n = digits < stem.size() ? std::stol(stem.substr(digits)) : -1;
+    return std::make_tuple(stem != "baseline", stem.substr(0, digits), n, stem);
+  };
+  std::sort(files.begin(), files.end(), [&](const auto& a, const auto& b) { return key(a) < key(b); });
+  return files;
+}
+
+std::string Describe(const AttackSet& set) {
+  std::ostringstream ss;
+  for (const auto& a : set.attacks) {
+    if (ss.tellp() > 0) ss << "; ";
+    ss << ToString(a->type()) << " g1 = " << (a->g1() ? a->g1()->text() : "none")
+       << ", g2 = " << (a->g2() ? a->g2()->text() : "none") << " on [" << a->window().begin
+       << ", " << a->window().end << ") s";
+  }
+  return ss.str();
+}
+
+}  // namespace
+
+Command AddReproduceCommand(CLI::App& app, const std::string& command_line) {
+  struct Args {
+    std::string scenario;
+    std::string out;
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* cmd = app.add_subcommand(
+      "reproduce",
+      "Run a scenario folder's baseline and attack cases (experiment.xml, attacks/*.xml), draw "
+      "the figures and write DIR/report.md");
+  cmd->add_option("scenario", args->scenario, "Scenario folder, e.g. scenarios/paper")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  cmd->add_option("--out", args->out, "Output folder (default results/<scenario name>)");
+  return {cmd, [args, command_line]() {
+            const fs::path scenario = args->scenario;
+            const fs::path name = fs::weakly_canonical(scenario).filename();
+            const fs::path out = args->out.empty() ? fs::path("results") / name : fs::path(args->out);
+            const fs::path experiment = scenario / "experiment.xml";
+            if (!fs::is_regular_file(experiment)) {
+              throw InvalidInput(scenario.string() + ": no experiment.xml");
+            }
+            const auto cases = CaseFiles(scenario / "attacks");
+            if (cases.empty()) throw InvalidInput(scenario.string() + ": no attacks/*.xml");
+            FindGnuplot();  // say what to install before running anything
+            // Load everything first: bad input stops the command before any run.
+            std::vector<Experiment> exps;
+            for (const auto& c : cases) exps.push_back(LoadExperiment(experiment, c));
+
+            std::vector<RunData> runs;
+            std::vector<ReportCaseInfo> info;
+            std::vector<size_t> stealthy_runs;
+            for (size_t i = 0; i < cases.size(); ++i) {
+              RunOptions opt;
+              opt.out_dir = out / cases[i].stem();
+              opt.command_line = command_line;
+#ifdef ACC_ATTACK_HAVE_SUMO
+              auto sumo = MakeEmbeddedSumo();
+              RunOnSumo(exps[i], *sumo, opt);
+#else
+              throw InvalidInput("this acc-attack was built without SUMO");
+#endif
+              std::cout << "ran " << cases[i].stem().string() << " -> " << opt.out_dir.string()
+                        << "\n";
+              runs.push_back(ReadRunData(opt.out_dir));
+              ReportCaseInfo ci;
+              ci.attack = Describe(exps[i].attacks);
+              if (!exps[i].attacks.attacks.empty()) {
+                const CheckReport check = CheckAttacks(exps[i].attacks, &exps[i], CheckOptions{});
+                bool all_in = true;
+                for (const auto& a : check.attacks) {
+                  ci.stealth += (ci.stealth.empty() ? "" : "; ") + a.set.verdict;
+                  all_in = all_in && a.set.in_set;
+                }
+                if (all_in) stealthy_runs.push_back(i);
+              }
+              info.push_back(std::move(ci));
+            }
+            const FigureFiles figs = DrawFigures(runs, stealthy_runs, out / "figures");
+            const fs::path report = out / "report.md";
+            WriteFileAtomically(report, FormatReport("acc-attack report: " + name.string(), runs,
+                                                     info, figs, report, command_line));
+            std::cout << "wrote " << report.string() << "\n";
+            return 0;
+          }};
+}
+
+}  // namespace accattack::cli

@@ -1,0 +1,112 @@
+#include "report/report.h"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "report/figures.h"
+#include "util/version.h"
+
+namespace accattack {
+
+namespace fs = std::filesystem;
+
+FigureFiles DrawFigures(const std::vector<RunData>& runs, const std::vector<size_t>& bar_runs,
+                        const fs::path& out_dir) {
+  FindGnuplot();  // fail before drawing anything
+  FigureFiles f;
+  std::vector<RunData> attacked;
+  for (const auto& r : runs) {
+    f.speed.push_back(PlotSpeed(r, out_dir));
+    f.displacement.push_back(PlotDisplacement(r, out_dir));
+    if (r.attack_span) attacked.push_back(r);
+  }
+  if (attacked.size() >= 2) {
+    f.speed_panel = PlotSpeedPanel(attacked, out_dir);
+    f.displacement_panel = PlotDisplacementPanel(attacked, out_dir);
+  }
+  std::vector<RunData> bars, fuel{runs.front()};
+  for (size_t i : bar_runs) {
+    bars.push_back(runs.at(i));
+    if (i != 0) fuel.push_back(runs.at(i));
+  }
+  if (!bars.empty()) f.asv = PlotAsvBars(bars, out_dir);
+  if (fuel.size() >= 2) f.fuel = PlotFuelBars(fuel, out_dir);
+  return f;
+}
+
+namespace {
+
+std::string Fmt(const char* fmt, double x) {
+  if (!std::isfinite(x)) return "-";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, fmt, x);
+  return buf;
+}
+
+double Get(const nlohmann::json& j) { return j.is_number() ? j.get<double>() : NAN; }
+
+std::string Rel(const fs::path& target, const fs::path& report) {
+  return fs::relative(fs::absolute(target), fs::absolute(report).parent_path()).string();
+}
+
+}  // namespace
+
+std::string FormatReport(const std::string& title, const std::vector<RunData>& runs,
+                         const std::vector<ReportCaseInfo>& info, const FigureFiles& fig,
+                         const fs::path& report_path, const std::string& command) {
+  std::ostringstream md;
+  md << "# " << title << "\n\n";
+  md << "Produced by `" << command << "` with acc-attack " << kVersion;
+  if (!runs.empty()) md << ", engine `" << runs.front().summary.value("engine", "?") << "`";
+  md << ".\n\n";
+  md << "Fuel is VT-Micro (eq. 4.2) over the whole run; ASV is eq. 4.1 over the experiment's "
+        "window; percentages are the increase over `"
+     << (runs.empty() ? "" : runs.front().name) << "`.\n\n";
+  md << "| case | attack | ASV [m/s] | fuel ACC [L] | ACC vs ref | mean fuel [L] | mean vs ref | "
+        "min speed ACC [m/s] | collisions | stealth analysis |\n";
+  md << "|---|---|---:|---:|---:|---:|---:|---:|---|---|\n";
+  double base_acc = NAN, base_mean = NAN;
+  for (size_t i = 0; i < runs.size(); ++i) {
+    const auto& s = runs[i].summary;
+    const std::string acc = AttackedVehicle(s);
+    const double fa = acc.empty() ? NAN : Get(s["fuel_l"][acc]);
+    const double fm = Get(s.value("fuel_mean_l", nlohmann::json()));
+    if (i == 0) {
+      base_acc = fa;
+      base_mean = fm;
+    }
+    std::string col;
+    for (const auto& c : s["collisions"]) {
+      col += (col.empty() ? "" : "; ") + c["collider"].get<std::string>() + " hits " +
+             c["victim"].get<std::string>() + " at " + Fmt("%.1f", c["time"].get<double>()) + " s";
+    }
+    const ReportCaseInfo ci = i < info.size() ? info[i] : ReportCaseInfo{};
+    md << "| " << runs[i].name << " | " << (ci.attack.empty() ? "none" : ci.attack) << " | "
+       << Fmt("%.4f", Get(s.value("asv_mps", nlohmann::json()))) << " | " << Fmt("%.4f", fa)
+       << " | " << Fmt("%+.2f%%", 100.0 * (fa - base_acc) / base_acc) << " | "
+       << Fmt("%.4f", fm) << " | " << Fmt("%+.2f%%", 100.0 * (fm - base_mean) / base_mean)
+       << " | " << (acc.empty() ? "-" : Fmt("%.3f", Get(s["speed_min_mps"][acc]))) << " | "
+       << (col.empty() ? "none" : col) << " | " << (ci.stealth.empty() ? "-" : ci.stealth)
+       << " |\n";
+  }
+  md << "\nACC = the attacked ACC vehicle (" << (runs.empty() ? "" : AttackedVehicle(runs.back().summary))
+     << "); mean fuel = mean over the ASV vehicles.\n\n## Figures\n\n";
+  auto img = [&](const std::string& caption, const fs::path& base) {
+    if (base.empty()) return;
+    md << "### " << caption << "\n\n![" << caption << "](" << Rel(base.string() + ".png", report_path)
+       << ")\n\n(SVG: `" << Rel(base.string() + ".svg", report_path) << "`)\n\n";
+  };
+  img("Speed profiles of the attacked runs (grey: attack active)", fig.speed_panel);
+  img("Displacement profiles of the attacked runs (dots: collisions)", fig.displacement_panel);
+  img("Average speed variation", fig.asv);
+  img("Fuel consumption", fig.fuel);
+  for (size_t i = 0; i < runs.size(); ++i) {
+    img("Speed profile: " + runs[i].name, i < fig.speed.size() ? fig.speed[i] : fs::path());
+    img("Displacement profile: " + runs[i].name,
+        i < fig.displacement.size() ? fig.displacement[i] : fs::path());
+  }
+  return md.str();
+}
+
+}  // namespace accattack

@@ -1,0 +1,38 @@
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "report/run_data.h"
+
+namespace accattack {
+
+// Figures for a set of runs, as `acc-attack plot` and `reproduce` draw them.
+struct FigureFiles {
+  std::vector<std::filesystem::path> speed;         // one per run (base paths, no extension)
+  std::vector<std::filesystem::path> displacement;  // one per run
+  std::filesystem::path speed_panel, displacement_panel;  // empty if fewer than 2 attacked runs
+  std::filesystem::path asv, fuel;                        // empty if not drawn
+};
+
+// Draws every figure kind into out_dir: per run speed and displacement; panels of the
+// attacked runs; ASV bars of `bar_runs` (indices into runs) and fuel bars of the first run
+// (reference) plus `bar_runs`.
+FigureFiles DrawFigures(const std::vector<RunData>& runs, const std::vector<size_t>& bar_runs,
+                        const std::filesystem::path& out_dir);
+
+// One line of the report's table beyond the run's own numbers.
+struct ReportCaseInfo {
+  std::string attack;   // e.g. "additive g1 = -0.9*s, g2 = -0.9*dv on [50, 80) s"
+  std::string stealth;  // verdict of the stealth analysis ("" when not analysed)
+};
+
+// report.md: the table of every run (numbers straight from summary.json), the figures, and
+// the command and tool version that produced it. Paths in it are relative to report_path.
+std::string FormatReport(const std::string& title, const std::vector<RunData>& runs,
+                         const std::vector<ReportCaseInfo>& info, const FigureFiles& figures,
+                         const std::filesystem::path& report_path, const std::string& command);
+
+}  // namespace accattack

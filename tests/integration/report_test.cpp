@@ -1,0 +1,150 @@
+// `acc-attack reproduce` and `plot` end to end on real SUMO and real gnuplot: every figure is
+// a valid PNG/SVG of the stated size and report.md carries the runs' own numbers.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+#include "test_util.h"
+
+namespace accattack {
+namespace {
+
+using testing::PaperDir;
+using testing::ReadText;
+using testing::RunCli;
+using testing::TempDir;
+
+std::string Q(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
+
+// Width and height from a PNG's IHDR chunk; {0, 0} if the file is not a PNG.
+std::pair<unsigned, unsigned> PngSize(const std::filesystem::path& p) {
+  const std::string b = ReadText(p);
+  static const std::string kMagic = "\x89PNG\r\n\x1a\n";
+  if (b.size() < 24 || b.compare(0, 8, kMagic) != 0 || b.compare(12, 4, "IHDR") != 0) return {0, 0};
+  auto be32 = [&](size_t at) {
+    return (unsigned(uint8_t(b[at])) << 24) | (unsigned(uint8_t(b[at + 1])) << 16) |
+           (unsigned(uint8_t(b[at + 2])) << 8) | unsigned(uint8_t(b[at + 3]));
+  };
+  return {be32(16), be32(20)};
+}
+
+// Width attribute of the root <svg> element, 0 if none.
+unsigned SvgWidth(const std::filesystem::path& p) {
+  const std::string s = ReadText(p);
+  const size_t svg = s.find("<svg");
+  if (svg == std::string::npos || s.find("</svg>") == std::string::npos) return 0;
+  const size_t w = s.find("width=\"", svg);
+  if (w == std::string::npos) return 0;
+  return static_cast<unsigned>(std::stoul(s.substr(w + 7)));
+}
+
+void ExpectFigure(const std::filesystem::path& base) {
+  const auto [w, h] = PngSize(base.string() + ".png");
+  EXPECT_GE(w, 1200u) << base;
+  EXPECT_GT(h, 0u) << base;
+  EXPECT_GE(SvgWidth(base.string() + ".svg"), 1200u) << base;
+}
+
+std::string Fixed(const char* fmt, double x) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, fmt, x);
+  return buf;
+}
+
+TEST(Reproduce, PaperFiguresAndReport) {
+  TempDir dir("reproduce");
+  const auto r = RunCli("reproduce " + Q(PaperDir()) + " --out " + Q(dir / "paper"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto fig = dir / "paper" / "figures";
+  const char* cases[] = {"baseline", "case1", "case2", "case3", "case4", "case5", "case6"};
+  for (const char* c : cases) {
+    ExpectFigure(fig / (std::string("speed_") + c));
+    ExpectFigure(fig / (std::string("displacement_") + c));
+  }
+  for (const char* f : {"speed_panel", "displacement_panel", "asv", "fuel"}) ExpectFigure(fig / f);
+
+  const std::string report = ReadText(dir / "paper" / "report.md");
+  for (const char* c : cases) {
+    const auto s = nlohmann::json::parse(ReadText(dir / "paper" / c / "summary.json"));
+    const std::string row_start = std::string("| ") + c + " | ";
+    const size_t at = report.find(row_start);
+    ASSERT_NE(at, std::string::npos) << c;
+    const std::string row = report.substr(at, report.find('\n', at) - at);
+    EXPECT_NE(row.find("| " + Fixed("%.4f", s["asv_mps"].get<double>()) + " |"), std::string::npos)
+        << row;
+    EXPECT_NE(row.find("| " + Fixed("%.4f", s["fuel_l"]["v2"].get<double>()) + " |"),
+              std::string::npos)
+        << row;
+    EXPECT_NE(row.find("| " + Fixed("%.4f", s["fuel_mean_l"].get<double>()) + " |"),
+              std::string::npos)
+        << row;
+    EXPECT_NE(row.find("| " + Fixed("%.3f", s["speed_min_mps"]["v2"].get<double>()) + " |"),
+              std::string::npos)
+        << row;
+    EXPECT_EQ(row.find("hits") != std::string::npos, !s["collisions"].empty()) << row;
+  }
+  // The stealth verdicts of the paper: Cases 1-3 in C, Cases 4-6 not.
+  for (const char* c : {"case1", "case2", "case3"}) {
+    const size_t at = report.find(std::string("| ") + c + " | ");
+    EXPECT_NE(report.substr(at, report.find('\n', at) - at).find("stealthy: in C"),
+              std::string::npos)
+        << c;
+  }
+  for (const char* c : {"case4", "case5", "case6"}) {
+    const size_t at = report.find(std::string("| ") + c + " | ");
+    EXPECT_EQ(report.substr(at, report.find('\n', at) - at).find("stealthy: in C"),
+              std::string::npos)
+        << c;
+  }
+  EXPECT_NE(report.find("![Speed profiles"), std::string::npos);
+  EXPECT_NE(report.find("figures/fuel.png"), std::string::npos);
+  EXPECT_NE(report.find("acc-attack 0."), std::string::npos);
+  EXPECT_NE(report.find("reproduce"), std::string::npos);  // the producing command
+}
+
+TEST(Plot, AnyRunsGetTheSameFigures) {
+  TempDir dir("plot");
+  for (const char* c : {"baseline", "case2"}) {
+    const auto r = RunCli("run " + Q(PaperDir() / "experiment.xml") + " --attacks " +
+                          Q(PaperDir() / "attacks" / (std::string(c) + ".xml")) + " --out " +
+                          Q(dir / c));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+  }
+  const auto r = RunCli("plot " + Q(dir / "baseline") + " " + Q(dir / "case2") + " --out " +
+                        Q(dir / "fig"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* f : {"speed_baseline", "speed_case2", "displacement_case2", "asv", "fuel"}) {
+    ExpectFigure(dir / "fig" / f);
+  }
+  // Only one attacked run: no panel.
+  EXPECT_FALSE(std::filesystem::exists(dir / "fig" / "speed_panel.png"));
+}
+
+TEST(Plot, WithoutGnuplotSaysWhatToInstall) {
+  TempDir dir("plot");
+  const auto run = RunCli("run " + Q(PaperDir() / "experiment.xml") + " --out " + Q(dir / "b"));
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  // An empty PATH hides gnuplot; the binary is called by absolute path.
+  const std::string cmd = "env PATH=/nonexistent '" + std::string(ACC_ATTACK_BINARY) + "' plot " +
+                          Q(dir / "b") + " --out " + Q(dir / "fig") + " 2>&1";
+  FILE* p = ::popen(cmd.c_str(), "r");
+  ASSERT_NE(p, nullptr);
+  std::string out;
+  char buf[512];
+  while (size_t n = std::fread(buf, 1, sizeof buf, p)) out.append(buf, n);
+  const int status = ::pclose(p);
+  EXPECT_EQ(WEXITSTATUS(status), 2) << out;
+  EXPECT_NE(out.find("apt-get install gnuplot-nox"), std::string::npos) << out;
+}
+
+TEST(Plot, RejectsFoldersThatAreNotRuns) {
+  TempDir dir("plot");
+  std::filesystem::create_directories(dir / "empty");
+  const auto r = RunCli("plot " + Q(dir / "empty"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("no summary.json"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace accattack
