@@ -1,0 +1,76 @@
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "engine/ode/ode_scenario.h"
+#include "engine/run.h"
+#include "io/experiment.h"
+#include "io/recorder.h"
+#include "metrics/trajectory.h"
+
+namespace accattack {
+
+enum class Integrator {
+  kEuler,   // SUMO's own update: reproduces the SUMO engine step for step
+  kRk4,     // classical Runge-Kutta, fixed step
+  kDopri5,  // Dormand-Prince 5(4), adaptive, dense output at the sampling step (Matlab ode45)
+};
+
+const char* ToString(Integrator integrator);
+// "euler", "rk4" or "dopri5"; throws InvalidInput otherwise.
+Integrator ParseIntegrator(const std::string& name);
+
+// Default dopri5 tolerance: rtol, and atol in m and m/s. At 1e-8 dopri5 agrees with rk4 at
+// dt = 0.01 s to ~1e-7 m/s on the paper cases (README, "ODE engine") at ~3 ms per run.
+inline constexpr double kDefaultRtol = 1e-8;
+
+// How the ODE engine integrates (acc-attack run --engine ode ...).
+struct OdeOptions {
+  Integrator integrator = Integrator::kEuler;
+  // Sampling step [s]: records are at t = k dt; euler and rk4 integrate with it; dopri5 chooses
+  // its own steps (never longer than dt) and interpolates. Unset: the experiment's
+  // step-length. > 0, at most the run's end.
+  std::optional<double> dt;
+  // dopri5 relative tolerance (and absolute tolerance in m, m/s), in [1e-13, 1e-2]. Unset:
+  // kDefaultRtol. Only meaningful for dopri5.
+  std::optional<double> rtol;
+
+  // Throws InvalidInput naming the option, value and violated constraint.
+  void Validate() const;
+};
+
+// What an ODE run did, beyond its samples.
+struct OdeRunStats {
+  long samples = 0;          // sampling instants, including t = 0
+  long rhs_evaluations = 0;  // right-hand side evaluations (rk4, dopri5)
+  long steps = 0;            // accepted integration steps (sub-steps at window edges included)
+  long rejected_steps = 0;   // dopri5
+  double end_s = 0.0;        // last sampling instant [s]
+};
+
+// Receivers of a run's output: one row per vehicle per sample (in the SUMO engine's order,
+// vehicle ids sorted as strings), and each sample's contacts (spacing <= 0) between successive
+// vehicles, the follower as collider.
+struct OdeSinks {
+  std::function<void(const TrajectoryRow&)> row;
+  std::function<void(const CollisionEvent&)> collision;
+};
+
+// Integrates the string from t = 0 to `end` [s] and streams the samples. No files. Throws
+// InvalidInput for unsupported combinations (e.g. euler with SUMO's multi-iteration IDM) and
+// when a vehicle reaches the end of the edge (SUMO would remove it); SimulationError if the
+// integration fails (non-finite state, step-size underflow).
+OdeRunStats SimulateOde(const Experiment& exp, const OdeScenario& scenario, const OdeOptions& opt,
+                        double end, const OdeSinks& sinks);
+
+// acc-attack run --engine ode: loads the string from the experiment's SUMO files, simulates it,
+// writes trajectories.csv and summary.json (the SUMO engine's columns and keys; engine "ode",
+// step_length_s the sampling step) atomically into opt.out_dir and returns summary.json.
+// A collision is a result, not an error: the run goes on as SUMO's collision.action=warn does.
+nlohmann::ordered_json RunOnOde(const Experiment& exp, const OdeOptions& ode, const RunOptions& opt);
+
+}  // namespace accattack

@@ -1,0 +1,114 @@
+#include "engine/ode/string_dynamics.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "model/acc_controller.h"
+#include "util/error.h"
+
+namespace accattack {
+
+namespace {
+// SUMO's NUMERICAL_EPS_SPEED is 0.1 * NUMERICAL_EPS * TS with NUMERICAL_EPS = 0.001 [m/s per s].
+constexpr double kSumoSpeedEpsFactor = 0.1 * 0.001;
+}  // namespace
+
+StringDynamics::StringDynamics(const OdeScenario& scenario)
+    : sc_(scenario), n_(static_cast<Eigen::Index>(scenario.vehicles.size())) {}
+
+OdeState StringDynamics::InitialState() const {
+  OdeState y(2 * n_);
+  for (Eigen::Index i = 0; i < n_; ++i) {
+    y[i] = sc_.vehicles[i].depart_pos_m;
+    y[n_ + i] = sc_.vehicles[i].depart_speed_mps;
+  }
+  return y;
+}
+
+Observation StringDynamics::ObserveWith(Eigen::Index i, const OdeState& y, double v_leader,
+                                        double v) const {
+  Observation obs;
+  obs.v = v;
+  if (i == 0) return obs;
+  const OdeVehicle& lead = sc_.vehicles[i - 1];
+  const double gap_min = sc_.vehicles[i].min_gap_m;
+  // SUMO's arithmetic, so that euler matches it to the last bit: getLeader's gap
+  // (leader back - own front - own minGap), plus minGap for the bumper-to-bumper spacing.
+  obs.s = ((y[i - 1] - lead.length_m) - y[i] - gap_min) + gap_min;
+  obs.dv = v_leader - v;
+  obs.has_leader = true;
+  return obs;
+}
+
+Observation StringDynamics::Observe(Eigen::Index i, const OdeState& y) const {
+  return ObserveWith(i, y, i > 0 ? y[n_ + i - 1] : 0.0, y[n_ + i]);
+}
+
+double StringDynamics::ProfileSpeed(const OdeVehicle& veh, double t) const {
+  const double v = (*veh.profile->speed)(t);
+  if (!std::isfinite(v) || v < 0.0) {
+    throw InvalidInput(veh.profile->where + ": speed profile gives " + FormatNumber(v) +
+                       " m/s at t = " + FormatNumber(t) + " s, expected a finite speed >= 0");
+  }
+  return v;
+}
+
+void StringDynamics::SumoStep(double t, double dt, const OdeState& y, OdeState& y_next) const {
+  y_next.resize(2 * n_);
+  for (Eigen::Index i = 0; i < n_; ++i) {
+    const OdeVehicle& veh = sc_.vehicles[i];
+    double v_next = 0.0;
+    if (veh.kind == DriverKind::kProfile) {
+      v_next = ProfileSpeed(veh, t + dt);  // as the SUMO engine imposes it
+    } else {
+      v_next = veh.controller->Step(t, dt, Observe(i, y), veh.attack).next_speed;
+    }
+    // MSVehicle::executeMove snaps |vNext| < NUMERICAL_EPS_SPEED = 0.1 * 0.001 * TS to 0 for
+    // every vehicle (SUMO's guard against creeping in standing queues).
+    if (std::abs(v_next) < kSumoSpeedEpsFactor * dt) v_next = 0.0;
+    y_next[n_ + i] = v_next;
+    y_next[i] = y[i] + v_next * dt;
+  }
+}
+
+void StringDynamics::Derivative(double t, double attack_clock, const OdeState& y,
+                                OdeState& dydt) const {
+  double v_leader = 0.0;
+  for (Eigen::Index i = 0; i < n_; ++i) {
+    const OdeVehicle& veh = sc_.vehicles[i];
+    if (veh.kind == DriverKind::kProfile) {
+      const double v = ProfileSpeed(veh, t);
+      dydt[i] = v;
+      dydt[n_ + i] = 0.0;
+      v_leader = v;
+      continue;
+    }
+    const double v = y[n_ + i];
+    const Observation obs = ObserveWith(i, y, v_leader, v);
+    double a = veh.controller->Step(attack_clock, 0.0, obs, veh.attack).accel_applied;
+    if ((v <= 0.0 && a < 0.0) || (v >= veh.speed_max_mps && a > 0.0)) a = 0.0;
+    dydt[i] = v;
+    dydt[n_ + i] = a;
+    v_leader = v;
+  }
+}
+
+bool StringDynamics::Project(double t, OdeState& y) const {
+  bool changed = false;
+  for (Eigen::Index i = 0; i < n_; ++i) {
+    const OdeVehicle& veh = sc_.vehicles[i];
+    double& v = y[n_ + i];
+    if (veh.kind == DriverKind::kProfile) {
+      v = ProfileSpeed(veh, t);
+      continue;
+    }
+    const double clamped = std::clamp(v, 0.0, veh.speed_max_mps);
+    if (clamped != v) {
+      v = clamped;
+      changed = true;
+    }
+  }
+  return changed;
+}
+
+}  // namespace accattack

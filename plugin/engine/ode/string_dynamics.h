@@ -1,0 +1,58 @@
+#pragma once
+
+#include "engine/ode/integrators.h"
+#include "engine/ode/ode_scenario.h"
+#include "model/observation.h"
+
+namespace accattack {
+
+// The string of seed eq. 2.4-2.5 / 3.2 on Eigen vectors:
+//   y = [x_0 .. x_{n-1}, v_0 .. v_{n-1}],  vehicle 0 at the front, vehicle i follows i - 1,
+//   dx_i/dt = v_i,  dv_i/dt = actuator(law_i(s_i, dv_i, v_i))   (law_i falsified when attacked),
+// with s_i = x_{i-1} - l_{i-1} - x_i and dv_i = v_{i-1} - v_i (seed eq. 2.3). The laws are the
+// project's pure functions behind AccController::Step (OVRV/IDM, sensor range, attack,
+// saturation); nothing here re-implements them. A profile vehicle's speed is v(t) of its
+// <profile>; its v entry only stores the last sampled value.
+class StringDynamics {
+ public:
+  // Keeps a reference: `scenario` must outlive this object.
+  explicit StringDynamics(const OdeScenario& scenario);
+
+  Eigen::Index vehicles() const { return n_; }
+  Eigen::Index dimension() const { return 2 * n_; }
+  const OdeScenario& scenario() const { return sc_; }
+
+  // Departure positions and speeds.
+  OdeState InitialState() const;
+
+  // True observation of vehicle i in state y (no leader for vehicle 0).
+  Observation Observe(Eigen::Index i, const OdeState& y) const;
+
+  // SUMO's update over [t, t + dt] (SUMO-NOTES): every vehicle reacts to the state at t
+  // (leaders' speeds of the previous step), v_{k+1} = the controller's next speed
+  // (clip(v + sat(a) dt, 0, vmax); for humans SUMO's IDM braking bound and maxSpeed), the
+  // profile vehicle gets v(t + dt), then x_{k+1} = x_k + v_{k+1} dt (semi-implicit Euler).
+  // One SUMO rule beyond the laws is mirrored here and only here: a next speed below
+  // 1e-4 * dt m/s (SUMO's NUMERICAL_EPS_SPEED, 1e-5 m/s at 0.1 s) becomes 0, for every vehicle.
+  void SumoStep(double t, double dt, const OdeState& y, OdeState& y_next) const;
+
+  // Right-hand side at time t. Attack windows are evaluated at `attack_clock`, the midpoint of
+  // the segment between window edges that t belongs to, so the RHS is smooth on a segment.
+  // Speed bounds act as a projection: at v <= 0 no braking, at v >= vmax no acceleration.
+  void Derivative(double t, double attack_clock, const OdeState& y, OdeState& dydt) const;
+
+  // Puts profile speeds to v(t) and clamps the other speeds to [0, vmax]. Returns true when a
+  // clamp changed the dynamics' state (profile speeds do not enter the RHS).
+  bool Project(double t, OdeState& y) const;
+
+  // Speed of a profile vehicle at time t; throws InvalidInput if not finite or negative.
+  double ProfileSpeed(const OdeVehicle& veh, double t) const;
+
+ private:
+  Observation ObserveWith(Eigen::Index i, const OdeState& y, double v_leader, double v) const;
+
+  const OdeScenario& sc_;
+  Eigen::Index n_;
+};
+
+}  // namespace accattack
