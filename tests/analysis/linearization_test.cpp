@@ -1,0 +1,146 @@
+// RDC partials of the attacked law (seed eq. 3.8-3.10, 3.21-3.22) against plain finite
+// differences of the law itself, and the equilibrium shift against closed forms.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <optional>
+
+#include "analysis/linearization.h"
+#include "attack/sensor_attack.h"
+#include "model/car_following.h"
+#include "util/error.h"
+
+namespace accattack {
+namespace {
+
+SensorAttack MakeAttack(AttackType type, const std::string& g1, const std::string& g2,
+                        const std::map<std::string, double>& constants = {}) {
+  std::optional<Expression> e1, e2;
+  if (!g1.empty()) e1 = Expression::Compile(g1, "s", constants);
+  if (!g2.empty()) e2 = Expression::Compile(g2, "dv", constants);
+  return SensorAttack("t", type, std::move(e1), std::move(e2), {0.0, 1.0}, {"v2"});
+}
+
+// The attacked acceleration F(s, dv, v) exactly as a run computes it: falsify, then the law.
+double F(const CarFollowingLaw& law, const SensorAttack& a, double s, double dv, double v) {
+  return law.Accel(a.Falsify(0.5, {s, dv, v, true}));
+}
+
+// Plain 4th-order central differences, independent of the Ridders code under test.
+RdcPartials FiniteDifferences(const CarFollowingLaw& law, const SensorAttack& a, double s,
+                              double dv, double v) {
+  const double h = 1e-3;
+  const auto d = [&](auto f) {
+    return (-f(2 * h) + 8 * f(h) - 8 * f(-h) + f(-2 * h)) / (12 * h);
+  };
+  return {d([&](double e) { return F(law, a, s + e, dv, v); }),
+          d([&](double e) { return F(law, a, s, dv + e, v); }),
+          d([&](double e) { return F(law, a, s, dv, v + e); })};
+}
+
+TEST(RdcPartials, AttackedOvrvMatchesFiniteDifferencesAndTheClosedForms) {
+  const OvrvParams p;  // seed Table 2
+  const OvrvLaw law(p);
+  const SensorAttack add =
+      MakeAttack(AttackType::kAdditive, "0.4*sin(s) - 0.5*s", "0.4*sin(dv) - 0.5*dv");
+  const SensorAttack mul = MakeAttack(AttackType::kMultiplicative, "1/s + 0.7", "0.8 + 0.1*sin(dv)");
+  for (const auto& [s, dv, v] : {std::tuple{57.42, 0.0, 21.0}, {30.0, -2.5, 18.0}, {120.0, 3.0, 25.0}}) {
+    const AttackedPartials pa = AttackedLawPartials(law, &add, {s, dv, v, true});
+    ASSERT_TRUE(pa.trusted);
+    const RdcPartials fd = FiniteDifferences(law, add, s, dv, v);
+    EXPECT_NEAR(pa.partials.f_s, fd.f_s, 1e-9);
+    EXPECT_NEAR(pa.partials.f_dv, fd.f_dv, 1e-9);
+    EXPECT_NEAR(pa.partials.f_v, fd.f_v, 1e-9);
+    // eq. 3.9-3.10: k1 (1 + g1'), k2 (1 + g2'), -k1 tau.
+    EXPECT_NEAR(pa.partials.f_s, p.k1 * (1.0 + 0.4 * std::cos(s) - 0.5), 1e-12);
+    EXPECT_NEAR(pa.partials.f_dv, p.k2 * (1.0 + 0.4 * std::cos(dv) - 0.5), 1e-12);
+    EXPECT_DOUBLE_EQ(pa.partials.f_v, -p.k1 * p.tau);
+
+    const AttackedPartials pm = AttackedLawPartials(law, &mul, {s, dv, v, true});
+    ASSERT_TRUE(pm.trusted);
+    const RdcPartials fm = FiniteDifferences(law, mul, s, dv, v);
+    EXPECT_NEAR(pm.partials.f_s, fm.f_s, 1e-9);
+    EXPECT_NEAR(pm.partials.f_dv, fm.f_dv, 1e-9);
+    EXPECT_NEAR(pm.partials.f_v, fm.f_v, 1e-9);
+    // eq. 3.21-3.22: k1 (g1 + s g1') = k1 z for g1 = 1/s + z.
+    EXPECT_NEAR(pm.partials.f_s, p.k1 * 0.7, 1e-12);
+    EXPECT_NEAR(pm.partials.f_dv, p.k2 * (0.8 + 0.1 * std::sin(dv) + dv * 0.1 * std::cos(dv)),
+                1e-12);
+  }
+}
+
+TEST(RdcPartials, IdmMatchesFiniteDifferencesOnBothBranchesOfTheMax) {
+  const IdmParams p;  // seed Table 1
+  const IdmLaw law(p);
+  const SensorAttack none = MakeAttack(AttackType::kAdditive, "0*s", "");
+  // dv = 0, 4 (approaching is dv < 0), and a state with v T - v dv / (2 sqrt(ab)) < 0.
+  for (const auto& [s, dv, v] : {std::tuple{38.43, 0.0, 21.0}, {20.0, -3.0, 15.0}, {25.0, 4.0, 10.0},
+                                  {10.0, 20.0, 5.0}}) {
+    const RdcPartials an = IdmPartials({s, dv, v, true}, p);
+    const RdcPartials fd = FiniteDifferences(law, none, s, dv, v);
+    EXPECT_NEAR(an.f_s, fd.f_s, 1e-8) << s << " " << dv << " " << v;
+    EXPECT_NEAR(an.f_dv, fd.f_dv, 1e-8) << s << " " << dv << " " << v;
+    EXPECT_NEAR(an.f_v, fd.f_v, 1e-8) << s << " " << dv << " " << v;
+  }
+  EXPECT_TRUE(IdmPartials({38.43, 0.0, 21.0, true}, p).SatisfiesRdc());
+}
+
+TEST(Equilibrium, AdditiveLinearAttackShiftsToTheClosedForm) {
+  const OvrvParams p;
+  const OvrvLaw law(p);
+  const double v = 21.0;
+  const double nominal = p.eta + p.tau * v;  // 57.42 m
+  for (double r : {0.0, -0.5, -0.8}) {
+    const SensorAttack a = MakeAttack(AttackType::kAdditive, "r*s", "r*dv", {{"r", r}});
+    const AttackedEquilibrium eq = FindAttackedEquilibrium(law, &a, v, 0.5, 400.0, 10001);
+    ASSERT_TRUE(eq.exists) << r;
+    ASSERT_EQ(eq.roots.size(), 1u);
+    EXPECT_NEAR(eq.spacing, nominal / (1.0 + r), 1e-9) << r;  // s (1 + r) = eta + tau v
+    EXPECT_NEAR(eq.nominal_spacing, nominal, 1e-12);
+    EXPECT_NEAR(eq.perceived_spacing, nominal, 1e-9);
+  }
+  // Case 3 (r = -0.9): the root 574.2 m lies outside [0.5, 250]: reported as none.
+  const SensorAttack c3 = MakeAttack(AttackType::kAdditive, "-0.9*s", "-0.9*dv");
+  const AttackedEquilibrium none = FindAttackedEquilibrium(law, &c3, v, 0.5, 250.0, 10001);
+  EXPECT_FALSE(none.exists);
+  EXPECT_TRUE(std::isnan(none.spacing));
+  EXPECT_NE(none.note.find("no equilibrium spacing in s [0.5, 250] m"), std::string::npos)
+      << none.note;
+  EXPECT_NE(none.note.find("near s = 574.2 m"), std::string::npos) << none.note;
+  // g1' = -1: the perceived spacing is 0 whatever s is, so there is no equilibrium at all.
+  const SensorAttack blind = MakeAttack(AttackType::kAdditive, "-s", "");
+  EXPECT_FALSE(FindAttackedEquilibrium(law, &blind, v, 0.5, 250.0, 1001).exists);
+}
+
+TEST(Equilibrium, MultiplicativeAndRelativeSpeedOffsetMoveItToo) {
+  const OvrvParams p;
+  const OvrvLaw law(p);
+  const double v = 21.0;
+  const double target = p.eta + p.tau * v;
+  // s (1/s + z) = 1 + z s = eta + tau v.
+  const SensorAttack m = MakeAttack(AttackType::kMultiplicative, "1/s + 0.5", "");
+  const AttackedEquilibrium eq = FindAttackedEquilibrium(law, &m, v, 0.5, 250.0, 10001);
+  ASSERT_TRUE(eq.exists);
+  EXPECT_NEAR(eq.spacing, (target - 1.0) / 0.5, 1e-9);
+  // g2(0) = 1 (perceived dv = +1 at dv = 0): k1 (s - eta - tau v) + k2 = 0.
+  const SensorAttack off = MakeAttack(AttackType::kAdditive, "", "1 + 0*dv");
+  const AttackedEquilibrium eq2 = FindAttackedEquilibrium(law, &off, v, 0.5, 250.0, 10001);
+  ASSERT_TRUE(eq2.exists);
+  EXPECT_NEAR(eq2.spacing, target - p.k2 / p.k1, 1e-9);
+  EXPECT_DOUBLE_EQ(eq2.perceived_relative_speed, 1.0);
+}
+
+TEST(Equilibrium, SeveralRootsAreAllReportedAndTheNearestIsChosen) {
+  const OvrvLaw law(OvrvParams{});
+  // P1(s) = s + 30 sin(s/10) - ... crosses 57.42 several times (non-monotone, outside C).
+  const SensorAttack a = MakeAttack(AttackType::kAdditive, "40*sin(s/5)", "");
+  const AttackedEquilibrium eq = FindAttackedEquilibrium(law, &a, 21.0, 0.5, 250.0, 10001);
+  ASSERT_TRUE(eq.exists);
+  EXPECT_GT(eq.roots.size(), 1u);
+  for (double r : eq.roots) EXPECT_NEAR(r + 40.0 * std::sin(r / 5.0), 57.42, 1e-8) << r;
+  for (double r : eq.roots) EXPECT_LE(std::abs(eq.spacing - 57.42), std::abs(r - 57.42) + 1e-12);
+}
+
+}  // namespace
+}  // namespace accattack

@@ -1,0 +1,65 @@
+// summary.json's "stealth" object on real embedded SUMO runs (issue 3, "In every run").
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "engine/run.h"
+#include "engine/sumo/sumo_adapter.h"
+#include "io/experiment.h"
+#include "test_util.h"
+
+namespace accattack {
+namespace {
+
+using testing::PaperDir;
+using testing::ReadText;
+using testing::TempDir;
+
+nlohmann::json RunCase(const TempDir& dir, const std::string& name) {
+  const Experiment exp = LoadExperiment(PaperDir() / "experiment.xml",
+                                        PaperDir() / "attacks" / (name + ".xml"));
+  RunOptions opt;
+  opt.out_dir = dir / name;
+  auto sumo = MakeEmbeddedSumo();
+  RunOnSumo(exp, *sumo, opt);
+  // Read back what was written, not the in-memory object.
+  return nlohmann::json::parse(ReadText(dir / name / "summary.json"));
+}
+
+TEST(StealthRun, Case3IsStealthyAtEveryAttackedSampleAndCase4IsNot) {
+  TempDir dir("stealth-run");
+  const auto c3 = RunCase(dir, "case3");
+  ASSERT_TRUE(c3["stealth"].contains("v2")) << c3["stealth"].dump();
+  const auto& s3 = c3["stealth"]["v2"];
+  // Attack window [50, 80) at 0.1 s: 300 attacked control steps, all with a leader.
+  EXPECT_EQ(s3["attacked_steps"].get<long>(), c3["acc_vehicles"]["v2"]["attacked_steps"].get<long>());
+  EXPECT_EQ(s3["attacked_steps"].get<long>(), 300);
+  EXPECT_EQ(s3["samples"].get<long>(), 300);
+  EXPECT_DOUBLE_EQ(s3["fraction_in_set"].get<double>(), 1.0);
+  for (const char* k : {"g1_rational_driving", "g1_collision_avoidance", "g2_rational_driving",
+                        "g2_collision_avoidance", "rdc"}) {
+    EXPECT_DOUBLE_EQ(s3["conditions"][k].get<double>(), 1.0) << k;
+  }
+  EXPECT_NEAR(s3["g1"]["derivative"]["min"].get<double>(), -0.9, 1e-9);
+  EXPECT_NEAR(s3["g1"]["derivative"]["max"].get<double>(), -0.9, 1e-9);
+  EXPECT_NEAR(s3["rdc_partials"]["beta1"]["min"].get<double>(), 0.02 * 0.1, 1e-10);
+  EXPECT_NEAR(s3["rdc_partials"]["beta2"]["max"].get<double>(), 0.13 * 0.1, 1e-10);
+  // The spacing the attacked ACC really saw during the attack is recorded.
+  EXPECT_GT(s3["g1"]["s_seen"]["max"].get<double>(), s3["g1"]["s_seen"]["min"].get<double>());
+
+  const auto c4 = RunCase(dir, "case4");
+  const auto& s4 = c4["stealth"]["v2"];
+  EXPECT_GT(s4["samples"].get<long>(), 0);
+  EXPECT_LT(s4["fraction_in_set"].get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(s4["conditions"]["g1_rational_driving"].get<double>(), 0.0);
+  EXPECT_DOUBLE_EQ(s4["conditions"]["g1_collision_avoidance"].get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(s4["conditions"]["rdc"].get<double>(), 0.0);
+  EXPECT_LT(s4["rdc_partials"]["beta1"]["max"].get<double>(), 0.0);  // k1 (1 - 2) < 0
+
+  const auto base = RunCase(dir, "baseline");
+  EXPECT_TRUE(base["stealth"].is_object());
+  EXPECT_TRUE(base["stealth"].empty());
+}
+
+}  // namespace
+}  // namespace accattack
