@@ -8,6 +8,7 @@ add_library(accattack_core
   model/acc_controller.cpp
   attack/expression.cpp
   attack/sensor_attack.cpp
+  attack/activation.cpp
   metrics/metrics.cpp
   io/xml_file.cpp
   io/attack_loader.cpp
@@ -34,15 +35,16 @@ if(ACC_ATTACK_WITH_SUMO)
   # accattack::sumo: the thin SUMO adapter (the only code that includes libsumo) + engine loop.
   add_library(accattack_sumo
     engine/sumo/sumo_embedded.cpp
+    engine/sumo/sumo_traci.cpp
     engine/sumo_engine.cpp
   )
   add_library(accattack::sumo ALIAS accattack_sumo)
-  target_link_libraries(accattack_sumo PUBLIC accattack::core PRIVATE SUMO::libsumocpp)
+  target_link_libraries(accattack_sumo PUBLIC accattack::core PRIVATE SUMO::libsumocpp SUMO::libtracicpp)
   accattack_set_warnings(accattack_sumo)
 endif()
 
 # The CLI's sources; optional components append their subcommands to this list.
-set(ACC_ATTACK_CLI_SOURCES cli/main.cpp cli/run_command.cpp cli/table_command.cpp
+set(ACC_ATTACK_CLI_SOURCES cli/main.cpp cli/engine_options.cpp cli/run_command.cpp cli/table_command.cpp
     cli/plot_command.cpp cli/reproduce_command.cpp)
 
 # Optional components, each owning its folder and CMakeLists.txt. A component adds its

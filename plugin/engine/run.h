@@ -15,6 +15,15 @@ struct RunOptions {
   std::optional<double> end_override;  // --end [s]
   bool simulator_warnings = false;     // let SUMO print its warnings
   std::string command_line;            // recorded in summary.json
+  // Overrides of the experiment's <output> (command line --trajectories/--trajectory-period).
+  std::optional<TrajectoryFilter> trajectories;
+  std::optional<double> trajectory_period;
+  // SUMO engine: how per-step state is read (subscriptions unless benchmarking).
+  bool read_with_getters = false;
+  // SUMO engine: a progress line on stderr (simulated time, vehicles, real-time factor).
+  bool progress = false;
+  // SUMO engine over TraCI: attach to a running server instead of starting one.
+  std::optional<std::pair<std::string, int>> connect;
 };
 
 class SumoAdapter;

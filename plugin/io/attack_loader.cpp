@@ -1,5 +1,6 @@
 #include "io/attack_loader.h"
 
+#include <limits>
 #include <set>
 
 #include "io/xml_file.h"
@@ -56,7 +57,9 @@ AttackSet LoadAttacks(const std::filesystem::path& file,
   std::map<std::string, size_t> vehicle_owner;
   for (const pugi::xml_node& node : root.children("attack")) {
     ElementReader r(xml, node,
-                    {"id", "type", "spacing", "relativeSpeed", "vehicles", "begin", "end"});
+                    {"id", "type", "spacing", "relativeSpeed", "vehicles", "vType", "share",
+                     "count", "seed", "begin", "end", "period", "duty", "meanOn", "meanOff",
+                     "triggerEdge", "triggerSpacingBelow", "triggerSpeedBelow", "duration"});
     RejectUnknownChildren(xml, node, {});
     const std::string id = r.String("id");
     if (!ids.insert(id).second) r.Fail("duplicate attack id '" + id + "'");
@@ -72,11 +75,69 @@ AttackSet LoadAttacks(const std::filesystem::path& file,
     auto g1 = CompileAttr(r, "spacing", "s", constants);
     auto g2 = CompileAttr(r, "relativeSpeed", "dv", constants);
     if (!g1 && !g2) r.Fail("falsifies nothing: give spacing=\"g1(s)\" and/or relativeSpeed=\"g2(dv)\"");
-    TimeWindow w{r.Double("begin"), r.Double("end")};
+
+    // Schedule: a window [begin, end) (end omitted: until the run ends) plus at most one of
+    // periodic, random intermittent or triggered.
+    AttackSchedule sched;
+    sched.period = r.Double("period", 0.0);
+    sched.duty = r.Double("duty", 1.0);
+    sched.mean_on = r.Double("meanOn", 0.0);
+    sched.mean_off = r.Double("meanOff", 0.0);
+    sched.trigger_edge = r.OptionalString("triggerEdge").value_or("");
+    sched.trigger_spacing_below = r.Double("triggerSpacingBelow", -1.0);
+    sched.trigger_speed_below = r.Double("triggerSpeedBelow", -1.0);
+    sched.duration = r.Double("duration", 0.0);
+    const bool periodic = r.Has("period") || r.Has("duty");
+    const bool random = r.Has("meanOn") || r.Has("meanOff");
+    const bool triggered = r.Has("triggerEdge") || r.Has("triggerSpacingBelow") ||
+                           r.Has("triggerSpeedBelow") || r.Has("duration");
+    if (periodic + random + triggered > 1) {
+      r.Fail("mixes schedule kinds: use period/duty, or meanOn/meanOff, or trigger*/duration");
+    }
+    if (periodic && !(sched.period > 0.0 && sched.duty > 0.0 && sched.duty <= 1.0)) {
+      r.Fail("period=" + FormatNumber(sched.period) + " duty=" + FormatNumber(sched.duty) +
+             ": expected period > 0 and duty in (0, 1]");
+    }
+    if (random && !(sched.mean_on > 0.0 && sched.mean_off > 0.0)) {
+      r.Fail("meanOn=" + FormatNumber(sched.mean_on) + " meanOff=" + FormatNumber(sched.mean_off) +
+             ": expected both > 0 [s]");
+    }
+    if (triggered) {
+      if (!(sched.duration > 0.0)) r.Fail("a triggered attack needs duration > 0 [s]");
+      if (sched.trigger_edge.empty() && sched.trigger_spacing_below < 0.0 &&
+          sched.trigger_speed_below < 0.0) {
+        r.Fail("a triggered attack needs triggerEdge, triggerSpacingBelow or triggerSpeedBelow");
+      }
+    }
+    const bool needs_window = !triggered && !random;
+    TimeWindow w{needs_window ? r.Double("begin") : r.Double("begin", 0.0),
+                 r.Has("end") ? r.Double("end") : std::numeric_limits<double>::infinity()};
+    if (needs_window && !r.Has("end")) r.Fail("is missing the required attribute 'end'");
     if (!(w.end > w.begin)) {
       r.Fail("end=" + FormatNumber(w.end) + " must be greater than begin=" + FormatNumber(w.begin));
     }
-    auto vehicles = r.IdList("vehicles");
+
+    // Targets: exactly one selector.
+    AttackTargets tg;
+    const int selectors = r.Has("vehicles") + r.Has("vType") + r.Has("share") + r.Has("count");
+    if (selectors != 1) {
+      r.Fail("needs exactly one target: vehicles=\"ids\", vType, share or count (has " +
+             std::to_string(selectors) + ")");
+    }
+    std::vector<std::string> vehicles;
+    if (r.Has("vehicles")) vehicles = r.IdList("vehicles");
+    tg.vtype = r.OptionalString("vType").value_or("");
+    tg.share = r.Double("share", -1.0);
+    if (r.Has("share") && !(tg.share >= 0.0 && tg.share <= 1.0)) {
+      r.Fail("share=" + FormatNumber(tg.share) + ", expected a fraction in [0, 1]");
+    }
+    tg.count = r.Integer("count", -1);
+    if (r.Has("count") && tg.count < 0) r.Fail("count=" + std::to_string(tg.count) + ", expected >= 0");
+    tg.seed = r.Integer("seed", 0);
+    sched.seed = tg.seed;
+    if (r.Has("seed") && !r.Has("share") && !random) {
+      r.Fail("seed is only meaningful with share or meanOn/meanOff");
+    }
     for (const auto& v : vehicles) {
       auto [it, fresh] = vehicle_owner.emplace(v, set.attacks.size());
       if (!fresh) {
@@ -86,6 +147,8 @@ AttackSet LoadAttacks(const std::filesystem::path& file,
     }
     set.attacks.push_back(std::make_unique<SensorAttack>(id, type, std::move(g1), std::move(g2),
                                                          w, std::move(vehicles)));
+    set.attacks.back()->SetTargets(tg);
+    set.attacks.back()->SetSchedule(sched);
     set.where.push_back(r.Where());
   }
   return set;

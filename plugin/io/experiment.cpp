@@ -1,10 +1,12 @@
 #include "io/experiment.h"
 
+#include <algorithm>
 #include <set>
 
 #include "io/sumo_scenario.h"
 #include "io/xml_file.h"
 #include "util/error.h"
+#include "util/seeded_hash.h"
 
 namespace accattack {
 
@@ -15,6 +17,28 @@ const AccController* Experiment::ControllerFor(const std::string& vehicle) const
     }
   }
   return nullptr;
+}
+
+bool AccAssignment::Selects(const std::string& id, const std::string& type) const {
+  if (!vehicles.empty()) return std::find(vehicles.begin(), vehicles.end(), id) != vehicles.end();
+  if (!vtype.empty()) return vtype == type;
+  return share >= 0.0 && UniformFromId(static_cast<std::uint64_t>(seed), id) < share;
+}
+
+const AccAssignment* Experiment::AccRuleFor(const std::string& vehicle,
+                                            const std::string& vtype) const {
+  for (const auto& a : acc) {
+    if (a.Selects(vehicle, vtype)) return &a;
+  }
+  return nullptr;
+}
+
+TrajectoryFilter ParseTrajectoryFilter(const std::string& text) {
+  if (text == "all") return TrajectoryFilter::kAll;
+  if (text == "acc") return TrajectoryFilter::kAcc;
+  if (text == "attacked") return TrajectoryFilter::kAttacked;
+  if (text == "none") return TrajectoryFilter::kNone;
+  throw InvalidInput("trajectories=\"" + text + "\": expected all, acc, attacked or none");
 }
 
 const SpeedProfile* Experiment::ProfileFor(const std::string& vehicle) const {
@@ -82,11 +106,17 @@ ControllerSpec ReadController(const ElementReader& head, const XmlFile& xml, pug
   return spec;
 }
 
-void CheckVehicles(const Experiment& exp) {
+void CheckVehicles(const Experiment& exp, const std::vector<VehicleMention>& types) {
   const SumoScenario sc = LoadSumoScenario(exp.sumo_config);
   for (const auto& m : exp.mentions) {
     if (!sc.Defines(m.vehicle)) {
       throw InvalidInput(m.where + ": vehicle '" + m.vehicle + "' is not defined by the scenario " +
+                         exp.sumo_config.string());
+    }
+  }
+  for (const auto& t : types) {
+    if (!sc.vtypes.count(t.vehicle)) {
+      throw InvalidInput(t.where + ": vType '" + t.vehicle + "' is not defined by the scenario " +
                          exp.sumo_config.string());
     }
   }
@@ -108,7 +138,8 @@ Experiment LoadExperiment(const std::filesystem::path& file,
   const XmlFile xml = XmlFile::Load(file);
   const pugi::xml_node root = xml.Root("experiment");
   ElementReader(xml, root, {});
-  RejectUnknownChildren(xml, root, {"sumo", "controller", "acc", "profile", "attacks", "metrics"});
+  RejectUnknownChildren(xml, root,
+                        {"sumo", "controller", "acc", "profile", "attacks", "metrics", "output"});
   Experiment exp;
   exp.file = file;
 
@@ -154,6 +185,7 @@ Experiment LoadExperiment(const std::filesystem::path& file,
   }
 
   std::map<std::string, std::string> claimed;  // vehicle -> where it got its driver
+  std::vector<VehicleMention> types_named;      // vTypes named by <acc>, checked like vehicles
   const auto claim = [&](const ElementReader& r, const std::string& v) {
     auto [it, fresh] = claimed.emplace(v, r.Where());
     if (!fresh) r.Fail("vehicle '" + v + "' is already controlled (" + it->second + ")");
@@ -161,13 +193,38 @@ Experiment LoadExperiment(const std::filesystem::path& file,
   };
 
   for (const pugi::xml_node& node : root.children("acc")) {
-    ElementReader r(xml, node, {"vehicles", "controller"});
+    ElementReader r(xml, node, {"vehicles", "vType", "share", "seed", "setType", "controller"});
     RejectUnknownChildren(xml, node, {});
-    AccAssignment a{r.IdList("vehicles"), r.String("controller"), r.Where()};
+    AccAssignment a;
+    a.controller = r.String("controller");
+    a.where = r.Where();
+    const int selectors = r.Has("vehicles") + r.Has("vType") + r.Has("share");
+    if (selectors != 1) {
+      r.Fail("needs exactly one of vehicles=\"ids\", vType=\"type\", share=\"fraction\" (has " +
+             std::to_string(selectors) + ")");
+    }
+    if (r.Has("vehicles")) {
+      a.vehicles = r.IdList("vehicles");
+      for (const auto& v : a.vehicles) claim(r, v);
+    } else if (r.Has("vType")) {
+      a.vtype = r.String("vType");
+      if (a.vtype.empty()) r.Fail("vType=\"\" names no vehicle type");
+      types_named.push_back({a.vtype, a.where});
+    } else {
+      a.share = r.Double("share");
+      if (!(a.share >= 0.0 && a.share <= 1.0)) {
+        r.Fail("share=" + FormatNumber(a.share) + ", expected a fraction in [0, 1]");
+      }
+    }
+    if (r.Has("seed") && a.share < 0.0) r.Fail("seed is only meaningful with share");
+    a.seed = r.Integer("seed", 0);
+    if (auto t = r.OptionalString("setType")) {
+      a.set_type = *t;
+      types_named.push_back({a.set_type, a.where});
+    }
     if (!exp.controllers.count(a.controller)) {
       r.Fail("controller=\"" + a.controller + "\" is not defined by a <controller> element");
     }
-    for (const auto& v : a.vehicles) claim(r, v);
     exp.acc.push_back(std::move(a));
   }
 
@@ -207,6 +264,20 @@ Experiment LoadExperiment(const std::filesystem::path& file,
     exp.metrics = std::move(m);
   }
 
+  if (const pugi::xml_node node = single("output", false)) {
+    ElementReader r(xml, node, {"trajectories", "period"});
+    RejectUnknownChildren(xml, node, {});
+    try {
+      exp.output.trajectories = ParseTrajectoryFilter(r.OptionalString("trajectories").value_or("all"));
+    } catch (const InvalidInput& e) {
+      r.Fail(e.what());
+    }
+    exp.output.period = r.Double("period", 0.0);
+    if (exp.output.period < 0.0) {
+      r.Fail("period=" + FormatNumber(exp.output.period) + ", expected >= 0 (0: every step)");
+    }
+  }
+
   const pugi::xml_node attacks_node = single("attacks", false);
   std::optional<std::filesystem::path> attacks_file = attacks_override;
   if (attacks_node) {
@@ -216,8 +287,11 @@ Experiment LoadExperiment(const std::filesystem::path& file,
   }
   if (attacks_file) exp.attacks = LoadAttacks(*attacks_file, constants);
   AddAttackMentions(exp);
-  CheckVehicles(exp);
-  for (size_t i = 0; i < exp.attacks.attacks.size(); ++i) {
+  CheckVehicles(exp, types_named);
+  // With selection by vType or share, whether a named vehicle is ACC is decided at departure.
+  const bool dynamic_acc = std::any_of(exp.acc.begin(), exp.acc.end(),
+                                       [](const AccAssignment& a) { return a.vehicles.empty(); });
+  for (size_t i = 0; i < exp.attacks.attacks.size() && !dynamic_acc; ++i) {
     for (const auto& v : exp.attacks.attacks[i]->vehicles()) {
       if (exp.ControllerFor(v) == nullptr) {
         throw InvalidInput(exp.attacks.where[i] + ": attack '" + exp.attacks.attacks[i]->id() +

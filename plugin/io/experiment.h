@@ -21,12 +21,30 @@ struct ControllerSpec {
   std::string where;
 };
 
-// <acc vehicles controller/>: these vehicles are driven by that controller.
+// <acc .../>: which vehicles a controller drives. Exactly one selector:
+//   vehicles="id ..."  by id;  vType="t"  every vehicle of that vType;
+//   share="0.2" seed="7"  a seeded share of all departures (the draw depends on seed and id).
+// setType="t" switches a selected vehicle to vType t at departure.
 struct AccAssignment {
   std::vector<std::string> vehicles;
+  std::string vtype;
+  double share = -1.0;  // [0, 1] when the share selector is used
+  long seed = 0;
+  std::string set_type;
   std::string controller;
   std::string where;
+
+  // Does this rule select the vehicle `id` whose vType (at departure) is `vtype`?
+  bool Selects(const std::string& id, const std::string& vtype) const;
 };
+
+// <output trajectories="all|acc|attacked|none" period="0.1"/>: what trajectories.csv holds.
+enum class TrajectoryFilter { kAll, kAcc, kAttacked, kNone };
+struct OutputSpec {
+  TrajectoryFilter trajectories = TrajectoryFilter::kAll;
+  double period = 0.0;  // sampling period of trajectories.csv [s]; 0 = every step
+};
+TrajectoryFilter ParseTrajectoryFilter(const std::string& text);  // throws InvalidInput
 
 // <profile vehicles speed/>: these vehicles follow a prescribed speed v(t) [m/s].
 struct SpeedProfile {
@@ -61,10 +79,14 @@ struct Experiment {
   std::vector<SpeedProfile> profiles;
   AttackSet attacks;
   std::optional<MetricsSpec> metrics;
+  OutputSpec output;
   std::vector<VehicleMention> mentions;  // every vehicle id named, for the scenario check
 
-  // Controller of an ACC vehicle, or null.
+  // Controller of an ACC vehicle named by id, or null (rules by vType or share are resolved at
+  // departure with AccRuleFor).
   const AccController* ControllerFor(const std::string& vehicle) const;
+  // The first <acc> rule selecting this vehicle, or null.
+  const AccAssignment* AccRuleFor(const std::string& vehicle, const std::string& vtype) const;
   const SpeedProfile* ProfileFor(const std::string& vehicle) const;
 };
 

@@ -1,8 +1,10 @@
 #include "io/recorder.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 
+#include "metrics/metrics.h"
 #include "util/error.h"
 
 namespace accattack {
@@ -22,7 +24,53 @@ RunRecorder::RunRecorder(const std::filesystem::path& csv_path)
           "perceived_spacing_m,perceived_rel_speed_mps,attack_active\n";
 }
 
-void RunRecorder::Record(const TrajectoryRow& row) {
+void RunRecorder::KeepSeriesOnlyFor(std::vector<std::string> vehicles) {
+  keep_all_series_ = false;
+  keep_series_ = std::move(vehicles);
+  std::sort(keep_series_.begin(), keep_series_.end());
+}
+
+double RunRecorder::speed_std() const {
+  if (speed_n_ < 2) return NAN;
+  const double n = static_cast<double>(speed_n_);
+  const double var = (speed_sq_sum_ - speed_sum_ * speed_sum_ / n) / (n - 1.0);
+  return std::sqrt(std::max(0.0, var));
+}
+
+void RunRecorder::Record(const TrajectoryRow& row, bool write_row) {
+  // Aggregates of every vehicle, whatever is written.
+  VehicleAggregate& agg = vehicles_[row.vehicle];
+  const double rate = VtMicroFuelRate(row.speed, row.accel);
+  if (agg.samples == 0) {
+    agg.depart = row.t;
+  } else {
+    const double dt = row.t - agg.last_t;
+    agg.fuel_l += 0.5 * dt * (agg.last_rate + rate);
+    agg.distance_m += 0.5 * dt * (agg.last_v + row.speed);
+  }
+  agg.last_t = row.t;
+  agg.last_v = row.speed;
+  agg.last_rate = rate;
+  agg.min_speed = std::min(agg.min_speed, row.speed);
+  ++agg.samples;
+  ++speed_n_;
+  speed_sum_ += row.speed;
+  speed_sq_sum_ += row.speed * row.speed;
+  if (keep_all_series_ ||
+      std::binary_search(keep_series_.begin(), keep_series_.end(), row.vehicle)) {
+    trajectory_.vehicles[row.vehicle].Append(row.t, row.speed, row.accel);
+  }
+  if (row.control) {
+    AccStats& st = acc_stats_[row.vehicle];
+    if (row.controller != nullptr) st.controller = row.controller;
+    if (row.attack != nullptr) st.attack = row.attack;
+    if (row.control->attack_active) {
+      ++st.attacked_steps;
+      attacked_observations_[row.vehicle].push_back(row.control->truth);
+    }
+    if (row.control->nonfinite_perceived) ++st.nonfinite_perceived;
+  }
+  if (!write_row) return;
   line_.clear();
   AppendNumber(line_, row.t);
   line_ += ',';
@@ -56,16 +104,6 @@ void RunRecorder::Record(const TrajectoryRow& row) {
   line_ += '\n';
   csv_ << line_;
   ++rows_;
-
-  trajectory_.vehicles[row.vehicle].Append(row.t, row.speed, row.accel);
-  if (row.control) {
-    AccStats& st = acc_stats_[row.vehicle];
-    if (row.control->attack_active) {
-      ++st.attacked_steps;
-      attacked_observations_[row.vehicle].push_back(row.control->truth);
-    }
-    if (row.control->nonfinite_perceived) ++st.nonfinite_perceived;
-  }
 }
 
 void RunRecorder::RecordCollision(const CollisionEvent& event) {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -10,6 +11,10 @@
 #include "metrics/trajectory.h"
 #include "model/acc_controller.h"
 #include "model/observation.h"
+
+namespace accattack {
+class SensorAttack;
+}
 
 namespace accattack {
 
@@ -23,12 +28,36 @@ struct TrajectoryRow {
   double accel = 0.0;    // realised over the step ending at t [m/s^2]
   Observation truth;     // true spacing / relative speed to the leader
   std::optional<ControlStep> control;  // ACC vehicles: what the controller saw and did
+  // Engines that assign controllers and attacks at departure (networks) name them here; when
+  // null, the summary looks them up in the experiment by vehicle id.
+  const AccController* controller = nullptr;
+  const SensorAttack* attack = nullptr;
 };
 
 // Per ACC vehicle counters over the run.
 struct AccStats {
   long attacked_steps = 0;
   long nonfinite_perceived = 0;  // falsified samples replaced by the truth (NaN/inf)
+  const AccController* controller = nullptr;  // as assigned at departure (may be null)
+  const SensorAttack* attack = nullptr;
+};
+
+// Per vehicle aggregates over its whole life, kept for every vehicle (also those whose rows
+// are not written): fuel is the same trapezoidal VT-Micro integral as FuelLitres.
+struct VehicleAggregate {
+  std::string type;            // vType ("" if the engine does not know)
+  double depart = NAN;         // first sample [s]
+  double arrive = NAN;         // arrival [s] (NaN: still running at the end or removed)
+  double last_t = NAN;         // last sample [s]
+  double fuel_l = 0.0;         // [L]
+  double distance_m = 0.0;     // integral of the speed [m]
+  double min_speed = INFINITY; // [m/s]
+  double time_loss_s = NAN;    // SUMO's time loss at the last sample [s]
+  long samples = 0;
+  long hard_braking_steps = 0;  // steps braking harder than the vType's decel
+  bool teleported = false;
+  // State of the running integrals.
+  double last_v = 0.0, last_rate = 0.0;
 };
 
 // Observer of a run: streams trajectories.csv and keeps what metrics need in memory.
@@ -36,7 +65,12 @@ class RunRecorder {
  public:
   explicit RunRecorder(const std::filesystem::path& csv_path);
 
-  void Record(const TrajectoryRow& row);
+  // Keep full in-memory series (for ASV) only for these vehicles; default: every vehicle.
+  void KeepSeriesOnlyFor(std::vector<std::string> vehicles);
+  // Records a sample; `write_row` false keeps it out of trajectories.csv (filter/period).
+  void Record(const TrajectoryRow& row, bool write_row = true);
+  // Per-vehicle facts the engine knows (network runs).
+  VehicleAggregate& Vehicle(const std::string& id) { return vehicles_[id]; }
   // Keeps the first report of each (collider, victim) pair.
   void RecordCollision(const CollisionEvent& event);
   // Flushes and closes the CSV; throws SimulationError if writing failed.
@@ -52,6 +86,11 @@ class RunRecorder {
     return attacked_observations_;
   }
   long rows() const { return rows_; }
+  const std::map<std::string, VehicleAggregate>& vehicles() const { return vehicles_; }
+  // Speed statistics over all recorded vehicle-samples.
+  long speed_samples() const { return speed_n_; }
+  double speed_mean() const { return speed_n_ ? speed_sum_ / static_cast<double>(speed_n_) : NAN; }
+  double speed_std() const;
 
  private:
   std::filesystem::path csv_path_;
@@ -62,6 +101,11 @@ class RunRecorder {
   std::map<std::string, std::vector<Observation>> attacked_observations_;
   long rows_ = 0;
   std::string line_;
+  std::map<std::string, VehicleAggregate> vehicles_;
+  bool keep_all_series_ = true;
+  std::vector<std::string> keep_series_;
+  long speed_n_ = 0;
+  double speed_sum_ = 0.0, speed_sq_sum_ = 0.0;
 };
 
 }  // namespace accattack

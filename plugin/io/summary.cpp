@@ -1,7 +1,10 @@
 #include "io/summary.h"
 
+#include <cmath>
+
 #include "analysis/measured_stealth.h"
 #include "metrics/metrics.h"
+#include "util/error.h"
 #include "util/version.h"
 
 namespace accattack {
@@ -13,6 +16,7 @@ nlohmann::ordered_json BuildSummary(const Experiment& exp, const RunRecorder& re
   j["version"] = kVersion;
   j["complete"] = true;
   j["engine"] = info.engine;
+  if (!info.transport.empty()) j["transport"] = info.transport;
   j["experiment"] = exp.file.string();
   j["attacks_file"] = exp.attacks.file.string();
   j["step_length_s"] = exp.step_length;
@@ -21,9 +25,9 @@ nlohmann::ordered_json BuildSummary(const Experiment& exp, const RunRecorder& re
 
   nlohmann::ordered_json fuel = nlohmann::ordered_json::object();
   nlohmann::ordered_json vmin = nlohmann::ordered_json::object();
-  for (const auto& [id, series] : traj.vehicles) {
-    fuel[id] = FuelLitres(series);
-    vmin[id] = MinSpeed(series);
+  for (const auto& [id, agg] : rec.vehicles()) {
+    fuel[id] = agg.fuel_l;  // == FuelLitres(series) (same trapezoid sum, same order)
+    vmin[id] = agg.min_speed;
   }
   if (exp.metrics) {
     const MetricsSpec& m = *exp.metrics;
@@ -48,7 +52,7 @@ nlohmann::ordered_json BuildSummary(const Experiment& exp, const RunRecorder& re
   nlohmann::ordered_json acc = nlohmann::ordered_json::object();
   long nonfinite = 0;
   for (const auto& [id, st] : rec.acc_stats()) {
-    const SensorAttack* a = exp.attacks.ForVehicle(id);
+    const SensorAttack* a = st.attack ? st.attack : exp.attacks.ForVehicle(id);
     acc[id] = {{"attack", a ? nlohmann::ordered_json(a->id()) : nlohmann::ordered_json(nullptr)},
                {"attacked_steps", st.attacked_steps},
                {"nonfinite_perceived_samples", st.nonfinite_perceived}};
@@ -59,8 +63,8 @@ nlohmann::ordered_json BuildSummary(const Experiment& exp, const RunRecorder& re
   nlohmann::ordered_json stealth = nlohmann::ordered_json::object();
   const std::vector<Observation> no_samples;
   for (const auto& [id, st] : rec.acc_stats()) {
-    const SensorAttack* a = exp.attacks.ForVehicle(id);
-    const AccController* ctl = exp.ControllerFor(id);
+    const SensorAttack* a = st.attack ? st.attack : exp.attacks.ForVehicle(id);
+    const AccController* ctl = st.controller ? st.controller : exp.ControllerFor(id);
     if (a == nullptr || ctl == nullptr) continue;
     const auto it = rec.attacked_observations().find(id);
     const auto& samples = it == rec.attacked_observations().end() ? no_samples : it->second;
@@ -68,9 +72,91 @@ nlohmann::ordered_json BuildSummary(const Experiment& exp, const RunRecorder& re
   }
   j["stealth"] = stealth;
   j["nonfinite_perceived_samples"] = nonfinite;
+
+  // Network-level metrics (issue 6): every vehicle's aggregates, whatever rows were written.
+  long departed = 0, arrived = 0, teleported = 0, hard_braking_vehicles = 0, hard_braking = 0;
+  double travel_sum = 0.0, loss_sum = 0.0, fuel_total = 0.0, distance_total = 0.0;
+  long loss_n = 0;
+  for (const auto& [id, v] : rec.vehicles()) {
+    ++departed;
+    fuel_total += v.fuel_l;
+    distance_total += v.distance_m;
+    hard_braking += v.hard_braking_steps;
+    hard_braking_vehicles += v.hard_braking_steps > 0;
+    teleported += v.teleported;
+    if (!std::isnan(v.arrive)) {
+      ++arrived;
+      travel_sum += v.arrive - v.depart;
+      if (!std::isnan(v.time_loss_s)) {
+        loss_sum += v.time_loss_s;
+        ++loss_n;
+      }
+    }
+  }
+  const double span_h = (info.simulated_end - info.simulated_begin) / 3600.0;
+  nlohmann::ordered_json net;
+  net["vehicles_departed"] = departed;
+  net["vehicles_arrived"] = arrived;
+  net["vehicles_teleported"] = teleported;
+  net["mean_travel_time_s"] = arrived ? nlohmann::ordered_json(travel_sum / static_cast<double>(arrived)) : nullptr;
+  net["mean_time_loss_s"] = loss_n ? nlohmann::ordered_json(loss_sum / static_cast<double>(loss_n)) : nullptr;
+  net["throughput_vph"] = span_h > 0 ? nlohmann::ordered_json(static_cast<double>(arrived) / span_h) : nullptr;
+  nlohmann::ordered_json det = nlohmann::ordered_json::object();
+  for (const auto& [loop, n] : info.detector_vehicles) {
+    det[loop] = {{"vehicles", n}, {"vph", span_h > 0 ? static_cast<double>(n) / span_h : 0.0}};
+  }
+  net["detectors"] = det;
+  net["speed_mean_mps"] = rec.speed_samples() ? nlohmann::ordered_json(rec.speed_mean()) : nullptr;
+  net["speed_std_mps"] = rec.speed_samples() > 1 ? nlohmann::ordered_json(rec.speed_std()) : nullptr;
+  net["fuel_total_l"] = fuel_total;
+  net["fuel_l_per_vehicle_km"] =
+      distance_total > 0 ? nlohmann::ordered_json(fuel_total / (distance_total / 1000.0)) : nullptr;
+  net["distance_total_km"] = distance_total / 1000.0;
+  net["hard_braking_steps"] = hard_braking;
+  net["hard_braking_vehicles"] = hard_braking_vehicles;
+  net["collisions"] = rec.collisions().size();
+  long attacked_vehicles = 0;
+  for (const auto& [id, st] : rec.acc_stats()) {
+    attacked_vehicles += (st.attack != nullptr || exp.attacks.ForVehicle(id) != nullptr);
+  }
+  net["acc_vehicles"] = rec.acc_stats().size();
+  net["attacked_vehicles"] = attacked_vehicles;
+  // Stealth aggregates: share of attacked samples that satisfied the conditions, pooled.
+  long pooled = 0;
+  double rdc_ok = 0.0;
+  for (const auto& [id, s] : stealth.items()) {
+    if (s.contains("samples") && s.contains("fraction_in_set") &&
+        s["fraction_in_set"].is_number()) {
+      const long n = s["samples"].get<long>();
+      pooled += n;
+      rdc_ok += static_cast<double>(n) * s["fraction_in_set"].get<double>();
+    }
+  }
+  net["attacked_samples"] = pooled;
+  net["fraction_attacked_samples_in_set"] =
+      pooled ? nlohmann::ordered_json(rdc_ok / static_cast<double>(pooled)) : nullptr;
+  j["network"] = net;
   j["trajectory_rows"] = rec.rows();
   j["command"] = info.command_line;
   return j;
+}
+
+std::string FormatVehiclesCsv(const RunRecorder& rec) {
+  std::string out =
+      "vehicle,type,acc,attack,depart_s,arrive_s,travel_time_s,time_loss_s,fuel_l,distance_m,"
+      "min_speed_mps,hard_braking_steps,teleported\n";
+  auto num = [](double x) { return std::isnan(x) ? std::string() : FormatNumber(x); };
+  for (const auto& [id, v] : rec.vehicles()) {
+    const auto st = rec.acc_stats().find(id);
+    const bool acc = st != rec.acc_stats().end();
+    const std::string attack = acc && st->second.attack ? st->second.attack->id() : "";
+    out += id + "," + v.type + "," + (acc ? "1" : "0") + "," + attack + "," + num(v.depart) +
+           "," + num(v.arrive) + "," + num(std::isnan(v.arrive) ? NAN : v.arrive - v.depart) +
+           "," + num(v.time_loss_s) + "," + num(v.fuel_l) + "," + num(v.distance_m) + "," +
+           num(v.min_speed) + "," + std::to_string(v.hard_braking_steps) + "," +
+           (v.teleported ? "1" : "0") + "\n";
+  }
+  return out;
 }
 
 }  // namespace accattack

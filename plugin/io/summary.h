@@ -1,6 +1,7 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <map>
 #include <string>
 
 #include "io/experiment.h"
@@ -12,6 +13,10 @@ struct RunInfo {
   std::string engine;       // "sumo", "ode", ...
   std::string command_line;
   double simulated_end = 0.0;  // [s]
+  double simulated_begin = 0.0;  // [s]
+  // Network runs: vehicles counted by each induction loop (distinct ids).
+  std::map<std::string, long> detector_vehicles;
+  std::string transport;  // SUMO: "embedded" (libsumo) or "traci" (libtraci)
 };
 
 // summary.json of a finished run: metrics (pure functions of the recorded trajectory) plus
@@ -19,5 +24,9 @@ struct RunInfo {
 // attacked ACC vehicle, analysis/measured_stealth.h's measurement of its attack (issue 3).
 nlohmann::ordered_json BuildSummary(const Experiment& exp, const RunRecorder& rec,
                                     const RunInfo& info);
+
+// vehicles.csv: one row per vehicle (type, ACC/attacked, depart, arrival, travel time, fuel,
+// distance, time loss).
+std::string FormatVehiclesCsv(const RunRecorder& rec);
 
 }  // namespace accattack

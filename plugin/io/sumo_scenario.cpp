@@ -34,18 +34,32 @@ std::map<std::string, std::string> Attributes(const pugi::xml_node& node) {
   return out;
 }
 
+void ReadVType(const XmlFile& xml, const pugi::xml_node& node, SumoScenario& sc) {
+  SumoVType t{node.attribute("id").value(), Attributes(node), xml.Where(node)};
+  for (const auto& child : node.children()) {
+    // <carFollowing-IDM .../> children hold car-following parameters too.
+    for (const auto& a : child.attributes()) t.attributes[a.name()] = a.value();
+  }
+  sc.vtypes[t.id] = std::move(t);
+}
+
+// A route file (<routes>) or an additional file (<additional>): vehicles, flows, vTypes.
 void ReadRoutes(const XmlFile& xml, SumoScenario& sc) {
-  const pugi::xml_node root = xml.Root("routes");
+  const pugi::xml_node root = xml.DocumentElement();
+  if (std::string(root.name()) != "routes" && std::string(root.name()) != "additional") {
+    throw InvalidInput(xml.Where(root) + ": <" + root.name() +
+                       "> is not a SUMO route or additional file");
+  }
   std::map<std::string, std::vector<std::string>> routes;
   for (const auto& node : root.children()) {
     const std::string name = node.name();
-    if (name == "vType") {
-      SumoVType t{node.attribute("id").value(), Attributes(node), xml.Where(node)};
-      for (const auto& child : node.children()) {
-        // <carFollowing-IDM .../> children hold car-following parameters too.
-        for (const auto& a : child.attributes()) t.attributes[a.name()] = a.value();
-      }
-      sc.vtypes[t.id] = std::move(t);
+    if (name == "vTypeDistribution") {
+      // The distribution is a type too; its members are vTypes.
+      sc.vtypes[node.attribute("id").value()] =
+          SumoVType{node.attribute("id").value(), Attributes(node), xml.Where(node)};
+      for (const auto& member : node.children("vType")) ReadVType(xml, member, sc);
+    } else if (name == "vType") {
+      ReadVType(xml, node, sc);
     } else if (name == "route") {
       routes[node.attribute("id").value()] = SplitIds(node.attribute("edges").value());
     } else if (name == "vehicle" || name == "trip") {
@@ -94,6 +108,15 @@ SumoScenario LoadSumoScenario(const std::filesystem::path& sumocfg) {
   if (!std::filesystem::is_regular_file(sc.net_file)) {
     throw InvalidInput(cfg.Where(input.child("net-file")) + ": net-file " + sc.net_file.string() +
                        " does not exist");
+  }
+  for (const auto& af : SplitIds(value_of("additional-files"), ", \t\r\n")) {
+    const auto path = cfg.Resolve(af);
+    if (!std::filesystem::is_regular_file(path)) {
+      throw InvalidInput(cfg.Where(input.child("additional-files")) + ": additional file " +
+                         path.string() + " does not exist");
+    }
+    sc.additional_files.push_back(path);
+    ReadRoutes(XmlFile::Load(path), sc);
   }
   for (const auto& rf : SplitIds(value_of("route-files"), ", \t\r\n")) {
     const auto path = cfg.Resolve(rf);

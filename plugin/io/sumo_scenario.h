@@ -29,6 +29,7 @@ struct SumoScenario {
   std::filesystem::path config;
   std::filesystem::path net_file;
   std::vector<std::filesystem::path> route_files;
+  std::vector<std::filesystem::path> additional_files;
   std::vector<SumoVehicle> vehicles;      // <vehicle> and <trip>, in file order
   std::map<std::string, SumoVType> vtypes;
   std::vector<std::string> flow_ids;      // <flow>: vehicles named "<flow id>.<n>"

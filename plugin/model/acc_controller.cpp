@@ -16,13 +16,18 @@ AccController::AccController(std::shared_ptr<const CarFollowingLaw> law, Actuato
 
 ControlStep AccController::Step(double t, double dt, const Observation& measured,
                                 const SensorAttack* attack) const {
+  return Step(dt, measured, attack, attack != nullptr && attack->ActiveAt(t));
+}
+
+ControlStep AccController::Step(double dt, const Observation& measured,
+                                const SensorAttack* attack, bool attack_on) const {
   ControlStep out;
   out.truth = measured;
   if (out.truth.has_leader && out.truth.s > sensor_range_m_) out.truth.has_leader = false;
   out.perceived = out.truth;
-  if (attack != nullptr && attack->ActiveAt(t)) {
+  if (attack != nullptr && attack_on) {
     out.attack_active = true;
-    const Observation falsified = attack->Falsify(t, out.truth);
+    const Observation falsified = attack->Apply(out.truth);
     if (std::isfinite(falsified.s) && std::isfinite(falsified.dv)) {
       out.perceived = falsified;
     } else {

@@ -28,9 +28,13 @@ class AccController {
   AccController(std::shared_ptr<const CarFollowingLaw> law, ActuatorLimits limits,
                 double sensor_range_m);
 
-  // One step of length dt [s] at time t [s]; `attack` may be null (not attacked).
+  // One step of length dt [s] at time t [s]; `attack` may be null (not attacked). The attack
+  // is on when its time-only schedule says so (SensorAttack::ActiveAt).
   ControlStep Step(double t, double dt, const Observation& measured,
                    const SensorAttack* attack) const;
+  // The same step with the attack's activity decided by the caller (AttackActivation).
+  ControlStep Step(double dt, const Observation& measured, const SensorAttack* attack,
+                   bool attack_on) const;
 
   const CarFollowingLaw& law() const { return *law_; }
   const ActuatorLimits& limits() const { return limits_; }

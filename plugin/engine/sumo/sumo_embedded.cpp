@@ -1,6 +1,9 @@
 // The embedded transport: SUMO runs inside this process through libsumo.
 #include <libsumo/libsumo.h>
 
+#include <cstdlib>
+#include <filesystem>
+
 #include "engine/sumo/sumo_adapter.h"
 #include "util/error.h"
 
@@ -9,5 +12,5 @@ namespace api = libsumo;
 #include "engine/sumo/sumo_adapter_impl.inc"
 
 namespace accattack {
-std::unique_ptr<SumoAdapter> MakeEmbeddedSumo() { return std::make_unique<ApiAdapter>(); }
+std::unique_ptr<SumoAdapter> MakeEmbeddedSumo() { return std::make_unique<ApiAdapter>("sumo"); }
 }  // namespace accattack

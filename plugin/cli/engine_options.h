@@ -1,0 +1,37 @@
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "engine/run.h"
+#include "io/experiment.h"
+
+namespace accattack::cli {
+
+// The engine a command runs on, as chosen on its command line (run, reproduce, sweep).
+struct EngineArgs {
+  std::string engine = "sumo";  // sumo (embedded libsumo) | traci (libtraci, sumo process) | ode
+  std::optional<std::string> integrator;
+  std::optional<double> dt;
+  std::optional<double> rtol;
+  bool gui = false;             // traci: start sumo-gui instead of sumo
+  std::string connect;          // traci: HOST:PORT of a running `sumo --remote-port PORT`
+  bool sumo_warnings = false;
+  std::string read = "subscriptions";  // sumo/traci: subscriptions | getters (benchmarking)
+};
+
+// Adds --engine, --integrator, --dt, --rtol, --gui, --connect, --sumo-warnings, --read.
+void AddEngineOptions(CLI::App* cmd, EngineArgs& args);
+
+// Runs one experiment on the chosen engine; throws InvalidInput when options do not fit it.
+nlohmann::ordered_json RunWithEngine(const Experiment& exp, const EngineArgs& args,
+                                     RunOptions opt);
+
+// Throws InvalidInput if options that belong to another engine were given.
+void ValidateEngineArgs(const EngineArgs& args);
+
+}  // namespace accattack::cli
