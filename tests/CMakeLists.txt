@@ -36,6 +36,7 @@ if(ACC_ATTACK_WITH_SUMO)
       integration/sumo_contract_test.cpp
       integration/cli_test.cpp
       integration/report_test.cpp
+      integration/traci_test.cpp
     LIBS accattack::sumo
     LABELS integration)
 endif()

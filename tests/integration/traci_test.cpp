@@ -1,0 +1,98 @@
+// The TraCI transport runs the same controller code as the embedded one: same results.
+#include <gtest/gtest.h>
+
+#include <sys/socket.h>
+#include <netinet/in.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "test_util.h"
+
+namespace accattack {
+namespace {
+
+using testing::PaperDir;
+using testing::ReadText;
+using testing::RunCli;
+using testing::TempDir;
+
+std::string Q(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
+
+nlohmann::json WithoutProvenance(nlohmann::json j) {
+  for (const char* k : {"command", "transport"}) j.erase(k);
+  return j;
+}
+
+TEST(Traci, EqualsEmbeddedRunExactly) {
+  TempDir dir("traci");
+  const std::string base = "run " + Q(PaperDir() / "experiment.xml") + " --attacks " +
+                           Q(PaperDir() / "attacks" / "case2.xml");
+  const auto a = RunCli(base + " --out " + Q(dir / "embedded"));
+  ASSERT_EQ(a.exit_code, 0) << a.output;
+  const auto b = RunCli(base + " --engine traci --out " + Q(dir / "traci"));
+  ASSERT_EQ(b.exit_code, 0) << b.output;
+  EXPECT_EQ(ReadText(dir / "embedded" / "trajectories.csv"),
+            ReadText(dir / "traci" / "trajectories.csv"));
+  const auto ja = nlohmann::json::parse(ReadText(dir / "embedded" / "summary.json"));
+  const auto jb = nlohmann::json::parse(ReadText(dir / "traci" / "summary.json"));
+  EXPECT_EQ(ja["transport"], "embedded");
+  EXPECT_EQ(jb["transport"], "traci");
+  EXPECT_EQ(WithoutProvenance(ja), WithoutProvenance(jb));
+}
+
+int FreePort() {
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  addr.sin_port = 0;
+  ::bind(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr);
+  socklen_t len = sizeof addr;
+  ::getsockname(fd, reinterpret_cast<sockaddr*>(&addr), &len);
+  const int port = ntohs(addr.sin_port);
+  ::close(fd);
+  return port;
+}
+
+TEST(Traci, ConnectsToARunningSumoServer) {
+  TempDir dir("connect");
+  const std::string base = "run " + Q(PaperDir() / "experiment.xml") + " --attacks " +
+                           Q(PaperDir() / "attacks" / "case3.xml") + " --end 120";
+  // The experiment's ASV window ends at 200 s: drop it for a shorter run.
+  std::string xml = ReadText(PaperDir() / "experiment.xml");
+  xml.replace(xml.find("paper.sumocfg"), 13, (PaperDir() / "paper.sumocfg").string());
+  xml.replace(xml.find("attacks/baseline.xml"), 20, (PaperDir() / "attacks" / "case3.xml").string());
+  xml.erase(xml.find("    <metrics"));
+  xml += "</experiment>\n";
+  testing::WriteText(dir / "e.xml", xml);
+  const auto embedded = RunCli("run " + Q(dir / "e.xml") + " --end 120 --out " + Q(dir / "embedded"));
+  ASSERT_EQ(embedded.exit_code, 0) << embedded.output;
+
+  // The user starts SUMO with the options acc-attack would pass itself.
+  const int port = FreePort();
+  const std::string server =
+      "sumo -c " + Q(PaperDir() / "paper.sumocfg") + " --remote-port " + std::to_string(port) +
+      " --step-length 0.1 --begin 0 --end 121 --seed 42 --collision.mingap-factor 0"
+      " --collision.action warn --no-step-log true --no-warnings true > " + Q(dir / "sumo.log") +
+      " 2>&1 &";
+  ASSERT_EQ(std::system(server.c_str()), 0);
+  const auto r = RunCli("run " + Q(dir / "e.xml") + " --end 120 --engine traci --connect localhost:" +
+                        std::to_string(port) + " --out " + Q(dir / "connected"));
+  ASSERT_EQ(r.exit_code, 0) << r.output << ReadText(dir / "sumo.log");
+  EXPECT_EQ(ReadText(dir / "embedded" / "trajectories.csv"),
+            ReadText(dir / "connected" / "trajectories.csv"));
+}
+
+TEST(Traci, BadConnectSpecIsRejected) {
+  const auto r = RunCli("run " + Q(PaperDir() / "experiment.xml") + " --engine traci --connect nohost");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("expected HOST:PORT"), std::string::npos) << r.output;
+  const auto g = RunCli("run " + Q(PaperDir() / "experiment.xml") + " --gui");
+  EXPECT_EQ(g.exit_code, 2) << g.output;
+}
+
+}  // namespace
+}  // namespace accattack
