@@ -35,6 +35,8 @@ struct Driver {
   std::optional<AttackActivation> activation;
   const SpeedProfile* profile = nullptr;
   bool taken_over = false;
+  bool supervised = false;         // speed-mode bit 1: SUMO caps at its safe speed
+  double commanded = -1.0;         // speed imposed for the end of the last step [m/s]
 };
 
 // The first attack of the campaign that takes this ACC vehicle (at most one per vehicle).
@@ -130,7 +132,9 @@ nlohmann::ordered_json RunOnSumo(const Experiment& exp, SumoAdapter& sumo, const
           sumo.SetType(id, rule->set_type);
           type = rule->set_type;
         }
-        d.controller = exp.controllers.at(rule->controller).controller.get();
+        const ControllerSpec& spec = exp.controllers.at(rule->controller);
+        d.controller = spec.controller.get();
+        d.supervised = spec.sumo_supervisor;
         d.attack = AssignAttack(exp.attacks, id, type, attack_taken);
         if (d.attack) d.activation.emplace(*d.attack, id, t);
       } else {
@@ -175,12 +179,14 @@ nlohmann::ordered_json RunOnSumo(const Experiment& exp, SumoAdapter& sumo, const
         row.control = d->controller->Step(dt, row.truth, d->attack, on);
         row.controller = d->controller;
         row.attack = d->attack;
+        row.supervisor_intervened = d->commanded >= 0.0 && st.speed < d->commanded - 1e-6;
         if (apply) {
           if (!d->taken_over) {
-            sumo.TakeOver(id, kControlledSpeedMode);
+            sumo.TakeOver(id, kControlledSpeedMode | (d->supervised ? 1 : 0));
             d->taken_over = true;
           }
           sumo.SetSpeed(id, row.control->next_speed);
+          d->commanded = row.control->next_speed;
         }
       } else if (d && d->profile && apply) {
         const double v = (*d->profile->speed)(t + dt);

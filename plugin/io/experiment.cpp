@@ -71,7 +71,7 @@ ControllerSpec ReadController(const ElementReader& head, const XmlFile& xml, pug
     if (model == "OVRV") {
       ElementReader r(xml, node,
                       {"id", "model", "k1", "k2", "eta", "tau", "cruiseSpeed", "cruiseGain",
-                       "accelMax", "decelMax", "speedMax", "sensorRange"});
+                       "accelMax", "decelMax", "speedMax", "sensorRange", "supervisor"});
       read_common(r);
       OvrvParams p;
       p.k1 = r.Double("k1", p.k1);
@@ -84,7 +84,7 @@ ControllerSpec ReadController(const ElementReader& head, const XmlFile& xml, pug
     } else if (model == "IDM") {
       ElementReader r(xml, node,
                       {"id", "model", "v0", "T", "s0", "a", "b", "delta", "accelMax", "decelMax",
-                       "speedMax", "sensorRange"});
+                       "speedMax", "sensorRange", "supervisor"});
       read_common(r);
       IdmParams p;
       p.v0 = r.Double("v0", p.v0);
@@ -98,6 +98,11 @@ ControllerSpec ReadController(const ElementReader& head, const XmlFile& xml, pug
       head.Fail("attribute model=\"" + model + "\": expected OVRV or IDM");
     }
     spec.controller = std::make_shared<AccController>(law, lim, range);
+    const std::string supervisor = head.OptionalString("supervisor").value_or("none");
+    if (supervisor != "none" && supervisor != "sumo") {
+      head.Fail("supervisor=\"" + supervisor + "\": expected none or sumo");
+    }
+    spec.sumo_supervisor = supervisor == "sumo";
   } catch (const InvalidInput& e) {
     const std::string msg = e.what();
     if (msg.rfind(xml.path().string(), 0) == 0) throw;  // already located
@@ -177,7 +182,7 @@ Experiment LoadExperiment(const std::filesystem::path& file,
     ElementReader head(xml, node,
                        {"id", "model", "k1", "k2", "eta", "tau", "cruiseSpeed", "cruiseGain",
                         "v0", "T", "s0", "a", "b", "delta", "accelMax", "decelMax", "speedMax",
-                        "sensorRange"});
+                        "sensorRange", "supervisor"});
     RejectUnknownChildren(xml, node, {});
     ControllerSpec spec = ReadController(head, xml, node);
     if (exp.controllers.count(spec.id)) head.Fail("duplicate controller id '" + spec.id + "'");

@@ -18,6 +18,10 @@ struct ControllerSpec {
   std::string id;
   std::string model;  // "OVRV" or "IDM"
   std::shared_ptr<const AccController> controller;
+  // supervisor="sumo": SUMO caps the imposed speed at the safe speed of the vehicle's own
+  // car-following model (speed-mode bit 1), a collision-avoidance layer outside the control law
+  // for network studies; "none" (default, the paper): the controller alone decides.
+  bool sumo_supervisor = false;
   std::string where;
 };
 

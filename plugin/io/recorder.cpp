@@ -69,6 +69,7 @@ void RunRecorder::Record(const TrajectoryRow& row, bool write_row) {
       attacked_observations_[row.vehicle].push_back(row.control->truth);
     }
     if (row.control->nonfinite_perceived) ++st.nonfinite_perceived;
+    if (row.supervisor_intervened) ++st.supervisor_interventions;
   }
   if (!write_row) return;
   line_.clear();

@@ -32,12 +32,15 @@ struct TrajectoryRow {
   // null, the summary looks them up in the experiment by vehicle id.
   const AccController* controller = nullptr;
   const SensorAttack* attack = nullptr;
+  // The supervisor (SUMO's safe speed) realised a lower speed than the controller commanded.
+  bool supervisor_intervened = false;
 };
 
 // Per ACC vehicle counters over the run.
 struct AccStats {
   long attacked_steps = 0;
   long nonfinite_perceived = 0;  // falsified samples replaced by the truth (NaN/inf)
+  long supervisor_interventions = 0;  // steps the supervisor overrode the controller
   const AccController* controller = nullptr;  // as assigned at departure (may be null)
   const SensorAttack* attack = nullptr;
 };

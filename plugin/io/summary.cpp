@@ -55,7 +55,8 @@ nlohmann::ordered_json BuildSummary(const Experiment& exp, const RunRecorder& re
     const SensorAttack* a = st.attack ? st.attack : exp.attacks.ForVehicle(id);
     acc[id] = {{"attack", a ? nlohmann::ordered_json(a->id()) : nlohmann::ordered_json(nullptr)},
                {"attacked_steps", st.attacked_steps},
-               {"nonfinite_perceived_samples", st.nonfinite_perceived}};
+               {"nonfinite_perceived_samples", st.nonfinite_perceived},
+               {"supervisor_interventions", st.supervisor_interventions}};
     nonfinite += st.nonfinite_perceived;
   }
   j["acc_vehicles"] = acc;
@@ -119,6 +120,9 @@ nlohmann::ordered_json BuildSummary(const Experiment& exp, const RunRecorder& re
   for (const auto& [id, st] : rec.acc_stats()) {
     attacked_vehicles += (st.attack != nullptr || exp.attacks.ForVehicle(id) != nullptr);
   }
+  long interventions = 0;
+  for (const auto& [id, st] : rec.acc_stats()) interventions += st.supervisor_interventions;
+  net["supervisor_interventions"] = interventions;
   net["acc_vehicles"] = rec.acc_stats().size();
   net["attacked_vehicles"] = attacked_vehicles;
   // Stealth aggregates: share of attacked samples that satisfied the conditions, pooled.
