@@ -1,0 +1,1 @@
+<attacks><attack id="a" type="additive" spacing="s" vehicles="v2" begin="1e308" end="inf"/></attacks>

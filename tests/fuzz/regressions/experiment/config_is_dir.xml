@@ -1,0 +1,1 @@
+<experiment><sumo config="@PAPER@" end="1"/></experiment>

@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# Builds acc-attack and its tests in build-asan/ with AddressSanitizer + UndefinedBehaviorSanitizer
+# (-DACC_ATTACK_SANITIZE=ON, RelWithDebInfo) and runs the test suite under them with ctest.
+# Any sanitizer report fails the test that triggered it (halt_on_error, exit code).
+# Usage: tools/run-sanitizers.sh [ctest args, e.g. -L unit]
+#
+# Third-party code (libsumo, muParser, ...) is not instrumented; leak reports from inside it are
+# suppressed by tests/sanitizers/lsan.supp (each entry explained there), never the project's own.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="$root/build-asan"
+start=$(date +%s)
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DACC_ATTACK_SANITIZE=ON \
+      > "$build.log" 2>&1 || { cat "$build.log"; exit 1; }
+cmake --build "$build" -j"${JOBS:-2}"
+built=$(date +%s)
+
+# Child processes (the CLI run by the integration tests, sumo for TraCI) inherit these.
+export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1}"
+export LSAN_OPTIONS="suppressions=$root/tests/sanitizers/lsan.supp:print_suppressions=0"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+ctest --test-dir "$build" -j"${JOBS:-2}" --output-on-failure --timeout 600 "$@"
+done_at=$(date +%s)
+echo "run-sanitizers.sh: build $((built - start)) s, tests $((done_at - built)) s"
