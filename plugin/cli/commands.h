@@ -22,5 +22,7 @@ Command AddCheckCommand(CLI::App& app, const std::string& command_line);
 Command AddTableCommand(CLI::App& app);
 Command AddPlotCommand(CLI::App& app);
 Command AddReproduceCommand(CLI::App& app, const std::string& command_line);
+Command AddSweepCommand(CLI::App& app, const std::string& command_line);
+Command AddOptimizeCommand(CLI::App& app, const std::string& command_line);
 
 }  // namespace accattack::cli

@@ -32,6 +32,8 @@ int main(int argc, char** argv) {
   commands.push_back(cli::AddTableCommand(app));
   commands.push_back(cli::AddPlotCommand(app));
   commands.push_back(cli::AddReproduceCommand(app, command_line));
+  commands.push_back(cli::AddSweepCommand(app, command_line));
+  commands.push_back(cli::AddOptimizeCommand(app, command_line));
 
   try {
     app.parse(argc, argv);

@@ -1,0 +1,133 @@
+#include "study/optimizer.h"
+
+#include <algorithm>
+#include <cmath>
+
+#ifdef ACC_ATTACK_HAVE_NLOPT
+#include <nlopt.h>
+#include <nlopt.hpp>
+#endif
+
+#include "util/error.h"
+
+namespace accattack {
+
+void OptimizeOptions::Validate() const {
+  if (global_evaluations < 1) {
+    throw InvalidInput("--global-evals " + std::to_string(global_evaluations) + ": expected >= 1");
+  }
+  if (local_evaluations < 0) {
+    throw InvalidInput("--local-evals " + std::to_string(local_evaluations) + ": expected >= 0");
+  }
+  if (!(xtol_rel > 0.0)) throw InvalidInput("--xtol " + FormatNumber(xtol_rel) + ": expected > 0");
+}
+
+#ifdef ACC_ATTACK_HAVE_NLOPT
+
+namespace {
+
+struct Context {
+  const ObjectiveFunction* f;
+  OptimizeResult* result;
+  std::string phase;
+};
+
+double Objective(unsigned n, const double* x, double* grad, void* data) {
+  auto* ctx = static_cast<Context*>(data);
+  (void)grad;  // derivative-free algorithms only
+  Evaluation e;
+  e.x.assign(x, x + n);
+  e.phase = ctx->phase;
+  (*ctx->f)(e);
+  if (e.feasible && std::isfinite(e.value)) {
+    e.objective = e.value;
+    if (!ctx->result->found || e.value > ctx->result->best.value) {
+      ctx->result->found = true;
+      ctx->result->best = e;
+    }
+  } else {
+    e.feasible = false;
+    e.objective = -(kInfeasiblePenalty + std::max(0.0, std::isfinite(e.violation) ? e.violation : 1.0));
+  }
+  ctx->result->path.push_back(e);
+  return e.objective;
+}
+
+nlopt::opt MakeOpt(const std::string& name, unsigned n) {
+  if (nlopt_algorithm_from_string(name.c_str()) < 0) {
+    throw InvalidInput("NLopt algorithm '" + name + "' is unknown (e.g. GN_DIRECT_L, GN_ISRES, LN_COBYLA, LN_BOBYQA)");
+  }
+  return nlopt::opt(name.c_str(), n);
+}
+
+std::string Run(nlopt::opt& o, std::vector<double>& x) {
+  double f = 0.0;
+  try {
+    const nlopt::result r = o.optimize(x, f);
+    return nlopt_result_to_string(static_cast<nlopt_result>(r));
+  } catch (const std::exception& e) {
+    return std::string("stopped: ") + e.what();
+  }
+}
+
+}  // namespace
+
+OptimizeResult MaximizeFeasible(const std::vector<double>& lo, const std::vector<double>& hi,
+                                const ObjectiveFunction& f, const OptimizeOptions& opt) {
+  opt.Validate();
+  if (lo.empty() || lo.size() != hi.size()) throw InvalidInput("optimize: needs at least one bounded parameter");
+  for (size_t i = 0; i < lo.size(); ++i) {
+    if (!(lo[i] < hi[i])) {
+      throw InvalidInput("optimize: parameter " + std::to_string(i + 1) + " has bounds [" + FormatNumber(lo[i]) +
+                         ", " + FormatNumber(hi[i]) + "], expected lo < hi");
+    }
+  }
+  const unsigned n = static_cast<unsigned>(lo.size());
+  OptimizeResult result;
+  Context ctx{&f, &result, "global"};
+
+  nlopt::srand(opt.seed);
+  nlopt::opt global = MakeOpt(opt.global, n);
+  if (opt.global.rfind("G", 0) != 0) throw InvalidInput("--global " + opt.global + ": expected a global (GN_/GD_) algorithm");
+  global.set_lower_bounds(lo);
+  global.set_upper_bounds(hi);
+  global.set_max_objective(Objective, &ctx);
+  global.set_maxeval(opt.global_evaluations);
+  std::vector<double> x(n);
+  for (unsigned i = 0; i < n; ++i) x[i] = 0.5 * (lo[i] + hi[i]);
+  result.global_status = Run(global, x);
+
+  if (opt.local_evaluations > 0 && result.found) {
+    ctx.phase = "local";
+    nlopt::opt local = MakeOpt(opt.local, n);
+    if (opt.local.rfind("LN_", 0) != 0) throw InvalidInput("--local " + opt.local + ": expected a derivative-free local (LN_) algorithm");
+    local.set_lower_bounds(lo);
+    local.set_upper_bounds(hi);
+    local.set_max_objective(Objective, &ctx);
+    local.set_maxeval(opt.local_evaluations);
+    local.set_xtol_rel(opt.xtol_rel);
+    // Initial step: a tenth of the box, so that the refinement explores around the global best.
+    std::vector<double> step(n);
+    for (unsigned i = 0; i < n; ++i) step[i] = 0.1 * (hi[i] - lo[i]);
+    local.set_initial_step(step);
+    std::vector<double> y = result.best.x;
+    result.local_status = Run(local, y);
+  } else if (opt.local_evaluations > 0) {
+    result.local_status = "skipped: the global phase found no feasible point";
+  } else {
+    result.local_status = "skipped: --local-evals 0";
+  }
+  return result;
+}
+
+#else
+
+OptimizeResult MaximizeFeasible(const std::vector<double>&, const std::vector<double>&,
+                                const ObjectiveFunction&, const OptimizeOptions&) {
+  throw InvalidInput("optimize: this acc-attack was built without NLopt: install the Debian package "
+                     "libnlopt-cxx-dev and rebuild");
+}
+
+#endif
+
+}  // namespace accattack

@@ -1,0 +1,55 @@
+#pragma once
+
+#include <functional>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace accattack {
+
+// What one evaluation of the objective found.
+struct Evaluation {
+  std::vector<double> x;
+  std::string phase;       // "global" or "local"
+  bool feasible = false;   // the constraints hold (attack in C, no collision, run succeeded)
+  double value = std::numeric_limits<double>::quiet_NaN();  // the metric (NaN if not run)
+  // How far outside the feasible set (>= 0; 0 when feasible), used in the penalty.
+  double violation = 0.0;
+  double objective = std::numeric_limits<double>::quiet_NaN();  // what NLopt saw
+  std::string note;        // why infeasible / failed, or empty
+};
+
+// Fills feasible, value, violation and note for a point x (inside the bounds).
+using ObjectiveFunction = std::function<void(Evaluation&)>;
+
+// How the maximum is searched: a global method over the box, then a local refinement from the
+// best feasible point found. Infeasible points are penalised: NLopt sees
+// -(kInfeasiblePenalty + violation) there, far below any metric of interest.
+struct OptimizeOptions {
+  std::string global = "GN_DIRECT_L";  // NLopt global algorithm (GN_DIRECT_L, GN_ISRES, GN_CRS2_LM, ...)
+  std::string local = "LN_COBYLA";     // NLopt local derivative-free algorithm (LN_COBYLA, LN_BOBYQA, ...)
+  int global_evaluations = 200;        // budget of the global phase, >= 1
+  int local_evaluations = 80;          // budget of the local phase, >= 0 (0: none)
+  double xtol_rel = 1e-6;              // local phase's relative tolerance on x, > 0
+  unsigned seed = 1;                   // NLopt's random seed (stochastic global methods)
+
+  void Validate() const;  // throws InvalidInput
+};
+
+inline constexpr double kInfeasiblePenalty = 1e6;
+
+struct OptimizeResult {
+  bool found = false;      // a feasible point was evaluated
+  Evaluation best;         // the best feasible evaluation (of both phases)
+  std::vector<Evaluation> path;  // every evaluation in order
+  std::string global_status;     // NLopt's result code or exception text
+  std::string local_status;
+};
+
+// Maximises `f` over the box [lo, hi] (same length, lo <= hi) subject to feasibility.
+// Throws InvalidInput for bad bounds or options, an unknown algorithm name, or when NLopt is
+// not available in this build.
+OptimizeResult MaximizeFeasible(const std::vector<double>& lo, const std::vector<double>& hi,
+                                const ObjectiveFunction& f, const OptimizeOptions& opt);
+
+}  // namespace accattack

@@ -1,0 +1,307 @@
+#include "study/study.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <set>
+#include <sstream>
+
+#include "io/xml_file.h"
+#include "util/error.h"
+
+namespace accattack {
+
+long Study::RunCount() const {
+  long n = 1;
+  for (const auto& p : parameters) n *= static_cast<long>(p.values.size());
+  if (!penetration.empty()) n *= static_cast<long>(penetration.size());
+  if (!attacked_share.empty()) n *= static_cast<long>(attacked_share.size());
+  if (!seeds.empty()) n *= static_cast<long>(seeds.size());
+  return n;
+}
+
+namespace {
+
+constexpr long kMaxRuns = 10'000'000;
+
+// values="..." or from/to/count (a linspace, ends included).
+std::vector<double> ReadValues(const ElementReader& r) {
+  const bool list = r.Has("values");
+  const bool range = r.Has("from") || r.Has("to") || r.Has("count");
+  if (list == range) {
+    r.Fail("needs either values=\"v1 v2 ...\" or from=\"a\" to=\"b\" count=\"n\"");
+  }
+  std::vector<double> v;
+  if (list) {
+    for (const auto& word : r.IdList("values")) {
+      try {
+        size_t used = 0;
+        const double x = std::stod(word, &used);
+        if (used != word.size() || !std::isfinite(x)) throw std::invalid_argument(word);
+        v.push_back(x);
+      } catch (const std::exception&) {
+        r.Fail("values: '" + word + "' is not a finite number");
+      }
+    }
+    return v;
+  }
+  const double from = r.Double("from");
+  const double to = r.Double("to");
+  const long count = r.Integer("count", -1);
+  if (!r.Has("count") || count < 1) r.Fail("count=\"n\" is required with from/to, n >= 1");
+  if (count == 1 && from != to) r.Fail("count=1 needs from == to");
+  if (count > kMaxRuns) r.Fail("count=" + std::to_string(count) + " is too large");
+  for (long i = 0; i < count; ++i) {
+    // Ends exact: from + i*(to-from)/(count-1), the last one is `to` itself.
+    v.push_back(i + 1 == count ? to
+                               : from + (to - from) * static_cast<double>(i) /
+                                            static_cast<double>(count - 1));
+  }
+  return v;
+}
+
+bool IsIdentifier(const std::string& s) {
+  if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
+  return std::all_of(s.begin(), s.end(),
+                     [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
+}
+
+void CheckFractions(const ElementReader& r, const std::vector<double>& v) {
+  for (double x : v) {
+    if (!(x >= 0.0 && x <= 1.0)) r.Fail("value " + FormatNumber(x) + ", expected a fraction in [0, 1]");
+  }
+}
+
+}  // namespace
+
+Study LoadStudy(const std::filesystem::path& file) {
+  const XmlFile xml = XmlFile::Load(file);
+  const pugi::xml_node root = xml.Root("study");
+  ElementReader head(xml, root, {"experiment", "attacks"});
+  RejectUnknownChildren(xml, root, {"parameter", "penetration", "attackedShare", "seeds", "engine"});
+  Study st;
+  st.file = file;
+  st.experiment = xml.Resolve(head.String("experiment"));
+  if (!std::filesystem::is_regular_file(st.experiment)) {
+    head.Fail("experiment=\"" + head.String("experiment") + "\": " + st.experiment.string() +
+              " does not exist");
+  }
+  if (auto a = head.OptionalString("attacks")) {
+    st.attacks = xml.Resolve(*a);
+    if (!std::filesystem::is_regular_file(*st.attacks)) {
+      head.Fail("attacks=\"" + *a + "\": " + st.attacks->string() + " does not exist");
+    }
+  }
+
+  std::set<std::string> names;
+  for (const pugi::xml_node& node : root.children("parameter")) {
+    ElementReader r(xml, node, {"name", "values", "from", "to", "count"});
+    RejectUnknownChildren(xml, node, {});
+    StudyParameter p;
+    p.name = r.String("name");
+    p.where = r.Where();
+    if (!IsIdentifier(p.name) || p.name == "s" || p.name == "dv" || p.name == "t") {
+      r.Fail("name=\"" + p.name + "\": expected an identifier other than s, dv and t");
+    }
+    if (!names.insert(p.name).second) r.Fail("duplicate parameter name '" + p.name + "'");
+    p.values = ReadValues(r);
+    if (r.Has("from")) {
+      p.lo = std::min(r.Double("from"), r.Double("to"));
+      p.hi = std::max(r.Double("from"), r.Double("to"));
+    } else {
+      p.lo = *std::min_element(p.values.begin(), p.values.end());
+      p.hi = *std::max_element(p.values.begin(), p.values.end());
+    }
+    st.parameters.push_back(std::move(p));
+  }
+
+  const auto single = [&](const char* name) -> pugi::xml_node {
+    pugi::xml_node first = root.child(name);
+    if (first && first.next_sibling(name)) {
+      throw InvalidInput(xml.Where(first.next_sibling(name)) + ": second <" + name +
+                         "> element; only one is allowed");
+    }
+    return first;
+  };
+  std::string penetration_where, share_where;
+  if (const auto node = single("penetration")) {
+    ElementReader r(xml, node, {"values", "from", "to", "count"});
+    RejectUnknownChildren(xml, node, {});
+    st.penetration = ReadValues(r);
+    CheckFractions(r, st.penetration);
+    penetration_where = r.Where();
+  }
+  if (const auto node = single("attackedShare")) {
+    ElementReader r(xml, node, {"values", "from", "to", "count"});
+    RejectUnknownChildren(xml, node, {});
+    st.attacked_share = ReadValues(r);
+    CheckFractions(r, st.attacked_share);
+    share_where = r.Where();
+  }
+  if (const auto node = single("seeds")) {
+    ElementReader r(xml, node, {"values", "from", "count"});
+    RejectUnknownChildren(xml, node, {});
+    if (r.Has("values") == r.Has("from")) r.Fail("needs either values=\"1 2 3\" or from=\"1\" count=\"n\"");
+    if (r.Has("values")) {
+      for (const auto& w : r.IdList("values")) {
+        size_t used = 0;
+        long x = 0;
+        try {
+          x = std::stol(w, &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        if (used != w.size() || used == 0) r.Fail("values: '" + w + "' is not an integer");
+        st.seeds.push_back(x);
+      }
+    } else {
+      const long from = r.Integer("from", 0);
+      const long count = r.Integer("count", -1);
+      if (count < 1 || count > kMaxRuns) r.Fail("count=\"n\" is required with from, 1 <= n <= 10^7");
+      for (long i = 0; i < count; ++i) st.seeds.push_back(from + i);
+    }
+  }
+  if (const auto node = single("engine")) {
+    ElementReader r(xml, node, {"name", "integrator", "dt", "rtol"});
+    RejectUnknownChildren(xml, node, {});
+    st.engine.name = r.String("name");
+    st.engine.where = r.Where();
+    if (st.engine.name != "sumo" && st.engine.name != "traci" && st.engine.name != "ode") {
+      r.Fail("name=\"" + st.engine.name + "\": expected sumo, traci or ode");
+    }
+    st.engine.integrator = r.OptionalString("integrator");
+    st.engine.dt = r.OptionalDouble("dt");
+    st.engine.rtol = r.OptionalDouble("rtol");
+    if (st.engine.name != "ode" && (st.engine.integrator || st.engine.dt || st.engine.rtol)) {
+      r.Fail("integrator, dt and rtol apply to name=\"ode\" only");
+    }
+    if (st.engine.integrator && *st.engine.integrator != "euler" && *st.engine.integrator != "rk4" &&
+        *st.engine.integrator != "dopri5") {
+      r.Fail("integrator=\"" + *st.engine.integrator + "\": expected euler, rk4 or dopri5");
+    }
+    if (st.engine.dt && !(*st.engine.dt > 0.0)) r.Fail("dt=" + FormatNumber(*st.engine.dt) + ", expected > 0");
+  }
+  {
+    // Guard the product against overflow and absurd grids.
+    double n = 1.0;
+    for (const auto& p : st.parameters) n *= static_cast<double>(p.values.size());
+    for (size_t k : {st.penetration.size(), st.attacked_share.size(), st.seeds.size()}) {
+      if (k) n *= static_cast<double>(k);
+    }
+    if (n > static_cast<double>(kMaxRuns)) {
+      throw InvalidInput(xml.Where(root) + ": the grid has " + FormatNumber(n) +
+                         " runs, more than 10^7");
+    }
+  }
+
+  // The grid must fit the experiment: load it once with the first point.
+  const std::vector<StudyPoint> first = [&] {
+    StudyPoint p;
+    for (const auto& q : st.parameters) p.parameters.push_back(q.values.front());
+    return std::vector<StudyPoint>{p};
+  }();
+  Experiment exp = [&] {
+    try {
+      return LoadExperiment(st.experiment, st.attacks, ConstantsOf(st, first[0].parameters));
+    } catch (const InvalidInput& e) {
+      throw InvalidInput(xml.Where(root) + ": the study's experiment with the first grid point (" +
+                         [&] {
+                           std::string s;
+                           for (size_t i = 0; i < st.parameters.size(); ++i) {
+                             s += (i ? " " : "") + st.parameters[i].name + "=" +
+                                  FormatNumber(st.parameters[i].values.front());
+                           }
+                           return s.empty() ? std::string("no parameters") : s;
+                         }() + "): " + e.what());
+    }
+  }();
+  if (!st.penetration.empty() &&
+      std::none_of(exp.acc.begin(), exp.acc.end(), [](const AccAssignment& a) { return a.share >= 0.0; })) {
+    throw InvalidInput(penetration_where + ": <penetration> rewrites <acc share>, but the experiment " +
+                       st.experiment.string() + " has no <acc share=...> rule");
+  }
+  if (!st.attacked_share.empty() &&
+      std::none_of(exp.attacks.attacks.begin(), exp.attacks.attacks.end(),
+                   [](const auto& a) { return a->targets().share >= 0.0; })) {
+    throw InvalidInput(share_where + ": <attackedShare> rewrites an attack's share=, but no attack of " +
+                       exp.attacks.file.string() + " targets a share of the ACC fleet");
+  }
+  return st;
+}
+
+std::vector<StudyPoint> ExpandStudy(const Study& st) {
+  std::vector<size_t> sizes;
+  for (const auto& p : st.parameters) sizes.push_back(p.values.size());
+  const size_t np = sizes.size();
+  sizes.push_back(std::max<size_t>(st.penetration.size(), 1));
+  sizes.push_back(std::max<size_t>(st.attacked_share.size(), 1));
+  sizes.push_back(std::max<size_t>(st.seeds.size(), 1));
+  const long total = st.RunCount();
+  std::vector<StudyPoint> out;
+  out.reserve(static_cast<size_t>(total));
+  std::vector<size_t> digit(sizes.size(), 0);
+  for (long i = 0; i < total; ++i) {
+    StudyPoint p;
+    p.index = i;
+    for (size_t k = 0; k < np; ++k) p.parameters.push_back(st.parameters[k].values[digit[k]]);
+    if (!st.penetration.empty()) p.penetration = st.penetration[digit[np]];
+    if (!st.attacked_share.empty()) p.attacked_share = st.attacked_share[digit[np + 1]];
+    if (!st.seeds.empty()) p.seed = st.seeds[digit[np + 2]];
+    out.push_back(std::move(p));
+    for (size_t k = sizes.size(); k-- > 0;) {  // odometer: the last dimension fastest
+      if (++digit[k] < sizes[k]) break;
+      digit[k] = 0;
+    }
+  }
+  return out;
+}
+
+std::map<std::string, double> ConstantsOf(const Study& st, const std::vector<double>& values) {
+  std::map<std::string, double> c;
+  for (size_t i = 0; i < st.parameters.size() && i < values.size(); ++i) {
+    c[st.parameters[i].name] = values[i];
+  }
+  return c;
+}
+
+Experiment BuildExperiment(const Study& st, const StudyPoint& point) {
+  Experiment exp = LoadExperiment(st.experiment, st.attacks, ConstantsOf(st, point.parameters));
+  if (point.penetration) {
+    for (auto& a : exp.acc) {
+      if (a.share >= 0.0) a.share = *point.penetration;
+    }
+  }
+  if (point.attacked_share) {
+    for (auto& a : exp.attacks.attacks) {
+      AttackTargets t = a->targets();
+      if (t.share >= 0.0) {
+        t.share = *point.attacked_share;
+        a->SetTargets(t);
+      }
+    }
+  }
+  if (point.seed) exp.seed = *point.seed;
+  return exp;
+}
+
+std::string DescribeGrid(const Study& st) {
+  std::ostringstream s;
+  s << "experiment " << st.experiment.string() << "\n";
+  s << "attacks " << (st.attacks ? st.attacks->string() : std::string("(experiment's)")) << "\n";
+  s << "engine " << st.engine.name << " " << st.engine.integrator.value_or("-") << " "
+    << (st.engine.dt ? FormatNumber(*st.engine.dt) : "-") << " "
+    << (st.engine.rtol ? FormatNumber(*st.engine.rtol) : "-") << "\n";
+  for (const auto& p : ExpandStudy(st)) {
+    s << p.index;
+    for (size_t i = 0; i < p.parameters.size(); ++i) {
+      s << " " << st.parameters[i].name << "=" << FormatNumber(p.parameters[i]);
+    }
+    if (p.penetration) s << " penetration=" << FormatNumber(*p.penetration);
+    if (p.attacked_share) s << " attacked_share=" << FormatNumber(*p.attacked_share);
+    if (p.seed) s << " seed=" << *p.seed;
+    s << "\n";
+  }
+  return s.str();
+}
+
+}  // namespace accattack

@@ -1,0 +1,82 @@
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "io/experiment.h"
+
+namespace accattack {
+
+// <parameter name="r1" values="-1 -0.5 0"/> or <parameter name="r1" from="-1" to="0" count="11"/>:
+// a named constant the attack (and profile) expressions may use, e.g. spacing="r1*s".
+struct StudyParameter {
+  std::string name;            // a muParser identifier, not s, dv or t; unique in the study
+  std::vector<double> values;  // the sweep's values in order; finite, non-empty
+  double lo = 0.0;             // optimize's bounds: from/to, or min/max of values
+  double hi = 0.0;
+  std::string where;           // "file:line"
+};
+
+// <engine name="ode" integrator="rk4" dt="0.1" rtol="1e-8"/>: what every run of the study runs on.
+struct StudyEngine {
+  std::string name = "sumo";  // sumo (embedded libsumo) | traci | ode
+  std::optional<std::string> integrator;  // ode only: euler | rk4 | dopri5
+  std::optional<double> dt;               // ode only: sampling step [s], > 0
+  std::optional<double> rtol;             // ode dopri5 only
+  std::string where;
+};
+
+// A study file (acc-attack sweep / optimize): a base experiment and a grid over named parameters,
+// ACC penetration, attacked share and SUMO seeds. Runs are the Cartesian product.
+struct Study {
+  std::filesystem::path file;
+  std::filesystem::path experiment;              // <study experiment="...">
+  std::optional<std::filesystem::path> attacks;  // <study attacks="..."> replaces <attacks file>
+  std::vector<StudyParameter> parameters;
+  // <penetration values="0.1 0.2"/>: rewrites the share of every <acc share> rule of the
+  // experiment (in memory) [-], each in [0, 1]; empty: as written.
+  std::vector<double> penetration;
+  // <attackedShare values="0.3 1"/>: rewrites the share target of every attack with a share=
+  // selector [-], each in [0, 1]; empty: as written.
+  std::vector<double> attacked_share;
+  // <seeds values="1 2 3"/> or <seeds from="1" count="10"/>: SUMO's --seed; empty: as written.
+  std::vector<long> seeds;
+  StudyEngine engine;
+
+  // Number of runs: the product of the sizes of the non-empty dimensions.
+  long RunCount() const;
+};
+
+// One run of a study: its index and its coordinates in the grid.
+struct StudyPoint {
+  long index = 0;
+  std::vector<double> parameters;  // same order as Study::parameters
+  std::optional<double> penetration;
+  std::optional<double> attacked_share;
+  std::optional<long> seed;
+};
+
+// Loads a study strictly: unknown elements and attributes, bad values, missing files and a
+// grid that does not fit the experiment (penetration without an <acc share> rule, attacked
+// share without a share-targeted attack, a parameter no expression uses is fine) are
+// InvalidInput with file:line. The experiment is loaded once with the first grid point.
+Study LoadStudy(const std::filesystem::path& file);
+
+// Every run in a fixed order: the first parameter varies slowest, the seed fastest.
+std::vector<StudyPoint> ExpandStudy(const Study& study);
+
+// The named constants of a point (parameter name -> value).
+std::map<std::string, double> ConstantsOf(const Study& study, const std::vector<double>& values);
+
+// The experiment of one run: loaded with the point's constants, then penetration, attacked
+// share and seed rewritten in memory (the user's files are never touched). Throws InvalidInput.
+Experiment BuildExperiment(const Study& study, const StudyPoint& point);
+
+// A canonical description of the grid (one line per run), stored with a sweep so that
+// --resume refuses a folder made by a different study.
+std::string DescribeGrid(const Study& study);
+
+}  // namespace accattack

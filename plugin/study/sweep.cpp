@@ -1,0 +1,479 @@
+#include "study/sweep.h"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#ifdef ACC_ATTACK_HAVE_MPI
+// The C API only (Open MPI's and MPICH's deprecated C++ bindings would need libmpi_cxx).
+#define OMPI_SKIP_MPICXX 1
+#define MPICH_SKIP_MPICXX 1
+#include <mpi.h>
+#endif
+
+#include "io/run_dir.h"
+#include "util/error.h"
+
+namespace accattack {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::ordered_json;
+
+void SweepOptions::Validate() const {
+  if (out_dir.empty()) throw InvalidInput("--out: an output folder is required");
+  if (jobs < 1 || jobs > 4096) throw InvalidInput("--jobs " + std::to_string(jobs) + ": expected 1..4096");
+}
+
+const std::vector<std::string>& SweepMetricColumns() {
+  static const std::vector<std::string> kColumns = {
+      "asv_mps",
+      "fuel_mean_l",
+      "speed_min_mps",
+      "collisions",
+      "first_collision_s",
+      "network.vehicles_departed",
+      "network.vehicles_arrived",
+      "network.vehicles_teleported",
+      "network.acc_vehicles",
+      "network.attacked_vehicles",
+      "network.mean_travel_time_s",
+      "network.mean_time_loss_s",
+      "network.throughput_vph",
+      "network.speed_mean_mps",
+      "network.fuel_total_l",
+      "network.hard_braking_steps",
+      "network.fraction_attacked_samples_in_set",
+  };
+  return kColumns;
+}
+
+Json MetricsOfSummary(const Json& summary) {
+  Json m = Json::object();
+  for (const auto& key : SweepMetricColumns()) {
+    if (key == "collisions") {
+      m[key] = summary.contains("collisions") && summary["collisions"].is_array()
+                   ? Json(summary["collisions"].size())
+                   : Json(nullptr);
+      continue;
+    }
+    if (key == "first_collision_s") {
+      Json t = nullptr;
+      if (summary.contains("collisions") && summary["collisions"].is_array()) {
+        for (const auto& c : summary["collisions"]) {
+          if (c.contains("time") && c["time"].is_number() &&
+              (t.is_null() || c["time"].get<double>() < t.get<double>())) {
+            t = c["time"];
+          }
+        }
+      }
+      m[key] = t;
+      continue;
+    }
+    const Json* node = &summary;
+    std::stringstream path(key);
+    std::string part;
+    while (node && std::getline(path, part, '.')) {
+      node = node->is_object() && node->contains(part) ? &(*node)[part] : nullptr;
+    }
+    m[key] = node && (node->is_number() || node->is_boolean()) ? *node : Json(nullptr);
+  }
+  return m;
+}
+
+bool BuiltWithMpi() {
+#ifdef ACC_ATTACK_HAVE_MPI
+  return true;
+#else
+  return false;
+#endif
+}
+
+bool SweepUnderMpi() {
+  if (!BuiltWithMpi()) return false;
+  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK", "PMI_SIZE"}) {
+    if (std::getenv(v) != nullptr) return true;
+  }
+  return false;
+}
+
+std::string CsvField(const std::string& text) {
+  if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
+  std::string out = "\"";
+  for (char c : text) {
+    if (c == '"') out += '"';
+    out += (c == '\r' || c == '\n') ? ' ' : c;
+  }
+  return out + "\"";
+}
+
+namespace {
+
+constexpr const char* kGridFile = "study-grid.txt";
+
+fs::path RecordsDir(const fs::path& out) { return out / "runs.d"; }
+fs::path RecordPath(const fs::path& out, long index) {
+  return RecordsDir(out) / (std::to_string(index) + ".json");
+}
+
+std::string Cell(const Json& v) {
+  if (v.is_null()) return "";
+  if (v.is_boolean()) return v.get<bool>() ? "true" : "false";
+  if (v.is_number_integer() || v.is_number_unsigned()) return v.dump();
+  if (v.is_number()) return FormatNumber(v.get<double>());
+  if (v.is_string()) return CsvField(v.get<std::string>());
+  return CsvField(v.dump());
+}
+
+std::string FirstLine(const std::string& text) {
+  std::string s = text.substr(0, text.find('\n'));
+  if (s.size() > 2000) s = s.substr(0, 2000) + "...";
+  return s;
+}
+
+// Runs one point in this process and returns its record (never throws for a failing run).
+Json RunPoint(const Study& st, const StudyPoint& p, const SweepOptions& opt, const RunFunction& run) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Json rec;
+  rec["run"] = p.index;
+  rec["status"] = "ok";
+  rec["message"] = "";
+  const fs::path dir = opt.keep_runs
+                           ? opt.out_dir / "runs" / std::to_string(p.index)
+                           : opt.out_dir / ".work" / (std::to_string(p.index) + "." + std::to_string(::getpid()));
+  try {
+    const Experiment exp = BuildExperiment(st, p);
+    RunOptions ro;
+    ro.out_dir = dir;
+    ro.command_line = opt.command_line;
+    if (!opt.keep_runs) ro.trajectories = TrajectoryFilter::kNone;
+    ro.progress = false;
+    const Json summary = run(exp, ro);
+    rec["metrics"] = MetricsOfSummary(summary);
+  } catch (const InvalidInput& e) {
+    rec["status"] = "failed";
+    rec["message"] = std::string("invalid input: ") + FirstLine(e.what());
+  } catch (const SimulationError& e) {
+    rec["status"] = "failed";
+    rec["message"] = std::string("simulation failed: ") + FirstLine(e.what());
+  } catch (const std::exception& e) {
+    rec["status"] = "failed";
+    rec["message"] = std::string("error: ") + FirstLine(e.what());
+  }
+  if (!opt.keep_runs) {
+    std::error_code ec;
+    fs::remove_all(dir, ec);
+  }
+  rec["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return rec;
+}
+
+void WriteRecord(const fs::path& out, const Json& rec) {
+  WriteFileAtomically(RecordPath(out, rec["run"].get<long>()), rec.dump() + "\n");
+}
+
+// The finished runs recorded in out/runs.d, by index.
+std::map<long, Json> ReadRecords(const fs::path& out, long total) {
+  std::map<long, Json> recs;
+  if (!fs::is_directory(RecordsDir(out))) return recs;
+  for (const auto& entry : fs::directory_iterator(RecordsDir(out))) {
+    const std::string name = entry.path().filename().string();
+    if (name.size() < 6 || name.substr(name.size() - 5) != ".json" ||
+        name.find_first_not_of("0123456789") != name.size() - 5) {
+      continue;  // tmp files of interrupted writes (".<n>.json.tmp.<pid>")
+    }
+    const long index = std::stol(name.substr(0, name.size() - 5));
+    std::ifstream in(entry.path());
+    Json rec = Json::parse(in, nullptr, false);
+    if (rec.is_discarded() || !rec.contains("run") || rec["run"] != index || !rec.contains("status")) {
+      throw InvalidInput(entry.path().string() + ": not a run record of acc-attack sweep; remove it to redo the run");
+    }
+    if (index >= total) {
+      throw InvalidInput(entry.path().string() + ": run " + std::to_string(index) +
+                         " is outside this study's grid of " + std::to_string(total) + " runs");
+    }
+    recs.emplace(index, std::move(rec));
+  }
+  return recs;
+}
+
+// Rebuilds out/results.csv from the records, atomically.
+long WriteResults(const Study& st, const std::vector<StudyPoint>& points, const fs::path& out,
+                  const std::map<long, Json>& recs) {
+  std::ostringstream csv;
+  csv << "run";
+  for (const auto& p : st.parameters) csv << "," << CsvField(p.name);
+  if (!st.penetration.empty()) csv << ",penetration";
+  if (!st.attacked_share.empty()) csv << ",attacked_share";
+  if (!st.seeds.empty()) csv << ",seed";
+  csv << ",engine,status,message";
+  for (const auto& m : SweepMetricColumns()) csv << "," << m;
+  csv << "\n";
+  long failed = 0;
+  for (const auto& [index, rec] : recs) {
+    const StudyPoint& p = points.at(static_cast<size_t>(index));
+    csv << index;
+    for (double v : p.parameters) csv << "," << FormatNumber(v);
+    if (p.penetration) csv << "," << FormatNumber(*p.penetration);
+    if (p.attacked_share) csv << "," << FormatNumber(*p.attacked_share);
+    if (p.seed) csv << "," << *p.seed;
+    csv << "," << st.engine.name << "," << Cell(rec["status"]) << "," << Cell(rec.value("message", Json("")));
+    const Json metrics = rec.contains("metrics") ? rec["metrics"] : Json::object();
+    for (const auto& m : SweepMetricColumns()) csv << "," << Cell(metrics.value(m, Json(nullptr)));
+    csv << "\n";
+    if (rec["status"] != "ok") ++failed;
+  }
+  WriteFileAtomically(out / "results.csv", csv.str());
+  return failed;
+}
+
+// Progress line on stderr (only when it is a terminal).
+class Progress {
+ public:
+  Progress(bool enabled, long total, std::string label)
+      : enabled_(enabled && ::isatty(STDERR_FILENO) == 1), total_(total), label_(std::move(label)),
+        t0_(std::chrono::steady_clock::now()) {}
+  void Done(bool failed) {
+    ++done_;
+    failed_ += failed;
+    if (!enabled_) return;
+    const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+    const double eta = done_ ? el / static_cast<double>(done_) * static_cast<double>(total_ - done_) : 0.0;
+    std::fprintf(stderr, "\r%ssweep: %ld/%ld done, %ld failed, %.0f s elapsed, ETA %.0f s   ", label_.c_str(),
+                 done_, total_, failed_, el, eta);
+    std::fflush(stderr);
+  }
+  void Finish() {
+    if (enabled_ && total_ > 0) std::fprintf(stderr, "\n");
+  }
+
+ private:
+  bool enabled_;
+  long total_;
+  std::string label_;
+  std::chrono::steady_clock::time_point t0_;
+  long done_ = 0;
+  long failed_ = 0;
+};
+
+std::string DescribeExit(int status) {
+  if (WIFSIGNALED(status)) {
+    const int sig = WTERMSIG(status);
+    return "killed by signal " + std::to_string(sig) + " (" + strsignal(sig) + ")";
+  }
+  return "exited with code " + std::to_string(WEXITSTATUS(status));
+}
+
+bool RecordFailed(const fs::path& out, long index) {
+  std::ifstream in(RecordPath(out, index));
+  const Json rec = Json::parse(in, nullptr, false);
+  return rec.is_discarded() || rec.value("status", std::string()) != "ok";
+}
+
+// Runs `todo` in forked worker processes, `jobs` at a time. Each worker writes its record; a
+// worker that dies before doing so gets a failed record written by the parent.
+void RunPool(const Study& st, const std::vector<StudyPoint>& points, const std::vector<long>& todo,
+             const SweepOptions& opt, const RunFunction& run, Progress& progress) {
+  std::map<pid_t, long> running;
+  size_t next = 0;
+  const pid_t parent = ::getpid();
+  while (next < todo.size() || !running.empty()) {
+    while (next < todo.size() && static_cast<int>(running.size()) < opt.jobs) {
+      const long index = todo[next++];
+      std::fflush(nullptr);
+      const pid_t pid = ::fork();
+      if (pid < 0) throw SimulationError(std::string("fork failed: ") + std::strerror(errno));
+      if (pid == 0) {
+        // Worker: one run, in its own process (libsumo: one simulation per process). Dies with
+        // the sweep, so a killed sweep leaves no orphan that could write later.
+        ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+        if (::getppid() != parent) ::_exit(1);
+        int code = 0;
+        try {
+          WriteRecord(opt.out_dir, RunPoint(st, points.at(static_cast<size_t>(index)), opt, run));
+        } catch (const std::exception& e) {
+          std::fprintf(stderr, "acc-attack sweep: run %ld: cannot record: %s\n", index, e.what());
+          code = 1;
+        }
+        std::fflush(nullptr);
+        ::_exit(code);
+      }
+      running.emplace(pid, index);
+    }
+    int status = 0;
+    const pid_t pid = ::waitpid(-1, &status, 0);
+    if (pid < 0) {
+      if (errno == EINTR) continue;
+      throw SimulationError(std::string("waitpid failed: ") + std::strerror(errno));
+    }
+    const auto it = running.find(pid);
+    if (it == running.end()) continue;
+    const long index = it->second;
+    running.erase(it);
+    if (!fs::exists(RecordPath(opt.out_dir, index))) {
+      Json rec;
+      rec["run"] = index;
+      rec["status"] = "failed";
+      rec["message"] = "worker process " + DescribeExit(status) + " before recording the run";
+      WriteRecord(opt.out_dir, rec);
+    }
+    progress.Done(RecordFailed(opt.out_dir, index));
+  }
+}
+
+// Checks/creates the output folder and returns the runs still to do (rank 0 only).
+std::vector<long> PrepareOutDir(const Study& st, const SweepOptions& opt, long total, long& skipped) {
+  const std::string grid = DescribeGrid(st);
+  fs::create_directories(RecordsDir(opt.out_dir));
+  const fs::path grid_file = opt.out_dir / kGridFile;
+  if (fs::exists(grid_file)) {
+    std::ifstream in(grid_file);
+    std::stringstream old;
+    old << in.rdbuf();
+    if (old.str() != grid) {
+      throw InvalidInput(opt.out_dir.string() + " holds a sweep of a different study (" +
+                         grid_file.string() + " differs from this study's grid); use another --out");
+    }
+  }
+  const auto recs = ReadRecords(opt.out_dir, total);
+  if (!recs.empty() && !opt.resume) {
+    throw InvalidInput(opt.out_dir.string() + " already holds " + std::to_string(recs.size()) +
+                       " finished runs of this study: pass --resume to continue it, or use another --out");
+  }
+  if (!fs::exists(grid_file)) WriteFileAtomically(grid_file, grid);
+  std::vector<long> todo;
+  for (long i = 0; i < total; ++i) {
+    if (!recs.count(i)) todo.push_back(i);
+  }
+  skipped = static_cast<long>(recs.size());
+  return todo;
+}
+
+}  // namespace
+
+SweepReport RunSweep(const Study& st, const SweepOptions& opt, const RunFunction& run) {
+  opt.Validate();
+  const std::vector<StudyPoint> points = ExpandStudy(st);
+  SweepReport report;
+  report.total = static_cast<long>(points.size());
+
+  if (!SweepUnderMpi()) {
+    const std::vector<long> todo = PrepareOutDir(st, opt, report.total, report.skipped);
+    Progress progress(opt.progress, static_cast<long>(todo.size()), "");
+    RunPool(st, points, todo, opt, run, progress);
+    progress.Finish();
+    report.ran = static_cast<long>(todo.size());
+    report.failed = WriteResults(st, points, opt.out_dir, ReadRecords(opt.out_dir, report.total));
+    std::error_code ec;
+    fs::remove_all(opt.out_dir / ".work", ec);
+    return report;
+  }
+
+#ifdef ACC_ATTACK_HAVE_MPI
+  int initialized = 0;
+  MPI_Initialized(&initialized);
+  if (!initialized) MPI_Init(nullptr, nullptr);
+  int rank = 0, size = 1;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  report.ranks = size;
+
+  // Rank 0 checks the folder and deals out the pending runs; an error there stops every rank.
+  std::vector<long> todo;
+  std::string error;
+  if (rank == 0) {
+    try {
+      todo = PrepareOutDir(st, opt, report.total, report.skipped);
+    } catch (const std::exception& e) {
+      error = e.what();
+    }
+  }
+  long counts[3] = {static_cast<long>(todo.size()), static_cast<long>(error.size()), report.skipped};
+  MPI_Bcast(counts, 3, MPI_LONG, 0, MPI_COMM_WORLD);
+  todo.resize(static_cast<size_t>(counts[0]));
+  error.resize(static_cast<size_t>(counts[1]));
+  report.skipped = counts[2];
+  if (counts[0] > 0) MPI_Bcast(todo.data(), static_cast<int>(counts[0]), MPI_LONG, 0, MPI_COMM_WORLD);
+  if (counts[1] > 0) MPI_Bcast(error.data(), static_cast<int>(counts[1]), MPI_CHAR, 0, MPI_COMM_WORLD);
+  if (!error.empty()) {
+    MPI_Finalize();
+    if (rank == 0) throw InvalidInput(error);
+    report.root = false;  // rank 0 reports the error
+    report.failed = -1;
+    return report;
+  }
+  std::vector<long> mine;
+  for (size_t k = static_cast<size_t>(rank); k < todo.size(); k += static_cast<size_t>(size)) mine.push_back(todo[k]);
+  if (rank != 0) fs::create_directories(RecordsDir(opt.out_dir));
+
+  std::string local_error;
+  Progress progress(opt.progress && rank == 0, static_cast<long>(mine.size()),
+                    "rank 0 of " + std::to_string(size) + ": ");
+  try {
+    RunPool(st, points, mine, opt, run, progress);
+  } catch (const std::exception& e) {
+    local_error = e.what();
+  }
+  progress.Finish();
+
+  // Gather: every rank sends its records (one JSON per line) to rank 0, which writes those its
+  // file system does not hold yet (a run folder that is not shared between nodes).
+  std::string lines;
+  for (long index : mine) {
+    std::ifstream in(RecordPath(opt.out_dir, index));
+    std::string line;
+    if (std::getline(in, line)) lines += line + "\n";
+  }
+  const int len = static_cast<int>(lines.size());
+  std::vector<int> lens(static_cast<size_t>(size));
+  MPI_Gather(&len, 1, MPI_INT, lens.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
+  std::vector<int> displs(static_cast<size_t>(size), 0);
+  std::string all;
+  if (rank == 0) {
+    for (int r = 1; r < size; ++r) displs[r] = displs[r - 1] + lens[r - 1];
+    all.resize(static_cast<size_t>(displs[size - 1] + lens[size - 1]));
+  }
+  MPI_Gatherv(lines.data(), len, MPI_CHAR, all.data(), lens.data(), displs.data(), MPI_CHAR, 0,
+              MPI_COMM_WORLD);
+  int any_error = local_error.empty() ? 0 : 1, errors = 0;
+  MPI_Reduce(&any_error, &errors, 1, MPI_INT, MPI_SUM, 0, MPI_COMM_WORLD);
+  if (rank == 0) {
+    try {
+      std::stringstream in(all);
+      std::string line;
+      while (std::getline(in, line)) {
+        const Json rec = Json::parse(line, nullptr, false);
+        if (rec.is_discarded() || !rec.contains("run")) continue;
+        if (!fs::exists(RecordPath(opt.out_dir, rec["run"].get<long>()))) WriteRecord(opt.out_dir, rec);
+      }
+      report.ran = static_cast<long>(todo.size());
+      report.failed = WriteResults(st, points, opt.out_dir, ReadRecords(opt.out_dir, report.total));
+      std::error_code ec;
+      fs::remove_all(opt.out_dir / ".work", ec);
+    } catch (const std::exception& e) {
+      local_error = e.what();
+    }
+  }
+  MPI_Finalize();
+  if (!local_error.empty()) throw SimulationError("rank " + std::to_string(rank) + ": " + local_error);
+  report.root = rank == 0;
+  if (rank != 0) return report;  // only rank 0 reports
+  if (errors) throw SimulationError(std::to_string(errors) + " rank(s) failed; see their messages");
+  return report;
+#else
+  throw InvalidInput("internal: MPI launch detected in a build without MPI");
+#endif
+}
+
+}  // namespace accattack

@@ -1,0 +1,7 @@
+# Studies (issue 7): sweeps (--jobs, MPI, kill + --resume, failing runs) and optimize.
+accattack_add_gtest(study_unit_tests
+  SOURCES study_loader_test.cpp optimizer_test.cpp
+  LABELS unit)
+accattack_add_gtest(study_integration_tests
+  SOURCES sweep_test.cpp optimize_test.cpp
+  LABELS integration)

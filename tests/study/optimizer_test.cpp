@@ -1,0 +1,76 @@
+// MaximizeFeasible on synthetic objectives with closed-form maxima (issue 7).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "study/optimizer.h"
+#include "util/error.h"
+
+namespace accattack {
+namespace {
+
+// f = -(x - 0.3)^2 - (y + 0.2)^2 has its free maximum at (0.3, -0.2), where x + y = 0.1. With
+// the constraint x + y <= 0 the maximum is the projection of (0.3, -0.2) onto x + y = 0:
+// (0.25, -0.25), f = -0.005.
+void Paraboloid(Evaluation& e, bool constrained) {
+  const double x = e.x[0], y = e.x[1];
+  e.value = -(x - 0.3) * (x - 0.3) - (y + 0.2) * (y + 0.2);
+  e.violation = constrained ? std::max(0.0, x + y) : 0.0;
+  e.feasible = e.violation == 0.0;
+  if (!e.feasible) e.note = "x + y > 0";
+}
+
+TEST(Optimizer, FindsTheFreeMaximum) {
+  const OptimizeResult r = MaximizeFeasible({-1, -1}, {1, 1}, [](Evaluation& e) { Paraboloid(e, false); }, {});
+  ASSERT_TRUE(r.found);
+  EXPECT_NEAR(r.best.x[0], 0.3, 1e-4);
+  EXPECT_NEAR(r.best.x[1], -0.2, 1e-4);
+  EXPECT_EQ(r.path.size(), static_cast<size_t>(std::count_if(r.path.begin(), r.path.end(),
+                                                            [](const Evaluation& e) { return e.feasible; })));
+  EXPECT_TRUE(std::any_of(r.path.begin(), r.path.end(), [](const Evaluation& e) { return e.phase == "local"; }));
+}
+
+TEST(Optimizer, FindsTheConstrainedMaximumOnTheConstraint) {
+  for (const char* local : {"LN_COBYLA", "LN_BOBYQA"}) {
+    OptimizeOptions o;
+    o.local = local;
+    o.local_evaluations = 200;
+    const OptimizeResult r = MaximizeFeasible({-1, -1}, {1, 1}, [](Evaluation& e) { Paraboloid(e, true); }, o);
+    ASSERT_TRUE(r.found) << local;
+    EXPECT_LE(r.best.x[0] + r.best.x[1], 0.0) << local;
+    EXPECT_NEAR(r.best.x[0], 0.25, 5e-3) << local;
+    EXPECT_NEAR(r.best.x[1], -0.25, 5e-3) << local;
+    EXPECT_NEAR(r.best.value, -0.005, 1e-4) << local;
+    // Infeasible evaluations were seen and penalised below every feasible one.
+    bool infeasible = false;
+    for (const auto& e : r.path) {
+      if (!e.feasible) {
+        infeasible = true;
+        EXPECT_LT(e.objective, -kInfeasiblePenalty);
+      }
+    }
+    EXPECT_TRUE(infeasible) << local;
+  }
+}
+
+TEST(Optimizer, ReportsNoFeasiblePoint) {
+  const OptimizeResult r = MaximizeFeasible({0, 0}, {1, 1}, [](Evaluation& e) {
+    e.feasible = false;
+    e.violation = 1.0;
+  }, {});
+  EXPECT_FALSE(r.found);
+  EXPECT_NE(r.local_status.find("no feasible point"), std::string::npos);
+}
+
+TEST(Optimizer, RejectsBadInput) {
+  EXPECT_THROW(MaximizeFeasible({0}, {0}, [](Evaluation&) {}, {}), InvalidInput);
+  OptimizeOptions o;
+  o.global = "GN_NO_SUCH";
+  EXPECT_THROW(MaximizeFeasible({0}, {1}, [](Evaluation&) {}, o), InvalidInput);
+  o = {};
+  o.global = "LN_COBYLA";
+  EXPECT_THROW(MaximizeFeasible({0}, {1}, [](Evaluation&) {}, o), InvalidInput);
+}
+
+}  // namespace
+}  // namespace accattack

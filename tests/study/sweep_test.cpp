@@ -1,0 +1,144 @@
+// acc-attack sweep: --jobs, MPI ranks, kill + --resume, failing runs (issue 7).
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <set>
+#include <thread>
+
+#include "study/study.h"
+#include "study_test_util.h"
+
+extern char** environ;
+
+namespace accattack::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+long CountRecords(const fs::path& dir) {
+  long n = 0;
+  if (!fs::is_directory(dir / "runs.d")) return 0;
+  for (const auto& e : fs::directory_iterator(dir / "runs.d")) {
+    const std::string name = e.path().filename().string();
+    n += name.size() > 5 && name[0] != '.' && name.substr(name.size() - 5) == ".json";
+  }
+  return n;
+}
+
+TEST(Sweep, JobsTwoEqualsJobsOneRowForRow) {
+  const fs::path a = FreshDir("jobs1"), b = FreshDir("jobs2");
+  const Cmd r1 = RunCli("sweep '" + StudyData("grid.xml").string() + "' --out '" + a.string() + "' --jobs 1");
+  ASSERT_EQ(r1.code, 0) << r1.out;
+  const Cmd r2 = RunCli("sweep '" + StudyData("grid.xml").string() + "' --out '" + b.string() + "' --jobs 2");
+  ASSERT_EQ(r2.code, 0) << r2.out;
+  const auto rows = ReadCsv(a / "results.csv");
+  ASSERT_EQ(rows.size(), 12u);
+  for (size_t i = 0; i < rows.size(); ++i) {
+    EXPECT_EQ(rows[i].at("run"), std::to_string(i));
+    EXPECT_EQ(rows[i].at("status"), "ok") << rows[i].at("message");
+    EXPECT_FALSE(rows[i].at("asv_mps").empty());
+  }
+  // The zero attack (r1 = r2 = 0, the last run) disturbs less than the strongest (run 0).
+  EXPECT_LT(std::stod(rows.back().at("asv_mps")), std::stod(rows.front().at("asv_mps")));
+  EXPECT_EQ(ReadText(a / "results.csv"), ReadText(b / "results.csv"));
+}
+
+TEST(Sweep, TwoMpiRanksEqualJobsOne) {
+  const Cmd help = RunCli("sweep --help");
+  if (help.out.find("this build has no MPI") != std::string::npos) GTEST_SKIP() << "built without MPI";
+  if (std::system("command -v mpirun > /dev/null 2>&1") != 0) GTEST_SKIP() << "mpirun not installed";
+  const fs::path a = FreshDir("mpi-ref"), b = FreshDir("mpi");
+  const Cmd r1 = RunCli("sweep '" + StudyData("grid.xml").string() + "' --out '" + a.string() + "' --jobs 1");
+  ASSERT_EQ(r1.code, 0) << r1.out;
+  const Cmd r2 = RunCli("sweep '" + StudyData("grid.xml").string() + "' --out '" + b.string() + "'",
+                        "mpirun --oversubscribe --allow-run-as-root -np 2");
+  ASSERT_EQ(r2.code, 0) << r2.out;
+  EXPECT_NE(r2.out.find("on 2 MPI ranks"), std::string::npos) << r2.out;
+  // Exactly one rank reports.
+  EXPECT_EQ(r2.out.find("wrote"), r2.out.rfind("wrote")) << r2.out;
+  EXPECT_EQ(ReadText(a / "results.csv"), ReadText(b / "results.csv"));
+}
+
+TEST(Sweep, KilledMidwayAndResumedHasEachRunOnce) {
+  const fs::path dir = FreshDir("killed"), ref = FreshDir("unkilled");
+  const std::string study = StudyData("slow.xml").string();
+  const long total = 60;
+  std::vector<std::string> argv_s = {ACC_ATTACK_BINARY, "sweep", study, "--out", dir.string(), "--jobs", "2", "--no-progress"};
+  std::vector<char*> argv;
+  for (auto& s : argv_s) argv.push_back(s.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  ASSERT_EQ(posix_spawn(&pid, ACC_ATTACK_BINARY, nullptr, nullptr, argv.data(), environ), 0);
+  // Wait for a few finished runs, then SIGKILL the sweep (its workers die with it).
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (CountRecords(dir) < 4 && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  ASSERT_EQ(::kill(pid, SIGKILL), 0);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status));
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));  // workers receive their SIGKILL
+  const long at_kill = CountRecords(dir);
+  ASSERT_GE(at_kill, 4);
+  ASSERT_LT(at_kill, total) << "the sweep finished before it could be killed";
+  EXPECT_FALSE(fs::exists(dir / "results.csv"));
+
+  // Without --resume the folder is refused; with it the rest is run.
+  const Cmd refused = RunCli("sweep '" + study + "' --out '" + dir.string() + "' --jobs 2");
+  EXPECT_EQ(refused.code, 2) << refused.out;
+  EXPECT_NE(refused.out.find("--resume"), std::string::npos) << refused.out;
+  const Cmd resumed = RunCli("sweep '" + study + "' --out '" + dir.string() + "' --jobs 2 --resume");
+  ASSERT_EQ(resumed.code, 0) << resumed.out;
+  EXPECT_NE(resumed.out.find(std::to_string(at_kill) + " already done"), std::string::npos) << resumed.out;
+
+  const auto rows = ReadCsv(dir / "results.csv");
+  ASSERT_EQ(rows.size(), static_cast<size_t>(total));
+  std::set<std::string> seen;
+  for (const auto& r : rows) {
+    EXPECT_TRUE(seen.insert(r.at("run")).second) << "run " << r.at("run") << " twice";
+    const std::string& cells = r.at("#cells");  // "n/m": n cells under m header columns
+    EXPECT_EQ(cells.substr(0, cells.find('/')), cells.substr(cells.find('/') + 1)) << "torn row";
+    EXPECT_EQ(r.at("status"), "ok") << r.at("message");
+  }
+  // The interrupted sweep's results equal an uninterrupted one's.
+  const Cmd again = RunCli("sweep '" + study + "' --out '" + ref.string() + "' --jobs 2");
+  ASSERT_EQ(again.code, 0) << again.out;
+  EXPECT_EQ(ReadText(dir / "results.csv"), ReadText(ref / "results.csv"));
+
+  // A second --resume runs nothing and leaves results.csv as it is.
+  const Cmd noop = RunCli("sweep '" + study + "' --out '" + dir.string() + "' --resume");
+  ASSERT_EQ(noop.code, 0) << noop.out;
+  EXPECT_NE(noop.out.find("0 run now"), std::string::npos) << noop.out;
+  EXPECT_EQ(ReadText(dir / "results.csv"), ReadText(ref / "results.csv"));
+}
+
+TEST(Sweep, FailingRunIsRecordedNotFatal) {
+  const fs::path dir = FreshDir("failing");
+  const Cmd r = RunCli("sweep '" + StudyData("failing.xml").string() + "' --out '" + dir.string() + "' --jobs 2");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("1 failed"), std::string::npos) << r.out;
+  const auto rows = ReadCsv(dir / "results.csv");
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[0].at("status"), "ok");
+  EXPECT_EQ(rows[1].at("status"), "failed");
+  EXPECT_EQ(rows[1].at("vlead"), "45");
+  EXPECT_NE(rows[1].at("message").find("end of edge"), std::string::npos) << rows[1].at("message");
+  EXPECT_TRUE(rows[1].at("asv_mps").empty());
+  EXPECT_EQ(rows[2].at("status"), "ok");
+  EXPECT_FALSE(rows[2].at("asv_mps").empty());
+}
+
+TEST(Sweep, ResumeRefusesAnotherStudysFolder) {
+  const fs::path dir = FreshDir("other");
+  ASSERT_EQ(RunCli("sweep '" + StudyData("failing.xml").string() + "' --out '" + dir.string() + "'").code, 0);
+  const Cmd r = RunCli("sweep '" + StudyData("grid.xml").string() + "' --out '" + dir.string() + "' --resume");
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("different study"), std::string::npos) << r.out;
+}
+
+}  // namespace
+}  // namespace accattack::test
