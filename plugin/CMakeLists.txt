@@ -50,7 +50,7 @@ set(ACC_ATTACK_CLI_SOURCES cli/main.cpp cli/engine_options.cpp cli/run_command.c
 # Optional components, each owning its folder and CMakeLists.txt. A component adds its
 # library sources with target_sources(accattack_core ...) or its own target, and CLI sources
 # with list(APPEND ACC_ATTACK_CLI_SOURCES ...) + set(... PARENT_SCOPE).
-foreach(component analysis engine/ode)
+foreach(component analysis engine/ode study)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
     add_subdirectory(${component})
   endif()
