@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numeric>
+#include <optional>
 
+#include "attack/activation.h"
 #include "engine/ode/integrators.h"
 #include "engine/ode/string_dynamics.h"
 #include "io/run_dir.h"
@@ -47,6 +50,8 @@ namespace {
 
 std::string Num(double x) { return FormatNumber(x); }
 
+using AttackFlags = StringDynamics::AttackFlags;
+
 // Recording and per-sample checks shared by the three integrators.
 class Sampler {
  public:
@@ -58,8 +63,10 @@ class Sampler {
     });
   }
 
-  // Sample k at time t of state y (y_prev: the previous sample's state, unused at k = 0).
-  void Record(long k, double t, const OdeState& y, const OdeState& y_prev) {
+  // Sample k at time t of state y (y_prev: the previous sample's state, unused at k = 0), with
+  // the attacks on as `attack_on` says at t.
+  void Record(long k, double t, const OdeState& y, const OdeState& y_prev,
+              const AttackFlags& attack_on) {
     const Eigen::Index n = dyn_.vehicles();
     if (!y.allFinite()) {
       throw SimulationError("ODE state is not finite at t = " + Num(t) + " s");
@@ -84,9 +91,11 @@ class Sampler {
       row.accel = k == 0 ? 0.0 : (y[n + i] - y_prev[n + i]) / dt_;
       row.truth = dyn_.Observe(i, y);
       if (veh.kind == DriverKind::kAcc) {
-        row.control = veh.controller->Step(t, dt_, row.truth, veh.attack);
+        row.control = veh.controller->Step(dt_, row.truth, veh.attack, attack_on[i] != 0);
+        row.controller = veh.controller.get();
+        row.attack = veh.attack;
       }
-      if (sinks_.row) sinks_.row(row);
+      if (sinks_.row) sinks_.row(row, k);
     }
     for (Eigen::Index i = 1; i < n; ++i) {
       if (dyn_.Observe(i, y).s <= 0.0 && sinks_.collision) {
@@ -107,13 +116,41 @@ class Sampler {
   long samples_ = 0;
 };
 
-// Attack window edges strictly inside (0, end): the RHS is discontinuous there.
+// Which attacks are on at time t, for schedules that depend on time alone.
+AttackFlags TimeOnlyFlags(const OdeScenario& sc, double t) {
+  AttackFlags on(sc.vehicles.size(), 0);
+  for (size_t i = 0; i < sc.vehicles.size(); ++i) {
+    if (sc.vehicles[i].attack != nullptr) on[i] = sc.vehicles[i].attack->ActiveAt(t) ? 1 : 0;
+  }
+  return on;
+}
+
+// Instants strictly inside (0, end) where a time-only attack schedule switches: the RHS is
+// discontinuous there, so rk4 and dopri5 end a step exactly on each.
 std::vector<double> Breakpoints(const OdeScenario& sc, double end) {
+  constexpr size_t kMaxBreakpoints = 10'000'000;
   std::vector<double> out;
+  const auto add = [&](double b) {
+    if (b > 0.0 && b < end) out.push_back(b);
+    if (out.size() > kMaxBreakpoints) {
+      throw InvalidInput("attack schedules switch more than " + std::to_string(kMaxBreakpoints) +
+                         " times before t = " + Num(end) + " s");
+    }
+  };
   for (const OdeVehicle& veh : sc.vehicles) {
     if (veh.attack == nullptr) continue;
-    for (const double b : {veh.attack->window().begin, veh.attack->window().end}) {
-      if (b > 0.0 && b < end) out.push_back(b);
+    const TimeWindow& w = veh.attack->window();
+    const AttackSchedule& s = veh.attack->schedule();
+    add(w.begin);
+    add(w.end);
+    if (s.kind() == AttackSchedule::Kind::kPeriodic) {
+      const double stop = std::min(w.end, end);
+      for (long m = 0;; ++m) {
+        const double on = w.begin + static_cast<double>(m) * s.period;
+        if (on >= stop) break;
+        add(on);
+        add(on + s.duty * s.period);
+      }
     }
   }
   std::sort(out.begin(), out.end());
@@ -138,6 +175,17 @@ void CheckEulerMatchesSumo(const OdeScenario& sc, double dt) {
   }
 }
 
+void CheckTimeOnlySchedules(const OdeScenario& sc, Integrator integrator) {
+  for (const OdeVehicle& veh : sc.vehicles) {
+    if (veh.attack != nullptr && !veh.attack->DependsOnTimeOnly()) {
+      throw InvalidInput("attack '" + veh.attack->id() + "' on vehicle '" + veh.id +
+                         "' has a random or triggered schedule, which is switched per step "
+                         "(as in SUMO): --integrator " + std::string(ToString(integrator)) +
+                         " does not take it, use --integrator euler");
+    }
+  }
+}
+
 }  // namespace
 
 OdeRunStats SimulateOde(const Experiment& exp, const OdeScenario& scenario, const OdeOptions& opt,
@@ -149,32 +197,51 @@ OdeRunStats SimulateOde(const Experiment& exp, const OdeScenario& scenario, cons
   if (steps < 1) {
     throw InvalidInput("--dt " + Num(dt) + " s is longer than the run (" + Num(end) + " s)");
   }
-  if (opt.integrator == Integrator::kEuler) CheckEulerMatchesSumo(scenario, dt);
+  if (opt.integrator == Integrator::kEuler) {
+    CheckEulerMatchesSumo(scenario, dt);
+  } else {
+    CheckTimeOnlySchedules(scenario, opt.integrator);
+  }
 
   const StringDynamics dyn(scenario);
+  const Eigen::Index n = dyn.vehicles();
   Sampler sampler(dyn, dt, sinks);
   OdeRunStats stats;
   OdeState y = dyn.InitialState();
   OdeState y_prev = y;
   const auto sample_time = [dt](long k) { return static_cast<double>(k) * dt; };
-  sampler.Record(0, 0.0, y, y_prev);
   const double t_end = sample_time(steps);
-  const std::vector<double> breaks = Breakpoints(scenario, t_end);
 
   switch (opt.integrator) {
     case Integrator::kEuler: {
+      // Attack activity decided once per step from the state at t, exactly as RunOnSumo does.
+      std::vector<std::optional<AttackActivation>> activation(n);
+      for (Eigen::Index i = 0; i < n; ++i) {
+        if (scenario.vehicles[i].attack) activation[i].emplace(*scenario.vehicles[i].attack,
+                                                               scenario.vehicles[i].id, 0.0);
+      }
+      AttackFlags on(n, 0);
       OdeState y_next(y.size());
-      for (long k = 1; k <= steps; ++k) {
-        dyn.SumoStep(sample_time(k - 1), dt, y, y_next);
+      for (long k = 0; k <= steps; ++k) {
+        const double t = sample_time(k);
+        for (Eigen::Index i = 0; i < n; ++i) {
+          if (activation[i]) on[i] = activation[i]->Update(t, scenario.edge_id, dyn.Observe(i, y));
+        }
+        sampler.Record(k, t, y, y_prev, on);
+        if (k == steps) break;
+        dyn.SumoStep(t, dt, y, on, y_next);
         y_prev.swap(y);
         y = y_next;
-        sampler.Record(k, sample_time(k), y, y_prev);
         ++stats.steps;
       }
       break;
     }
     case Integrator::kRk4: {
+      const std::vector<double> breaks = Breakpoints(scenario, t_end);
       Rk4 rk4(y.size());
+      StringDynamics::BoundSides sides;
+      dyn.Project(0.0, y, &sides);
+      sampler.Record(0, 0.0, y, y_prev, TimeOnlyFlags(scenario, 0.0));
       for (long k = 1; k <= steps; ++k) {
         y_prev = y;
         const double ta = sample_time(k - 1);
@@ -184,21 +251,22 @@ OdeRunStats SimulateOde(const Experiment& exp, const OdeScenario& scenario, cons
         while (u < tb) {
           double w = tb;
           if (next_break != breaks.end() && *next_break < tb - 1e-12 * dt) w = *next_break++;
-          const double clock = 0.5 * (u + w);
+          const AttackFlags on = TimeOnlyFlags(scenario, 0.5 * (u + w));
           rk4.Step([&](double t, const OdeState& yy, OdeState& dy) {
-                     dyn.Derivative(t, clock, yy, dy);
+                     dyn.Derivative(t, yy, on, sides, dy);
                    },
                    u, w - u, y);
-          dyn.Project(w, y);
+          dyn.Project(w, y, &sides);
           ++stats.steps;
           u = w;
         }
-        sampler.Record(k, tb, y, y_prev);
+        sampler.Record(k, tb, y, y_prev, TimeOnlyFlags(scenario, tb));
       }
       stats.rhs_evaluations = rk4.evaluations();
       break;
     }
     case Integrator::kDopri5: {
+      const std::vector<double> breaks = Breakpoints(scenario, t_end);
       Dopri5Options dp;
       dp.rtol = opt.rtol.value_or(kDefaultRtol);
       dp.atol = dp.rtol;
@@ -206,6 +274,9 @@ OdeRunStats SimulateOde(const Experiment& exp, const OdeScenario& scenario, cons
       // between two stages, and every sample is interpolated within one step.
       dp.max_step = dt;
       Dopri5 dopri(dp);
+      StringDynamics::BoundSides sides;
+      dyn.Project(0.0, y, &sides);
+      sampler.Record(0, 0.0, y, y_prev, TimeOnlyFlags(scenario, 0.0));
       long next_k = 1;
       const double eps = 1e-9 * dt;
       OdeState y_sample(y.size());
@@ -214,23 +285,23 @@ OdeRunStats SimulateOde(const Experiment& exp, const OdeScenario& scenario, cons
       edges.insert(edges.end(), breaks.begin(), breaks.end());
       edges.push_back(t_end);
       for (size_t s = 0; s + 1 < edges.size(); ++s) {
-        const double a = edges[s];
-        const double b = edges[s + 1];
-        const double clock = 0.5 * (a + b);
+        const AttackFlags on = TimeOnlyFlags(scenario, 0.5 * (edges[s] + edges[s + 1]));
         dopri.Integrate(
-            [&](double t, const OdeState& yy, OdeState& dy) { dyn.Derivative(t, clock, yy, dy); },
-            a, b, y,
+            [&](double t, const OdeState& yy, OdeState& dy) {
+              dyn.Derivative(t, yy, on, sides, dy);
+            },
+            edges[s], edges[s + 1], y,
             [&](const Dopri5DenseStep& step) {
               while (next_k <= steps && sample_time(next_k) <= step.t1() + eps) {
                 const double tk = sample_time(next_k);
                 y_sample = tk >= step.t1() - eps ? step.y1() : step.Eval(tk);
                 dyn.Project(tk, y_sample);
-                sampler.Record(next_k, tk, y_sample, y_last_sample);
+                sampler.Record(next_k, tk, y_sample, y_last_sample, TimeOnlyFlags(scenario, tk));
                 y_last_sample = y_sample;
                 ++next_k;
               }
             },
-            [&](double t, OdeState& yy) { return dyn.Project(t, yy); });
+            [&](double t, OdeState& yy) { return dyn.Project(t, yy, &sides); });
       }
       if (next_k != steps + 1) {
         throw SimulationError("dopri5 produced " + std::to_string(next_k - 1) + " of " +
@@ -247,23 +318,51 @@ OdeRunStats SimulateOde(const Experiment& exp, const OdeScenario& scenario, cons
   return stats;
 }
 
-nlohmann::ordered_json RunOnOde(const Experiment& exp, const OdeOptions& ode, const RunOptions& opt) {
+nlohmann::ordered_json RunOnOde(const Experiment& exp, const OdeOptions& ode, const RunOptions& opt,
+                                OdeRunStats* stats_out) {
   ode.Validate();
   const double end = opt.end_override.value_or(exp.end);
+  if (exp.metrics && exp.metrics->asv_end > end + 1e-9) {
+    throw InvalidInput(exp.metrics->where + ": asvEnd=" + Num(exp.metrics->asv_end) +
+                       " is after the end of the run (" + Num(end) + " s)");
+  }
+  const double dt = ode.dt.value_or(exp.step_length);
+  const TrajectoryFilter filter = opt.trajectories.value_or(exp.output.trajectories);
+  const double period = opt.trajectory_period.value_or(exp.output.period);
+  const long period_steps = period > 0.0 ? std::max(1L, std::lround(period / dt)) : 1;
   const OdeScenario scenario = LoadOdeScenario(exp);
 
   StagedDir dir(opt.out_dir);
   RunRecorder rec(dir.staging() / "trajectories.csv");
+  if (exp.metrics) rec.KeepSeriesOnlyFor(exp.metrics->asv_vehicles);
+  std::map<std::string, double> decel;
+  for (const OdeVehicle& veh : scenario.vehicles) {
+    rec.Vehicle(veh.id).type = veh.type;
+    decel[veh.id] = veh.decel_mps2;
+  }
   OdeSinks sinks;
-  sinks.row = [&rec](const TrajectoryRow& row) { rec.Record(row); };
+  sinks.row = [&](const TrajectoryRow& row, long k) {
+    VehicleAggregate& agg = rec.Vehicle(row.vehicle);
+    if (row.accel < -decel[row.vehicle] - 1e-9) ++agg.hard_braking_steps;
+    bool write = k % period_steps == 0 && filter != TrajectoryFilter::kNone;
+    if (filter == TrajectoryFilter::kAcc) write = write && row.control.has_value();
+    if (filter == TrajectoryFilter::kAttacked) write = write && row.attack != nullptr;
+    rec.Record(row, write);
+  };
   sinks.collision = [&rec](const CollisionEvent& c) { rec.RecordCollision(c); };
   const OdeRunStats stats = SimulateOde(exp, scenario, ode, end, sinks);
   rec.Close();
+  if (stats_out != nullptr) *stats_out = stats;
 
-  RunInfo info{"ode", opt.command_line, stats.end_s};
+  RunInfo info;
+  info.engine = "ode";
+  info.command_line = opt.command_line;
+  info.simulated_begin = 0.0;
+  info.simulated_end = stats.end_s;
   nlohmann::ordered_json summary = BuildSummary(exp, rec, info);
-  summary["step_length_s"] = ode.dt.value_or(exp.step_length);  // the sampling step
+  summary["step_length_s"] = dt;  // the sampling step
   WriteFileAtomically(dir.staging() / "summary.json", summary.dump(2) + "\n");
+  WriteFileAtomically(dir.staging() / "vehicles.csv", FormatVehiclesCsv(rec));
   dir.Commit();
   return summary;
 }

@@ -52,25 +52,31 @@ struct OdeRunStats {
   double end_s = 0.0;        // last sampling instant [s]
 };
 
-// Receivers of a run's output: one row per vehicle per sample (in the SUMO engine's order,
-// vehicle ids sorted as strings), and each sample's contacts (spacing <= 0) between successive
-// vehicles, the follower as collider.
+// Receivers of a run's output: one row per vehicle per sample k (at t = k dt, in the SUMO
+// engine's order: vehicle ids sorted as strings), and each sample's contacts (spacing <= 0)
+// between successive vehicles, the follower as collider.
 struct OdeSinks {
-  std::function<void(const TrajectoryRow&)> row;
+  std::function<void(const TrajectoryRow&, long k)> row;
   std::function<void(const CollisionEvent&)> collision;
 };
 
-// Integrates the string from t = 0 to `end` [s] and streams the samples. No files. Throws
-// InvalidInput for unsupported combinations (e.g. euler with SUMO's multi-iteration IDM) and
-// when a vehicle reaches the end of the edge (SUMO would remove it); SimulationError if the
-// integration fails (non-finite state, step-size underflow).
+// Integrates the string from t = 0 to `end` [s] and streams the samples. No files. Attack
+// schedules: fixed and periodic ones switch exactly at their edges (rk4 and dopri5 stop
+// there); random and triggered ones are decided per step (AttackActivation) as in the SUMO
+// engine, so only euler takes them. Throws InvalidInput for unsupported combinations (also
+// euler with SUMO's multi-iteration IDM) and when a vehicle reaches the end of the edge (SUMO
+// would remove it); SimulationError if the integration fails (non-finite state, step-size
+// underflow).
 OdeRunStats SimulateOde(const Experiment& exp, const OdeScenario& scenario, const OdeOptions& opt,
                         double end, const OdeSinks& sinks);
 
 // acc-attack run --engine ode: loads the string from the experiment's SUMO files, simulates it,
-// writes trajectories.csv and summary.json (the SUMO engine's columns and keys; engine "ode",
-// step_length_s the sampling step) atomically into opt.out_dir and returns summary.json.
-// A collision is a result, not an error: the run goes on as SUMO's collision.action=warn does.
-nlohmann::ordered_json RunOnOde(const Experiment& exp, const OdeOptions& ode, const RunOptions& opt);
+// writes trajectories.csv, summary.json and vehicles.csv (the SUMO engine's columns and keys,
+// <output> filter and period included; engine "ode", step_length_s the sampling step, no
+// "transport" and no time loss, which are SUMO's) atomically into opt.out_dir and returns
+// summary.json. A collision is a result, not an error: the run goes on as SUMO's
+// collision.action=warn does. `stats`, if given, receives the integrator's counters.
+nlohmann::ordered_json RunOnOde(const Experiment& exp, const OdeOptions& ode, const RunOptions& opt,
+                                OdeRunStats* stats = nullptr);
 
 }  // namespace accattack

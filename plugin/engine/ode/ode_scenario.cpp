@@ -253,6 +253,7 @@ bool HarmlessHumanAttribute(const std::string& key) {
 // SUMO 1.15 defaults for vClass passenger (used only when an attribute is absent).
 constexpr double kDefaultLength = 5.0;
 constexpr double kDefaultMinGap = 2.5;
+constexpr double kDefaultDecel = 4.5;
 constexpr double kDefaultEmergencyDecel = 9.0;
 constexpr double kDefaultDelta = 4.0;
 constexpr double kDefaultStepping = 0.25;
@@ -334,6 +335,13 @@ OdeScenario LoadOdeScenario(const Experiment& exp) {
   if (!sc.flow_ids.empty()) {  // CheckRouteFile throws first; kept for safety
     throw InvalidInput(sc.config.string() + ": flows are " + kOutside);
   }
+  for (size_t i = 0; i < exp.attacks.attacks.size(); ++i) {
+    if (exp.attacks.attacks[i]->vehicles().empty()) {
+      throw InvalidInput(exp.attacks.where[i] + ": attack '" + exp.attacks.attacks[i]->id() +
+                         "' chooses its targets at departure (vType, share or count), which is " +
+                         kOutside + " (name the targets with vehicles=\"...\")");
+    }
+  }
   if (sc.vehicles.empty()) {
     throw InvalidInput(sc.config.string() + ": the route files define no <vehicle>");
   }
@@ -412,23 +420,37 @@ OdeScenario LoadOdeScenario(const Experiment& exp) {
       }
       veh.depart_speed_mps = *speed;
     }
+    // An <acc setType> switches the vehicle's vType at departure, as the SUMO engine does.
+    veh.type = v.type;
+    if (const AccAssignment* rule = exp.AccRuleFor(v.id, v.type); rule && !rule->set_type.empty()) {
+      veh.type = rule->set_type;
+    }
     const SumoVType* vtype = nullptr;
-    if (v.type != "DEFAULT_VEHTYPE" || sc.vtypes.count(v.type)) {
-      const auto it = sc.vtypes.find(v.type);
-      if (it == sc.vtypes.end()) FailVehicle(v, "has type=\"" + v.type + "\", which no <vType> defines");
+    if (veh.type != "DEFAULT_VEHTYPE" || sc.vtypes.count(veh.type)) {
+      const auto it = sc.vtypes.find(veh.type);
+      if (it == sc.vtypes.end()) {
+        FailVehicle(v, "has type \"" + veh.type + "\", which no <vType> defines");
+      }
       vtype = &it->second;
     }
+    if (vtype != nullptr && !facts.vtype_cf_model.count(veh.type)) {
+      throw InvalidInput(vtype->where + ": vType '" + veh.type + "' is not in a route file "
+                         "(vType distributions and additional files are " + kOutside + ")");
+    }
     const VTypeReader vt(vtype, v.where);
-    const auto cf = facts.vtype_cf_model.find(v.type);
+    const auto cf = facts.vtype_cf_model.find(veh.type);
     const std::string cf_model = cf == facts.vtype_cf_model.end() ? "" : cf->second;
 
-    if (const AccController* ctl = exp.ControllerFor(v.id)) {
+    if (const AccAssignment* rule = exp.AccRuleFor(v.id, v.type)) {
       veh.kind = DriverKind::kAcc;
-      for (const auto& [cid, spec] : exp.controllers) {
-        if (spec.controller.get() == ctl) veh.controller = spec.controller;
+      const ControllerSpec& spec = exp.controllers.at(rule->controller);
+      if (spec.sumo_supervisor) {
+        throw InvalidInput(spec.where + ": controller '" + spec.id + "' has supervisor=\"sumo\" "
+                           "(SUMO's own safe speed caps the ACC), which is " + kOutside);
       }
+      veh.controller = spec.controller;
       veh.attack = exp.attacks.ForVehicle(v.id);
-      veh.speed_max_mps = ctl->limits().speed_max;
+      veh.speed_max_mps = veh.controller->limits().speed_max;
     } else if (const SpeedProfile* prof = exp.ProfileFor(v.id)) {
       veh.kind = DriverKind::kProfile;
       veh.profile = prof;
@@ -437,6 +459,7 @@ OdeScenario LoadOdeScenario(const Experiment& exp) {
       veh.kind = DriverKind::kHuman;
       FillHuman(vt, cf_model, lane, exp.step_length, veh);
     }
+    veh.decel_mps2 = vt.PassengerDefault("decel", kDefaultDecel);
     if (veh.kind != DriverKind::kHuman) {
       CheckActionStep(vt, exp.step_length);
       veh.length_m = vt.PassengerDefault("length", kDefaultLength);

@@ -22,15 +22,17 @@ const char* ToString(DriverKind kind);
 struct OdeVehicle {
   std::string id;
   std::string where;  // "file:line" of its <vehicle> in the route file
+  std::string type;   // vType at departure (after an <acc setType>)
   DriverKind kind = DriverKind::kHuman;
   double length_m = 5.0;   // vType length [m], > 0
   double min_gap_m = 2.5;  // vType minGap [m], >= 0 (only enters SUMO's gap arithmetic)
+  double decel_mps2 = 4.5; // vType decel [m/s^2]: "hard braking" in summary.json counts beyond it
   double depart_pos_m = 0.0;      // front bumper at t = 0 [m]
   double depart_speed_mps = 0.0;  // speed at t = 0 [m/s]
   // kAcc: the experiment's controller. kHuman: IdmLaw (seed eq. 3.4-3.5) with SUMO's bounds as
   // the actuator stage (accel, max(decel, emergencyDecel), maxSpeed) and an unlimited sensor.
   std::shared_ptr<const AccController> controller;
-  const SensorAttack* attack = nullptr;   // kAcc: the attack on it, or null
+  const SensorAttack* attack = nullptr;   // kAcc: the attack on it (listed by id), or null
   const SpeedProfile* profile = nullptr;  // kProfile
   double speed_max_mps = 0.0;  // upper speed bound (actuator speedMax / vType maxSpeed) [m/s]
   // kHuman: SUMO's IDM "stepping" [s] (default 0.25): SUMO integrates its IDM with
@@ -56,7 +58,8 @@ inline constexpr double kHumanSensorRange = 1e15;  // [m]
 // Throws InvalidInput (file:line, what is unsupported and why) for anything the ODE engine does
 // not model identically to SUMO: several lanes or edges, flows, departures after t = 0,
 // non-numeric departPos/departSpeed, stops, additional files, non-IDM humans, random speed
-// factors, reaction times (actionStepLength), overlapping vehicles, ...
+// factors, reaction times (actionStepLength), overlapping vehicles, attacks whose targets are
+// chosen at departure (vType/share/count), ...
 OdeScenario LoadOdeScenario(const Experiment& exp);
 
 }  // namespace accattack

@@ -53,7 +53,8 @@ double StringDynamics::ProfileSpeed(const OdeVehicle& veh, double t) const {
   return v;
 }
 
-void StringDynamics::SumoStep(double t, double dt, const OdeState& y, OdeState& y_next) const {
+void StringDynamics::SumoStep(double t, double dt, const OdeState& y, const AttackFlags& attack_on,
+                              OdeState& y_next) const {
   y_next.resize(2 * n_);
   for (Eigen::Index i = 0; i < n_; ++i) {
     const OdeVehicle& veh = sc_.vehicles[i];
@@ -61,7 +62,7 @@ void StringDynamics::SumoStep(double t, double dt, const OdeState& y, OdeState& 
     if (veh.kind == DriverKind::kProfile) {
       v_next = ProfileSpeed(veh, t + dt);  // as the SUMO engine imposes it
     } else {
-      v_next = veh.controller->Step(t, dt, Observe(i, y), veh.attack).next_speed;
+      v_next = veh.controller->Step(dt, Observe(i, y), veh.attack, attack_on[i] != 0).next_speed;
     }
     // MSVehicle::executeMove snaps |vNext| < NUMERICAL_EPS_SPEED = 0.1 * 0.001 * TS to 0 for
     // every vehicle (SUMO's guard against creeping in standing queues).
@@ -71,8 +72,8 @@ void StringDynamics::SumoStep(double t, double dt, const OdeState& y, OdeState& 
   }
 }
 
-void StringDynamics::Derivative(double t, double attack_clock, const OdeState& y,
-                                OdeState& dydt) const {
+void StringDynamics::Derivative(double t, const OdeState& y, const AttackFlags& attack_on,
+                                const BoundSides& sides, OdeState& dydt) const {
   double v_leader = 0.0;
   for (Eigen::Index i = 0; i < n_; ++i) {
     const OdeVehicle& veh = sc_.vehicles[i];
@@ -85,16 +86,20 @@ void StringDynamics::Derivative(double t, double attack_clock, const OdeState& y
     }
     const double v = y[n_ + i];
     const Observation obs = ObserveWith(i, y, v_leader, v);
-    double a = veh.controller->Step(attack_clock, 0.0, obs, veh.attack).accel_applied;
-    if ((v <= 0.0 && a < 0.0) || (v >= veh.speed_max_mps && a > 0.0)) a = 0.0;
-    dydt[i] = v;
+    double a = veh.controller->Step(0.0, obs, veh.attack, attack_on[i] != 0).accel_applied;
+    if ((sides[i] > 0 && a > 0.0) || (sides[i] < 0 && a < 0.0)) a = 0.0;
+    dydt[i] = std::clamp(v, 0.0, veh.speed_max_mps);
     dydt[n_ + i] = a;
     v_leader = v;
   }
 }
 
-bool StringDynamics::Project(double t, OdeState& y) const {
+bool StringDynamics::Project(double t, OdeState& y, BoundSides* sides) const {
   bool changed = false;
+  if (sides != nullptr && static_cast<Eigen::Index>(sides->size()) != n_) {
+    sides->assign(n_, 0);
+    changed = true;
+  }
   for (Eigen::Index i = 0; i < n_; ++i) {
     const OdeVehicle& veh = sc_.vehicles[i];
     double& v = y[n_ + i];
@@ -106,6 +111,13 @@ bool StringDynamics::Project(double t, OdeState& y) const {
     if (clamped != v) {
       v = clamped;
       changed = true;
+    }
+    if (sides != nullptr) {
+      const signed char side = v <= 0.0 ? -1 : (v >= veh.speed_max_mps ? 1 : 0);
+      if ((*sides)[i] != side) {
+        (*sides)[i] = side;
+        changed = true;
+      }
     }
   }
   return changed;

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <vector>
+
 #include "engine/ode/integrators.h"
 #include "engine/ode/ode_scenario.h"
 #include "model/observation.h"
@@ -28,22 +30,35 @@ class StringDynamics {
   // True observation of vehicle i in state y (no leader for vehicle 0).
   Observation Observe(Eigen::Index i, const OdeState& y) const;
 
+  // Attack state of every vehicle over a step or segment (1: its attack falsifies the sensors).
+  using AttackFlags = std::vector<char>;
+
   // SUMO's update over [t, t + dt] (SUMO-NOTES): every vehicle reacts to the state at t
   // (leaders' speeds of the previous step), v_{k+1} = the controller's next speed
   // (clip(v + sat(a) dt, 0, vmax); for humans SUMO's IDM braking bound and maxSpeed), the
   // profile vehicle gets v(t + dt), then x_{k+1} = x_k + v_{k+1} dt (semi-implicit Euler).
   // One SUMO rule beyond the laws is mirrored here and only here: a next speed below
   // 1e-4 * dt m/s (SUMO's NUMERICAL_EPS_SPEED, 1e-5 m/s at 0.1 s) becomes 0, for every vehicle.
-  void SumoStep(double t, double dt, const OdeState& y, OdeState& y_next) const;
+  void SumoStep(double t, double dt, const OdeState& y, const AttackFlags& attack_on,
+                OdeState& y_next) const;
 
-  // Right-hand side at time t. Attack windows are evaluated at `attack_clock`, the midpoint of
-  // the segment between window edges that t belongs to, so the RHS is smooth on a segment.
-  // Speed bounds act as a projection: at v <= 0 no braking, at v >= vmax no acceleration.
-  void Derivative(double t, double attack_clock, const OdeState& y, OdeState& dydt) const;
+  // Which speed bound each vehicle sits on at the start of a step: -1 at 0, +1 at vmax, 0 none.
+  using BoundSides = std::vector<signed char>;
 
-  // Puts profile speeds to v(t) and clamps the other speeds to [0, vmax]. Returns true when a
-  // clamp changed the dynamics' state (profile speeds do not enter the RHS).
-  bool Project(double t, OdeState& y) const;
+  // Right-hand side of seed eq. 2.4-2.5 / 3.2 at time t with the attacks on or off as
+  // `attack_on` says; it is constant between attack-window edges, so the RHS is smooth there.
+  // The speed bounds [0, vmax] are handled with the bound mode frozen over a step: a vehicle on
+  // a bound at the step start (`sides`) gets dv/dt = 0 while its acceleration points out of
+  // [0, vmax]; every other vehicle integrates its acceleration freely and Project() clamps it at
+  // the step end, so a bound reached mid-step under constant acceleration is hit exactly. dx/dt
+  // is clamp(v, 0, vmax): a standing vehicle never creeps backwards.
+  void Derivative(double t, const OdeState& y, const AttackFlags& attack_on,
+                  const BoundSides& sides, OdeState& dydt) const;
+
+  // Puts profile speeds to v(t), clamps the other speeds to [0, vmax] and updates `sides` (if
+  // given) to the bounds the speeds now sit on. Returns true when the dynamics' state or the
+  // sides changed (profile speeds do not enter the RHS), i.e. a cached RHS value is stale.
+  bool Project(double t, OdeState& y, BoundSides* sides = nullptr) const;
 
   // Speed of a profile vehicle at time t; throws InvalidInput if not finite or negative.
   double ProfileSpeed(const OdeVehicle& veh, double t) const;
