@@ -9,6 +9,8 @@ packages=(
   libeigen3-dev libmuparser-dev libpugixml-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libbenchmark-dev        # tests and benchmarks
   gnuplot-nox                          # figures (optional at run time: plot, reproduce)
+  openmpi-bin libopenmpi-dev           # sweep under mpirun -np N (optional: --jobs works without)
+  libnlopt-cxx-dev                     # optimize: NLopt global + local search (optional)
 )
 
 missing=()

@@ -81,6 +81,14 @@ Json MetricsOfSummary(const Json& summary) {
       m[key] = t;
       continue;
     }
+    if (key == "speed_min_mps" && summary.contains(key) && summary[key].is_object()) {
+      Json v = nullptr;  // per vehicle in summary.json: the minimum over all vehicles
+      for (const auto& [id, x] : summary[key].items()) {
+        if (x.is_number() && (v.is_null() || x.get<double>() < v.get<double>())) v = x;
+      }
+      m[key] = v;
+      continue;
+    }
     const Json* node = &summary;
     std::stringstream path(key);
     std::string part;

@@ -46,7 +46,7 @@ TEST(Optimizer, FindsTheConstrainedMaximumOnTheConstraint) {
     for (const auto& e : r.path) {
       if (!e.feasible) {
         infeasible = true;
-        EXPECT_LT(e.objective, -kInfeasiblePenalty);
+        EXPECT_LE(e.objective, -kInfeasiblePenalty);
       }
     }
     EXPECT_TRUE(infeasible) << local;

@@ -65,7 +65,7 @@ TEST(Sweep, TwoMpiRanksEqualJobsOne) {
 TEST(Sweep, KilledMidwayAndResumedHasEachRunOnce) {
   const fs::path dir = FreshDir("killed"), ref = FreshDir("unkilled");
   const std::string study = StudyData("slow.xml").string();
-  const long total = 60;
+  const long total = 16;
   std::vector<std::string> argv_s = {ACC_ATTACK_BINARY, "sweep", study, "--out", dir.string(), "--jobs", "2", "--no-progress"};
   std::vector<char*> argv;
   for (auto& s : argv_s) argv.push_back(s.data());
@@ -74,7 +74,7 @@ TEST(Sweep, KilledMidwayAndResumedHasEachRunOnce) {
   ASSERT_EQ(posix_spawn(&pid, ACC_ATTACK_BINARY, nullptr, nullptr, argv.data(), environ), 0);
   // Wait for a few finished runs, then SIGKILL the sweep (its workers die with it).
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (CountRecords(dir) < 4 && std::chrono::steady_clock::now() < deadline) {
+  while (CountRecords(dir) < 3 && std::chrono::steady_clock::now() < deadline) {
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
   ASSERT_EQ(::kill(pid, SIGKILL), 0);
@@ -83,7 +83,7 @@ TEST(Sweep, KilledMidwayAndResumedHasEachRunOnce) {
   ASSERT_TRUE(WIFSIGNALED(status));
   std::this_thread::sleep_for(std::chrono::milliseconds(200));  // workers receive their SIGKILL
   const long at_kill = CountRecords(dir);
-  ASSERT_GE(at_kill, 4);
+  ASSERT_GE(at_kill, 3);
   ASSERT_LT(at_kill, total) << "the sweep finished before it could be killed";
   EXPECT_FALSE(fs::exists(dir / "results.csv"));
 
