@@ -37,6 +37,7 @@ if(ACC_ATTACK_WITH_SUMO)
       integration/cli_test.cpp
       integration/report_test.cpp
       integration/traci_test.cpp
+      integration/fault_test.cpp
     LIBS accattack::sumo
     LABELS integration)
 endif()

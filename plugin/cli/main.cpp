@@ -1,4 +1,5 @@
 // acc-attack: command-line entry point. Subcommands live in cli/<name>_command.cpp.
+#include <csignal>
 #include <iostream>
 #include <sstream>
 
@@ -21,6 +22,8 @@ std::string JoinArgs(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   using namespace accattack;
+  // A TraCI peer that dies must surface as an error from the socket write, not kill us.
+  std::signal(SIGPIPE, SIG_IGN);
   CLI::App app{"acc-attack: malicious-yet-stealthy sensor attacks on ACC vehicles in SUMO"};
   app.set_version_flag("--version", std::string("acc-attack ") + kVersion);
   app.require_subcommand(1);

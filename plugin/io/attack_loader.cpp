@@ -1,5 +1,6 @@
 #include "io/attack_loader.h"
 
+#include <cmath>
 #include <limits>
 #include <set>
 
@@ -74,6 +75,19 @@ AttackSet LoadAttacks(const std::filesystem::path& file,
     }
     auto g1 = CompileAttr(r, "spacing", "s", constants);
     auto g2 = CompileAttr(r, "relativeSpeed", "dv", constants);
+    // An attack that is NaN/inf at every plausible measurement would silently do nothing (the
+    // controller falls back to the truth): refuse it up front.
+    const auto require_somewhere_finite = [&](const std::optional<Expression>& g, const char* attr,
+                                              double lo, double hi) {
+      if (!g) return;
+      for (int i = 0; i <= 1000; ++i) {
+        if (std::isfinite((*g)(lo + (hi - lo) * i / 1000.0))) return;
+      }
+      r.Fail("attribute " + std::string(attr) + "=\"" + g->text() + "\" is NaN or infinite at every " +
+             g->variable() + " in [" + FormatNumber(lo) + ", " + FormatNumber(hi) + "]");
+    };
+    require_somewhere_finite(g1, "spacing", 0.0, 500.0);
+    require_somewhere_finite(g2, "relativeSpeed", -50.0, 50.0);
     if (!g1 && !g2) r.Fail("falsifies nothing: give spacing=\"g1(s)\" and/or relativeSpeed=\"g2(dv)\"");
 
     // Schedule: a window [begin, end) (end omitted: until the run ends) plus at most one of

@@ -1,0 +1,169 @@
+// Faults survived: a SUMO error or a dying SUMO process mid-run keeps the rows written so far
+// and marks the run folder incomplete; an attacked vehicle leaving mid-window ends its control.
+#include <gtest/gtest.h>
+
+#include <sys/socket.h>
+#include <netinet/in.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <nlohmann/json.hpp>
+
+#include "test_util.h"
+
+namespace accattack {
+namespace {
+
+using testing::PaperDir;
+using testing::ReadText;
+using testing::RunCli;
+using testing::TempDir;
+using testing::WriteText;
+
+std::string Q(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
+
+// An experiment around the paper scenario with another route file and no ASV metrics.
+void WriteScenario(const TempDir& dir, const std::string& extra_vehicles, const std::string& attack,
+                   double end) {
+  std::string routes = ReadText(PaperDir() / "paper.rou.xml");
+  routes.replace(routes.find("</routes>"), 9, extra_vehicles + "</routes>");
+  WriteText(dir / "r.rou.xml", routes);
+  WriteText(dir / "s.sumocfg",
+            "<configuration><input><net-file value=\"" + (PaperDir() / "paper.net.xml").string() +
+                "\"/><route-files value=\"r.rou.xml\"/></input></configuration>\n");
+  WriteText(dir / "a.xml", "<attacks>\n" + attack + "\n</attacks>\n");
+  WriteText(dir / "e.xml",
+            "<experiment>\n  <sumo config=\"s.sumocfg\" step-length=\"0.1\" end=\"" +
+                std::to_string(end) +
+                "\"/>\n  <controller id=\"ovrv\" model=\"OVRV\" sensorRange=\"1000\"/>\n"
+                "  <acc vehicles=\"v2\" controller=\"ovrv\"/>\n  <profile vehicles=\"v1\" "
+                "speed=\"21\"/>\n  <attacks file=\"a.xml\"/>\n</experiment>\n");
+}
+
+void ExpectIncomplete(const std::filesystem::path& run, const std::string& reason_part) {
+  ASSERT_TRUE(std::filesystem::exists(run / "summary.json"));
+  const auto j = nlohmann::json::parse(ReadText(run / "summary.json"));
+  EXPECT_FALSE(j["complete"].get<bool>());
+  EXPECT_NE(j["reason"].get<std::string>().find(reason_part), std::string::npos) << j.dump(2);
+  const std::string csv = ReadText(run / "trajectories.csv");
+  EXPECT_GT(j["trajectory_rows"].get<long>(), 100);
+  EXPECT_EQ(static_cast<long>(std::count(csv.begin(), csv.end(), '\n')),
+            j["trajectory_rows"].get<long>() + 1);  // header + every row, none torn
+  EXPECT_EQ(csv.back(), '\n');
+  // An incomplete run is never taken for a finished one.
+  const auto t = RunCli("table " + Q(run));
+  EXPECT_EQ(t.exit_code, 2);
+  EXPECT_NE(t.output.find("incomplete"), std::string::npos) << t.output;
+}
+
+TEST(Faults, SumoErrorMidRunKeepsRowsAndMarksTheRunIncomplete) {
+  TempDir dir("fault");
+  // SUMO reads routes ahead in chunks: "late" is parsed only after "early" has been read, in
+  // the middle of the run, and its route names an edge that does not exist.
+  WriteScenario(dir,
+                "    <vehicle id=\"early\" type=\"hdv\" route=\"road\" depart=\"250\" "
+                "departPos=\"0\"/>\n"
+                "    <vehicle id=\"late\" type=\"hdv\" depart=\"260\" departPos=\"0\">"
+                "<route edges=\"road nowhere\"/></vehicle>\n",
+                "<attack id=\"a\" type=\"additive\" spacing=\"-0.5*s\" vehicles=\"v2\" begin=\"10\" "
+                "end=\"200\"/>",
+                300);
+  const auto r = RunCli("run " + Q(dir / "e.xml") + " --out " + Q(dir / "run"));
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_NE(r.output.find("nowhere"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("\"complete\": false"), std::string::npos) << r.output;
+  ExpectIncomplete(dir / "run", "nowhere");
+}
+
+int FreePort() {
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  ::bind(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr);
+  socklen_t len = sizeof addr;
+  ::getsockname(fd, reinterpret_cast<sockaddr*>(&addr), &len);
+  const int port = ntohs(addr.sin_port);
+  ::close(fd);
+  return port;
+}
+
+TEST(Faults, SumoProcessDyingOverTraciKeepsRowsAndMarksTheRunIncomplete) {
+  TempDir dir("fault");
+  WriteScenario(dir, "", "<attack id=\"a\" type=\"additive\" spacing=\"-0.5*s\" vehicles=\"v2\" "
+                         "begin=\"10\" end=\"20000\"/>", 20000);
+  const int port = FreePort();
+  // A long run (200,000 steps over TraCI) whose server is killed after two seconds.
+  const std::string server = "sumo -c " + Q(dir / "s.sumocfg") + " --remote-port " +
+                             std::to_string(port) +
+                             " --step-length 0.1 --end 20001 --no-step-log true --no-warnings "
+                             "true > /dev/null 2>&1 & echo $! > " + Q(dir / "pid");
+  ASSERT_EQ(std::system(server.c_str()), 0);
+  const std::string killer = "(sleep 2; kill -9 $(cat " + Q(dir / "pid") + ")) &";
+  ASSERT_EQ(std::system(killer.c_str()), 0);
+  const auto r = RunCli("run " + Q(dir / "e.xml") + " --engine traci --connect localhost:" +
+                        std::to_string(port) + " --trajectories acc --out " + Q(dir / "run"));
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  ExpectIncomplete(dir / "run", "SUMO");
+}
+
+TEST(Faults, AttackedVehicleArrivingMidWindowEndsItsControl) {
+  TempDir dir("fault");
+  // v2 reaches the end of the 8 km road at about t = 355 s, inside the attack window.
+  WriteScenario(dir, "", "<attack id=\"a\" type=\"additive\" spacing=\"-0.5*s\" vehicles=\"v2\" "
+                         "begin=\"50\" end=\"1000\"/>", 500);
+  const auto r = RunCli("run " + Q(dir / "e.xml") + " --out " + Q(dir / "run"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto j = nlohmann::json::parse(ReadText(dir / "run" / "summary.json"));
+  EXPECT_TRUE(j["complete"].get<bool>());
+  const long attacked = j["acc_vehicles"]["v2"]["attacked_steps"].get<long>();
+  EXPECT_GT(attacked, 1000);
+  EXPECT_LT(attacked, 4500);  // far fewer than the 9,500 steps of the window
+  const std::string vehicles = ReadText(dir / "run" / "vehicles.csv");
+  const size_t row = vehicles.find("\nv2,");
+  ASSERT_NE(row, std::string::npos);
+  EXPECT_EQ(j["network"]["vehicles_arrived"].get<long>(), 10);
+  // Every attacked step is measured; once v1 has left, v2 has no leader to falsify.
+  EXPECT_EQ(j["stealth"]["v2"]["samples"].get<long>() +
+                j["stealth"]["v2"]["samples_without_leader"].get<long>(),
+            attacked);
+}
+
+TEST(Faults, SameInputsGiveByteIdenticalOutputs) {
+  TempDir dir("fault");
+  std::string first_summary, first_csv;
+  for (int i = 0; i < 2; ++i) {
+    const auto r = RunCli("run " + Q(PaperDir() / "experiment.xml") + " --attacks " +
+                          Q(PaperDir() / "attacks" / "case2.xml") + " --out " + Q(dir / "run"));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    if (i == 0) {
+      first_summary = ReadText(dir / "run" / "summary.json");
+      first_csv = ReadText(dir / "run" / "trajectories.csv");
+    }
+  }
+  EXPECT_EQ(first_summary, ReadText(dir / "run" / "summary.json"));
+  EXPECT_EQ(first_csv, ReadText(dir / "run" / "trajectories.csv"));
+}
+
+TEST(Faults, ImpossibleRequestsAreRefusedUpFront) {
+  TempDir dir("fault");
+  const std::string exp = Q(PaperDir() / "experiment.xml");
+  auto r = RunCli("run " + exp + " --end 1e9 --out " + Q(dir / "run"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("more than 1e9 steps is refused"), std::string::npos) << r.output;
+  r = RunCli("run " + exp + " --end 5e7 --out " + Q(dir / "run"));  // ~600 GB of rows
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("GB free"), std::string::npos) << r.output;
+  WriteText(dir / "nan.xml", "<attacks>\n<attack id=\"a\" type=\"additive\" spacing=\"sqrt(-s-1)\" "
+                             "vehicles=\"v2\" begin=\"50\" end=\"80\"/>\n</attacks>\n");
+  r = RunCli("run " + exp + " --attacks " + Q(dir / "nan.xml") + " --out " + Q(dir / "run"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("nan.xml:2: <attack> attribute spacing=\"sqrt(-s-1)\" is NaN or "
+                          "infinite at every s"),
+            std::string::npos)
+      << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "run"));
+}
+
+}  // namespace
+}  // namespace accattack
