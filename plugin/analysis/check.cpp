@@ -227,7 +227,9 @@ Json StabilityJson(const StabilityAnalysis& st, Json& entry) {
              {"followers", followers},
              {"peak_gain", Num(st.mixed_peak.gain)},
              {"peak_omega_radps", Num(st.mixed_peak.omega)},
-             {"amplifies", st.mixed_peak.gain > 1.0 + 1e-9},
+             // A frequency response says nothing about an unstable string: null then.
+             {"amplifies", st.mixed_local_stable ? Json(st.mixed_peak.gain > 1.0 + 1e-9)
+                                                 : Json(nullptr)},
              {"worst_prefix_gain", Num(st.mixed_worst_prefix.gain)},
              {"worst_prefix_omega_radps", Num(st.mixed_worst_prefix.omega)},
              {"worst_prefix_vehicle", st.mixed_worst_prefix_vehicle},
@@ -330,9 +332,11 @@ std::string StabilityLine(const StabilityAnalysis& st) {
   } else {
     out += st.string_stable ? " >= 0: string-stable" : " < 0: string-unstable";
   }
-  out += ", sup|G| = " + FormatShort(st.homogeneous_peak.gain);
-  if (st.homogeneous_peak.omega > 0) {
-    out += " at " + FormatShort(st.homogeneous_peak.omega) + " rad/s";
+  if (st.local_stable) {
+    out += ", sup|G| = " + FormatShort(st.homogeneous_peak.gain);
+    if (st.homogeneous_peak.omega > 0) {
+      out += " at " + FormatShort(st.homogeneous_peak.omega) + " rad/s";
+    }
   }
   if (!lin.note.empty()) out += "; note: " + lin.note;
   return out;
@@ -343,6 +347,10 @@ std::string MixedLine(const StabilityAnalysis& st) {
   std::string out = "mixed string " + st.mixed_head;
   for (size_t i = 0; i < st.mixed_followers.size(); ++i) {
     out += (i == 0 ? " -> " : ", ") + st.mixed_followers[i] + " (" + st.mixed_roles[i] + ")";
+  }
+  if (!st.mixed_local_stable) {
+    return out + ": not locally stable (largest real part of an eigenvalue " +
+           FormatShort(st.mixed_max_real_eigenvalue) + "), so no amplification figure";
   }
   out += ": head-to-tail max|prod G| = " + FormatShort(st.mixed_peak.gain);
   if (st.mixed_peak.omega > 0) out += " at " + FormatShort(st.mixed_peak.omega) + " rad/s";
@@ -540,7 +548,7 @@ std::string FormatCheckReport(const CheckReport& r) {
          st.vehicle.available ? (st.string_stable ? "stable" : "unstable") + std::string(" (") +
                                     FormatShort(st.criterion) + ")"
                               : "-",
-         st.mixed_available ? FormatShort(st.mixed_peak.gain) : "-"});
+         st.mixed_available && st.mixed_local_stable ? FormatShort(st.mixed_peak.gain) : "-"});
   }
   out << Table(rows);
   out << "(ranges: g' for additive attacks, set C needs [-1, 0] (eq. 3.19); g + x*g' for "

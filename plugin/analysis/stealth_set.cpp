@@ -180,9 +180,10 @@ void Scanner::CheckCondition(int direction, FunctionScan& scan) const {
     const Sample& p = samples_[i];
     if (!p.trusted || !Violates(direction, p.quantity, p.error)) continue;
     ++count;
-    // Prefer the earliest sample among equals so that constant derivatives give a stable witness.
+    // Prefer the earliest sample among equals (up to round-off) so that a constant derivative
+    // gives a stable witness; a peak is located exactly by the polishing below.
     const double e = Excess(direction, p.quantity, p.error);
-    if (e > worst_excess + 1e-12 * std::max(1.0, std::abs(e))) {
+    if (e > worst_excess + 1e-8 * std::max(1.0, std::abs(e))) {
       worst_excess = e;
       worst = i;
     }

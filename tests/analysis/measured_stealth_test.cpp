@@ -117,7 +117,10 @@ TEST(MeasuredStealth, SummaryCarriesTheStealthObjectOfEachAttackedVehicle) {
   }
   rec.Close();
   EXPECT_EQ(attacked, 20);
-  const auto j = BuildSummary(exp, rec, RunInfo{"test", "", 52.0});
+  RunInfo info;
+  info.engine = "test";
+  info.simulated_end = 52.0;
+  const auto j = BuildSummary(exp, rec, info);
   ASSERT_TRUE(j.contains("stealth"));
   ASSERT_TRUE(j["stealth"].contains("v2"));
   EXPECT_FALSE(j["stealth"].contains("v3"));
