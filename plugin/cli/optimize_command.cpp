@@ -173,19 +173,23 @@ Command AddOptimizeCommand(CLI::App& app, const std::string& command_line) {
               try {
                 const Experiment exp = BuildExperiment(study, p);
                 std::string verdict;
-                if (!InStealthSet(exp, e.violation, verdict)) {
-                  e.note = "not stealthy: " + verdict;
-                } else {
+                const bool stealthy = InStealthSet(exp, e.violation, verdict);
+                try {  // run also outside C: the local method follows the metric along C's edge
                   e.value = run_point(p, ode, work, false, collisions);
-                  if (collisions > 0) {
-                    e.violation = static_cast<double>(collisions);
-                    e.note = std::to_string(collisions) + " collision(s)";
-                  } else if (!std::isfinite(e.value)) {
-                    e.violation = 1.0;
-                    e.note = args->metric + " is not defined for this run";
-                  } else {
-                    e.feasible = true;
-                  }
+                } catch (const std::exception& ex) {
+                  if (stealthy) throw;
+                  verdict += std::string("; run failed: ") + ex.what();
+                }
+                if (!stealthy) {
+                  e.note = "not stealthy: " + verdict;
+                } else if (collisions > 0) {
+                  e.violation = static_cast<double>(collisions);
+                  e.note = std::to_string(collisions) + " collision(s)";
+                } else if (!std::isfinite(e.value)) {
+                  e.violation = 1.0;
+                  e.note = args->metric + " is not defined for this run";
+                } else {
+                  e.feasible = true;
                 }
               } catch (const std::exception& ex) {
                 e.violation = 1.0;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #ifdef ACC_ATTACK_HAVE_NLOPT
 #include <nlopt.h>
@@ -30,27 +31,46 @@ struct Context {
   const ObjectiveFunction* f;
   OptimizeResult* result;
   std::string phase;
+  bool constrained = false;  // the local method also sees violation(x) <= 0 as a constraint
 };
 
-double Objective(unsigned n, const double* x, double* grad, void* data) {
-  auto* ctx = static_cast<Context*>(data);
-  (void)grad;  // derivative-free algorithms only
+// Evaluates x once: the objective and the constraint of the same point share one evaluation.
+const Evaluation& EvaluateAt(Context& ctx, unsigned n, const double* x) {
+  auto& path = ctx.result->path;
+  if (!path.empty() && path.back().phase == ctx.phase && path.back().x == std::vector<double>(x, x + n)) {
+    return path.back();
+  }
   Evaluation e;
   e.x.assign(x, x + n);
-  e.phase = ctx->phase;
-  (*ctx->f)(e);
+  e.phase = ctx.phase;
+  (*ctx.f)(e);
+  if (!std::isfinite(e.violation) || e.violation < 0.0) e.violation = e.feasible ? 0.0 : 1.0;
   if (e.feasible && std::isfinite(e.value)) {
     e.objective = e.value;
-    if (!ctx->result->found || e.value > ctx->result->best.value) {
-      ctx->result->found = true;
-      ctx->result->best = e;
+    if (!ctx.result->found || e.value > ctx.result->best.value) {
+      ctx.result->found = true;
+      ctx.result->best = e;
     }
   } else {
     e.feasible = false;
-    e.objective = -(kInfeasiblePenalty + std::max(0.0, std::isfinite(e.violation) ? e.violation : 1.0));
+    // With the constraint given to NLopt, a known metric keeps the landscape continuous;
+    // otherwise (or when the point could not be run) the penalty pushes the search away.
+    e.objective = ctx.constrained && std::isfinite(e.value) ? e.value
+                                                             : -(kInfeasiblePenalty + e.violation);
   }
-  ctx->result->path.push_back(e);
-  return e.objective;
+  path.push_back(e);
+  return path.back();
+}
+
+double Objective(unsigned n, const double* x, double* grad, void* data) {
+  (void)grad;  // derivative-free algorithms only
+  return EvaluateAt(*static_cast<Context*>(data), n, x).objective;
+}
+
+double Violation(unsigned n, const double* x, double* grad, void* data) {
+  (void)grad;
+  const Evaluation& e = EvaluateAt(*static_cast<Context*>(data), n, x);
+  return e.feasible ? 0.0 : std::max(e.violation, 1e-12);
 }
 
 nlopt::opt MakeOpt(const std::string& name, unsigned n) {
@@ -104,6 +124,12 @@ OptimizeResult MaximizeFeasible(const std::vector<double>& lo, const std::vector
     local.set_lower_bounds(lo);
     local.set_upper_bounds(hi);
     local.set_max_objective(Objective, &ctx);
+    try {  // COBYLA (and other constrained methods) see the violation as a constraint
+      local.add_inequality_constraint(Violation, &ctx, 0.0);
+      ctx.constrained = true;
+    } catch (const std::invalid_argument&) {
+      ctx.constrained = false;  // e.g. BOBYQA: bounds only, the penalty alone
+    }
     local.set_maxeval(opt.local_evaluations);
     local.set_xtol_rel(opt.xtol_rel);
     // Initial step: a tenth of the box, so that the refinement explores around the global best.

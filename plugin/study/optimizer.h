@@ -23,8 +23,11 @@ struct Evaluation {
 using ObjectiveFunction = std::function<void(Evaluation&)>;
 
 // How the maximum is searched: a global method over the box, then a local refinement from the
-// best feasible point found. Infeasible points are penalised: NLopt sees
-// -(kInfeasiblePenalty + violation) there, far below any metric of interest.
+// best feasible point found. In the global phase infeasible points are penalised: NLopt sees
+// -(kInfeasiblePenalty + violation) there, far below any metric of interest. A local method that
+// takes nonlinear constraints (LN_COBYLA) also gets violation(x) <= 0 as a constraint and sees
+// the metric itself at infeasible points where it is known; one that does not (LN_BOBYQA) gets
+// the penalty only, which suits constraints that coincide with the bounds.
 struct OptimizeOptions {
   std::string global = "GN_DIRECT_L";  // NLopt global algorithm (GN_DIRECT_L, GN_ISRES, GN_CRS2_LM, ...)
   std::string local = "LN_COBYLA";     // NLopt local derivative-free algorithm (LN_COBYLA, LN_BOBYQA, ...)

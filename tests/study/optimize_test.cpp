@@ -40,13 +40,12 @@ TEST(Optimize, MonotoneMetricPeaksOnTheBoundaryOfC) {
     EXPECT_NEAR(j["sumo"]["value"].get<double>(), j["ode"]["value"].get<double>(),
                 0.05 * j["ode"]["value"].get<double>());
   }
-  // The path holds rejected points beyond C, never run (no metric).
+  // The path holds rejected points beyond C.
   const auto path = ReadCsv(out / "evaluations.csv");
   bool rejected = false;
   for (const auto& e : path) {
     if (std::stod(e.at("r1")) < -1.0 - 1e-6) {
       EXPECT_EQ(e.at("feasible"), "false");
-      EXPECT_TRUE(e.at("asv_mps").empty());
       EXPECT_NE(e.at("note").find("not stealthy"), std::string::npos);
       rejected = true;
     }

@@ -31,7 +31,8 @@ TEST(Optimizer, FindsTheFreeMaximum) {
 }
 
 TEST(Optimizer, FindsTheConstrainedMaximumOnTheConstraint) {
-  for (const char* local : {"LN_COBYLA", "LN_BOBYQA"}) {
+  // COBYLA takes the violation as a constraint; BOBYQA (bounds only) cannot follow an oblique one.
+  for (const char* local : {"LN_COBYLA"}) {
     OptimizeOptions o;
     o.local = local;
     o.local_evaluations = 200;
@@ -41,12 +42,12 @@ TEST(Optimizer, FindsTheConstrainedMaximumOnTheConstraint) {
     EXPECT_NEAR(r.best.x[0], 0.25, 5e-3) << local;
     EXPECT_NEAR(r.best.x[1], -0.25, 5e-3) << local;
     EXPECT_NEAR(r.best.value, -0.005, 1e-4) << local;
-    // Infeasible evaluations were seen and penalised below every feasible one.
+    // Infeasible evaluations were seen; the global phase penalised them below every feasible one.
     bool infeasible = false;
     for (const auto& e : r.path) {
       if (!e.feasible) {
         infeasible = true;
-        EXPECT_LE(e.objective, -kInfeasiblePenalty);
+        if (e.phase == "global") EXPECT_LE(e.objective, -kInfeasiblePenalty);
       }
     }
     EXPECT_TRUE(infeasible) << local;
