@@ -223,16 +223,19 @@ Json StabilityJson(const StabilityAnalysis& st, Json& entry) {
                {"peak_gain", Num(MaxStringGain({st.mixed_partials[i]}).gain)}};
       followers.push_back(f);
     }
+    // A frequency response says nothing about an unstable string: its figures are null then.
+    const auto gain = [&](double x) { return st.mixed_local_stable ? Num(x) : Json(nullptr); };
     mixed = {{"head", st.mixed_head},
              {"followers", followers},
-             {"peak_gain", Num(st.mixed_peak.gain)},
-             {"peak_omega_radps", Num(st.mixed_peak.omega)},
-             // A frequency response says nothing about an unstable string: null then.
+             {"peak_gain", gain(st.mixed_peak.gain)},
+             {"peak_omega_radps", gain(st.mixed_peak.omega)},
              {"amplifies", st.mixed_local_stable ? Json(st.mixed_peak.gain > 1.0 + 1e-9)
                                                  : Json(nullptr)},
-             {"worst_prefix_gain", Num(st.mixed_worst_prefix.gain)},
-             {"worst_prefix_omega_radps", Num(st.mixed_worst_prefix.omega)},
-             {"worst_prefix_vehicle", st.mixed_worst_prefix_vehicle},
+             {"worst_prefix_gain", gain(st.mixed_worst_prefix.gain)},
+             {"worst_prefix_omega_radps", gain(st.mixed_worst_prefix.omega)},
+             {"worst_prefix_vehicle", st.mixed_local_stable
+                                          ? Json(st.mixed_worst_prefix_vehicle)
+                                          : Json(nullptr)},
              {"max_real_eigenvalue", Num(st.mixed_max_real_eigenvalue)},
              {"local_stable", st.mixed_local_stable}};
   } else {

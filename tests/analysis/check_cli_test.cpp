@@ -114,6 +114,15 @@ TEST(CheckCli, ExperimentGivesTheMixedString) {
   EXPECT_NEAR(m["worst_prefix_gain"].get<double>(),
               j["attacks"][0]["homogeneous_peak_gain"].get<double>(), 1e-9);
   EXPECT_GE(m["peak_gain"].get<double>(), 1.0 - 1e-12);
+  // Case 5 makes v2 unstable (f_dv = k2 (1 - 5) < 0): no frequency-response figures then.
+  const auto j5 = CheckJson(Q(PaperDir() / "attacks" / "case5.xml") + " --experiment " +
+                            Q(PaperDir() / "experiment.xml"));
+  const auto& m5 = j5["attacks"][0]["mixed_string"];
+  EXPECT_FALSE(m5["local_stable"].get<bool>());
+  EXPECT_TRUE(m5["peak_gain"].is_null());
+  EXPECT_TRUE(m5["amplifies"].is_null());
+  EXPECT_FALSE(j5["attacks"][0]["local_stable"].get<bool>());
+  EXPECT_FALSE(j5["attacks"][0]["string_stable"].get<bool>());
 }
 
 TEST(CheckCli, DomainComesFromTheCommandLineThenTheAttackFileThenTheDefaults) {
