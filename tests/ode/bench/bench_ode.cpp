@@ -1,0 +1,101 @@
+// bench_ode: wall time of the paper's Case 3 (10 vehicles, 200 s, seed Section 4) per
+// integrator of the ODE engine, in memory (integration and controller pipeline only) and as a
+// full run writing trajectories.csv / summary.json / vehicles.csv; with SUMO, the same run on
+// embedded SUMO for comparison.
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+#include <string>
+#include <unistd.h>
+
+#include "engine/ode/ode_engine.h"
+#include "engine/run.h"
+#include "io/experiment.h"
+#ifdef ACC_ATTACK_BENCH_SUMO
+#include "engine/sumo/sumo_adapter.h"
+#endif
+
+namespace accattack {
+namespace {
+
+const std::filesystem::path kPaper = std::filesystem::path(ACC_ATTACK_SOURCE_DIR) / "scenarios" / "paper";
+
+const Experiment& Case3() {
+  static const Experiment exp =
+      LoadExperiment(kPaper / "experiment.xml", kPaper / "attacks" / "case3.xml");
+  return exp;
+}
+
+std::filesystem::path OutDir(const char* tag) {
+  return std::filesystem::temp_directory_path() /
+         ("acc-attack-bench-" + std::string(tag) + "-" + std::to_string(::getpid()));
+}
+
+OdeOptions Options(Integrator integrator, double dt) {
+  OdeOptions opt;
+  opt.integrator = integrator;
+  opt.dt = dt;
+  return opt;
+}
+
+// Integration and controllers only; rows go to a sink that just counts them.
+void BM_OdeSimulate(benchmark::State& state, Integrator integrator, double dt) {
+  const Experiment& exp = Case3();
+  const OdeScenario sc = LoadOdeScenario(exp);
+  const OdeOptions opt = Options(integrator, dt);
+  long rows = 0;
+  OdeSinks sinks;
+  sinks.row = [&rows](const TrajectoryRow&, long) { ++rows; };
+  OdeRunStats stats;
+  for (auto _ : state) {
+    stats = SimulateOde(exp, sc, opt, exp.end, sinks);
+    benchmark::DoNotOptimize(rows);
+  }
+  state.counters["steps"] = static_cast<double>(stats.steps);
+  state.counters["rejected"] = static_cast<double>(stats.rejected_steps);
+  state.counters["rhs_evals"] = static_cast<double>(stats.rhs_evaluations);
+  state.counters["samples"] = static_cast<double>(stats.samples);
+  state.counters["simulated_s_per_s"] =
+      benchmark::Counter(exp.end, benchmark::Counter::kIsIterationInvariantRate);
+}
+
+// What `acc-attack run --engine ode` does after loading the experiment: scenario, run, files.
+void BM_OdeRun(benchmark::State& state, Integrator integrator, double dt) {
+  const Experiment& exp = Case3();
+  RunOptions run;
+  run.out_dir = OutDir(ToString(integrator));
+  const OdeOptions opt = Options(integrator, dt);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(RunOnOde(exp, opt, run));
+  }
+  std::filesystem::remove_all(run.out_dir);
+}
+
+BENCHMARK_CAPTURE(BM_OdeSimulate, euler_dt0.1, Integrator::kEuler, 0.1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_OdeSimulate, rk4_dt0.1, Integrator::kRk4, 0.1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_OdeSimulate, dopri5_dt0.1, Integrator::kDopri5, 0.1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_OdeSimulate, rk4_dt0.01, Integrator::kRk4, 0.01)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_OdeSimulate, dopri5_dt0.01, Integrator::kDopri5, 0.01)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_OdeRun, euler_dt0.1, Integrator::kEuler, 0.1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_OdeRun, rk4_dt0.1, Integrator::kRk4, 0.1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_OdeRun, dopri5_dt0.1, Integrator::kDopri5, 0.1)->Unit(benchmark::kMillisecond);
+
+#ifdef ACC_ATTACK_BENCH_SUMO
+// The same case on embedded SUMO (libsumo started and closed per iteration, as one CLI run).
+void BM_SumoRun(benchmark::State& state) {
+  const Experiment& exp = Case3();
+  RunOptions run;
+  run.out_dir = OutDir("sumo");
+  for (auto _ : state) {
+    auto sumo = MakeEmbeddedSumo();
+    benchmark::DoNotOptimize(RunOnSumo(exp, *sumo, run));
+  }
+  std::filesystem::remove_all(run.out_dir);
+}
+BENCHMARK(BM_SumoRun)->Unit(benchmark::kMillisecond);
+#endif
+
+}  // namespace
+}  // namespace accattack
+
+BENCHMARK_MAIN();
