@@ -112,9 +112,13 @@ AttackSet LoadAttacks(const std::filesystem::path& file,
       r.Fail("period=" + FormatNumber(sched.period) + " duty=" + FormatNumber(sched.duty) +
              ": expected period > 0 and duty in (0, 1]");
     }
-    if (random && !(sched.mean_on > 0.0 && sched.mean_off > 0.0)) {
+    // AttackActivation draws every switch: means below SUMO's 1 ms time resolution switch
+    // unseen many times per step, and meanOn="1e-300" would never finish
+    // (tests/fuzz/regressions/attacks/random_tiny_mean.xml).
+    constexpr double kMinMean = 1e-3;  // [s]
+    if (random && !(sched.mean_on >= kMinMean && sched.mean_off >= kMinMean)) {
       r.Fail("meanOn=" + FormatNumber(sched.mean_on) + " meanOff=" + FormatNumber(sched.mean_off) +
-             ": expected both > 0 [s]");
+             ": expected both >= 0.001 [s] (SUMO's time resolution)");
     }
     if (triggered) {
       if (!(sched.duration > 0.0)) r.Fail("a triggered attack needs duration > 0 [s]");
