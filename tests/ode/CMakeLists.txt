@@ -15,6 +15,9 @@ if(ACC_ATTACK_WITH_SUMO)
     SOURCES sumo_vs_ode_test.cpp
     LIBS accattack::sumo
     LABELS integration)
+else()
+  message(STATUS "acc-attack: ACC_ATTACK_WITH_SUMO=OFF: ode_tests built, the SUMO-vs-ODE "
+                 "comparison (ode_sumo_tests) left out; run --engine ode")
 endif()
 
 # bench_ode: Google Benchmark of the 10-vehicle, 200 s paper case per integrator (not a test).

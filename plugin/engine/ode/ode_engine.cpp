@@ -271,7 +271,9 @@ OdeRunStats SimulateOde(const Experiment& exp, const OdeScenario& scenario, cons
       dp.rtol = opt.rtol.value_or(kDefaultRtol);
       dp.atol = dp.rtol;
       // Never step over a sampling interval: no feature of a speed profile v(t) can hide
-      // between two stages, and every sample is interpolated within one step.
+      // between two stages. It also keeps the laws' kinks (acceleration saturation, IDM's
+      // max(0, .), speed bounds), which the embedded error estimate does not see, inside short
+      // steps: with a 1 s cap and rtol 1e-8, Case 3 was 1.5e-4 m/s off a tight reference.
       dp.max_step = dt;
       Dopri5 dopri(dp);
       StringDynamics::BoundSides sides;

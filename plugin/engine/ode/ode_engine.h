@@ -24,8 +24,9 @@ const char* ToString(Integrator integrator);
 // "euler", "rk4" or "dopri5"; throws InvalidInput otherwise.
 Integrator ParseIntegrator(const std::string& name);
 
-// Default dopri5 tolerance: rtol, and atol in m and m/s. At 1e-8 dopri5 agrees with rk4 at
-// dt = 0.01 s to ~1e-7 m/s on the paper cases (README, "ODE engine") at ~3 ms per run.
+// Default dopri5 tolerance: rtol, and atol in m and m/s. With steps capped at the sampling
+// step it rejects no step on the paper cases and agrees with rk4 at dt = 0.01 s to 3.1e-6 m/s
+// (Case 4; 2.6e-7 m/s in Case 3), README "ODE engine".
 inline constexpr double kDefaultRtol = 1e-8;
 
 // How the ODE engine integrates (acc-attack run --engine ode ...).
