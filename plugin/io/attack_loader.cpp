@@ -158,6 +158,10 @@ AttackSet LoadAttacks(const std::filesystem::path& file,
     }
     for (const auto& v : vehicles) {
       auto [it, fresh] = vehicle_owner.emplace(v, set.attacks.size());
+      // Listed twice in this attack: it is not in set.attacks yet (tools/run-fuzz.sh finding).
+      if (!fresh && it->second == set.attacks.size()) {
+        r.Fail("vehicles lists vehicle '" + v + "' twice");
+      }
       if (!fresh) {
         r.Fail("vehicle '" + v + "' is already attacked by '" + set.attacks[it->second]->id() +
                "' (" + set.where[it->second] + "); at most one attack per vehicle");
