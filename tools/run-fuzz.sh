@@ -19,9 +19,10 @@ cc="${CC:-clang}"
 cxx="${CXX:-clang++}"
 command -v "$cxx" >/dev/null || { echo "run-fuzz.sh: $cxx not found (apt-get install clang libclang-rt-14-dev)" >&2; exit 1; }
 
+mkdir -p "$build"
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER="$cc" \
-      -DCMAKE_CXX_COMPILER="$cxx" -DACC_ATTACK_FUZZ=ON > "$build.log" 2>&1 \
-  || { cat "$build.log"; exit 1; }
+      -DCMAKE_CXX_COMPILER="$cxx" -DACC_ATTACK_FUZZ=ON > "$build/configure.log" 2>&1 \
+  || { cat "$build/configure.log"; exit 1; }
 cmake --build "$build" -j"${JOBS:-2}" --target fuzz_experiment fuzz_attacks fuzz_expression
 
 # Seed corpora from scenarios/.

@@ -10,8 +10,9 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="$root/build-asan"
 start=$(date +%s)
+mkdir -p "$build"
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DACC_ATTACK_SANITIZE=ON \
-      > "$build.log" 2>&1 || { cat "$build.log"; exit 1; }
+      > "$build/configure.log" 2>&1 || { cat "$build/configure.log"; exit 1; }
 cmake --build "$build" -j"${JOBS:-2}"
 built=$(date +%s)
 
