@@ -38,6 +38,7 @@ if(ACC_ATTACK_WITH_SUMO)
       integration/report_test.cpp
       integration/traci_test.cpp
       integration/fault_test.cpp
+      integration/network_test.cpp
     LIBS accattack::sumo
     LABELS integration)
 endif()

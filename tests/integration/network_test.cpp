@@ -1,0 +1,187 @@
+// Network scale on real SUMO: small versions of the freeway and grid scenarios with ACC
+// vehicles chosen at departure and attack campaigns.
+#include <gtest/gtest.h>
+
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "test_util.h"
+
+namespace accattack {
+namespace {
+
+using testing::ReadText;
+using testing::RunCli;
+using testing::SourceDir;
+using testing::TempDir;
+using testing::WriteText;
+
+std::string Q(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
+
+void WriteExperiment(const TempDir& dir, const std::string& cfg, const std::string& supervisor,
+                     const std::string& attacks, double end = 200, const std::string& share = "0.3",
+                     const std::string& controller_extra = "") {
+  WriteText(dir / "a.xml", "<attacks>\n" + attacks + "\n</attacks>\n");
+  WriteText(dir / "e.xml",
+            "<experiment>\n  <sumo config=\"" + (SourceDir() / "scenarios" / cfg).string() +
+                "\" step-length=\"0.1\" end=\"" + std::to_string(end) +
+                "\" seed=\"3\"/>\n  <controller id=\"ovrv\" model=\"OVRV\" sensorRange=\"200\" "
+                "supervisor=\"" + supervisor + "\" " + controller_extra + "/>\n  <acc share=\"" + share +
+                "\" seed=\"7\" setType=\"acc\" controller=\"ovrv\"/>\n  <attacks file=\"a.xml\"/>\n"
+                "</experiment>\n");
+}
+
+struct Vehicle {
+  std::string type, attack;
+  bool acc = false;
+};
+
+std::map<std::string, Vehicle> ReadVehicles(const std::filesystem::path& run) {
+  const auto csv = testing::ReadCsv(run / "vehicles.csv");
+  std::map<std::string, Vehicle> out;
+  for (const auto& r : csv.rows) {
+    out[r[csv.Column("vehicle")]] = {r[csv.Column("type")], r[csv.Column("attack")],
+                                     r[csv.Column("acc")] == "1"};
+  }
+  return out;
+}
+
+const char* kCampaign =
+    "<attack id=\"stealthy\" type=\"additive\" spacing=\"-0.9*s\" relativeSpeed=\"-0.9*dv\" "
+    "count=\"4\" begin=\"20\" end=\"150\"/>\n"
+    "<attack id=\"periodic\" type=\"additive\" spacing=\"0.4*sin(s) - 0.5*s\" share=\"0.5\" "
+    "seed=\"5\" begin=\"10\" end=\"190\" period=\"40\" duty=\"0.5\"/>\n"
+    "<attack id=\"random\" type=\"additive\" spacing=\"-0.5*s\" vType=\"acc\" meanOn=\"10\" "
+    "meanOff=\"20\" seed=\"9\"/>";
+
+TEST(Network, FreewayCampaignIsDeterministicAndEqualOverTraci) {
+  TempDir dir("net");
+  WriteExperiment(dir, "freeway/freeway_small.sumocfg", "sumo", kCampaign);
+  const std::string run = "run " + Q(dir / "e.xml") + " --no-progress --trajectory-period 0.5";
+  const auto a = RunCli(run + " --out " + Q(dir / "a"));
+  ASSERT_EQ(a.exit_code, 0) << a.output;
+  const auto b = RunCli(run + " --out " + Q(dir / "b"));
+  ASSERT_EQ(b.exit_code, 0) << b.output;
+  const auto c = RunCli(run + " --engine traci --out " + Q(dir / "c"));
+  ASSERT_EQ(c.exit_code, 0) << c.output;
+  for (const char* f : {"trajectories.csv", "vehicles.csv"}) {
+    EXPECT_EQ(ReadText(dir / "a" / f), ReadText(dir / "b" / f)) << f;
+    EXPECT_EQ(ReadText(dir / "a" / f), ReadText(dir / "c" / f)) << f;
+  }
+  auto ja = nlohmann::json::parse(ReadText(dir / "a" / "summary.json"));
+  auto jc = nlohmann::json::parse(ReadText(dir / "c" / "summary.json"));
+  for (auto* j : {&ja, &jc}) {
+    j->erase("command");
+    j->erase("transport");
+  }
+  EXPECT_EQ(ja, jc);
+  // No NaN or infinity anywhere.
+  for (const char* f : {"trajectories.csv", "vehicles.csv", "summary.json"}) {
+    const std::string text = ReadText(dir / "a" / f);
+    EXPECT_EQ(text.find("nan"), std::string::npos) << f;
+    EXPECT_EQ(text.find("inf"), std::string::npos) << f;
+  }
+  // Rows at the sampling period only: 0.5 s -> times end in .0 or .5.
+  const auto csv = testing::ReadCsv(dir / "a" / "trajectories.csv");
+  for (const auto& r : csv.rows) {
+    const double t = std::stod(r[csv.Column("time")]);
+    ASSERT_NEAR(t * 2.0, std::round(t * 2.0), 1e-6) << t;
+  }
+}
+
+TEST(Network, AttackedVehiclesMatchTheCampaign) {
+  TempDir dir("net");
+  WriteExperiment(dir, "freeway/freeway_small.sumocfg", "sumo", kCampaign);
+  const auto r = RunCli("run " + Q(dir / "e.xml") + " --no-progress --trajectories none --out " +
+                        Q(dir / "run"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto vehicles = ReadVehicles(dir / "run");
+  std::map<std::string, int> by_attack;
+  int acc = 0;
+  for (const auto& [id, v] : vehicles) {
+    if (!v.acc) {
+      EXPECT_TRUE(v.attack.empty()) << id << ": only ACC vehicles are attacked";
+      EXPECT_NE(v.type, "acc") << id;
+      continue;
+    }
+    ++acc;
+    EXPECT_EQ(v.type, "acc") << id << ": setType switched it";
+    ++by_attack[v.attack];
+  }
+  ASSERT_GE(acc, 10) << "share 0.3 of ~60 departures";
+  EXPECT_EQ(by_attack["stealthy"], 4);  // count="4": the first four ACC departures
+  // vType="acc" takes every ACC vehicle the first two attacks left: none is unattacked.
+  EXPECT_EQ(by_attack[""], 0);
+  EXPECT_GT(by_attack["periodic"], 0);
+  EXPECT_GT(by_attack["random"], 0);
+  EXPECT_EQ(by_attack["stealthy"] + by_attack["periodic"] + by_attack["random"], acc);
+  const auto j = nlohmann::json::parse(ReadText(dir / "run" / "summary.json"));
+  EXPECT_EQ(j["network"]["acc_vehicles"].get<int>(), acc);
+  EXPECT_EQ(j["network"]["attacked_vehicles"].get<int>(), acc);
+  EXPECT_GT(j["network"]["vehicles_arrived"].get<int>(), 0);
+  EXPECT_GT(j["network"]["detectors"].size(), 0u);
+  // The periodic attack is on only in the first half of each 40 s period from t = 10 s.
+  for (const auto& [id, s] : j["acc_vehicles"].items()) {
+    if (s["attack"] == "periodic") EXPECT_GT(s["attacked_steps"].get<long>(), 0) << id;
+  }
+}
+
+TEST(Network, AttackOutsideCCollidesWithoutTheSupervisorAndNotWithIt) {
+  // The humans cruise at about 30 m/s; ACC vehicles may drive up to 35 m/s, so an ACC that
+  // misjudges spacing and closing speed (Case 5: g1' = 10, g2' = -5, outside C) catches up.
+  const std::string outside =
+      "<attack id=\"case5\" type=\"additive\" spacing=\"10*s\" relativeSpeed=\"-5*dv\" "
+      "vType=\"acc\" begin=\"20\" end=\"200\"/>";
+  std::map<std::string, nlohmann::json> runs;
+  for (const std::string supervisor : {"none", "sumo"}) {
+    for (const bool attacked : {false, true}) {
+      TempDir dir("net");
+      WriteExperiment(dir, "freeway/freeway_small.sumocfg", supervisor, attacked ? outside : "",
+                      200, "0.5", "speedMax=\"35\"");
+      const auto r = RunCli("run " + Q(dir / "e.xml") + " --no-progress --trajectories none --out " +
+                            Q(dir / "run"));
+      ASSERT_EQ(r.exit_code, 0) << r.output;
+      auto j = nlohmann::json::parse(ReadText(dir / "run" / "summary.json"));
+      std::set<std::string> acc_ids;
+      for (const auto& [id, v] : ReadVehicles(dir / "run")) {
+        if (v.acc) acc_ids.insert(id);
+      }
+      int acc_colliders = 0;
+      for (const auto& c : j["collisions"]) acc_colliders += acc_ids.count(c["collider"]) > 0;
+      j["acc_colliders"] = acc_colliders;
+      runs[supervisor + (attacked ? "-attacked" : "-baseline")] = j;
+    }
+  }
+  EXPECT_EQ(runs["none-baseline"]["network"]["collisions"].get<int>(), 0);
+  EXPECT_GT(runs["none-attacked"]["network"]["collisions"].get<int>(), 0);
+  EXPECT_GT(runs["none-attacked"]["acc_colliders"].get<int>(), 0);
+  // SUMO's safe speed as supervisor prevents them, and has to intervene far more often.
+  EXPECT_EQ(runs["sumo-attacked"]["network"]["collisions"].get<int>(), 0);
+  EXPECT_GT(runs["sumo-attacked"]["network"]["supervisor_interventions"].get<long>(),
+            runs["sumo-baseline"]["network"]["supervisor_interventions"].get<long>());
+}
+
+TEST(Network, GridWithTrafficLightsRuns) {
+  TempDir dir("net");
+  WriteExperiment(dir, "grid/grid_small.sumocfg", "sumo",
+                  "<attack id=\"stealthy\" type=\"additive\" spacing=\"-0.9*s\" "
+                  "relativeSpeed=\"-0.9*dv\" share=\"0.5\" seed=\"1\" begin=\"30\" end=\"150\"/>",
+                  200);
+  const auto r = RunCli("run " + Q(dir / "e.xml") + " --no-progress --trajectories acc --out " +
+                        Q(dir / "run"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto j = nlohmann::json::parse(ReadText(dir / "run" / "summary.json"));
+  EXPECT_GT(j["network"]["acc_vehicles"].get<int>(), 0);
+  EXPECT_GT(j["network"]["attacked_vehicles"].get<int>(), 0);
+  EXPECT_EQ(j["network"]["collisions"].get<int>(), 0);
+  const std::string text = ReadText(dir / "run" / "trajectories.csv");
+  EXPECT_EQ(text.find("nan"), std::string::npos);
+  // Only ACC rows were written.
+  const auto csv = testing::ReadCsv(dir / "run" / "trajectories.csv");
+  ASSERT_FALSE(csv.rows.empty());
+  for (const auto& row : csv.rows) ASSERT_FALSE(row[csv.Column("attack_active")].empty());
+}
+
+}  // namespace
+}  // namespace accattack
