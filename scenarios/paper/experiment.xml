@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- seed Section 4: 10-vehicle string, vehicle 2 an OVRV ACC (Table 2) under attack on [50, 80) s,
      vehicles 3-10 IDM humans (Table 1, in paper.rou.xml). Swap the attack with
-     acc-attack run scenarios/paper/experiment.xml --attacks scenarios/paper/attacks/case2.xml
+     acc-attack run scenarios/paper/experiment.xml with the option attacks set to attacks/case2.xml
      The paper's OVRV always sees its leader: sensorRange is set beyond any spacing reached
      (Case 3 opens a gap of about 250 m), instead of the 200 m default. -->
 <experiment>
