@@ -1,10 +1,11 @@
 // Contracts of the ODE engine's integrators on problems with closed-form solutions.
+#include "engine/ode/integrators.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <vector>
 
-#include "engine/ode/integrators.h"
 #include "util/error.h"
 
 namespace accattack {
@@ -148,15 +149,14 @@ TEST(Dopri5, ProjectionHookCorrectsTheStateAfterEachStep) {
   Dopri5 dopri(opt);
   OdeState y = OdeState::Constant(1, 0.5);
   int projected = 0;
-  dopri.Integrate(
-      [](double, const OdeState&, OdeState& dy) { dy[0] = -1.0; }, 0.0, 2.0, y,
-      [&](const Dopri5DenseStep& s) { EXPECT_GE(s.y1()[0], -0.1 - 1e-12); },
-      [&](double, OdeState& yy) {
-        if (yy[0] >= 0.0) return false;
-        yy[0] = 0.0;
-        ++projected;
-        return true;
-      });
+  dopri.Integrate([](double, const OdeState&, OdeState& dy) { dy[0] = -1.0; }, 0.0, 2.0, y,
+                  [&](const Dopri5DenseStep& s) { EXPECT_GE(s.y1()[0], -0.1 - 1e-12); },
+                  [&](double, OdeState& yy) {
+                    if (yy[0] >= 0.0) return false;
+                    yy[0] = 0.0;
+                    ++projected;
+                    return true;
+                  });
   EXPECT_EQ(y[0], 0.0);
   EXPECT_GT(projected, 0);
 }
@@ -179,9 +179,9 @@ TEST(Dopri5, RejectsBadOptions) {
 TEST(Dopri5, NonFiniteRhsIsASimulationError) {
   Dopri5 dopri(Dopri5Options{});
   OdeState y = OdeState::Constant(1, 1.0);
-  EXPECT_THROW(dopri.Integrate([](double, const OdeState&, OdeState& dy) { dy[0] = NAN; }, 0.0,
-                               1.0, y, {}),
-               SimulationError);
+  EXPECT_THROW(
+      dopri.Integrate([](double, const OdeState&, OdeState& dy) { dy[0] = NAN; }, 0.0, 1.0, y, {}),
+      SimulationError);
 }
 
 }  // namespace

@@ -1,11 +1,12 @@
 // Contracts of the reference ODE engine that need no SUMO: equilibrium, the discrete update,
 // agreement of the integrators, collisions, outputs and the command line.
+#include "engine/ode/ode_engine.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <fstream>
 
-#include "engine/ode/ode_engine.h"
 #include "engine/ode/string_dynamics.h"
 #include "model/actuator.h"
 #include "model/idm.h"
@@ -198,8 +199,9 @@ TEST(OdeEngine, MetricsOfTheThreeIntegratorsAgreeWithinOnePercentOnCases1To3) {
             << name << " " << ToString(integrator) << " " << vehicle;
       }
       std::cout << "[ metrics ] " << name << " " << ToString(integrator) << " vs dopri5: asv "
-                << s["asv_mps"] << " vs " << ref["asv_mps"] << " (" << testing::Sci(asv / asv_ref - 1)
-                << "), fuel_mean " << s["fuel_mean_l"] << " vs " << ref["fuel_mean_l"] << "\n";
+                << s["asv_mps"] << " vs " << ref["asv_mps"] << " ("
+                << testing::Sci(asv / asv_ref - 1) << "), fuel_mean " << s["fuel_mean_l"] << " vs "
+                << ref["fuel_mean_l"] << "\n";
     }
   }
 }
@@ -296,8 +298,8 @@ TEST(OdeCli, UnsupportedScenarioExitsWithInvalidInput) {
   testing::ScenarioText s;
   s.net = testing::NetXml(/*lanes=*/3);
   const auto file = testing::WriteScenario(dir, s);
-  const auto r = testing::RunCli("run " + Quote(file) + " --engine ode --out " +
-                                 Quote(dir / "out"));
+  const auto r =
+      testing::RunCli("run " + Quote(file) + " --engine ode --out " + Quote(dir / "out"));
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("has 3 lanes; several lanes are outside what the ODE engine models"),
             std::string::npos)

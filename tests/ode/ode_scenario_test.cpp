@@ -1,10 +1,11 @@
 // The ODE engine reads the string from the SUMO files and refuses, with file:line and a reason,
 // whatever it would not simulate the way SUMO does.
+#include "engine/ode/ode_scenario.h"
+
 #include <gtest/gtest.h>
 
 #include <regex>
 
-#include "engine/ode/ode_scenario.h"
 #include "io/sumo_scenario.h"
 #include "model/car_following.h"
 #include "ode_test_util.h"
@@ -107,35 +108,40 @@ TEST(OdeScenario, RefusesRoutesOverSeveralEdges) {
 TEST(OdeScenario, RefusesVehiclesOnDifferentEdges) {
   ScenarioText s;
   s.net = NetXml(1, 5000.0, /*second_edge=*/true);
-  s.vehicles += "<vehicle id=\"v4\" type=\"hdv\" depart=\"0\" departPos=\"10\">"
-                "<route edges=\"road2\"/></vehicle>\n";
+  s.vehicles +=
+      "<vehicle id=\"v4\" type=\"hdv\" depart=\"0\" departPos=\"10\">"
+      "<route edges=\"road2\"/></vehicle>\n";
   ExpectRefused(s, "routes.xml", "one string on one edge");
 }
 
 TEST(OdeScenario, RefusesNonDeterministicDesiredSpeed) {
   ScenarioText s;
-  s.vtypes = "<vType id=\"hdv\" carFollowModel=\"IDM\" length=\"5\" maxSpeed=\"30\" accel=\"1.4\" "
-             "decel=\"2\" minGap=\"2\" tau=\"1.5\"/>\n<vType id=\"car\" length=\"5\"/>";
+  s.vtypes =
+      "<vType id=\"hdv\" carFollowModel=\"IDM\" length=\"5\" maxSpeed=\"30\" accel=\"1.4\" "
+      "decel=\"2\" minGap=\"2\" tau=\"1.5\"/>\n<vType id=\"car\" length=\"5\"/>";
   ExpectRefused(s, "routes.xml", "needs speedFactor=\"1\" speedDev=\"0\"");
-  s.vtypes = "<vType id=\"hdv\" carFollowModel=\"IDM\" length=\"5\" maxSpeed=\"30\" accel=\"1.4\" "
-             "decel=\"2\" minGap=\"2\" tau=\"1.5\" speedFactor=\"1.1\" speedDev=\"0\"/>\n"
-             "<vType id=\"car\" length=\"5\"/>";
+  s.vtypes =
+      "<vType id=\"hdv\" carFollowModel=\"IDM\" length=\"5\" maxSpeed=\"30\" accel=\"1.4\" "
+      "decel=\"2\" minGap=\"2\" tau=\"1.5\" speedFactor=\"1.1\" speedDev=\"0\"/>\n"
+      "<vType id=\"car\" length=\"5\"/>";
   ExpectRefused(s, "routes.xml", "speedFactor=\"1.1\"");
 }
 
 TEST(OdeScenario, RefusesHumansWithoutIdm) {
   ScenarioText s;
-  s.vtypes = "<vType id=\"hdv\" length=\"5\" maxSpeed=\"30\" accel=\"1.4\" decel=\"2\" "
-             "minGap=\"2\" tau=\"1.5\" speedFactor=\"1\" speedDev=\"0\"/>\n"
-             "<vType id=\"car\" length=\"5\"/>";
+  s.vtypes =
+      "<vType id=\"hdv\" length=\"5\" maxSpeed=\"30\" accel=\"1.4\" decel=\"2\" "
+      "minGap=\"2\" tau=\"1.5\" speedFactor=\"1\" speedDev=\"0\"/>\n"
+      "<vType id=\"car\" length=\"5\"/>";
   ExpectRefused(s, "routes.xml", "Krauss (SUMO's default)");
 }
 
 TEST(OdeScenario, RefusesHumansWithImplicitPassengerDefaults) {
   ScenarioText s;
-  s.vtypes = "<vType id=\"hdv\" carFollowModel=\"IDM\" length=\"5\" maxSpeed=\"30\" accel=\"1.4\" "
-             "minGap=\"2\" tau=\"1.5\" speedFactor=\"1\" speedDev=\"0\"/>\n"
-             "<vType id=\"car\" length=\"5\"/>";
+  s.vtypes =
+      "<vType id=\"hdv\" carFollowModel=\"IDM\" length=\"5\" maxSpeed=\"30\" accel=\"1.4\" "
+      "minGap=\"2\" tau=\"1.5\" speedFactor=\"1\" speedDev=\"0\"/>\n"
+      "<vType id=\"car\" length=\"5\"/>";
   ExpectRefused(s, "routes.xml", "must set decel explicitly");
 }
 
@@ -165,15 +171,17 @@ TEST(OdeScenario, RefusesOverlapStopsAndKeywordPositions) {
   s.vehicles += "<vehicle id=\"v4\" type=\"hdv\" route=\"r\" depart=\"0\" departPos=\"198\"/>\n";
   ExpectRefused(s, "routes.xml", "(they overlap)");
   s = ScenarioText{};
-  s.vehicles += "<vehicle id=\"v4\" type=\"hdv\" route=\"r\" depart=\"0\" departPos=\"100\">"
-                "<stop lane=\"road_0\" endPos=\"900\" duration=\"5\"/></vehicle>\n";
+  s.vehicles +=
+      "<vehicle id=\"v4\" type=\"hdv\" route=\"r\" depart=\"0\" departPos=\"100\">"
+      "<stop lane=\"road_0\" endPos=\"900\" duration=\"5\"/></vehicle>\n";
   ExpectRefused(s, "routes.xml", "(stops)");
   s = ScenarioText{};
   s.vehicles += "<vehicle id=\"v4\" type=\"hdv\" route=\"r\" depart=\"0\" departPos=\"free\"/>\n";
   ExpectRefused(s, "routes.xml", "needs a numeric departPos");
   s = ScenarioText{};
-  s.vehicles += "<vehicle id=\"v4\" type=\"hdv\" route=\"r\" depart=\"0\" departPos=\"100\" "
-                "departSpeed=\"max\"/>\n";
+  s.vehicles +=
+      "<vehicle id=\"v4\" type=\"hdv\" route=\"r\" depart=\"0\" departPos=\"100\" "
+      "departSpeed=\"max\"/>\n";
   ExpectRefused(s, "routes.xml", "needs a numeric departSpeed");
 }
 
@@ -188,8 +196,9 @@ TEST(OdeScenario, RefusesReactionTimesAndSumoSupervision) {
 
 TEST(OdeScenario, RefusesAttackTargetsChosenAtDeparture) {
   ScenarioText s;
-  s.attacks = "<attacks><attack id=\"a\" type=\"additive\" spacing=\"-0.5*s\" count=\"1\" "
-              "begin=\"5\" end=\"10\"/></attacks>";
+  s.attacks =
+      "<attacks><attack id=\"a\" type=\"additive\" spacing=\"-0.5*s\" count=\"1\" "
+      "begin=\"5\" end=\"10\"/></attacks>";
   ExpectRefused(s, "attacks.xml", "chooses its targets at departure");
 }
 
@@ -204,8 +213,9 @@ TEST(OdeScenario, IdmSubSteppingIsRefusedForEulerOnly) {
 
 TEST(OdeScenario, PerStepAttackSchedulesAreRefusedForContinuousIntegrators) {
   ScenarioText s;
-  s.attacks = "<attacks><attack id=\"a\" type=\"additive\" spacing=\"-0.5*s\" vehicles=\"v2\" "
-              "begin=\"2\" end=\"15\" meanOn=\"1\" meanOff=\"2\" seed=\"3\"/></attacks>";
+  s.attacks =
+      "<attacks><attack id=\"a\" type=\"additive\" spacing=\"-0.5*s\" vehicles=\"v2\" "
+      "begin=\"2\" end=\"15\" meanOn=\"1\" meanOff=\"2\" seed=\"3\"/></attacks>";
   EXPECT_EQ(OdeError(s, Integrator::kEuler), "");
   for (const Integrator i : {Integrator::kRk4, Integrator::kDopri5}) {
     const std::string msg = OdeError(s, i);

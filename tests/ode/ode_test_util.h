@@ -38,10 +38,10 @@ inline Experiment LoadPaperCase(const std::string& name) {
 
 // A run kept in memory: speeds[k][i] and positions[k][i] for sample k and vehicle ids[i].
 struct OdeRun {
-  std::vector<std::string> ids;  // SUMO's order (sorted)
+  std::vector<std::string> ids;                                  // SUMO's order (sorted)
   std::vector<std::vector<double>> speeds, positions, spacings;  // spacing NaN: no leader
-  std::vector<std::vector<char>> attack_active;                   // ACC rows only, else 0
-  std::vector<CollisionEvent> collisions;                         // first contact per pair
+  std::vector<std::vector<char>> attack_active;                  // ACC rows only, else 0
+  std::vector<CollisionEvent> collisions;                        // first contact per pair
   OdeRunStats stats;
 
   size_t Index(const std::string& id) const {
@@ -126,15 +126,16 @@ inline std::string NetXml(int lanes = 1, double length = 5000.0, bool second_edg
   std::string lane_xml;
   for (int i = 0; i < lanes; ++i) {
     lane_xml += "    <lane id=\"road_" + std::to_string(i) + "\" index=\"" + std::to_string(i) +
-                "\" speed=\"33.34\" length=\"" + std::to_string(length) +
-                "\" shape=\"0.00," + std::to_string(-1.6 - 3.2 * i) + " " +
-                std::to_string(length) + "," + std::to_string(-1.6 - 3.2 * i) + "\"/>\n";
+                "\" speed=\"33.34\" length=\"" + std::to_string(length) + "\" shape=\"0.00," +
+                std::to_string(-1.6 - 3.2 * i) + " " + std::to_string(length) + "," +
+                std::to_string(-1.6 - 3.2 * i) + "\"/>\n";
   }
   std::string xml = "<net version=\"1.9\">\n  <edge id=\"road\" from=\"a\" to=\"b\">\n" + lane_xml +
                     "  </edge>\n";
   if (second_edge) {
-    xml += "  <edge id=\"road2\" from=\"b\" to=\"c\">\n    <lane id=\"road2_0\" index=\"0\" "
-           "speed=\"33.34\" length=\"1000\" shape=\"0,0 1000,0\"/>\n  </edge>\n";
+    xml +=
+        "  <edge id=\"road2\" from=\"b\" to=\"c\">\n    <lane id=\"road2_0\" index=\"0\" "
+        "speed=\"33.34\" length=\"1000\" shape=\"0,0 1000,0\"/>\n  </edge>\n";
   }
   return xml + "</net>\n";
 }
@@ -144,13 +145,14 @@ inline std::string HumanVType(const std::string& id = "hdv", const std::string& 
   return "<vType id=\"" + id +
          "\" carFollowModel=\"IDM\" length=\"5\" maxSpeed=\"30\" accel=\"1.4\" decel=\"2\" "
          "emergencyDecel=\"2.5\" speedFactor=\"1\" speedDev=\"0\" minGap=\"2\" tau=\"1.5\" "
-         "delta=\"4\" " + extra + "/>";
+         "delta=\"4\" " +
+         extra + "/>";
 }
 
 struct ScenarioText {
   std::string net = NetXml();
-  std::string vtypes = HumanVType() +
-                       "\n<vType id=\"car\" length=\"5\" minGap=\"2\" maxSpeed=\"30\"/>";
+  std::string vtypes =
+      HumanVType() + "\n<vType id=\"car\" length=\"5\" minGap=\"2\" maxSpeed=\"30\"/>";
   // Vehicles; v1 is the profile leader and v2 the ACC vehicle of the experiment.
   std::string vehicles =
       "<vehicle id=\"v1\" type=\"car\" route=\"r\" depart=\"0\" departPos=\"300\" "
@@ -172,12 +174,12 @@ struct ScenarioText {
 // Writes the scenario into `dir` and returns the experiment file.
 inline std::filesystem::path WriteScenario(const TempDir& dir, const ScenarioText& s) {
   WriteText(dir / "net.xml", s.net);
-  WriteText(dir / "routes.xml", "<routes>\n" + s.vtypes + "\n" + s.route + "\n" + s.vehicles +
-                                    "</routes>\n");
+  WriteText(dir / "routes.xml",
+            "<routes>\n" + s.vtypes + "\n" + s.route + "\n" + s.vehicles + "</routes>\n");
   WriteText(dir / "run.sumocfg",
             "<configuration>\n  <input>\n    <net-file value=\"net.xml\"/>\n"
-            "    <route-files value=\"routes.xml\"/>\n" + s.config_input_extra +
-                "  </input>\n" + s.config_extra + "</configuration>\n");
+            "    <route-files value=\"routes.xml\"/>\n" +
+                s.config_input_extra + "  </input>\n" + s.config_extra + "</configuration>\n");
   WriteText(dir / "attacks.xml", s.attacks);
   WriteText(dir / "experiment.xml",
             "<experiment>\n  <sumo config=\"run.sumocfg\" step-length=\"0.1\" end=\"" +

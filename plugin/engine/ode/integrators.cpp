@@ -105,8 +105,9 @@ void Dopri5::Integrate(const OdeRhs& f, double t0, double t_end, OdeState& y,
   double t = t0;
   f(t, y, k1_);  // the RHS may differ from the previous segment's: no FSAL across calls
   ++stats_.evaluations;
-  double h = h_ > 0.0 ? h_ : (opt_.initial_step > 0.0 ? opt_.initial_step
-                                                      : InitialStep(f, t0, y, k1_, t_end - t0));
+  double h = h_ > 0.0 ? h_
+                      : (opt_.initial_step > 0.0 ? opt_.initial_step
+                                                 : InitialStep(f, t0, y, k1_, t_end - t0));
   h = std::min(h, opt_.max_step);
   bool rejected_last = false;
   long steps = 0;
@@ -140,11 +141,11 @@ void Dopri5::Integrate(const OdeRhs& f, double t0, double t_end, OdeState& y,
     err_ = hs * (e1 * k1_ + e3 * k3_ + e4 * k4_ + e5 * k5_ + e6 * k6_ + e7 * k7_);
     const double err = ErrorNorm(y, ynew_, err_);
     if (!std::isfinite(err)) {
-      throw SimulationError("dopri5: non-finite state or error estimate at t = " +
-                            FormatNumber(t) + " s (h = " + FormatNumber(hs) + " s)");
+      throw SimulationError("dopri5: non-finite state or error estimate at t = " + FormatNumber(t) +
+                            " s (h = " + FormatNumber(hs) + " s)");
     }
-    const double fac = err == 0.0 ? kFacMax
-                                  : std::clamp(opt_.safety * std::pow(err, -0.2), kFacMin, kFacMax);
+    const double fac =
+        err == 0.0 ? kFacMax : std::clamp(opt_.safety * std::pow(err, -0.2), kFacMin, kFacMax);
     if (err > 1.0) {
       ++stats_.rejected;
       h = hs * std::min(1.0, fac);
@@ -169,8 +170,7 @@ void Dopri5::Integrate(const OdeRhs& f, double t0, double t_end, OdeState& y,
       f(t, y, k1_);
       ++stats_.evaluations;
     }
-    const double h_next =
-        std::min(hs * (rejected_last ? std::min(1.0, fac) : fac), opt_.max_step);
+    const double h_next = std::min(hs * (rejected_last ? std::min(1.0, fac) : fac), opt_.max_step);
     rejected_last = false;
     if (last) {
       h_ = std::min(std::max(h, h_next), opt_.max_step);  // the untruncated proposal

@@ -1,9 +1,8 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <functional>
 #include <limits>
-
-#include <Eigen/Core>
 
 namespace accattack {
 
@@ -30,8 +29,8 @@ struct Dopri5Options {
   double rtol = 1e-6;  // relative tolerance [-], in [1e-14, 0.1]
   double atol = 1e-6;  // absolute tolerance [units of y], > 0
   double max_step = std::numeric_limits<double>::infinity();  // largest step, > 0
-  double initial_step = 0.0;  // first step; 0 = Hairer's automatic estimate; >= 0
-  double safety = 0.9;        // step-size safety factor [-], in (0, 1)
+  double initial_step = 0.0;    // first step; 0 = Hairer's automatic estimate; >= 0
+  double safety = 0.9;          // step-size safety factor [-], in (0, 1)
   long max_steps = 10'000'000;  // accepted + rejected steps per Integrate call, > 0
 
   void Validate() const;

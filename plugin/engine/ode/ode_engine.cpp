@@ -39,8 +39,10 @@ void OdeOptions::Validate() const {
   if (dt) RequirePositive("ODE engine", "--dt", *dt);
   if (rtol) {
     if (integrator != Integrator::kDopri5) {
-      throw InvalidInput("--rtol " + FormatNumber(*rtol) + ": only --integrator dopri5 has a "
-                         "tolerance (" + std::string(ToString(integrator)) + " has a fixed step)");
+      throw InvalidInput("--rtol " + FormatNumber(*rtol) +
+                         ": only --integrator dopri5 has a "
+                         "tolerance (" +
+                         std::string(ToString(integrator)) + " has a fixed step)");
     }
     RequireInRange("ODE engine", "--rtol", *rtol, 1e-13, 1e-2);
   }
@@ -170,7 +172,8 @@ void CheckEulerMatchesSumo(const OdeScenario& sc, double dt) {
                          " s SUMO's IDM takes " + std::to_string(iterations) +
                          " sub-steps (stepping = " + Num(veh.idm_stepping_s) +
                          " s), which --integrator euler does not reproduce; use rk4/dopri5, a "
-                         "smaller --dt, or vType stepping >= " + Num(dt / 1.5));
+                         "smaller --dt, or vType stepping >= " +
+                         Num(dt / 1.5));
     }
   }
 }
@@ -180,7 +183,8 @@ void CheckTimeOnlySchedules(const OdeScenario& sc, Integrator integrator) {
     if (veh.attack != nullptr && !veh.attack->DependsOnTimeOnly()) {
       throw InvalidInput("attack '" + veh.attack->id() + "' on vehicle '" + veh.id +
                          "' has a random or triggered schedule, which is switched per step "
-                         "(as in SUMO): --integrator " + std::string(ToString(integrator)) +
+                         "(as in SUMO): --integrator " +
+                         std::string(ToString(integrator)) +
                          " does not take it, use --integrator euler");
     }
   }
@@ -192,7 +196,8 @@ OdeRunStats SimulateOde(const Experiment& exp, const OdeScenario& scenario, cons
                         double end, const OdeSinks& sinks) {
   opt.Validate();
   const double dt = opt.dt.value_or(exp.step_length);
-  if (!(end > 0.0) || !std::isfinite(end)) throw InvalidInput("--end " + Num(end) + ": expected > 0");
+  if (!(end > 0.0) || !std::isfinite(end))
+    throw InvalidInput("--end " + Num(end) + ": expected > 0");
   const long steps = std::lround(end / dt);
   if (steps < 1) {
     throw InvalidInput("--dt " + Num(dt) + " s is longer than the run (" + Num(end) + " s)");
@@ -217,8 +222,8 @@ OdeRunStats SimulateOde(const Experiment& exp, const OdeScenario& scenario, cons
       // Attack activity decided once per step from the state at t, exactly as RunOnSumo does.
       std::vector<std::optional<AttackActivation>> activation(n);
       for (Eigen::Index i = 0; i < n; ++i) {
-        if (scenario.vehicles[i].attack) activation[i].emplace(*scenario.vehicles[i].attack,
-                                                               scenario.vehicles[i].id, 0.0);
+        if (scenario.vehicles[i].attack)
+          activation[i].emplace(*scenario.vehicles[i].attack, scenario.vehicles[i].id, 0.0);
       }
       AttackFlags on(n, 0);
       OdeState y_next(y.size());
@@ -252,9 +257,8 @@ OdeRunStats SimulateOde(const Experiment& exp, const OdeScenario& scenario, cons
           double w = tb;
           if (next_break != breaks.end() && *next_break < tb - 1e-12 * dt) w = *next_break++;
           const AttackFlags on = TimeOnlyFlags(scenario, 0.5 * (u + w));
-          rk4.Step([&](double t, const OdeState& yy, OdeState& dy) {
-                     dyn.Derivative(t, yy, on, sides, dy);
-                   },
+          rk4.Step([&](double t, const OdeState& yy,
+                       OdeState& dy) { dyn.Derivative(t, yy, on, sides, dy); },
                    u, w - u, y);
           dyn.Project(w, y, &sides);
           ++stats.steps;
@@ -288,22 +292,21 @@ OdeRunStats SimulateOde(const Experiment& exp, const OdeScenario& scenario, cons
       edges.push_back(t_end);
       for (size_t s = 0; s + 1 < edges.size(); ++s) {
         const AttackFlags on = TimeOnlyFlags(scenario, 0.5 * (edges[s] + edges[s + 1]));
-        dopri.Integrate(
-            [&](double t, const OdeState& yy, OdeState& dy) {
-              dyn.Derivative(t, yy, on, sides, dy);
-            },
-            edges[s], edges[s + 1], y,
-            [&](const Dopri5DenseStep& step) {
-              while (next_k <= steps && sample_time(next_k) <= step.t1() + eps) {
-                const double tk = sample_time(next_k);
-                y_sample = tk >= step.t1() - eps ? step.y1() : step.Eval(tk);
-                dyn.Project(tk, y_sample);
-                sampler.Record(next_k, tk, y_sample, y_last_sample, TimeOnlyFlags(scenario, tk));
-                y_last_sample = y_sample;
-                ++next_k;
-              }
-            },
-            [&](double t, OdeState& yy) { return dyn.Project(t, yy, &sides); });
+        dopri.Integrate([&](double t, const OdeState& yy,
+                            OdeState& dy) { dyn.Derivative(t, yy, on, sides, dy); },
+                        edges[s], edges[s + 1], y,
+                        [&](const Dopri5DenseStep& step) {
+                          while (next_k <= steps && sample_time(next_k) <= step.t1() + eps) {
+                            const double tk = sample_time(next_k);
+                            y_sample = tk >= step.t1() - eps ? step.y1() : step.Eval(tk);
+                            dyn.Project(tk, y_sample);
+                            sampler.Record(next_k, tk, y_sample, y_last_sample,
+                                           TimeOnlyFlags(scenario, tk));
+                            y_last_sample = y_sample;
+                            ++next_k;
+                          }
+                        },
+                        [&](double t, OdeState& yy) { return dyn.Project(t, yy, &sides); });
       }
       if (next_k != steps + 1) {
         throw SimulationError("dopri5 produced " + std::to_string(next_k - 1) + " of " +

@@ -72,7 +72,8 @@ void CheckConfig(const std::filesystem::path& sumocfg) {
     const auto it = allowed.find(name);
     if (it == allowed.end()) {
       throw InvalidInput(cfg.Where(section) + ": SUMO config section <" + name + "> is " +
-                         kOutside + " (accepted: input, time, processing, output, report, "
+                         kOutside +
+                         " (accepted: input, time, processing, output, report, "
                          "random_number, gui_only)");
     }
     for (const pugi::xml_node& option : section.children()) {
@@ -81,11 +82,13 @@ void CheckConfig(const std::filesystem::path& sumocfg) {
       if (it->second.count(opt)) continue;
       std::string why;
       if (opt == "additional-files") {
-        why = ": additional files (stops, detectors, calibrators, variable speed signs, ...) "
-              "are not read by the ODE engine";
+        why =
+            ": additional files (stops, detectors, calibrators, variable speed signs, ...) "
+            "are not read by the ODE engine";
       } else if (StartsWith(opt, "step-method")) {
-        why = ": the ODE engine's euler integrator reproduces SUMO's default semi-implicit "
-              "Euler update only";
+        why =
+            ": the ODE engine's euler integrator reproduces SUMO's default semi-implicit "
+            "Euler update only";
       } else {
         why = ": it may change what SUMO computes, and the ODE engine does not model it";
       }
@@ -223,8 +226,8 @@ class VTypeReader {
   double PassengerDefault(const std::string& key, double fallback) const {
     if (Has(key)) return Number(key);
     if (!PassengerDefaults()) {
-      throw InvalidInput(Where() + ": " + Name() + " has vClass=\"" + Text("vClass") +
-                         "\": set " + key + " explicitly (only passenger defaults are known)");
+      throw InvalidInput(Where() + ": " + Name() + " has vClass=\"" + Text("vClass") + "\": set " +
+                         key + " explicitly (only passenger defaults are known)");
     }
     return fallback;
   }
@@ -241,12 +244,38 @@ class VTypeReader {
 }
 
 bool HarmlessHumanAttribute(const std::string& key) {
-  static const std::set<std::string> kAllowed{
-      "id", "carFollowModel", "vClass", "length", "minGap", "maxSpeed", "accel", "decel",
-      "emergencyDecel", "apparentDecel", "tau", "delta", "stepping", "speedFactor", "speedDev",
-      "collisionMinGapFactor", "sigma", "color", "width", "height", "guiShape", "imgFile",
-      "emissionClass", "personCapacity", "containerCapacity", "laneChangeModel", "latAlignment",
-      "minGapLat", "maxSpeedLat", "actionStepLength", "boardingDuration", "loadingDuration"};
+  static const std::set<std::string> kAllowed{"id",
+                                              "carFollowModel",
+                                              "vClass",
+                                              "length",
+                                              "minGap",
+                                              "maxSpeed",
+                                              "accel",
+                                              "decel",
+                                              "emergencyDecel",
+                                              "apparentDecel",
+                                              "tau",
+                                              "delta",
+                                              "stepping",
+                                              "speedFactor",
+                                              "speedDev",
+                                              "collisionMinGapFactor",
+                                              "sigma",
+                                              "color",
+                                              "width",
+                                              "height",
+                                              "guiShape",
+                                              "imgFile",
+                                              "emissionClass",
+                                              "personCapacity",
+                                              "containerCapacity",
+                                              "laneChangeModel",
+                                              "latAlignment",
+                                              "minGapLat",
+                                              "maxSpeedLat",
+                                              "actionStepLength",
+                                              "boardingDuration",
+                                              "loadingDuration"};
   return kAllowed.count(key) > 0 || StartsWith(key, "lc") || StartsWith(key, "jm");
 }
 
@@ -317,8 +346,8 @@ void FillHuman(const VTypeReader& vt, const std::string& cf_model, const Lane& l
   lim.decel_max = std::max(p.b, emergency);
   lim.speed_max = max_speed;
   try {
-    veh.controller = std::make_shared<AccController>(std::make_shared<IdmLaw>(p), lim,
-                                                     kHumanSensorRange);
+    veh.controller =
+        std::make_shared<AccController>(std::make_shared<IdmLaw>(p), lim, kHumanSensorRange);
   } catch (const InvalidInput& e) {
     throw InvalidInput(vt.Where() + ": " + vt.Name() + ": " + e.what());
   }
@@ -376,8 +405,8 @@ OdeScenario LoadOdeScenario(const Experiment& exp) {
   out.lane_speed_mps = lane.speed;
 
   static const std::set<std::string> kVehicleAttributes{
-      "id", "type", "route", "depart", "departPos", "departSpeed", "departLane", "color",
-      "from", "to"};
+      "id",          "type",       "route", "depart", "departPos",
+      "departSpeed", "departLane", "color", "from",   "to"};
   static const std::set<std::string> kLaneKeywords{"first", "best", "free", "random", "allowed"};
   for (const SumoVehicle& v : sc.vehicles) {
     for (const auto& [key, value] : v.attributes) {
@@ -394,12 +423,13 @@ OdeScenario LoadOdeScenario(const Experiment& exp) {
     const auto depart_time = depart ? ParseNumber(*depart) : std::nullopt;
     if (!depart_time || *depart_time != 0.0) {
       FailVehicle(v, "departs at depart=\"" + depart.value_or("") +
-           "\"; departures after t = 0 (or not numeric) are " + kOutside);
+                         "\"; departures after t = 0 (or not numeric) are " + kOutside);
     }
     if (const auto dl = attr("departLane")) {
       const auto n = ParseNumber(*dl);
       if (!(kLaneKeywords.count(*dl) || (n && *n == 0.0))) {
-        FailVehicle(v, "has departLane=\"" + *dl + "\" on the single-lane edge '" + lane.edge + "'");
+        FailVehicle(v,
+                    "has departLane=\"" + *dl + "\" on the single-lane edge '" + lane.edge + "'");
       }
     }
     OdeVehicle veh;
@@ -409,14 +439,15 @@ OdeScenario LoadOdeScenario(const Experiment& exp) {
     const auto pos = pos_text ? ParseNumber(*pos_text) : std::nullopt;
     if (!pos || *pos < 0.0 || *pos > lane.length) {
       FailVehicle(v, "needs a numeric departPos in [0, " + Num(lane.length) + "] m (got \"" +
-           pos_text.value_or("") + "\"); SUMO's keywords and negative positions are " + kOutside);
+                         pos_text.value_or("") +
+                         "\"); SUMO's keywords and negative positions are " + kOutside);
     }
     veh.depart_pos_m = *pos;
     if (const auto sp = attr("departSpeed")) {
       const auto speed = ParseNumber(*sp);
       if (!speed || *speed < 0.0) {
-        FailVehicle(v, "needs a numeric departSpeed >= 0 (got \"" + *sp + "\"); SUMO's keywords are " +
-             kOutside);
+        FailVehicle(v, "needs a numeric departSpeed >= 0 (got \"" + *sp +
+                           "\"); SUMO's keywords are " + kOutside);
       }
       veh.depart_speed_mps = *speed;
     }
@@ -434,8 +465,10 @@ OdeScenario LoadOdeScenario(const Experiment& exp) {
       vtype = &it->second;
     }
     if (vtype != nullptr && !facts.vtype_cf_model.count(veh.type)) {
-      throw InvalidInput(vtype->where + ": vType '" + veh.type + "' is not in a route file "
-                         "(vType distributions and additional files are " + kOutside + ")");
+      throw InvalidInput(vtype->where + ": vType '" + veh.type +
+                         "' is not in a route file "
+                         "(vType distributions and additional files are " +
+                         kOutside + ")");
     }
     const VTypeReader vt(vtype, v.where);
     const auto cf = facts.vtype_cf_model.find(veh.type);
@@ -445,8 +478,10 @@ OdeScenario LoadOdeScenario(const Experiment& exp) {
       veh.kind = DriverKind::kAcc;
       const ControllerSpec& spec = exp.controllers.at(rule->controller);
       if (spec.sumo_supervisor) {
-        throw InvalidInput(spec.where + ": controller '" + spec.id + "' has supervisor=\"sumo\" "
-                           "(SUMO's own safe speed caps the ACC), which is " + kOutside);
+        throw InvalidInput(spec.where + ": controller '" + spec.id +
+                           "' has supervisor=\"sumo\" "
+                           "(SUMO's own safe speed caps the ACC), which is " +
+                           kOutside);
       }
       veh.controller = spec.controller;
       veh.attack = exp.attacks.ForVehicle(v.id);
@@ -472,23 +507,23 @@ OdeScenario LoadOdeScenario(const Experiment& exp) {
     double limit = lane.speed;
     if (vt.Has("maxSpeed")) limit = std::min(limit, vt.Number("maxSpeed"));
     if (veh.depart_speed_mps > limit) {
-      FailVehicle(v, "departs at departSpeed=" + Num(veh.depart_speed_mps) + " m/s, above " + Num(limit) +
-           " m/s (min of lane speed and vType maxSpeed), which SUMO refuses");
+      FailVehicle(v, "departs at departSpeed=" + Num(veh.depart_speed_mps) + " m/s, above " +
+                         Num(limit) +
+                         " m/s (min of lane speed and vType maxSpeed), which SUMO refuses");
     }
     out.vehicles.push_back(std::move(veh));
   }
 
-  std::stable_sort(out.vehicles.begin(), out.vehicles.end(),
-                   [](const OdeVehicle& a, const OdeVehicle& b) {
-                     return a.depart_pos_m > b.depart_pos_m;
-                   });
+  std::stable_sort(
+      out.vehicles.begin(), out.vehicles.end(),
+      [](const OdeVehicle& a, const OdeVehicle& b) { return a.depart_pos_m > b.depart_pos_m; });
   for (size_t i = 1; i < out.vehicles.size(); ++i) {
     const OdeVehicle& lead = out.vehicles[i - 1];
     const OdeVehicle& veh = out.vehicles[i];
     const double spacing = lead.depart_pos_m - lead.length_m - veh.depart_pos_m;
     if (!(spacing > 0.0)) {
-      throw InvalidInput(veh.where + ": vehicle '" + veh.id + "' departs " + Num(spacing) +
-                         " m behind the back of vehicle '" + lead.id +
+      throw InvalidInput(veh.where + ": vehicle '" + veh.id + "' departs at spacing " +
+                         Num(spacing) + " m to vehicle '" + lead.id +
                          "' (they overlap); SUMO would delay its insertion, which is " + kOutside);
     }
   }

@@ -24,9 +24,9 @@ struct OdeVehicle {
   std::string where;  // "file:line" of its <vehicle> in the route file
   std::string type;   // vType at departure (after an <acc setType>)
   DriverKind kind = DriverKind::kHuman;
-  double length_m = 5.0;   // vType length [m], > 0
-  double min_gap_m = 2.5;  // vType minGap [m], >= 0 (only enters SUMO's gap arithmetic)
-  double decel_mps2 = 4.5; // vType decel [m/s^2]: "hard braking" in summary.json counts beyond it
+  double length_m = 5.0;    // vType length [m], > 0
+  double min_gap_m = 2.5;   // vType minGap [m], >= 0 (only enters SUMO's gap arithmetic)
+  double decel_mps2 = 4.5;  // vType decel [m/s^2]: "hard braking" in summary.json counts beyond it
   double depart_pos_m = 0.0;      // front bumper at t = 0 [m]
   double depart_speed_mps = 0.0;  // speed at t = 0 [m/s]
   // kAcc: the experiment's controller. kHuman: IdmLaw (seed eq. 3.4-3.5) with SUMO's bounds as

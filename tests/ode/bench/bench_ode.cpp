@@ -3,10 +3,10 @@
 // full run writing trajectories.csv / summary.json / vehicles.csv; with SUMO, the same run on
 // embedded SUMO for comparison.
 #include <benchmark/benchmark.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <string>
-#include <unistd.h>
 
 #include "engine/ode/ode_engine.h"
 #include "engine/run.h"
@@ -18,7 +18,8 @@
 namespace accattack {
 namespace {
 
-const std::filesystem::path kPaper = std::filesystem::path(ACC_ATTACK_SOURCE_DIR) / "scenarios" / "paper";
+const std::filesystem::path kPaper =
+    std::filesystem::path(ACC_ATTACK_SOURCE_DIR) / "scenarios" / "paper";
 
 const Experiment& Case3() {
   static const Experiment exp =
@@ -71,14 +72,19 @@ void BM_OdeRun(benchmark::State& state, Integrator integrator, double dt) {
   std::filesystem::remove_all(run.out_dir);
 }
 
-BENCHMARK_CAPTURE(BM_OdeSimulate, euler_dt0.1, Integrator::kEuler, 0.1)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_OdeSimulate, rk4_dt0.1, Integrator::kRk4, 0.1)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_OdeSimulate, dopri5_dt0.1, Integrator::kDopri5, 0.1)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_OdeSimulate, rk4_dt0.01, Integrator::kRk4, 0.01)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_OdeSimulate, dopri5_dt0.01, Integrator::kDopri5, 0.01)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_OdeRun, euler_dt0.1, Integrator::kEuler, 0.1)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_OdeRun, rk4_dt0.1, Integrator::kRk4, 0.1)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_OdeRun, dopri5_dt0.1, Integrator::kDopri5, 0.1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_OdeSimulate, euler_dt0 .1, Integrator::kEuler, 0.1)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_OdeSimulate, rk4_dt0 .1, Integrator::kRk4, 0.1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_OdeSimulate, dopri5_dt0 .1, Integrator::kDopri5, 0.1)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_OdeSimulate, rk4_dt0 .01, Integrator::kRk4, 0.01)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_OdeSimulate, dopri5_dt0 .01, Integrator::kDopri5, 0.01)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_OdeRun, euler_dt0 .1, Integrator::kEuler, 0.1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_OdeRun, rk4_dt0 .1, Integrator::kRk4, 0.1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_OdeRun, dopri5_dt0 .1, Integrator::kDopri5, 0.1)
+    ->Unit(benchmark::kMillisecond);
 
 #ifdef ACC_ATTACK_BENCH_SUMO
 // The same case on embedded SUMO (libsumo started and closed per iteration, as one CLI run).
