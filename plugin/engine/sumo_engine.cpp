@@ -219,7 +219,9 @@ nlohmann::ordered_json RunOnSumo(const Experiment& exp, SumoAdapter& sumo, const
         row.lane = st.lane;
         row.pos = st.pos;
         row.speed = st.speed;
-        row.accel = st.accel;
+        // A vehicle's first sample has no previous step: SUMO reports departSpeed / dt for a
+        // vehicle inserted moving, which is not an acceleration (and overflows VT-Micro).
+        row.accel = rec.Vehicle(id).samples == 0 ? 0.0 : st.accel;
         row.truth = {st.spacing, st.leader_speed - st.speed, st.speed, st.has_leader};
         auto dit = drivers.find(id);
         Driver* d = dit == drivers.end() ? nullptr : &dit->second;
