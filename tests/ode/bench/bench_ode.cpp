@@ -72,18 +72,18 @@ void BM_OdeRun(benchmark::State& state, Integrator integrator, double dt) {
   std::filesystem::remove_all(run.out_dir);
 }
 
-BENCHMARK_CAPTURE(BM_OdeSimulate, euler_dt0 .1, Integrator::kEuler, 0.1)
+BENCHMARK_CAPTURE(BM_OdeSimulate, euler_dt100ms, Integrator::kEuler, 0.1)
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_OdeSimulate, rk4_dt0 .1, Integrator::kRk4, 0.1)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_OdeSimulate, dopri5_dt0 .1, Integrator::kDopri5, 0.1)
+BENCHMARK_CAPTURE(BM_OdeSimulate, rk4_dt100ms, Integrator::kRk4, 0.1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_OdeSimulate, dopri5_dt100ms, Integrator::kDopri5, 0.1)
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_OdeSimulate, rk4_dt0 .01, Integrator::kRk4, 0.01)
+BENCHMARK_CAPTURE(BM_OdeSimulate, rk4_dt10ms, Integrator::kRk4, 0.01)
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_OdeSimulate, dopri5_dt0 .01, Integrator::kDopri5, 0.01)
+BENCHMARK_CAPTURE(BM_OdeSimulate, dopri5_dt10ms, Integrator::kDopri5, 0.01)
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_OdeRun, euler_dt0 .1, Integrator::kEuler, 0.1)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_OdeRun, rk4_dt0 .1, Integrator::kRk4, 0.1)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_OdeRun, dopri5_dt0 .1, Integrator::kDopri5, 0.1)
+BENCHMARK_CAPTURE(BM_OdeRun, euler_dt100ms, Integrator::kEuler, 0.1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_OdeRun, rk4_dt100ms, Integrator::kRk4, 0.1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_OdeRun, dopri5_dt100ms, Integrator::kDopri5, 0.1)
     ->Unit(benchmark::kMillisecond);
 
 #ifdef ACC_ATTACK_BENCH_SUMO
