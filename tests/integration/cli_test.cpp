@@ -13,10 +13,10 @@ namespace {
 using testing::PaperDir;
 using testing::ReadText;
 using testing::RunCli;
+using testing::FreePort;
+using testing::Q;
 using testing::TempDir;
 using testing::WriteText;
-
-std::string Q(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
 
 // 1-based line of the first occurrence of `needle` in a file.
 int LineOf(const std::filesystem::path& p, const std::string& needle) {

@@ -2,8 +2,6 @@
 // and marks the run folder incomplete; an attacked vehicle leaving mid-window ends its control.
 #include <gtest/gtest.h>
 
-#include <sys/socket.h>
-#include <netinet/in.h>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -17,10 +15,10 @@ namespace {
 using testing::PaperDir;
 using testing::ReadText;
 using testing::RunCli;
+using testing::FreePort;
+using testing::Q;
 using testing::TempDir;
 using testing::WriteText;
-
-std::string Q(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
 
 // An experiment around the paper scenario with another route file and no ASV metrics.
 void WriteScenario(const TempDir& dir, const std::string& extra_vehicles, const std::string& attack,
@@ -73,19 +71,6 @@ TEST(Faults, SumoErrorMidRunKeepsRowsAndMarksTheRunIncomplete) {
   EXPECT_NE(r.output.find("nowhere"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("\"complete\": false"), std::string::npos) << r.output;
   ExpectIncomplete(dir / "run", "nowhere");
-}
-
-int FreePort() {
-  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in addr{};
-  addr.sin_family = AF_INET;
-  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  ::bind(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr);
-  socklen_t len = sizeof addr;
-  ::getsockname(fd, reinterpret_cast<sockaddr*>(&addr), &len);
-  const int port = ntohs(addr.sin_port);
-  ::close(fd);
-  return port;
 }
 
 TEST(Faults, SumoProcessDyingOverTraciKeepsRowsAndMarksTheRunIncomplete) {

@@ -14,10 +14,10 @@ namespace {
 using testing::ReadText;
 using testing::RunCli;
 using testing::SourceDir;
+using testing::FreePort;
+using testing::Q;
 using testing::TempDir;
 using testing::WriteText;
-
-std::string Q(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
 
 void WriteExperiment(const TempDir& dir, const std::string& cfg, const std::string& supervisor,
                      const std::string& attacks, double end = 200, const std::string& share = "0.3",
@@ -123,7 +123,9 @@ TEST(Network, AttackedVehiclesMatchTheCampaign) {
   EXPECT_GT(j["network"]["detectors"].size(), 0u);
   // The periodic attack is on only in the first half of each 40 s period from t = 10 s.
   for (const auto& [id, s] : j["acc_vehicles"].items()) {
-    if (s["attack"] == "periodic") EXPECT_GT(s["attacked_steps"].get<long>(), 0) << id;
+    if (s["attack"] == "periodic") {
+      EXPECT_GT(s["attacked_steps"].get<long>(), 0) << id;
+    }
   }
 }
 

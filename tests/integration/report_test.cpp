@@ -13,9 +13,9 @@ namespace {
 using testing::PaperDir;
 using testing::ReadText;
 using testing::RunCli;
+using testing::FreePort;
+using testing::Q;
 using testing::TempDir;
-
-std::string Q(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
 
 // Width and height from a PNG's IHDR chunk; {0, 0} if the file is not a PNG.
 std::pair<unsigned, unsigned> PngSize(const std::filesystem::path& p) {

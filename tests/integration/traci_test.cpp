@@ -1,8 +1,6 @@
 // The TraCI transport runs the same controller code as the embedded one: same results.
 #include <gtest/gtest.h>
 
-#include <sys/socket.h>
-#include <netinet/in.h>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -17,9 +15,9 @@ namespace {
 using testing::PaperDir;
 using testing::ReadText;
 using testing::RunCli;
+using testing::FreePort;
+using testing::Q;
 using testing::TempDir;
-
-std::string Q(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
 
 nlohmann::json WithoutProvenance(nlohmann::json j) {
   for (const char* k : {"command", "transport"}) j.erase(k);
@@ -41,20 +39,6 @@ TEST(Traci, EqualsEmbeddedRunExactly) {
   EXPECT_EQ(ja["transport"], "embedded");
   EXPECT_EQ(jb["transport"], "traci");
   EXPECT_EQ(WithoutProvenance(ja), WithoutProvenance(jb));
-}
-
-int FreePort() {
-  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in addr{};
-  addr.sin_family = AF_INET;
-  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  addr.sin_port = 0;
-  ::bind(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr);
-  socklen_t len = sizeof addr;
-  ::getsockname(fd, reinterpret_cast<sockaddr*>(&addr), &len);
-  const int port = ntohs(addr.sin_port);
-  ::close(fd);
-  return port;
 }
 
 TEST(Traci, ConnectsToARunningSumoServer) {
