@@ -10,6 +10,9 @@ add_library(accattack_core SHARED
   model/actuator.cpp
   model/acc_controller.cpp
   model/junction.cpp
+  detect/noise.cpp
+  detect/detector.cpp
+  detect/detection.cpp
   attack/expression.cpp
   attack/sensor_attack.cpp
   attack/activation.cpp

@@ -100,6 +100,18 @@ MeasuredStealth MeasureStealth(const SensorAttack& attack, const CarFollowingLaw
   return m;
 }
 
+bool SampleMeetsStealthConditions(const SensorAttack& attack, const CarFollowingLaw& law,
+                                  const Observation& truth, const StealthCheckOptions& opt) {
+  if (!truth.has_leader) return true;
+  MeasuredFunction m1, m2;
+  const Expression* g1 = attack.g1() ? &*attack.g1() : nullptr;
+  const Expression* g2 = attack.g2() ? &*attack.g2() : nullptr;
+  const AttackedPartials p = AttackedLawPartials(law, &attack, truth, opt.derivative);
+  const bool ok1 = Tally(m1, g1, attack.type(), truth.s, p.spacing, opt);
+  const bool ok2 = Tally(m2, g2, attack.type(), truth.dv, p.relative_speed, opt);
+  return ok1 && ok2;
+}
+
 nlohmann::ordered_json MeasuredStealthToJson(const MeasuredStealth& m) {
   Json j;
   j["attack"] = m.attack;

@@ -60,6 +60,12 @@ MeasuredStealth MeasureStealth(const SensorAttack& attack, const CarFollowingLaw
                                const std::vector<Observation>& attacked_truth,
                                const StealthCheckOptions& opt = {});
 
+// One true observation: does the attack meet every condition of seed Section 3.3 of each of
+// its functions there (the "in set" test of MeasureStealth)? Without a leader (nothing to
+// falsify) it does.
+bool SampleMeetsStealthConditions(const SensorAttack& attack, const CarFollowingLaw& law,
+                                  const Observation& truth, const StealthCheckOptions& opt = {});
+
 // The summary.json form: {"attack", "type", "set", "samples", "fraction_in_set",
 // "conditions": {"g1_rational_driving": fraction, ...}, "g1": {...}, "g2": {...},
 // "rdc_partials": {"beta1": {"min", "max"}, ...}}. Fractions are null without samples.

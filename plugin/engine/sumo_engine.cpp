@@ -48,6 +48,8 @@ struct Driver {
   double commanded = -1.0;         // speed imposed for the end of the last step [m/s]
   JunctionLimits junction;         // the vType's decel and emergencyDecel
   int speed_mode = -1;             // as last set in SUMO
+  std::uint64_t noise_key = 0;     // its sensor noise stream (<noise>)
+  std::string leader;              // leader at the last step (detectors restart on a new one)
 };
 
 // An unsupervised controlled vehicle near or inside an intersection gets SUMO's safe speed
@@ -222,6 +224,7 @@ nlohmann::ordered_json RunOnSumo(const Experiment& exp, SumoAdapter& sumo, const
           d.supervised = spec.sumo_supervisor;
           d.junction = {sumo.Decel(id), sumo.EmergencyDecel(id)};
           d.attack = AssignAttack(exp.attacks, id, type, attack_taken);
+          d.noise_key = NoiseKey(static_cast<std::uint64_t>(exp.noise.seed), id);
           if (d.attack) d.activation.emplace(*d.attack, id, t);
         } else {
           d.profile = exp.ProfileFor(id);
@@ -271,7 +274,13 @@ nlohmann::ordered_json RunOnSumo(const Experiment& exp, SumoAdapter& sumo, const
         Driver* d = dit == drivers.end() ? nullptr : &dit->second;
         if (d && d->controller) {
           const bool on = d->attack && d->activation->Update(t, st.edge, row.truth);
-          row.control = d->controller->Step(dt, row.truth, d->attack, on);
+          row.control = d->controller->Step(
+              dt, row.truth, d->attack, on,
+              exp.noise.enabled() ? exp.noise.Draw(d->noise_key, k) : NoiseDraw{});
+          if (!exp.detectors.empty()) {
+            row.leader_changed = st.leader != d->leader;
+            if (row.leader_changed) d->leader = st.leader;
+          }
           row.controller = d->controller;
           row.attack = d->attack;
           row.supervised = d->supervised;

@@ -1,5 +1,6 @@
 #include "io/experiment.h"
 
+#include <cmath>
 #include <algorithm>
 #include <set>
 
@@ -152,7 +153,8 @@ Experiment LoadExperiment(const std::filesystem::path& file,
   const pugi::xml_node root = xml.Root("experiment");
   ElementReader(xml, root, {});
   RejectUnknownChildren(xml, root,
-                        {"sumo", "controller", "acc", "profile", "attacks", "metrics", "output", "fuel"});
+                        {"sumo", "controller", "acc", "profile", "attacks", "metrics", "output", "fuel",
+                         "noise", "detector"});
   Experiment exp;
   exp.file = file;
 
@@ -310,6 +312,104 @@ Experiment LoadExperiment(const std::filesystem::path& file,
     } catch (const InvalidInput& e) {
       r.Fail(e.what());
     }
+  }
+
+  if (const pugi::xml_node node = single("noise", false)) {
+    ElementReader r(xml, node, {"spacing", "relativeSpeed", "seed"});
+    RejectUnknownChildren(xml, node, {});
+    exp.noise.sigma_s_m = r.Double("spacing", 0.0);
+    exp.noise.sigma_dv_mps = r.Double("relativeSpeed", 0.0);
+    exp.noise.seed = r.Integer("seed", 0);
+    exp.noise.where = r.Where();
+    try {
+      exp.noise.Validate();
+    } catch (const InvalidInput& e) {
+      r.Fail(e.what());
+    }
+  }
+
+  for (const pugi::xml_node& node : root.children("detector")) {
+    const std::string type_name = node.attribute("type").as_string();
+    DetectorType type{};
+    try {
+      type = ParseDetectorType(type_name);
+    } catch (const InvalidInput& e) {
+      ElementReader(xml, node, {"id", "type", "threshold", "window", "sigma", "drift",
+                                "sigmaSpacing", "sigmaRelativeSpeed", "accelNoise",
+                                "falseAlarm", "rate", "latency", "beaconNoise", "seed"})
+          .Fail(e.what());
+    }
+    const auto reader = [&]() {
+      switch (type) {
+        case DetectorType::kConsistency:
+          return ElementReader(xml, node, {"id", "type", "threshold", "window", "sigma", "drift"});
+        case DetectorType::kKalman:
+          return ElementReader(xml, node, {"id", "type", "threshold", "falseAlarm", "window",
+                                           "sigmaSpacing", "sigmaRelativeSpeed", "accelNoise"});
+        case DetectorType::kRdc:
+          return ElementReader(xml, node, {"id", "type", "threshold", "window"});
+        case DetectorType::kCrosscheck:
+          break;
+      }
+      return ElementReader(xml, node, {"id", "type", "threshold", "rate", "latency",
+                                       "beaconNoise", "sigma", "drift", "seed"});
+    };
+    const ElementReader r = reader();
+    RejectUnknownChildren(xml, node, {});
+    DetectorSpec d;
+    d.id = r.String("id");
+    d.type = type;
+    d.where = r.Where();
+    if (d.id.empty() || d.id.find_first_of(" \t,\"") != std::string::npos) {
+      r.Fail("id=\"" + d.id + "\", expected a non-empty name without spaces, commas or quotes "
+             "(it names the column alarm_<id>)");
+    }
+    for (const auto& other : exp.detectors) {
+      if (other.id == d.id) r.Fail("duplicate detector id '" + d.id + "' (first at " + other.where + ")");
+    }
+    switch (type) {
+      case DetectorType::kConsistency:
+        d.consistency.window_s = r.Double("window", d.consistency.window_s);
+        d.consistency.sigma_mps = r.Double("sigma", d.consistency.sigma_mps);
+        d.consistency.drift = r.Double("drift", d.consistency.drift);
+        d.threshold = r.Double("threshold");
+        break;
+      case DetectorType::kKalman: {
+        d.kalman.window_s = r.Double("window", d.kalman.window_s);
+        d.kalman.sigma_s_m = r.Double("sigmaSpacing", d.kalman.sigma_s_m);
+        d.kalman.sigma_dv_mps = r.Double("sigmaRelativeSpeed", d.kalman.sigma_dv_mps);
+        d.kalman.accel_noise_mps2 = r.Double("accelNoise", d.kalman.accel_noise_mps2);
+        if (r.Has("threshold") == r.Has("falseAlarm")) {
+          r.Fail("needs exactly one of threshold=\"NIS sum\" and falseAlarm=\"probability per window\"");
+        }
+        if (r.Has("falseAlarm")) {
+          const double p = r.Double("falseAlarm");
+          if (!(p > 0.0 && p < 1.0)) r.Fail("falseAlarm=" + FormatNumber(p) + ", expected a probability in (0, 1)");
+          if (!(d.kalman.window_s > 0.0)) r.Fail("window=" + FormatNumber(d.kalman.window_s) + ", expected > 0");
+          const long n = std::max<long>(1, std::lround(d.kalman.window_s / exp.step_length));
+          if (n > 100000) r.Fail("window=" + FormatNumber(d.kalman.window_s) + " s is more than 100000 steps");
+          d.threshold = Chi2QuantileEven(p, static_cast<int>(2 * n));
+        } else {
+          d.threshold = r.Double("threshold");
+        }
+        break;
+      }
+      case DetectorType::kRdc:
+        d.rdc.window_s = r.Double("window", d.rdc.window_s);
+        d.threshold = r.Double("threshold");
+        break;
+      case DetectorType::kCrosscheck:
+        d.crosscheck.rate_hz = r.Double("rate", d.crosscheck.rate_hz);
+        d.crosscheck.latency_s = r.Double("latency", d.crosscheck.latency_s);
+        d.crosscheck.beacon_noise_mps = r.Double("beaconNoise", d.crosscheck.beacon_noise_mps);
+        d.crosscheck.sigma_mps = r.Double("sigma", d.crosscheck.sigma_mps);
+        d.crosscheck.drift = r.Double("drift", d.crosscheck.drift);
+        d.crosscheck.seed = r.Integer("seed", 0);
+        d.threshold = r.Double("threshold");
+        break;
+    }
+    d.Validate();  // its messages start with file:line
+    exp.detectors.push_back(std::move(d));
   }
 
   const pugi::xml_node attacks_node = single("attacks", false);

@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "attack/expression.h"
+#include "detect/detector.h"
+#include "detect/noise.h"
 #include "io/attack_loader.h"
 #include "metrics/metrics.h"
 #include "model/acc_controller.h"
@@ -90,6 +92,10 @@ struct Experiment {
   OutputSpec output;
   // <fuel speedMax accelMin accelMax/>: the VT-Micro envelope (default: Ahn et al. 2002's).
   FuelEnvelope fuel;
+  // <noise>: Gaussian sensor noise on every ACC vehicle's true spacing and relative speed.
+  SensorNoise noise;
+  // <detector>s: run on every ACC vehicle in every engine (summary.json "detection").
+  std::vector<DetectorSpec> detectors;
   std::vector<VehicleMention> mentions;  // every vehicle id named, for the scenario check
   std::vector<VehicleMention> vtypes_named;  // every vType named (<acc vType/setType>)
   // Vehicle ids named that the scenario reader could not confirm because a SUMO file could not

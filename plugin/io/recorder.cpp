@@ -17,13 +17,17 @@ void AppendNumber(std::string& line, double x) {
 }
 }  // namespace
 
-RunRecorder::RunRecorder(const std::filesystem::path& csv_path, FuelEnvelope fuel_envelope)
+RunRecorder::RunRecorder(const std::filesystem::path& csv_path, FuelEnvelope fuel_envelope,
+                         const std::vector<std::string>& alarm_columns)
     : csv_path_(csv_path),
       fuel_envelope_(fuel_envelope),
-      csv_(csv_path, std::ios::binary | std::ios::trunc) {
+      csv_(csv_path, std::ios::binary | std::ios::trunc),
+      alarm_columns_(alarm_columns.size()) {
   if (!csv_) throw SimulationError("cannot write " + csv_path.string());
   csv_ << "time,vehicle,lane,pos_m,speed_mps,accel_mps2,spacing_m,rel_speed_mps,"
-          "perceived_spacing_m,perceived_rel_speed_mps,attack_active\n";
+          "perceived_spacing_m,perceived_rel_speed_mps,attack_active";
+  for (const auto& id : alarm_columns) csv_ << ",alarm_" << id;
+  csv_ << '\n';
 }
 
 void RunRecorder::KeepSeriesOnlyFor(std::vector<std::string> vehicles) {
@@ -39,7 +43,8 @@ double RunRecorder::speed_std() const {
   return std::sqrt(std::max(0.0, var));
 }
 
-void RunRecorder::Record(const TrajectoryRow& row, bool write_row) {
+void RunRecorder::Record(const TrajectoryRow& row, bool write_row,
+                         const std::vector<std::uint8_t>* alarms) {
   // Aggregates of every vehicle, whatever is written.
   VehicleAggregate& agg = vehicles_[row.vehicle];
   const double rate = VtMicroFuelRate(row.speed, row.accel, fuel_envelope_);
@@ -114,6 +119,10 @@ void RunRecorder::Record(const TrajectoryRow& row, bool write_row) {
   }
   line_ += ',';
   if (row.control) line_ += row.control->attack_active ? '1' : '0';
+  for (size_t j = 0; j < alarm_columns_; ++j) {
+    line_ += ',';
+    if (alarms != nullptr && j < alarms->size()) line_ += (*alarms)[j] ? '1' : '0';
+  }
   line_ += '\n';
   csv_ << line_;
   ++rows_;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <cstdint>
 #include <fstream>
 #include <map>
 #include <optional>
@@ -42,6 +43,7 @@ struct TrajectoryRow {
   bool junction_braking = false;
   bool junction_supervised = false;  // unsupervised, but near a junction: SUMO's safe speed on
   bool supervised = false;  // the vehicle's controller has supervisor="sumo"
+  bool leader_changed = false;  // another leader than at the last step (a new radar track)
 };
 
 // Per ACC vehicle counters over the run.
@@ -83,13 +85,17 @@ struct VehicleAggregate {
 class RunRecorder {
  public:
   // Fuel is integrated with speeds and accelerations clamped into `fuel_envelope`.
-  explicit RunRecorder(const std::filesystem::path& csv_path, FuelEnvelope fuel_envelope = {});
+  // `alarm_columns`: detector ids, one column alarm_<id> each (1/0 on ACC rows).
+  explicit RunRecorder(const std::filesystem::path& csv_path, FuelEnvelope fuel_envelope = {},
+                       const std::vector<std::string>& alarm_columns = {});
 
   // Keep full in-memory series (for ASV) only for these vehicles (none: an empty list);
   // default: every vehicle.
   void KeepSeriesOnlyFor(std::vector<std::string> vehicles);
   // Records a sample; `write_row` false keeps it out of trajectories.csv (filter/period).
-  void Record(const TrajectoryRow& row, bool write_row = true);
+  // `alarms`: one flag per alarm column (ACC rows of runs with detectors), else null.
+  void Record(const TrajectoryRow& row, bool write_row = true,
+              const std::vector<std::uint8_t>* alarms = nullptr);
   // Per-vehicle facts the engine knows (network runs).
   VehicleAggregate& Vehicle(const std::string& id) { return vehicles_[id]; }
   // Keeps the first report of each (collider, victim) pair.
@@ -126,6 +132,7 @@ class RunRecorder {
   std::map<std::string, AccStats> acc_stats_;
   std::map<std::string, std::vector<Observation>> attacked_observations_;
   long rows_ = 0;
+  size_t alarm_columns_ = 0;
   std::string line_;
   std::map<std::string, VehicleAggregate> vehicles_;
   bool keep_all_series_ = true;

@@ -20,14 +20,19 @@ ControlStep AccController::Step(double t, double dt, const Observation& measured
 }
 
 ControlStep AccController::Step(double dt, const Observation& measured,
-                                const SensorAttack* attack, bool attack_on) const {
+                                const SensorAttack* attack, bool attack_on, NoiseDraw noise) const {
   ControlStep out;
   out.truth = measured;
   if (out.truth.has_leader && out.truth.s > sensor_range_m_) out.truth.has_leader = false;
-  out.perceived = out.truth;
+  out.sensed = out.truth;
+  if (out.sensed.has_leader) {
+    out.sensed.s += noise.ds;
+    out.sensed.dv += noise.ddv;
+  }
+  out.perceived = out.sensed;
   if (attack != nullptr && attack_on) {
     out.attack_active = true;
-    const Observation falsified = attack->Apply(out.truth);
+    const Observation falsified = attack->Apply(out.sensed);
     if (std::isfinite(falsified.s) && std::isfinite(falsified.dv)) {
       out.perceived = falsified;
     } else {

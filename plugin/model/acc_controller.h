@@ -5,6 +5,7 @@
 #include "model/actuator.h"
 #include "model/car_following.h"
 #include "model/observation.h"
+#include "detect/noise.h"
 
 namespace accattack {
 
@@ -13,6 +14,7 @@ class SensorAttack;
 // Everything one control step decided, for the recorder.
 struct ControlStep {
   Observation truth;      // after the sensor range was applied
+  Observation sensed;     // truth plus sensor noise (<noise>): what the attack falsifies
   Observation perceived;  // what the law was fed
   bool attack_active = false;
   bool nonfinite_perceived = false;  // falsified value was NaN/inf: the truth was used instead
@@ -32,9 +34,10 @@ class AccController {
   // is on when its time-only schedule says so (SensorAttack::ActiveAt).
   ControlStep Step(double t, double dt, const Observation& measured,
                    const SensorAttack* attack) const;
-  // The same step with the attack's activity decided by the caller (AttackActivation).
+  // The same step with the attack's activity decided by the caller (AttackActivation), and
+  // the step's sensor noise added to the true spacing and relative speed first.
   ControlStep Step(double dt, const Observation& measured, const SensorAttack* attack,
-                   bool attack_on) const;
+                   bool attack_on, NoiseDraw noise = {}) const;
 
   const CarFollowingLaw& law() const { return *law_; }
   const ActuatorLimits& limits() const { return limits_; }

@@ -70,7 +70,12 @@ void RunSession::CheckOutputFits(double vehicles) const {
 
 void RunSession::Open() {
   dir_ = std::make_unique<StagedDir>(opt_.out_dir);
-  rec_ = std::make_unique<RunRecorder>(dir_->staging() / "trajectories.csv", exp_.fuel);
+  std::vector<std::string> alarm_columns;
+  for (const auto& d : exp_.detectors) alarm_columns.push_back(d.id);
+  rec_ = std::make_unique<RunRecorder>(dir_->staging() / "trajectories.csv", exp_.fuel, alarm_columns);
+  if (!exp_.detectors.empty()) {
+    detection_ = std::make_unique<DetectionMonitor>(exp_.detectors, exp_.noise.seed);
+  }
   // Full speed series only for the ASV vehicles (memory stays flat in run length otherwise).
   rec_->KeepSeriesOnlyFor(exp_.metrics ? exp_.metrics->asv_vehicles : std::vector<std::string>{});
 }
@@ -85,12 +90,40 @@ void RunSession::Record(const TrajectoryRow& row, long k, double decel_mps2) {
   bool write = k % period_steps_ == 0 && filter_ != TrajectoryFilter::kNone;
   if (filter_ == TrajectoryFilter::kAcc) write = write && row.control.has_value();
   if (filter_ == TrajectoryFilter::kAttacked) write = write && row.attack != nullptr;
-  rec_->Record(row, write);
+  const std::vector<std::uint8_t>* alarms = nullptr;
+  if (detection_ && row.control) {
+    const ControlStep& c = *row.control;
+    DetectorInput in;
+    in.k = k;
+    in.t = row.t;
+    in.dt = step_;
+    in.has_leader = c.perceived.has_leader;
+    in.new_track = row.leader_changed;
+    in.s = c.perceived.s;
+    in.dv = c.perceived.dv;
+    in.v = row.speed;
+    in.accel = c.accel_applied;
+    in.leader_speed_known = row.truth.has_leader;
+    in.leader_speed_true = row.truth.v + row.truth.dv;
+    in.truth = c.truth;
+    in.attack = row.attack ? row.attack : exp_.attacks.ForVehicle(row.vehicle);
+    in.attack_active = c.attack_active;
+    const AccController* ctl = row.controller ? row.controller : exp_.ControllerFor(row.vehicle);
+    in.law = ctl ? &ctl->law() : nullptr;
+    alarms = &detection_->Update(row.vehicle, in);
+  }
+  rec_->Record(row, write, alarms);
 }
 
 nlohmann::ordered_json RunSession::Finish(const RunInfo& info) {
   rec_->Close();
   nlohmann::ordered_json summary = BuildSummary(exp_, *rec_, info);
+  if (exp_.noise.enabled()) {
+    summary["noise"] = {{"spacing_m", exp_.noise.sigma_s_m},
+                        {"relative_speed_mps", exp_.noise.sigma_dv_mps},
+                        {"seed", exp_.noise.seed}};
+  }
+  if (detection_) summary["detection"] = detection_->ToJson();
   if (engine_ == "ode") summary["step_length_s"] = step_;  // the sampling step
   WriteFileAtomically(dir_->staging() / "summary.json", summary.dump(2) + "\n");
   WriteFileAtomically(dir_->staging() / "vehicles.csv", FormatVehiclesCsv(*rec_));

@@ -13,6 +13,7 @@
 #include "io/recorder.h"
 #include "io/run_dir.h"
 #include "io/summary.h"
+#include "detect/detection.h"
 
 namespace accattack {
 
@@ -78,6 +79,7 @@ class RunSession {
   long period_steps_;
   std::unique_ptr<StagedDir> dir_;
   std::unique_ptr<RunRecorder> rec_;
+  std::unique_ptr<DetectionMonitor> detection_;  // with <detector>s
 };
 
 }  // namespace accattack

@@ -94,7 +94,8 @@ class Sampler {
       row.accel = k == 0 ? 0.0 : (y[n + i] - y_prev[n + i]) / dt_;
       row.truth = dyn_.Observe(i, y);
       if (veh.kind == DriverKind::kAcc) {
-        row.control = veh.controller->Step(dt_, row.truth, veh.attack, attack_on[i] != 0);
+        row.control =
+            veh.controller->Step(dt_, row.truth, veh.attack, attack_on[i] != 0, dyn_.NoiseAt(i, k));
         row.controller = veh.controller.get();
         row.attack = veh.attack;
       }
@@ -209,7 +210,13 @@ OdeRunStats SimulateOde(const Experiment& exp, const OdeScenario& scenario, cons
     CheckTimeOnlySchedules(scenario, opt.integrator);
   }
 
-  const StringDynamics dyn(scenario);
+  if (exp.noise.enabled() && opt.integrator != Integrator::kEuler) {
+    throw InvalidInput(exp.noise.where + ": sensor noise is drawn once per step, which only "
+                       "--integrator euler samples (rk4 and dopri5 integrate a smooth "
+                       "right-hand side); use --integrator euler");
+  }
+  StringDynamics dyn(scenario);
+  dyn.SetNoise(exp.noise);
   const Eigen::Index n = dyn.vehicles();
   Sampler sampler(dyn, dt, sinks);
   OdeRunStats stats;

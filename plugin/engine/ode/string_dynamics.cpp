@@ -40,6 +40,17 @@ Observation StringDynamics::ObserveWith(Eigen::Index i, const OdeState& y, doubl
   return obs;
 }
 
+void StringDynamics::SetNoise(const SensorNoise& noise) {
+  noise_ = noise;
+  noise_keys_.clear();
+  for (const OdeVehicle& veh : sc_.vehicles) noise_keys_.push_back(NoiseKey(noise.seed, veh.id));
+}
+
+NoiseDraw StringDynamics::NoiseAt(Eigen::Index i, long k) const {
+  if (!noise_.enabled() || noise_keys_.empty()) return {};
+  return noise_.Draw(noise_keys_[static_cast<size_t>(i)], k);
+}
+
 Observation StringDynamics::Observe(Eigen::Index i, const OdeState& y) const {
   return ObserveWith(i, y, i > 0 ? y[n_ + i - 1] : 0.0, y[n_ + i]);
 }
@@ -62,7 +73,10 @@ void StringDynamics::SumoStep(double t, double dt, const OdeState& y, const Atta
     if (veh.kind == DriverKind::kProfile) {
       v_next = ProfileSpeed(veh, t + dt);  // as the SUMO engine imposes it
     } else {
-      v_next = veh.controller->Step(dt, Observe(i, y), veh.attack, attack_on[i] != 0).next_speed;
+      v_next = veh.controller
+                   ->Step(dt, Observe(i, y), veh.attack, attack_on[i] != 0,
+                          NoiseAt(i, std::lround(t / dt)))
+                   .next_speed;
     }
     // MSVehicle::executeMove snaps |vNext| < NUMERICAL_EPS_SPEED = 0.1 * 0.001 * TS to 0 for
     // every vehicle (SUMO's guard against creeping in standing queues).

@@ -4,6 +4,7 @@
 
 #include "engine/ode/integrators.h"
 #include "engine/ode/ode_scenario.h"
+#include "detect/noise.h"
 #include "model/observation.h"
 
 namespace accattack {
@@ -29,6 +30,11 @@ class StringDynamics {
 
   // True observation of vehicle i in state y (no leader for vehicle 0).
   Observation Observe(Eigen::Index i, const OdeState& y) const;
+
+  // Sensor noise (<noise>) of every ACC vehicle, drawn per step k as in the SUMO engine (the
+  // same numbers for the same seed and vehicle id). Only the sampled SumoStep takes it.
+  void SetNoise(const SensorNoise& noise);
+  NoiseDraw NoiseAt(Eigen::Index i, long k) const;
 
   // Attack state of every vehicle over a step or segment (1: its attack falsifies the sensors).
   using AttackFlags = std::vector<char>;
@@ -68,6 +74,8 @@ class StringDynamics {
 
   const OdeScenario& sc_;
   Eigen::Index n_;
+  SensorNoise noise_;
+  std::vector<std::uint64_t> noise_keys_;
 };
 
 }  // namespace accattack

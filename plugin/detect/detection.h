@@ -1,0 +1,56 @@
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "detect/detector.h"
+
+namespace accattack {
+
+// The detectors of an experiment on every ACC vehicle of a run: one instance of each per
+// vehicle, fed the vehicle's samples in time order; the per-detector results of summary.json.
+class DetectionMonitor {
+ public:
+  // `noise_seed`: the <noise> seed, which also seeds the crosscheck beacons' noise.
+  DetectionMonitor(std::vector<DetectorSpec> specs, long noise_seed);
+
+  const std::vector<DetectorSpec>& specs() const { return specs_; }
+
+  // One sample of an ACC vehicle (in.k, in.t, ...; in.key is set here). Returns one flag per
+  // detector (1: alarm), valid until the next call.
+  const std::vector<std::uint8_t>& Update(const std::string& vehicle, DetectorInput in);
+
+  // summary.json "detection": {ID: {type, threshold, alarms, first_alarm_s, delay_s,
+  // false_alarms, vehicles_alarmed, max_statistic, max_statistic_attacked}}.
+  nlohmann::ordered_json ToJson() const;
+
+ private:
+  struct PerVehicle {
+    std::vector<std::unique_ptr<Detector>> detectors;
+    std::vector<std::uint8_t> alarm;
+    std::vector<std::uint64_t> keys;
+    std::vector<char> alarmed_ever;
+    bool attack_started = false;
+  };
+  struct Tally {
+    long alarms = 0;        // alarm onsets, over all vehicles
+    long false_alarms = 0;  // onsets on a vehicle whose attack was not active at that step
+    long vehicles_alarmed = 0;
+    double first_alarm_s = NAN;
+    double first_alarm_after_attack_s = NAN;  // first onset at or after the first attack start
+    double max_statistic = NAN;           // over samples before the vehicle's attack started
+    double max_statistic_attacked = NAN;  // over attacked vehicles' samples from their attack on
+  };
+  std::vector<DetectorSpec> specs_;
+  long noise_seed_;
+  std::unordered_map<std::string, PerVehicle> vehicles_;
+  std::vector<Tally> tallies_;
+  double first_attack_s_ = NAN;
+};
+
+}  // namespace accattack

@@ -1,0 +1,315 @@
+#include "detect/detector.h"
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <deque>
+#include <vector>
+
+#include "analysis/measured_stealth.h"
+#include "attack/sensor_attack.h"
+#include "detect/noise.h"
+#include "util/error.h"
+
+namespace accattack {
+
+namespace {
+
+// Steps in a window of `window_s` at step dt (at least one).
+long WindowSteps(double window_s, double dt) {
+  return std::max<long>(1, std::lround(window_s / dt));
+}
+
+// Two-sided CUSUM on a standardised residual z: S+ = max(0, S+ + z - k), S- = max(0, S- - z - k).
+struct Cusum {
+  double drift = 0.5;
+  double up = 0.0, down = 0.0;
+  double Add(double z) {
+    up = std::max(0.0, up + z - drift);
+    down = std::max(0.0, down - z - drift);
+    return Value();
+  }
+  double Value() const { return std::max(up, down); }
+};
+
+class ConsistencyDetector final : public Detector {
+ public:
+  explicit ConsistencyDetector(const ConsistencyParams& p) : p_(p) { cusum_.drift = p.drift; }
+  double Update(const DetectorInput& in) override {
+    if (!in.has_leader || in.new_track || n_ < 0) {
+      StartBlock(in);
+      if (!in.has_leader) n_ = -1;  // no spacing to compare: wait for a leader
+      return cusum_.Value();
+    }
+    integral_ += 0.5 * (dv_prev_ + in.dv) * in.dt;
+    dv_prev_ = in.dv;
+    ++n_;
+    if (n_ >= WindowSteps(p_.window_s, in.dt)) {
+      const double T = static_cast<double>(n_) * in.dt;
+      const double r = (in.s - s0_) / T - integral_ / T;
+      cusum_.Add(r / p_.sigma_mps);
+      StartBlock(in);
+    }
+    return cusum_.Value();
+  }
+
+ private:
+  void StartBlock(const DetectorInput& in) {
+    s0_ = in.s;
+    dv_prev_ = in.dv;
+    integral_ = 0.0;
+    n_ = 0;
+  }
+  ConsistencyParams p_;
+  Cusum cusum_;
+  long n_ = -1;  // steps in the current block; -1: not started
+  double s0_ = 0.0, dv_prev_ = 0.0, integral_ = 0.0;
+};
+
+class KalmanDetector final : public Detector {
+ public:
+  explicit KalmanDetector(const KalmanParams& p) : p_(p) {
+    R_ << p.sigma_s_m * p.sigma_s_m, 0.0, 0.0, p.sigma_dv_mps * p.sigma_dv_mps;
+  }
+  double Update(const DetectorInput& in) override {
+    const Eigen::Vector2d z(in.s, in.v + in.dv);  // spacing, leader speed
+    if (!in.has_leader) {
+      started_ = false;
+      return Statistic();
+    }
+    if (!started_ || in.new_track) {
+      x_ = z;
+      P_ = R_;
+      started_ = true;
+      return Statistic();
+    }
+    // Euler kinematics as SUMO moves vehicles: s_k = s_{k-1} + (vL_k - v_k) dt, vL_k =
+    // vL_{k-1} + a dt with the leader's acceleration a white noise.
+    const double dt = in.dt;
+    Eigen::Matrix2d F;
+    F << 1.0, dt, 0.0, 1.0;
+    const Eigen::Vector2d G(dt * dt, dt);
+    const double q = p_.accel_noise_mps2 * p_.accel_noise_mps2;
+    x_ = F * x_ + Eigen::Vector2d(-in.v * dt, 0.0);
+    P_ = F * P_ * F.transpose() + q * G * G.transpose();
+    const Eigen::Vector2d nu = z - x_;
+    const Eigen::Matrix2d S = P_ + R_;
+    const Eigen::Matrix2d S_inv = S.inverse();
+    const double nis = nu.dot(S_inv * nu);
+    const Eigen::Matrix2d K = P_ * S_inv;
+    x_ += K * nu;
+    // Joseph form: stays symmetric positive definite.
+    const Eigen::Matrix2d I_K = Eigen::Matrix2d::Identity() - K;
+    P_ = I_K * P_ * I_K.transpose() + K * R_ * K.transpose();
+    const size_t n = static_cast<size_t>(WindowSteps(p_.window_s, dt));
+    window_.push_back(nis);
+    sum_ += nis;
+    while (window_.size() > n) {
+      sum_ -= window_.front();
+      window_.pop_front();
+    }
+    if (++adds_ % 4096 == 0) {  // re-sum now and then: no drift of the running sum
+      sum_ = 0.0;
+      for (double v : window_) sum_ += v;
+    }
+    return Statistic();
+  }
+
+ private:
+  double Statistic() const { return std::max(0.0, sum_); }
+  KalmanParams p_;
+  Eigen::Matrix2d R_;
+  Eigen::Vector2d x_ = Eigen::Vector2d::Zero();
+  Eigen::Matrix2d P_ = Eigen::Matrix2d::Identity();
+  bool started_ = false;
+  std::deque<double> window_;
+  double sum_ = 0.0;
+  long adds_ = 0;
+};
+
+class RdcDetector final : public Detector {
+ public:
+  explicit RdcDetector(const RdcParams& p) : p_(p) {}
+  double Update(const DetectorInput& in) override {
+    bool violated = false;
+    if (in.attack_active && in.attack != nullptr && in.law != nullptr && in.truth.has_leader) {
+      violated = !SampleMeetsStealthConditions(*in.attack, *in.law, in.truth);
+    }
+    const size_t n = static_cast<size_t>(WindowSteps(p_.window_s, in.dt));
+    window_.push_back(violated ? 1 : 0);
+    count_ += violated ? 1 : 0;
+    while (window_.size() > n) {
+      count_ -= window_.front();
+      window_.pop_front();
+    }
+    return static_cast<double>(count_) / static_cast<double>(n);
+  }
+
+ private:
+  RdcParams p_;
+  std::deque<char> window_;
+  long count_ = 0;
+};
+
+class CrosscheckDetector final : public Detector {
+ public:
+  explicit CrosscheckDetector(const CrosscheckParams& p) : p_(p) { cusum_.drift = p.drift; }
+  double Update(const DetectorInput& in) override {
+    // Own estimate of the leader's speed, kept for as long as a beacon can be late.
+    const double horizon = p_.latency_s + 2.0 * in.dt;
+    estimates_.push_back({in.t, in.has_leader, in.v + in.dv});
+    while (!estimates_.empty() && estimates_.front().t < in.t - horizon - 1e-9) estimates_.pop_front();
+    // The leader sends a beacon every 1/rate s (at the first step at or after its time).
+    if (in.leader_speed_known && in.t + 1e-9 >= next_send_) {
+      const double noise = p_.beacon_noise_mps > 0.0
+                               ? p_.beacon_noise_mps * StandardNormal(in.key, in.k, 7)
+                               : 0.0;
+      in_flight_.push_back({in.t, true, in.leader_speed_true + noise});
+      const double period = 1.0 / p_.rate_hz;
+      next_send_ = std::max(next_send_ + period, in.t + period - 0.5 * in.dt);
+    }
+    while (!in_flight_.empty() && in_flight_.front().t + p_.latency_s <= in.t + 1e-9) {
+      const Sample beacon = in_flight_.front();
+      in_flight_.pop_front();
+      for (const Sample& e : estimates_) {
+        if (std::abs(e.t - beacon.t) < 0.5 * in.dt) {
+          if (e.valid) cusum_.Add((e.value - beacon.value) / p_.sigma_mps);
+          break;
+        }
+      }
+    }
+    return cusum_.Value();
+  }
+
+ private:
+  struct Sample {
+    double t;
+    bool valid;
+    double value;
+  };
+  CrosscheckParams p_;
+  Cusum cusum_;
+  double next_send_ = -1e300;
+  std::deque<Sample> estimates_;
+  std::deque<Sample> in_flight_;
+};
+
+void RequirePositiveParam(const DetectorSpec& d, const char* name, double x) {
+  if (!(std::isfinite(x) && x > 0.0)) {
+    throw InvalidInput(d.where + ": detector '" + d.id + "' " + name + "=" + FormatNumber(x) +
+                       ", expected a finite number > 0");
+  }
+}
+void RequireNonNegativeParam(const DetectorSpec& d, const char* name, double x) {
+  if (!(std::isfinite(x) && x >= 0.0)) {
+    throw InvalidInput(d.where + ": detector '" + d.id + "' " + name + "=" + FormatNumber(x) +
+                       ", expected a finite number >= 0");
+  }
+}
+
+}  // namespace
+
+const char* ToString(DetectorType type) {
+  switch (type) {
+    case DetectorType::kConsistency:
+      return "consistency";
+    case DetectorType::kKalman:
+      return "kalman";
+    case DetectorType::kRdc:
+      return "rdc";
+    case DetectorType::kCrosscheck:
+      return "crosscheck";
+  }
+  return "?";
+}
+
+DetectorType ParseDetectorType(const std::string& name) {
+  if (name == "consistency") return DetectorType::kConsistency;
+  if (name == "kalman") return DetectorType::kKalman;
+  if (name == "rdc") return DetectorType::kRdc;
+  if (name == "crosscheck") return DetectorType::kCrosscheck;
+  throw InvalidInput("type=\"" + name + "\", expected consistency, kalman, rdc or crosscheck");
+}
+
+void DetectorSpec::Validate() const {
+  if (!std::isfinite(threshold)) {
+    throw InvalidInput(where + ": detector '" + id + "' threshold=" + FormatNumber(threshold) +
+                       ", expected a finite number");
+  }
+  switch (type) {
+    case DetectorType::kConsistency:
+      RequirePositiveParam(*this, "window", consistency.window_s);
+      RequirePositiveParam(*this, "sigma", consistency.sigma_mps);
+      RequireNonNegativeParam(*this, "drift", consistency.drift);
+      break;
+    case DetectorType::kKalman:
+      RequirePositiveParam(*this, "sigmaSpacing", kalman.sigma_s_m);
+      RequirePositiveParam(*this, "sigmaRelativeSpeed", kalman.sigma_dv_mps);
+      RequirePositiveParam(*this, "accelNoise", kalman.accel_noise_mps2);
+      RequirePositiveParam(*this, "window", kalman.window_s);
+      break;
+    case DetectorType::kRdc:
+      RequirePositiveParam(*this, "window", rdc.window_s);
+      if (!(threshold >= 0.0 && threshold < 1.0)) {
+        throw InvalidInput(where + ": detector '" + id + "' threshold=" + FormatNumber(threshold) +
+                           ", expected a fraction of the window's steps in [0, 1)");
+      }
+      break;
+    case DetectorType::kCrosscheck:
+      RequirePositiveParam(*this, "rate", crosscheck.rate_hz);
+      RequireNonNegativeParam(*this, "latency", crosscheck.latency_s);
+      RequireNonNegativeParam(*this, "beaconNoise", crosscheck.beacon_noise_mps);
+      RequirePositiveParam(*this, "sigma", crosscheck.sigma_mps);
+      RequireNonNegativeParam(*this, "drift", crosscheck.drift);
+      break;
+  }
+}
+
+std::unique_ptr<Detector> DetectorSpec::Make() const {
+  switch (type) {
+    case DetectorType::kConsistency:
+      return std::make_unique<ConsistencyDetector>(consistency);
+    case DetectorType::kKalman:
+      return std::make_unique<KalmanDetector>(kalman);
+    case DetectorType::kRdc:
+      return std::make_unique<RdcDetector>(rdc);
+    case DetectorType::kCrosscheck:
+      return std::make_unique<CrosscheckDetector>(crosscheck);
+  }
+  return nullptr;
+}
+
+double Chi2SurvivalEven(double x, int dof) {
+  if (dof <= 0 || dof % 2 != 0) throw InvalidInput("chi-square: degrees of freedom must be even and > 0");
+  if (!(x > 0.0)) return 1.0;
+  const double h = 0.5 * x;
+  double sum = 0.0;
+  if (h < 700.0) {  // exp(-h) sum_{i < dof/2} h^i / i!
+    double term = std::exp(-h);
+    sum = term;
+    for (int i = 1; i < dof / 2; ++i) {
+      term *= h / static_cast<double>(i);
+      sum += term;
+    }
+  } else {  // exp(-h) underflows: the same sum in logs
+    double log_sum = -INFINITY;
+    for (int i = 0; i < dof / 2; ++i) {
+      const double lt = -h + i * std::log(h) - std::lgamma(i + 1.0);
+      log_sum = std::max(log_sum, lt) + std::log1p(std::exp(-std::abs(log_sum - lt)));
+    }
+    sum = std::exp(log_sum);
+  }
+  return std::min(1.0, sum);
+}
+
+double Chi2QuantileEven(double p, int dof) {
+  if (!(p > 0.0 && p < 1.0)) throw InvalidInput("chi-square quantile: probability must be in (0, 1)");
+  double lo = 0.0, hi = std::max(1.0, 2.0 * dof);
+  while (Chi2SurvivalEven(hi, dof) > p) hi *= 2.0;
+  for (int i = 0; i < 200 && hi - lo > 1e-12 * hi; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (Chi2SurvivalEven(mid, dof) > p ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+}  // namespace accattack

@@ -1,0 +1,118 @@
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "model/observation.h"
+
+namespace accattack {
+
+class CarFollowingLaw;
+class SensorAttack;
+
+// What an ACC vehicle's detectors see at one step: its own stream (perceived spacing and
+// relative speed, its own speed, which no attack touches, and its commanded acceleration),
+// plus what two of them get from outside the radar (documented with each).
+struct DetectorInput {
+  long k = 0;          // step index
+  double t = 0.0;      // [s]
+  double dt = 0.0;     // step [s], > 0
+  bool has_leader = false;  // a leader is in sensor range
+  bool new_track = false;   // the leader changed since the last step (a radar's new track)
+  double s = 0.0;      // perceived spacing [m]
+  double dv = 0.0;     // perceived relative speed, leader minus own [m/s]
+  double v = 0.0;      // own speed [m/s] (trusted: odometry)
+  double accel = 0.0;  // commanded acceleration after the actuator stage [m/s^2]
+  std::uint64_t key = 0;  // the vehicle's noise key (NoiseKey of the detector's seed and id)
+  // crosscheck: the leader's true speed, the payload of its V2X beacon [m/s].
+  bool leader_speed_known = false;
+  double leader_speed_true = 0.0;
+  // rdc (a white-box reference, not a field detector): the true observation, the attack and
+  // whether it is on, and the vehicle's car-following law.
+  Observation truth;
+  const SensorAttack* attack = nullptr;
+  bool attack_active = false;
+  const CarFollowingLaw* law = nullptr;
+};
+
+// One detector on one vehicle. Update returns the test statistic after the sample; the
+// detector alarms while statistic > threshold. The statistic never depends on the threshold
+// (no reset at an alarm), so one run gives the alarm of every threshold (ROC curves).
+class Detector {
+ public:
+  virtual ~Detector() = default;
+  virtual double Update(const DetectorInput& in) = 0;
+};
+
+enum class DetectorType { kConsistency, kKalman, kRdc, kCrosscheck };
+const char* ToString(DetectorType type);
+DetectorType ParseDetectorType(const std::string& name);  // throws InvalidInput
+
+// consistency: a radar measures spacing and relative speed, and d s / d t = dv. Over blocks of
+// `window_s` the residual r = (s_end - s_begin) / T - mean(dv) (trapezoid) is normalised by
+// `sigma_mps` and fed to a two-sided CUSUM with drift `drift`; statistic max(S+, S-).
+struct ConsistencyParams {
+  double window_s = 1.0;   // block length [s], >= dt
+  double sigma_mps = 0.2;  // standard deviation of r without attack [m/s], > 0
+  double drift = 0.5;      // CUSUM drift (allowance) in units of sigma, >= 0
+};
+
+// kalman: a Kalman filter of the leader (state: spacing and leader speed; the leader's
+// acceleration white noise of `accel_noise_mps2`), measured through the perceived spacing and
+// own speed + perceived relative speed (noise `sigma_s_m`, `sigma_dv_mps`). Statistic: the
+// sum of the normalised innovation squared (NIS) over the last `window_s`, chi-square with
+// 2N degrees of freedom (N steps) when the model holds.
+struct KalmanParams {
+  double sigma_s_m = 0.1;         // [m], > 0
+  double sigma_dv_mps = 0.1;      // [m/s], > 0
+  double accel_noise_mps2 = 1.0;  // [m/s^2], > 0
+  double window_s = 1.0;          // [s], >= dt
+};
+
+// rdc: the rational-driving and collision-avoidance conditions of seed Section 3.3 (eq. 3.12,
+// 3.17; multiplicative eq. 3.21-3.23) evaluated at every attacked step on the true
+// measurement (the measured-stealth tallies of summary.json's "stealth", sample by sample).
+// Statistic: the fraction of the last `window_s` of steps at which the active attack violated
+// a condition. A white-box reference: it knows the attack function and the truth, which no
+// vehicle does; it shows which alarms the stealth conditions themselves would raise.
+struct RdcParams {
+  double window_s = 1.0;  // [s], >= dt
+};
+
+// crosscheck: a second, unattacked source of the leader's speed: a V2X beacon carrying the
+// leader's true speed plus Gaussian noise `beacon_noise_mps`, sent at `rate_hz` and received
+// `latency_s` later. Each received beacon (sent at t_b) is compared with own speed + perceived
+// relative speed at t_b; the difference normalised by `sigma_mps` feeds a two-sided CUSUM.
+struct CrosscheckParams {
+  double rate_hz = 10.0;           // beacons per second, > 0 (ETSI CAM: 1-10 Hz)
+  double latency_s = 0.1;          // [s], >= 0
+  double beacon_noise_mps = 0.1;   // [m/s], >= 0
+  double sigma_mps = 0.2;          // [m/s], > 0
+  double drift = 0.5;              // in units of sigma, >= 0
+  long seed = 0;                   // of the beacon noise
+};
+
+// <detector id="..." type="..." threshold="..." .../> of an experiment.
+struct DetectorSpec {
+  std::string id;
+  DetectorType type = DetectorType::kConsistency;
+  double threshold = 0.0;  // alarm while statistic > threshold
+  std::string where;       // file:line
+  ConsistencyParams consistency;
+  KalmanParams kalman;
+  RdcParams rdc;
+  CrosscheckParams crosscheck;
+
+  // Throws InvalidInput naming the parameter, its value and what was expected.
+  void Validate() const;
+  std::unique_ptr<Detector> Make() const;
+};
+
+// Chi-square survival function P(X > x) for an even number of degrees of freedom (closed
+// form: exp(-x/2) sum_{i<dof/2} (x/2)^i / i!).
+double Chi2SurvivalEven(double x, int dof);
+// The x with Chi2SurvivalEven(x, dof) = p, p in (0, 1) (bisection).
+double Chi2QuantileEven(double p, int dof);
+
+}  // namespace accattack
