@@ -27,6 +27,7 @@ accattack_add_gtest(unit_tests
     unit/acc_controller_test.cpp
     unit/metrics_test.cpp
     unit/junction_test.cpp
+    unit/detector_test.cpp
     unit/xml_loader_test.cpp
     unit/sumo_scenario_test.cpp
   LIBS ZLIB::ZLIB

@@ -129,7 +129,7 @@ TEST(ExperimentLoader, RejectsWhatItDoesNotUnderstand) {
   std::string g = kGood;
   EXPECT_EQ(ExperimentError(std::string(g).replace(g.find("<acc "), 5, "<acd ")),
             "e.xml:4: unknown element <acd> in <experiment> (allowed: <sumo>, <controller>, "
-            "<acc>, <profile>, <attacks>, <metrics>, <output>, <fuel>)");
+            "<acc>, <profile>, <attacks>, <metrics>, <output>, <fuel>, <noise>, <detector>)");
   std::string e = ExperimentError(std::string(g).replace(g.find("k1="), 3, "kk="));
   EXPECT_NE(e.find("e.xml:3: <controller> unknown attribute 'kk'"), std::string::npos) << e;
   e = ExperimentError(std::string(g).replace(g.find("k2=\"0.13\""), 9, "k2=\"-1\""));
@@ -145,6 +145,37 @@ TEST(ExperimentLoader, RejectsWhatItDoesNotUnderstand) {
   EXPECT_NE(e.find("e.xml:2: <sumo> end=-5, expected > 0"), std::string::npos) << e;
   e = ExperimentError(std::string(g).replace(g.find("speed=\"21\""), 10, "speed=\"21*u\""));
   EXPECT_NE(e.find("unknown variable 'u'"), std::string::npos) << e;
+}
+
+std::string WithLine(const std::string& line) {
+  std::string g = kGood;
+  return g.replace(g.find("</experiment>"), 13, line + "\n</experiment>");
+}
+
+TEST(ExperimentLoader, NoiseAndDetectors) {
+  const Experiment exp = LoadExperiment(PaperDir() / "experiment_detect.xml");
+  EXPECT_DOUBLE_EQ(exp.noise.sigma_s_m, 0.2);
+  EXPECT_DOUBLE_EQ(exp.noise.sigma_dv_mps, 0.1);
+  ASSERT_EQ(exp.detectors.size(), 4u);
+  EXPECT_EQ(exp.detectors[1].type, DetectorType::kKalman);
+  // falseAlarm becomes the chi-square quantile of 2N = 20 dof (window 1 s at 0.1 s steps).
+  EXPECT_NEAR(Chi2SurvivalEven(exp.detectors[1].threshold, 20), 1e-9, 1e-15);
+  EXPECT_EQ(ExperimentError(WithLine(R"(<noise spacing="0.2" relativeSpeed="0.1" seed="3"/>)")), "");
+  std::string e = ExperimentError(WithLine(R"(<noise spacing="-1"/>)"));
+  EXPECT_NE(e.find("e.xml:7: <noise> spacing=-1, expected a standard deviation >= 0"),
+            std::string::npos) << e;
+  e = ExperimentError(WithLine(R"(<detector id="k" type="kalman" window="1"/>)"));
+  EXPECT_NE(e.find("e.xml:7: <detector> needs exactly one of threshold"), std::string::npos) << e;
+  e = ExperimentError(WithLine(R"(<detector id="c" type="consistency" threshold="5" rate="10"/>)"));
+  EXPECT_NE(e.find("e.xml:7: <detector> unknown attribute 'rate'"), std::string::npos) << e;
+  e = ExperimentError(WithLine(R"(<detector id="c" type="cusum" threshold="5"/>)"));
+  EXPECT_NE(e.find("type=\"cusum\", expected consistency, kalman, rdc or crosscheck"),
+            std::string::npos) << e;
+  e = ExperimentError(WithLine(R"(<detector id="c" type="consistency" threshold="5" sigma="0"/>)"));
+  EXPECT_NE(e.find("e.xml:7: detector 'c' sigma=0, expected a finite number > 0"), std::string::npos) << e;
+  e = ExperimentError(WithLine("<detector id=\"c\" type=\"rdc\" threshold=\"0.5\"/>\n"
+                               "<detector id=\"c\" type=\"rdc\" threshold=\"0.5\"/>"));
+  EXPECT_NE(e.find("e.xml:8: <detector> duplicate detector id 'c'"), std::string::npos) << e;
 }
 
 TEST(ExperimentLoader, UnknownVehiclesAreCaughtBeforeTheRun) {
