@@ -24,5 +24,7 @@ Command AddPlotCommand(CLI::App& app);
 Command AddReproduceCommand(CLI::App& app, const std::string& command_line);
 Command AddSweepCommand(CLI::App& app, const std::string& command_line);
 Command AddOptimizeCommand(CLI::App& app, const std::string& command_line);
+Command AddDatasetCommand(CLI::App& app, const std::string& command_line);
+Command AddRocCommand(CLI::App& app);
 
 }  // namespace accattack::cli

@@ -360,8 +360,8 @@ Experiment LoadExperiment(const std::filesystem::path& file,
     d.id = r.String("id");
     d.type = type;
     d.where = r.Where();
-    if (d.id.empty() || d.id.find_first_of(" \t,\"") != std::string::npos) {
-      r.Fail("id=\"" + d.id + "\", expected a non-empty name without spaces, commas or quotes "
+    if (d.id.empty() || d.id.find_first_of(" \t,.\"") != std::string::npos) {
+      r.Fail("id=\"" + d.id + "\", expected a non-empty name without spaces, dots, commas or quotes "
              "(it names the column alarm_<id>)");
     }
     for (const auto& other : exp.detectors) {

@@ -81,6 +81,14 @@ fs::path Render(const fs::path& base, const std::string& body, int width, int he
   return base;
 }
 
+}  // namespace
+
+fs::path RenderGnuplot(const fs::path& base, const std::string& body, const FigureOptions& opt) {
+  return Render(base, body, opt.width_px, opt.height_px, opt);
+}
+
+namespace {
+
 std::string Safe(const std::string& name) {
   std::string out;
   for (char c : name) out += (std::isalnum(static_cast<unsigned char>(c)) || c == '-') ? c : '_';

@@ -20,6 +20,11 @@ struct FigureOptions {
 // Throws InvalidInput("... install gnuplot ...") when no gnuplot is on PATH.
 std::string FindGnuplot();
 
+// Renders a gnuplot body (everything after the terminal and output) into BASE.png and
+// BASE.svg, leaving BASE.gp next to them; returns BASE.
+std::filesystem::path RenderGnuplot(const std::filesystem::path& base, const std::string& body,
+                                    const FigureOptions& opt = {});
+
 // The paper's speed-profile figure: speed of every vehicle over time, attack span shaded grey.
 // Returns the base path (without extension) of the written NAME.png / NAME.svg.
 std::filesystem::path PlotSpeed(const RunData& run, const std::filesystem::path& out_dir,

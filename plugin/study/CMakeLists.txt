@@ -5,6 +5,7 @@ target_sources(accattack_core PRIVATE
   study.cpp
   sweep.cpp
   optimizer.cpp
+  dataset.cpp
 )
 
 # Open MPI (Debian openmpi-bin libopenmpi-dev): `mpirun -np N acc-attack sweep ...`.
@@ -44,5 +45,6 @@ endif()
 
 list(APPEND ACC_ATTACK_CLI_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/../cli/sweep_command.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/../cli/optimize_command.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/../cli/optimize_command.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/../cli/dataset_command.cpp)
 set(ACC_ATTACK_CLI_SOURCES ${ACC_ATTACK_CLI_SOURCES} PARENT_SCOPE)

@@ -17,6 +17,8 @@ long Study::RunCount() const {
   if (!penetration.empty()) n *= static_cast<long>(penetration.size());
   if (!attacked_share.empty()) n *= static_cast<long>(attacked_share.size());
   if (!seeds.empty()) n *= static_cast<long>(seeds.size());
+  if (!attack_files.empty()) n *= static_cast<long>(attack_files.size());
+  if (!noise_seeds.empty()) n *= static_cast<long>(noise_seeds.size());
   return n;
 }
 
@@ -78,7 +80,8 @@ Study LoadStudy(const std::filesystem::path& file) {
   const XmlFile xml = XmlFile::Load(file);
   const pugi::xml_node root = xml.Root("study");
   ElementReader head(xml, root, {"experiment", "attacks"});
-  RejectUnknownChildren(xml, root, {"parameter", "penetration", "attackedShare", "seeds", "engine"});
+  RejectUnknownChildren(xml, root, {"parameter", "penetration", "attackedShare", "seeds", "engine",
+                                    "attackFiles", "noiseSeeds"});
   Study st;
   st.file = file;
   st.experiment = xml.Resolve(head.String("experiment"));
@@ -138,7 +141,7 @@ Study LoadStudy(const std::filesystem::path& file) {
     CheckFractions(r, st.attacked_share);
     share_where = r.Where();
   }
-  if (const auto node = single("seeds")) {
+  const auto read_seeds = [&](pugi::xml_node node, std::vector<long>& seeds) {
     ElementReader r(xml, node, {"values", "from", "count"});
     RejectUnknownChildren(xml, node, {});
     if (r.Has("values") == r.Has("from")) r.Fail("needs either values=\"1 2 3\" or from=\"1\" count=\"n\"");
@@ -152,13 +155,37 @@ Study LoadStudy(const std::filesystem::path& file) {
           used = 0;
         }
         if (used != w.size() || used == 0) r.Fail("values: '" + w + "' is not an integer");
-        st.seeds.push_back(x);
+        seeds.push_back(x);
       }
     } else {
       const long from = r.Integer("from", 0);
       const long count = r.Integer("count", -1);
       if (count < 1 || count > kMaxRuns) r.Fail("count=\"n\" is required with from, 1 <= n <= 10^7");
-      for (long i = 0; i < count; ++i) st.seeds.push_back(from + i);
+      for (long i = 0; i < count; ++i) seeds.push_back(from + i);
+    }
+  };
+  if (const auto node = single("seeds")) read_seeds(node, st.seeds);
+  std::string noise_where;
+  if (const auto node = single("noiseSeeds")) {
+    read_seeds(node, st.noise_seeds);
+    noise_where = xml.Where(node);
+  }
+  if (const auto node = single("attackFiles")) {
+    ElementReader r(xml, node, {"values"});
+    RejectUnknownChildren(xml, node, {});
+    if (st.attacks) r.Fail("<attackFiles> and <study attacks=...> both replace the attacks: use one");
+    for (const auto& f : r.IdList("values")) {
+      const auto path = xml.Resolve(f);
+      if (!std::filesystem::is_regular_file(path)) r.Fail("values: " + f + ": " + path.string() + " does not exist");
+      st.attack_files.push_back(path);
+    }
+    for (const auto& path : st.attack_files) {
+      try {
+        (void)LoadAttacks(path, {});
+      } catch (const InvalidInput& e) {
+        // Attack files may use the study's parameters: loaded per run with their values.
+        if (st.parameters.empty()) r.Fail(e.what());
+      }
     }
   }
   if (const auto node = single("engine")) {
@@ -185,7 +212,8 @@ Study LoadStudy(const std::filesystem::path& file) {
     // Guard the product against overflow and absurd grids.
     double n = 1.0;
     for (const auto& p : st.parameters) n *= static_cast<double>(p.values.size());
-    for (size_t k : {st.penetration.size(), st.attacked_share.size(), st.seeds.size()}) {
+    for (size_t k : {st.penetration.size(), st.attacked_share.size(), st.seeds.size(),
+                     st.attack_files.size(), st.noise_seeds.size()}) {
       if (k) n *= static_cast<double>(k);
     }
     if (n > static_cast<double>(kMaxRuns)) {
@@ -202,7 +230,10 @@ Study LoadStudy(const std::filesystem::path& file) {
   }();
   Experiment exp = [&] {
     try {
-      return LoadExperiment(st.experiment, st.attacks, ConstantsOf(st, first[0].parameters));
+      return LoadExperiment(st.experiment,
+                            st.attack_files.empty() ? st.attacks
+                                                    : std::optional<std::filesystem::path>(st.attack_files.front()),
+                            ConstantsOf(st, first[0].parameters));
     } catch (const InvalidInput& e) {
       throw InvalidInput(xml.Where(root) + ": the study's experiment with the first grid point (" +
                          [&] {
@@ -215,6 +246,11 @@ Study LoadStudy(const std::filesystem::path& file) {
                          }() + "): " + e.what());
     }
   }();
+  if (!st.noise_seeds.empty() && !exp.noise.enabled()) {
+    throw InvalidInput(noise_where + ": <noiseSeeds> rewrites the <noise> seed, but the experiment " +
+                       st.experiment.string() + " has no <noise> with a standard deviation > 0");
+  }
+  for (const auto& d : exp.detectors) st.detector_ids.push_back(d.id);
   if (!st.penetration.empty() &&
       std::none_of(exp.acc.begin(), exp.acc.end(), [](const AccAssignment& a) { return a.share >= 0.0; })) {
     throw InvalidInput(penetration_where + ": <penetration> rewrites <acc share>, but the experiment " +
@@ -233,8 +269,10 @@ std::vector<StudyPoint> ExpandStudy(const Study& st) {
   std::vector<size_t> sizes;
   for (const auto& p : st.parameters) sizes.push_back(p.values.size());
   const size_t np = sizes.size();
+  sizes.push_back(std::max<size_t>(st.attack_files.size(), 1));
   sizes.push_back(std::max<size_t>(st.penetration.size(), 1));
   sizes.push_back(std::max<size_t>(st.attacked_share.size(), 1));
+  sizes.push_back(std::max<size_t>(st.noise_seeds.size(), 1));
   sizes.push_back(std::max<size_t>(st.seeds.size(), 1));
   const long total = st.RunCount();
   std::vector<StudyPoint> out;
@@ -244,9 +282,11 @@ std::vector<StudyPoint> ExpandStudy(const Study& st) {
     StudyPoint p;
     p.index = i;
     for (size_t k = 0; k < np; ++k) p.parameters.push_back(st.parameters[k].values[digit[k]]);
-    if (!st.penetration.empty()) p.penetration = st.penetration[digit[np]];
-    if (!st.attacked_share.empty()) p.attacked_share = st.attacked_share[digit[np + 1]];
-    if (!st.seeds.empty()) p.seed = st.seeds[digit[np + 2]];
+    if (!st.attack_files.empty()) p.attack_file = digit[np];
+    if (!st.penetration.empty()) p.penetration = st.penetration[digit[np + 1]];
+    if (!st.attacked_share.empty()) p.attacked_share = st.attacked_share[digit[np + 2]];
+    if (!st.noise_seeds.empty()) p.noise_seed = st.noise_seeds[digit[np + 3]];
+    if (!st.seeds.empty()) p.seed = st.seeds[digit[np + 4]];
     out.push_back(std::move(p));
     for (size_t k = sizes.size(); k-- > 0;) {  // odometer: the last dimension fastest
       if (++digit[k] < sizes[k]) break;
@@ -265,7 +305,11 @@ std::map<std::string, double> ConstantsOf(const Study& st, const std::vector<dou
 }
 
 Experiment BuildExperiment(const Study& st, const StudyPoint& point) {
-  Experiment exp = LoadExperiment(st.experiment, st.attacks, ConstantsOf(st, point.parameters));
+  Experiment exp = LoadExperiment(
+      st.experiment,
+      point.attack_file ? std::optional<std::filesystem::path>(st.attack_files.at(*point.attack_file))
+                        : st.attacks,
+      ConstantsOf(st, point.parameters));
   if (point.penetration) {
     for (auto& a : exp.acc) {
       if (a.share >= 0.0) a.share = *point.penetration;
@@ -281,6 +325,7 @@ Experiment BuildExperiment(const Study& st, const StudyPoint& point) {
     }
   }
   if (point.seed) exp.seed = *point.seed;
+  if (point.noise_seed) exp.noise.seed = *point.noise_seed;
   return exp;
 }
 
@@ -296,8 +341,10 @@ std::string DescribeGrid(const Study& st) {
     for (size_t i = 0; i < p.parameters.size(); ++i) {
       s << " " << st.parameters[i].name << "=" << FormatNumber(p.parameters[i]);
     }
+    if (p.attack_file) s << " attacks=" << st.attack_files[*p.attack_file].string();
     if (p.penetration) s << " penetration=" << FormatNumber(*p.penetration);
     if (p.attacked_share) s << " attacked_share=" << FormatNumber(*p.attacked_share);
+    if (p.noise_seed) s << " noise_seed=" << *p.noise_seed;
     if (p.seed) s << " seed=" << *p.seed;
     s << "\n";
   }

@@ -44,7 +44,15 @@ struct Study {
   std::vector<double> attacked_share;
   // <seeds values="1 2 3"/> or <seeds from="1" count="10"/>: SUMO's --seed; empty: as written.
   std::vector<long> seeds;
+  // <attackFiles values="attacks/baseline.xml attacks/case1.xml"/>: one attack file per value
+  // replaces the experiment's attacks (exclusive with <study attacks>); results.csv's column
+  // "attacks" names the file's stem. For ROC studies and datasets: attack-free and attacked runs.
+  std::vector<std::filesystem::path> attack_files;
+  // <noiseSeeds values="1 2"/> or <noiseSeeds from="1" count="10"/>: the <noise> seed.
+  std::vector<long> noise_seeds;
   StudyEngine engine;
+  // The experiment's detector ids (results.csv gets their detection.<id>.* columns).
+  std::vector<std::string> detector_ids;
 
   // Number of runs: the product of the sizes of the non-empty dimensions.
   long RunCount() const;
@@ -57,6 +65,8 @@ struct StudyPoint {
   std::optional<double> penetration;
   std::optional<double> attacked_share;
   std::optional<long> seed;
+  std::optional<size_t> attack_file;  // index into Study::attack_files
+  std::optional<long> noise_seed;
 };
 
 // Loads a study strictly: unknown elements and attributes, bad values, missing files and a
@@ -65,7 +75,8 @@ struct StudyPoint {
 // InvalidInput with file:line. The experiment is loaded once with the first grid point.
 Study LoadStudy(const std::filesystem::path& file);
 
-// Every run in a fixed order: the first parameter varies slowest, the seed fastest.
+// Every run in a fixed order: the first parameter varies slowest, then attack files,
+// penetration, attacked share, noise seeds, and the seed fastest.
 std::vector<StudyPoint> ExpandStudy(const Study& study);
 
 // The named constants of a point (parameter name -> value).

@@ -60,6 +60,12 @@ const std::vector<std::string>& SweepMetricColumns() {
   return kColumns;
 }
 
+const std::vector<const char*>& DetectionColumnKeys() {
+  static const std::vector<const char*> kKeys = {"threshold", "alarms", "first_alarm_s", "delay_s", "false_alarms",
+                                                 "max_statistic", "max_statistic_attacked"};
+  return kKeys;
+}
+
 Json MetricsOfSummary(const Json& summary) {
   Json m = Json::object();
   for (const auto& key : SweepMetricColumns()) {
@@ -97,6 +103,12 @@ Json MetricsOfSummary(const Json& summary) {
       node = node->is_object() && node->contains(part) ? &(*node)[part] : nullptr;
     }
     m[key] = node && (node->is_number() || node->is_boolean()) ? *node : Json(nullptr);
+  }
+  // Detectors (issue 14): detection.<id>.<key> for ROC curves and detection tables.
+  if (summary.contains("detection") && summary["detection"].is_object()) {
+    for (const auto& [id, d] : summary["detection"].items()) {
+      for (const char* k : DetectionColumnKeys()) m["detection." + id + "." + k] = d.value(k, Json(nullptr));
+    }
   }
   return m;
 }
@@ -227,21 +239,29 @@ long WriteResults(const Study& st, const std::vector<StudyPoint>& points, const 
   for (const auto& p : st.parameters) csv << "," << CsvField(p.name);
   if (!st.penetration.empty()) csv << ",penetration";
   if (!st.attacked_share.empty()) csv << ",attacked_share";
+  if (!st.attack_files.empty()) csv << ",attacks";
+  if (!st.noise_seeds.empty()) csv << ",noise_seed";
   if (!st.seeds.empty()) csv << ",seed";
   csv << ",engine,status,message";
-  for (const auto& m : SweepMetricColumns()) csv << "," << m;
+  std::vector<std::string> columns = SweepMetricColumns();
+  for (const auto& id : st.detector_ids) {
+    for (const char* k : DetectionColumnKeys()) columns.push_back("detection." + id + "." + k);
+  }
+  for (const auto& m : columns) csv << "," << m;
   csv << "\n";
   long failed = 0;
   for (const auto& [index, rec] : recs) {
     const StudyPoint& p = points.at(static_cast<size_t>(index));
     csv << index;
     for (double v : p.parameters) csv << "," << FormatNumber(v);
+    if (p.attack_file) csv << "," << CsvField(st.attack_files[*p.attack_file].stem().string());
     if (p.penetration) csv << "," << FormatNumber(*p.penetration);
     if (p.attacked_share) csv << "," << FormatNumber(*p.attacked_share);
+    if (p.noise_seed) csv << "," << *p.noise_seed;
     if (p.seed) csv << "," << *p.seed;
     csv << "," << st.engine.name << "," << Cell(rec["status"]) << "," << Cell(rec.value("message", Json("")));
     const Json metrics = rec.contains("metrics") ? rec["metrics"] : Json::object();
-    for (const auto& m : SweepMetricColumns()) csv << "," << Cell(metrics.value(m, Json(nullptr)));
+    for (const auto& m : columns) csv << "," << Cell(metrics.value(m, Json(nullptr)));
     csv << "\n";
     if (rec["status"] != "ok") ++failed;
   }

@@ -42,6 +42,9 @@ struct SweepReport {
 // (dotted paths into nested objects). Counts (collisions) are the length of the array.
 const std::vector<std::string>& SweepMetricColumns();
 
+// Per detector, the summary.json "detection" keys results.csv has as detection.<id>.<key>.
+const std::vector<const char*>& DetectionColumnKeys();
+
 // One row's metrics taken from a run's summary.json (null where absent).
 nlohmann::ordered_json MetricsOfSummary(const nlohmann::ordered_json& summary);
 

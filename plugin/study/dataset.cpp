@@ -1,0 +1,252 @@
+#include "study/dataset.h"
+
+#include <zlib.h>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "analysis/stealth_set.h"
+#include "io/run_dir.h"
+#include "util/error.h"
+#include "util/seeded_hash.h"
+
+namespace accattack {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::ordered_json;
+
+namespace {
+
+std::vector<std::string> Split(const std::string& line) {
+  std::vector<std::string> out(1);
+  for (char c : line) {
+    if (c == ',') {
+      out.emplace_back();
+    } else if (c != '\r') {
+      out.back() += c;
+    }
+  }
+  return out;
+}
+
+// Plain or gzip output, written to a temporary name and renamed into place.
+class SampleSink {
+ public:
+  SampleSink(fs::path path, bool gzip) : path_(std::move(path)), tmp_(path_.string() + ".tmp"), gzip_(gzip) {
+    if (gzip_) {
+      gz_ = gzopen(tmp_.c_str(), "wb6");
+      if (gz_ == nullptr) throw SimulationError("cannot write " + tmp_.string());
+    } else {
+      out_.open(tmp_, std::ios::binary | std::ios::trunc);
+      if (!out_) throw SimulationError("cannot write " + tmp_.string());
+    }
+  }
+  ~SampleSink() {
+    if (gz_ != nullptr) gzclose(gz_);
+    if (!committed_) {
+      std::error_code ec;
+      fs::remove(tmp_, ec);
+    }
+  }
+  void Write(const std::string& s) {
+    if (gzip_) {
+      if (!s.empty() && gzwrite(gz_, s.data(), static_cast<unsigned>(s.size())) == 0) {
+        throw SimulationError("writing " + tmp_.string() + " failed");
+      }
+    } else {
+      out_ << s;
+    }
+  }
+  void Commit() {
+    if (gzip_) {
+      const int rc = gzclose(gz_);
+      gz_ = nullptr;
+      if (rc != Z_OK) throw SimulationError("writing " + tmp_.string() + " failed");
+    } else {
+      out_.close();
+      if (!out_) throw SimulationError("writing " + tmp_.string() + " failed");
+    }
+    fs::rename(tmp_, path_);
+    committed_ = true;
+  }
+
+ private:
+  fs::path path_, tmp_;
+  bool gzip_;
+  gzFile gz_ = nullptr;
+  std::ofstream out_;
+  bool committed_ = false;
+};
+
+Json Columns(const std::vector<std::string>& detectors) {
+  Json c = Json::array();
+  const auto add = [&](const char* name, const char* unit, const char* what) {
+    c.push_back({{"name", name}, {"unit", unit}, {"description", what}});
+  };
+  add("run", "-", "run index of the study (study-grid.txt; the split is by run)");
+  add("vehicle", "-", "ACC vehicle id");
+  add("t", "s", "simulation time");
+  add("spacing_m", "m", "true bumper-to-bumper spacing to the leader (empty: no leader)");
+  add("rel_speed_mps", "m/s", "true relative speed, leader minus own");
+  add("perceived_spacing_m", "m", "spacing the controller was fed (noise and attack applied)");
+  add("perceived_rel_speed_mps", "m/s", "relative speed the controller was fed");
+  add("speed_mps", "m/s", "own speed (not attacked, not noisy)");
+  add("accel_mps2", "m/s^2", "realised acceleration over the step ending at t");
+  add("label", "0/1", "1 while the vehicle's attack was active (the ground truth)");
+  add("attack_id", "-", "id of the vehicle's attack (empty: not attacked in this run)");
+  add("attack_type", "-", "additive or multiplicative (empty: not attacked)");
+  add("attack_in_set", "0/1", "1 if acc-attack check puts the attack in the stealthy set (C or D)");
+  for (const auto& d : detectors) {
+    const std::string name = "alarm_" + d;
+    c.push_back({{"name", name}, {"unit", "0/1"}, {"description", "1 while detector " + d + " alarmed"}});
+  }
+  return c;
+}
+
+}  // namespace
+
+DatasetReport WriteDataset(const Study& study, const fs::path& dir, const DatasetOptions& opt) {
+  if (!(opt.test_fraction > 0.0 && opt.test_fraction < 1.0)) {
+    throw InvalidInput("--test-fraction " + FormatNumber(opt.test_fraction) + ": expected a share in (0, 1)");
+  }
+  const std::vector<StudyPoint> points = ExpandStudy(study);
+  DatasetReport rep;
+  rep.samples_file = dir / (opt.gzip ? "samples.csv.gz" : "samples.csv");
+  rep.manifest_file = dir / "manifest.json";
+  // The split: a seeded draw per run; at least one run in each part when there are two runs.
+  std::vector<char> test(points.size(), 0);
+  long n_test = 0;
+  for (size_t i = 0; i < points.size(); ++i) {
+    test[i] = UniformFromId(static_cast<std::uint64_t>(opt.split_seed) ^ 0xda7a5e7ull, std::to_string(i)) <
+              opt.test_fraction;
+    n_test += test[i];
+  }
+  if (points.size() >= 2 && n_test == 0) test.back() = 1, n_test = 1;
+  if (points.size() >= 2 && n_test == static_cast<long>(points.size())) test.front() = 0, --n_test;
+
+  SampleSink sink(rep.samples_file, opt.gzip);
+  std::string header = "run,vehicle,t,spacing_m,rel_speed_mps,perceived_spacing_m,perceived_rel_speed_mps,"
+                       "speed_mps,accel_mps2,label,attack_id,attack_type,attack_in_set";
+  for (const auto& d : study.detector_ids) header += ",alarm_" + d;
+  sink.Write(header + "\n");
+
+  Json runs = Json::array();
+  std::map<std::string, bool> verdicts;  // attack file + id -> in the stealthy set
+  for (const StudyPoint& p : points) {
+    const fs::path run_dir = dir / "runs" / std::to_string(p.index);
+    const fs::path traj = run_dir / "trajectories.csv";
+    std::ifstream sj(run_dir / "summary.json");
+    std::ifstream in(traj);
+    if (!sj || !in) {
+      throw InvalidInput(run_dir.string() + ": run " + std::to_string(p.index) +
+                         " has no trajectories.csv and summary.json (a failed run, or a sweep "
+                         "without --keep-runs); rerun with --resume");
+    }
+    const Json summary = Json::parse(sj, nullptr, /*allow_exceptions=*/false);
+    if (summary.is_discarded() || !summary.value("complete", false)) {
+      throw InvalidInput(run_dir.string() + "/summary.json: run " + std::to_string(p.index) +
+                         " is not complete; rerun the dataset with --resume");
+    }
+    // Attacks of this run: id, type, set verdict.
+    const Experiment exp = BuildExperiment(study, p);
+    std::map<std::string, std::pair<std::string, int>> attack_of;  // attack id -> (type, in set)
+    Json attacks = Json::array();
+    for (const auto& a : exp.attacks.attacks) {
+      const std::string key = exp.attacks.file.string() + "#" + a->id() + "#" +
+                              (a->g1() ? a->g1()->text() : "") + "#" + (a->g2() ? a->g2()->text() : "");
+      auto it = verdicts.find(key);
+      if (it == verdicts.end()) it = verdicts.emplace(key, CheckStealthSet(*a, StealthCheckOptions{}).in_set).first;
+      attack_of[a->id()] = {ToString(a->type()), it->second ? 1 : 0};
+      attacks.push_back({{"id", a->id()},
+                         {"type", ToString(a->type())},
+                         {"spacing", a->g1() ? Json(a->g1()->text()) : Json(nullptr)},
+                         {"relative_speed", a->g2() ? Json(a->g2()->text()) : Json(nullptr)},
+                         {"begin_s", a->window().begin},
+                         {"end_s", a->window().end},
+                         {"in_stealthy_set", it->second}});
+    }
+    std::map<std::string, std::string> vehicle_attack;
+    if (summary.contains("acc_vehicles")) {
+      for (const auto& [id, v] : summary["acc_vehicles"].items()) {
+        if (v.contains("attack") && v["attack"].is_string()) vehicle_attack[id] = v["attack"].get<std::string>();
+      }
+    }
+    std::string line;
+    std::getline(in, line);
+    const std::vector<std::string> cols = Split(line);
+    std::map<std::string, size_t> col;
+    for (size_t i = 0; i < cols.size(); ++i) col[cols[i]] = i;
+    for (const char* need : {"time", "vehicle", "speed_mps", "accel_mps2", "spacing_m", "rel_speed_mps",
+                             "perceived_spacing_m", "perceived_rel_speed_mps", "attack_active"}) {
+      if (!col.count(need)) throw InvalidInput(traj.string() + ":1: no column " + need);
+    }
+    std::vector<size_t> alarm_cols;
+    for (const auto& d : study.detector_ids) {
+      if (!col.count("alarm_" + d)) throw InvalidInput(traj.string() + ":1: no column alarm_" + d);
+      alarm_cols.push_back(col["alarm_" + d]);
+    }
+    long run_samples = 0, run_attacked = 0;
+    std::string out;
+    while (std::getline(in, line)) {
+      const std::vector<std::string> c = Split(line);
+      if (c.size() != cols.size()) continue;
+      const std::string& active = c[col["attack_active"]];
+      if (active.empty()) continue;  // not an ACC vehicle
+      const std::string& vehicle = c[col["vehicle"]];
+      const auto va = vehicle_attack.find(vehicle);
+      const std::string attack_id = va == vehicle_attack.end() ? "" : va->second;
+      const auto ao = attack_of.find(attack_id);
+      out.clear();
+      out += std::to_string(p.index) + "," + vehicle + "," + c[col["time"]] + "," + c[col["spacing_m"]] + "," +
+             c[col["rel_speed_mps"]] + "," + c[col["perceived_spacing_m"]] + "," +
+             c[col["perceived_rel_speed_mps"]] + "," + c[col["speed_mps"]] + "," + c[col["accel_mps2"]] + "," +
+             active + "," + attack_id + "," + (ao == attack_of.end() ? "" : ao->second.first) + "," +
+             (ao == attack_of.end() ? "" : std::to_string(ao->second.second));
+      for (size_t a : alarm_cols) out += "," + c[a];
+      out += "\n";
+      sink.Write(out);
+      ++run_samples;
+      run_attacked += active == "1";
+    }
+    Json r;
+    r["run"] = p.index;
+    r["split"] = test[static_cast<size_t>(p.index)] ? "test" : "train";
+    Json params = Json::object();
+    for (size_t i = 0; i < study.parameters.size(); ++i) params[study.parameters[i].name] = p.parameters[i];
+    r["parameters"] = params;
+    r["attack_file"] = exp.attacks.file.empty() ? Json(nullptr) : Json(exp.attacks.file.string());
+    r["attacks"] = attacks;
+    r["sumo_seed"] = exp.seed;
+    r["noise"] = {{"spacing_m", exp.noise.sigma_s_m}, {"relative_speed_mps", exp.noise.sigma_dv_mps},
+                  {"seed", exp.noise.seed}};
+    if (p.penetration) r["penetration"] = *p.penetration;
+    if (p.attacked_share) r["attacked_share"] = *p.attacked_share;
+    r["samples"] = run_samples;
+    r["attacked_samples"] = run_attacked;
+    runs.push_back(std::move(r));
+    rep.samples += run_samples;
+    rep.attacked += run_attacked;
+    ++rep.runs;
+  }
+  sink.Commit();
+  Json m;
+  m["tool"] = "acc-attack";
+  m["study"] = study.file.string();
+  m["experiment"] = study.experiment.string();
+  m["engine"] = study.engine.name;
+  m["samples_file"] = rep.samples_file.filename().string();
+  m["samples"] = rep.samples;
+  m["attacked_samples"] = rep.attacked;
+  m["columns"] = Columns(study.detector_ids);
+  m["split"] = {{"by", "run"}, {"test_fraction", opt.test_fraction}, {"seed", opt.split_seed},
+                {"test_runs", n_test}, {"train_runs", static_cast<long>(points.size()) - n_test}};
+  m["runs"] = runs;
+  WriteFileAtomically(rep.manifest_file, m.dump(2) + "\n");
+  rep.test_runs = n_test;
+  return rep;
+}
+
+}  // namespace accattack
