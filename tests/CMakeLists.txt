@@ -44,6 +44,7 @@ if(ACC_ATTACK_WITH_SUMO)
       integration/fault_test.cpp
       integration/network_test.cpp
       integration/game_scenarios_test.cpp
+      integration/detection_test.cpp
     LIBS accattack::sumo
     LABELS integration)
   # Checks inside a run through libsumo itself (a decorator around the adapter).

@@ -115,10 +115,39 @@ Command AddReproduceCommand(CLI::App& app, const std::string& command_line) {
               }
               info.push_back(std::move(ci));
             }
+            // Detection (issue 14): the same cases with noise and detectors, when the scenario
+            // has an experiment_detect.xml.
+            std::string detection;
+            const fs::path detect_experiment = scenario / "experiment_detect.xml";
+            if (fs::is_regular_file(detect_experiment)) {
+              std::vector<DetectionCase> dcases;
+              for (size_t i = 0; i < cases.size(); ++i) {
+                const Experiment dexp = LoadExperiment(detect_experiment, cases[i]);
+                RunOptions opt;
+                opt.out_dir = out / "detect" / cases[i].stem();
+                opt.command_line = command_line;
+#ifdef ACC_ATTACK_HAVE_SUMO
+                const SumoModule& module = LoadSumoModule();
+                auto sumo = module.make_embedded();
+                DetectionCase dc;
+                dc.name = cases[i].stem().string();
+                dc.summary = module.run(dexp, *sumo, opt);
+                dc.stealth = dexp.attacks.attacks.empty() ? "-"
+                             : std::find(stealthy_runs.begin(), stealthy_runs.end(), i) != stealthy_runs.end()
+                                 ? "in C"
+                                 : "not in C";
+                dcases.push_back(std::move(dc));
+#endif
+                std::cout << "ran " << cases[i].stem().string() << " with detectors -> "
+                          << opt.out_dir.string() << "\n";
+              }
+              detection = FormatDetectionSection(dcases, "experiment_detect.xml");
+            }
             const FigureFiles figs = DrawFigures(runs, stealthy_runs, out / "figures");
             const fs::path report = out / "report.md";
             WriteFileAtomically(report, FormatReport("acc-attack report: " + name.string(), runs,
-                                                     info, figs, report, command_line));
+                                                     info, figs, report, command_line) +
+                                            detection);
             std::cout << "wrote " << report.string() << "\n";
             return 0;
           }};

@@ -1,5 +1,6 @@
 #include "report/report.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -105,6 +106,55 @@ std::string FormatReport(const std::string& title, const std::vector<RunData>& r
     img("Speed profile: " + runs[i].name, i < fig.speed.size() ? fig.speed[i] : fs::path());
     img("Displacement profile: " + runs[i].name,
         i < fig.displacement.size() ? fig.displacement[i] : fs::path());
+  }
+  return md.str();
+}
+
+std::string FormatDetectionSection(const std::vector<DetectionCase>& cases,
+                                   const std::string& experiment) {
+  std::ostringstream md;
+  md << "\n## Detection\n\nThe same cases with sensor noise and in-the-loop detectors (" << experiment
+     << "): the first alarm of each detector (\"none\": no alarm in the run), next to the case's "
+        "stealth verdict. The rdc detector is a white-box reference (it evaluates the stealth "
+        "conditions on the true measurement).\n\n";
+  std::vector<std::string> detectors;
+  for (const auto& c : cases) {
+    if (c.summary.contains("detection")) {
+      for (const auto& [id, d] : c.summary["detection"].items()) {
+        if (std::find(detectors.begin(), detectors.end(), id) == detectors.end()) detectors.push_back(id);
+      }
+    }
+  }
+  md << "| case | stealth verdict | first collision [s] |";
+  for (const auto& d : detectors) md << " " << d << " [s] |";
+  md << "\n|---|---|---|";
+  for (size_t i = 0; i < detectors.size(); ++i) md << "---|";
+  md << "\n";
+  for (const auto& c : cases) {
+    std::string collision = "none";
+    if (c.summary.contains("collisions") && c.summary["collisions"].is_array()) {
+      double first = INFINITY;
+      for (const auto& col : c.summary["collisions"]) first = std::min(first, col.value("time", static_cast<double>(INFINITY)));
+      if (std::isfinite(first)) {
+        std::ostringstream s;
+        s << first;
+        collision = s.str();
+      }
+    }
+    md << "| " << c.name << " | " << c.stealth << " | " << collision << " |";
+    for (const auto& d : detectors) {
+      std::string cell = "none";
+      if (c.summary.contains("detection") && c.summary["detection"].contains(d)) {
+        const auto& j = c.summary["detection"][d]["first_alarm_s"];
+        if (j.is_number()) {
+          std::ostringstream s;
+          s << j.get<double>();
+          cell = s.str();
+        }
+      }
+      md << " " << cell << " |";
+    }
+    md << "\n";
   }
   return md.str();
 }

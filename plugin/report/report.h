@@ -35,4 +35,17 @@ std::string FormatReport(const std::string& title, const std::vector<RunData>& r
                          const std::vector<ReportCaseInfo>& info, const FigureFiles& figures,
                          const std::filesystem::path& report_path, const std::string& command);
 
+// One case of the detection table: its name, stealth verdict (in the set or not) and the
+// summary.json of its run with detectors.
+struct DetectionCase {
+  std::string name;
+  std::string stealth;  // "in C", "not in C", "-" (no attack)
+  nlohmann::ordered_json summary;
+};
+
+// The detection section of report.md: per case, the stealth verdict, the first collision and
+// each detector's first alarm ("none" when it never alarmed), from the runs of `experiment`.
+std::string FormatDetectionSection(const std::vector<DetectionCase>& cases,
+                                   const std::string& experiment);
+
 }  // namespace accattack

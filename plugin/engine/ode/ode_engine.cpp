@@ -194,6 +194,15 @@ void CheckTimeOnlySchedules(const OdeScenario& sc, Integrator integrator) {
 
 }  // namespace
 
+// Sensor noise is drawn once per step: only the sampled euler update takes it.
+static void CheckNoiseIntegrator(const Experiment& exp, Integrator integrator) {
+  if (exp.noise.enabled() && integrator != Integrator::kEuler) {
+    throw InvalidInput(exp.noise.where + ": sensor noise is drawn once per step, which only "
+                       "--integrator euler samples (rk4 and dopri5 integrate a smooth "
+                       "right-hand side); use --integrator euler");
+  }
+}
+
 OdeRunStats SimulateOde(const Experiment& exp, const OdeScenario& scenario, const OdeOptions& opt,
                         double end, const OdeSinks& sinks) {
   opt.Validate();
@@ -210,11 +219,7 @@ OdeRunStats SimulateOde(const Experiment& exp, const OdeScenario& scenario, cons
     CheckTimeOnlySchedules(scenario, opt.integrator);
   }
 
-  if (exp.noise.enabled() && opt.integrator != Integrator::kEuler) {
-    throw InvalidInput(exp.noise.where + ": sensor noise is drawn once per step, which only "
-                       "--integrator euler samples (rk4 and dopri5 integrate a smooth "
-                       "right-hand side); use --integrator euler");
-  }
+  CheckNoiseIntegrator(exp, opt.integrator);
   StringDynamics dyn(scenario);
   dyn.SetNoise(exp.noise);
   const Eigen::Index n = dyn.vehicles();
@@ -337,6 +342,7 @@ nlohmann::ordered_json RunOnOde(const Experiment& exp, const OdeOptions& ode, co
   const double dt = ode.dt.value_or(exp.step_length);
   RunSession session(exp, opt, dt, "ode");
   const OdeScenario scenario = LoadOdeScenario(exp);
+  CheckNoiseIntegrator(exp, ode.integrator);  // before the folder exists
 
   session.Open();
   RunRecorder& rec = session.recorder();
