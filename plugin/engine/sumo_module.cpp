@@ -3,6 +3,7 @@
 #include <dlfcn.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <climits>
 #include <cstdlib>
 #include <filesystem>
@@ -22,6 +23,20 @@ std::filesystem::path ExecutableDir() {
   if (n <= 0) return {};
   return std::filesystem::path(std::string(buf, static_cast<size_t>(n))).parent_path();
 }
+
+// The folder of the loaded libaccattack_core.so (this file is part of it). Installed, the module
+// sits next to it whatever the lib folder is called (lib/, lib/x86_64-linux-gnu/), and a
+// program linking accattack::core from anywhere finds it there.
+const int kCoreAnchor = 0;
+std::filesystem::path CoreLibraryDir() {
+  Dl_info info{};
+  if (::dladdr(&kCoreAnchor, &info) == 0 || info.dli_fname == nullptr || *info.dli_fname == 0) {
+    return {};
+  }
+  const std::filesystem::path lib(info.dli_fname);
+  if (!lib.is_absolute()) return {};
+  return lib.parent_path().lexically_normal();
+}
 }  // namespace
 
 const SumoModule& LoadSumoModule() {
@@ -36,6 +51,12 @@ const SumoModule& LoadSumoModule() {
       const auto dir = ExecutableDir();
       candidates.push_back(dir / kModuleFile);
       candidates.push_back((dir / ".." / "lib" / kModuleFile).lexically_normal());
+      if (const auto core = CoreLibraryDir(); !core.empty()) {
+        const auto path = core / kModuleFile;
+        if (std::find(candidates.begin(), candidates.end(), path) == candidates.end()) {
+          candidates.push_back(path);
+        }
+      }
     }
     std::string tried;
     for (const auto& path : candidates) {

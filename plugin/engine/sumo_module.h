@@ -23,8 +23,10 @@ struct SumoModule {
 };
 
 // Loads the module once (then returns the same). Looks for $ACC_ATTACK_SUMO_MODULE, then
-// libaccattack_sumo.so next to the running executable, then in ../lib/ from it. Throws
-// SimulationError naming the paths tried and dlerror() when it cannot be loaded.
+// libaccattack_sumo.so next to the running executable, then in ../lib/ from it, then next to
+// the loaded libaccattack_core.so (an installed prefix whatever its lib folder, a program
+// linking accattack::core). Throws SimulationError naming the paths tried and dlerror() when
+// it cannot be loaded.
 const SumoModule& LoadSumoModule();
 
 }  // namespace accattack
