@@ -11,6 +11,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+include(GNUInstallDirs)
 include(AccAttackWarnings)
 include(AccAttackSanitizers)
 
@@ -25,6 +26,10 @@ if(ACC_ATTACK_WITH_SUMO)
 endif()
 
 add_subdirectory(plugin)
+
+# cmake --install (bin/, lib/, include/accattack/, lib/cmake/accattack/, share/acc-attack/) and
+# cpack -G DEB.
+include(AccAttackInstall)
 
 if(ACC_ATTACK_BUILD_TESTS)
   enable_testing()

@@ -29,13 +29,20 @@ add_library(accattack_core SHARED
   report/report.cpp
 )
 add_library(accattack::core ALIAS accattack_core)
-target_include_directories(accattack_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# Headers are included as "model/ovrv.h" (relative to plugin/). Installed, they sit under
+# include/accattack/ (cmake/AccAttackInstall.cmake), so consumers get both include/ (for
+# <accattack/accattack.h>) and include/accattack/ (for the headers' own includes).
+target_include_directories(accattack_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/accattack>)
 target_compile_features(accattack_core PUBLIC cxx_std_20)
 target_compile_definitions(accattack_core PUBLIC ACC_ATTACK_VERSION="${PROJECT_VERSION}")
 target_link_libraries(accattack_core
   PUBLIC Eigen3::Eigen pugixml::pugixml nlohmann_json::nlohmann_json
   PRIVATE muparser::muparser ZLIB::ZLIB ${CMAKE_DL_LIBS})
-set_target_properties(accattack_core PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+set_target_properties(accattack_core PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}
+  EXPORT_NAME core)
 accattack_set_warnings(accattack_core)
 
 if(ACC_ATTACK_WITH_SUMO)
@@ -48,7 +55,9 @@ if(ACC_ATTACK_WITH_SUMO)
     engine/sumo/sumo_module_entry.cpp
     engine/sumo_engine.cpp
   )
-  set_target_properties(accattack_sumo PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+  # Installed next to libaccattack_core.so: a program linking it finds the core through $ORIGIN.
+  set_target_properties(accattack_sumo PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}
+    EXPORT_NAME sumo INSTALL_RPATH "$ORIGIN")
   add_library(accattack::sumo ALIAS accattack_sumo)
   target_link_libraries(accattack_sumo PUBLIC accattack::core PRIVATE SUMO::libsumocpp SUMO::libtracicpp)
   accattack_set_warnings(accattack_sumo)
@@ -74,5 +83,9 @@ if(ACC_ATTACK_WITH_SUMO)
   add_dependencies(acc-attack accattack_sumo)
   target_compile_definitions(acc-attack PRIVATE ACC_ATTACK_HAVE_SUMO=1)
 endif()
-set_target_properties(acc-attack PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+# Installed in bin/, it finds libaccattack_core.so in lib/ through its RUNPATH (relative, so the
+# prefix can move: cmake --install --prefix, the .deb).
+file(RELATIVE_PATH ACC_ATTACK_BIN_TO_LIB ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
+set_target_properties(acc-attack PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}
+  INSTALL_RPATH "$ORIGIN/${ACC_ATTACK_BIN_TO_LIB}")
 accattack_set_warnings(acc-attack)

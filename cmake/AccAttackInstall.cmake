@@ -1,0 +1,69 @@
+# Installation and packaging (issue 15): `cmake --install build --prefix P` and
+# `cpack -G DEB` in build/ (docs/embedding.md).
+#
+#   P/bin/acc-attack                       RUNPATH $ORIGIN/../lib
+#   P/lib/libaccattack_core.so             accattack::core
+#   P/lib/libaccattack_sumo.so             accattack::sumo; the CLI dlopen()s it from ../lib
+#   P/include/accattack/accattack.h        umbrella header (plugin/accattack.h)
+#   P/include/accattack/<dir>/*.h          the library headers, folders as in plugin/
+#   P/lib/cmake/accattack/                 find_package(accattack CONFIG)
+#   P/share/acc-attack/scenarios/          the example scenarios (paper, freeway, grid, a10kw)
+include(CMakePackageConfigHelpers)
+
+set(ACC_ATTACK_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/accattack)
+
+set(_accattack_targets accattack_core)
+if(TARGET accattack_sumo)
+  list(APPEND _accattack_targets accattack_sumo)
+endif()
+install(TARGETS ${_accattack_targets} EXPORT accattackTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS acc-attack RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# The library's headers (the CLI's own, plugin/cli/, are not part of it; nor is the SUMO
+# adapter's implementation include sumo_adapter_impl.inc).
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/plugin/
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/accattack
+  FILES_MATCHING PATTERN "*.h"
+  PATTERN "cli" EXCLUDE)
+
+install(EXPORT accattackTargets NAMESPACE accattack:: DESTINATION ${ACC_ATTACK_CMAKE_DIR})
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/accattackConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/accattackConfig.cmake
+  INSTALL_DESTINATION ${ACC_ATTACK_CMAKE_DIR})
+# 0.x: a minor release may change the API.
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/accattackConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/accattackConfig.cmake
+              ${PROJECT_BINARY_DIR}/accattackConfigVersion.cmake
+  DESTINATION ${ACC_ATTACK_CMAKE_DIR})
+
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenarios DESTINATION ${CMAKE_INSTALL_DATADIR}/acc-attack)
+
+# cpack -G DEB (in the build folder): acc-attack_<version>_<arch>.deb, installing under /usr.
+set(CPACK_PACKAGE_NAME acc-attack)
+set(CPACK_PACKAGE_VENDOR "acc-attack")
+set(CPACK_PACKAGE_CONTACT "acc-attack maintainers")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
+string(CONCAT CPACK_PACKAGE_DESCRIPTION
+  "The acc-attack command line tool (runs, stealth check, sweeps, optimisation, the report of "
+  "the paper's experiment on embedded SUMO), its libraries libaccattack_core and "
+  "libaccattack_sumo with their headers and CMake package (find_package(accattack CONFIG)), "
+  "and the example scenarios in /usr/share/acc-attack/scenarios.")
+set(CPACK_GENERATOR DEB)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+# Depends: dpkg-shlibdeps (Debian package dpkg-dev) derives the runtime libraries' packages
+# from the installed binaries (libc6, libstdc++6, libgcc-s1, libmuparser2v5, libpugixml1v5,
+# zlib1g, libnlopt0, libopenmpi3 on Debian 12). It skips libsumocpp.so and libtracicpp.so (the
+# package sumo ships them with unversioned SONAMEs, "can't extract name and version"), so sumo is
+# named here, pinned to the SUMO release the module was built against (1.15 on Debian 12).
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+if(ACC_ATTACK_WITH_SUMO)
+  set(CPACK_DEBIAN_PACKAGE_DEPENDS "sumo (>= 1.15), sumo (<< 1.16)")
+endif()
+# Figures (plot, reproduce); the headers' dependencies, for programs built against the package.
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "gnuplot-nox | gnuplot, libeigen3-dev, libpugixml-dev, nlohmann-json3-dev")
+include(CPack)
