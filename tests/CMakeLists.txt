@@ -53,7 +53,7 @@ if(ACC_ATTACK_WITH_SUMO)
 endif()
 
 # Optional components' tests, each owning its folder.
-foreach(component analysis ode study fuzz)
+foreach(component analysis ode study fuzz install)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
     add_subdirectory(${component})
   endif()
