@@ -7,6 +7,7 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 out="${1:-$root/results/paper}"
 "$root/tools/install-deps.sh"
-"$root/tools/build.sh"
+# Only what it runs: the CLI and the SUMO module it loads (not the test suite).
+BUILD_TARGETS="acc-attack accattack_sumo" "$root/tools/build.sh"
 "$root/build/acc-attack" reproduce "$root/scenarios/paper" --out "$out"
 "$root/build/acc-attack" table "$out"/baseline "$out"/case{1,2,3,4,5,6}
