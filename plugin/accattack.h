@@ -8,6 +8,9 @@
 #include "util/version.h"
 
 // Car-following laws, actuator limits and the ACC controller (seed Sections 2-3).
+#include "detect/detection.h"
+#include "detect/detector.h"
+#include "detect/noise.h"
 #include "model/acc_controller.h"
 #include "model/actuator.h"
 #include "model/car_following.h"
