@@ -4,6 +4,8 @@
 
 #include "cli/commands.h"
 #include "report/report.h"
+#include "report/figures.h"
+#include "report/roc.h"
 
 namespace accattack::cli {
 
@@ -16,14 +18,26 @@ Command AddPlotCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "plot",
       "Draw speed and displacement profiles, ASV and fuel bars (PNG + SVG, needs gnuplot) for "
-      "finished runs; the first run is the fuel reference");
-  cmd->add_option("runs", args->dirs, "Run folders written by 'run'")
+      "finished runs; the first run is the fuel reference. A sweep folder (results.csv of a study "
+      "with detectors) gets its ROC curves instead, in OUT/roc_<sweep>/ (as 'acc-attack roc')");
+  cmd->add_option("runs", args->dirs, "Run folders written by 'run', or sweep folders")
       ->required()
       ->check(CLI::ExistingDirectory);
   cmd->add_option("--out", args->out, "Folder for the figures")->capture_default_str();
   return {cmd, [args]() {
             std::vector<RunData> runs;
-            for (const auto& d : args->dirs) runs.push_back(ReadRunData(d));
+            FindGnuplot();  // say what to install before reading anything
+            for (const auto& d : args->dirs) {
+              if (std::filesystem::is_regular_file(std::filesystem::path(d) / "results.csv")) {
+                const auto out = std::filesystem::path(args->out) /
+                                 ("roc_" + std::filesystem::weakly_canonical(d).filename().string());
+                const auto files = WriteRoc(RocOfSweep(d), out);
+                std::cout << "wrote " << files.size() << " ROC files to " << out.string() << "\n";
+              } else {
+                runs.push_back(ReadRunData(d));
+              }
+            }
+            if (runs.empty()) return 0;
             std::vector<size_t> all(runs.size());
             for (size_t i = 0; i < all.size(); ++i) all[i] = i;
             const FigureFiles f = DrawFigures(runs, all, args->out);

@@ -11,6 +11,7 @@
 #include "detect/detection.h"
 #include "detect/detector.h"
 #include "detect/noise.h"
+#include "report/roc.h"
 #include "model/car_following.h"
 #include "util/error.h"
 
@@ -288,6 +289,37 @@ TEST(DetectorSpec, ValidationNamesTheParameter) {
   DetectorSpec r = Spec(DetectorType::kRdc, 1.5);
   EXPECT_THROW(r.Validate(), InvalidInput);
   EXPECT_THROW(ParseDetectorType("cusum"), InvalidInput);
+}
+
+}  // namespace
+}  // namespace accattack
+
+namespace accattack {
+namespace {
+
+TEST(Roc, CurveAndAucOfKnownScores) {
+  // Perfect separation: AUC 1, and a threshold between the groups gives TPR 1 at FPR 0.
+  const auto perfect = RocCurve({5, 6, 7}, {1, 2, 3});
+  EXPECT_DOUBLE_EQ(RocAuc({5, 6, 7}, {1, 2, 3}), 1.0);
+  bool corner = false;
+  for (const auto& p : perfect) corner = corner || (p.fpr == 0.0 && p.tpr == 1.0);
+  EXPECT_TRUE(corner);
+  EXPECT_EQ(perfect.front().fpr, 1.0);
+  EXPECT_EQ(perfect.front().tpr, 1.0);
+  EXPECT_EQ(perfect.back().fpr, 0.0);
+  EXPECT_EQ(perfect.back().tpr, 0.0);
+  // Identical scores: chance (ties count half); one inversion of four pairs: 3/4.
+  EXPECT_DOUBLE_EQ(RocAuc({1, 1}, {1, 1}), 0.5);
+  EXPECT_DOUBLE_EQ(RocAuc({2, 4}, {1, 3}), 0.75);
+  // A detector that saw no sample (NaN) never alarms: it ranks below every score.
+  EXPECT_DOUBLE_EQ(RocAuc({NAN}, {0.0}), 0.0);
+  // Rates never increase with the threshold.
+  const auto c = RocCurve({0.3, 0.9, 0.5, 0.7}, {0.1, 0.6, 0.2});
+  for (size_t i = 1; i < c.size(); ++i) {
+    EXPECT_LE(c[i].fpr, c[i - 1].fpr);
+    EXPECT_LE(c[i].tpr, c[i - 1].tpr);
+  }
+  EXPECT_TRUE(std::isnan(RocAuc({}, {1.0})));
 }
 
 }  // namespace
