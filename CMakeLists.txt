@@ -26,6 +26,10 @@ if(ACC_ATTACK_WITH_SUMO)
 endif()
 
 add_subdirectory(plugin)
+option(ACC_ATTACK_WITH_PYTHON "Build the Python module accattack (needs pybind11-dev)" ON)
+if(ACC_ATTACK_WITH_PYTHON)
+  add_subdirectory(python)
+endif()
 
 # cmake --install (bin/, lib/, include/accattack/, lib/cmake/accattack/, share/acc-attack/) and
 # cpack -G DEB.

@@ -60,3 +60,13 @@ foreach(component analysis ode study fuzz install)
     add_subdirectory(${component})
   endif()
 endforeach()
+
+# The Python API's tests (pytest, Debian's python3-pytest) against build/python.
+if(ACC_ATTACK_PYTHON_BUILT)
+  add_test(NAME python.pytest
+           COMMAND ${ACC_ATTACK_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python.pytest PROPERTIES
+    LABELS integration
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;ACC_ATTACK_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endif()
+

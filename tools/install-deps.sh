@@ -12,6 +12,8 @@ packages=(
   gnuplot-nox                          # figures (optional at run time: plot, reproduce)
   openmpi-bin libopenmpi-dev           # sweep under mpirun -np N (optional: --jobs works without)
   libnlopt-cxx-dev                     # optimize: NLopt global + local search (optional)
+  pybind11-dev python3-dev             # the Python module accattack (for /usr/bin/python3)
+  python3-numpy python3-pandas python3-pytest  # its DataFrames and its tests
 )
 
 missing=()

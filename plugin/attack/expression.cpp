@@ -13,6 +13,7 @@ struct Expression::Impl {
   std::string variable;
   mutable double x = 0.0;  // the variable's storage; muParser holds its address
   mu::Parser parser;
+  std::function<double(double)> fn;  // FromFunction: evaluated instead of the parser
 };
 
 namespace {
@@ -56,12 +57,23 @@ Expression Expression::Compile(const std::string& text, const std::string& varia
   return Expression(std::move(impl));
 }
 
+Expression Expression::FromFunction(std::function<double(double)> f, const std::string& text,
+                                    const std::string& variable) {
+  if (!f) throw InvalidInput("expression '" + text + "': no function given");
+  auto impl = std::make_unique<Impl>();
+  impl->text = text;
+  impl->variable = variable;
+  impl->fn = std::move(f);
+  return Expression(std::move(impl));
+}
+
 Expression::Expression(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 Expression::Expression(Expression&&) noexcept = default;
 Expression& Expression::operator=(Expression&&) noexcept = default;
 Expression::~Expression() = default;
 
 double Expression::operator()(double x) const {
+  if (impl_->fn) return impl_->fn(x);
   impl_->x = x;
   return impl_->parser.Eval();
 }

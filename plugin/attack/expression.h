@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -15,6 +16,11 @@ class Expression {
   // "unknown variable 'x' in expression '<text>' (allowed: s)".
   static Expression Compile(const std::string& text, const std::string& variable,
                             const std::map<std::string, double>& constants = {});
+
+  // A function given as code instead of text (the Python API's callables g1(s), g2(dv)):
+  // `text` describes it in outputs. Evaluation calls `f`; what it throws propagates.
+  static Expression FromFunction(std::function<double(double)> f, const std::string& text,
+                                 const std::string& variable);
 
   Expression(Expression&&) noexcept;
   Expression& operator=(Expression&&) noexcept;

@@ -1,14 +1,32 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
+#include <map>
 #include <optional>
+#include <vector>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
+#include "detect/noise.h"
 #include "io/experiment.h"
+#include "model/observation.h"
 
 namespace accattack {
+
+// One ACC vehicle at a step, for a step hook (closed-loop attack policies, the Python API).
+struct StepObservation {
+  std::string vehicle;
+  Observation truth;           // true spacing and relative speed (before the sensor range)
+  Observation last_perceived;  // what its controller was fed at the previous step
+  bool has_last = false;       // false at its first step
+};
+// Called once per acting step with the ACC vehicles' observations at time t; it may set, per
+// vehicle, offsets (ds, ddv) added to the sensed spacing and relative speed at this step (the
+// falsification of a closed-loop attack: the vehicle counts as attacked at this step).
+using StepHook = std::function<void(double t, const std::vector<StepObservation>& observations,
+                                    std::map<std::string, NoiseDraw>& falsify)>;
 
 struct RunOptions {
   std::filesystem::path out_dir;       // receives trajectories.csv and summary.json
@@ -26,6 +44,8 @@ struct RunOptions {
   std::optional<std::pair<std::string, int>> connect;
   // With connect: this client's order among several TraCI clients (Simulation::setOrder).
   std::optional<int> client_order;
+  // SUMO engine: the step hook (none: the attacks of the experiment only).
+  StepHook step_hook;
 };
 
 class SumoAdapter;

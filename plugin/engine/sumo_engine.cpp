@@ -50,6 +50,7 @@ struct Driver {
   int speed_mode = -1;             // as last set in SUMO
   std::uint64_t noise_key = 0;     // its sensor noise stream (<noise>)
   std::string leader;              // leader at the last step (detectors restart on a new one)
+  std::optional<Observation> last_perceived;  // for a step hook
 };
 
 // An unsupervised controlled vehicle near or inside an intersection gets SUMO's safe speed
@@ -252,7 +253,25 @@ nlohmann::ordered_json RunOnSumo(const Experiment& exp, SumoAdapter& sumo, const
       }
 
       const bool apply = k < steps;  // the last sample is recorded, not acted on
-      for (const auto& [id, st] : sumo.ReadAll(lookup, mode)) {
+      const std::map<std::string, SumoVehicleState> states = sumo.ReadAll(lookup, mode);
+      std::map<std::string, NoiseDraw> falsify;  // this step's offsets from the step hook
+      if (opt.step_hook && apply) {
+        std::vector<StepObservation> obs;
+        for (const auto& [id, st] : states) {
+          auto dit = drivers.find(id);
+          if (!st.valid || dit == drivers.end() || !dit->second.controller) continue;
+          StepObservation o;
+          o.vehicle = id;
+          o.truth = {st.spacing, st.leader_speed - st.speed, st.speed, st.has_leader};
+          if (dit->second.last_perceived) {
+            o.last_perceived = *dit->second.last_perceived;
+            o.has_last = true;
+          }
+          obs.push_back(std::move(o));
+        }
+        opt.step_hook(t, obs, falsify);
+      }
+      for (const auto& [id, st] : states) {
         if (!st.valid) {  // e.g. in a teleport: no state to record or to act on
           ++invalid_samples;
           continue;
@@ -274,9 +293,12 @@ nlohmann::ordered_json RunOnSumo(const Experiment& exp, SumoAdapter& sumo, const
         Driver* d = dit == drivers.end() ? nullptr : &dit->second;
         if (d && d->controller) {
           const bool on = d->attack && d->activation->Update(t, st.edge, row.truth);
+          const auto fit = falsify.find(id);
           row.control = d->controller->Step(
               dt, row.truth, d->attack, on,
-              exp.noise.enabled() ? exp.noise.Draw(d->noise_key, k) : NoiseDraw{});
+              exp.noise.enabled() ? exp.noise.Draw(d->noise_key, k) : NoiseDraw{},
+              fit == falsify.end() ? nullptr : &fit->second);
+          d->last_perceived = row.control->perceived;
           if (!exp.detectors.empty()) {
             row.leader_changed = st.leader != d->leader;
             if (row.leader_changed) d->leader = st.leader;

@@ -419,7 +419,19 @@ Experiment LoadExperiment(const std::filesystem::path& file,
     RejectUnknownChildren(xml, attacks_node, {});
     if (!attacks_file) attacks_file = xml.Resolve(r.String("file"));
   }
-  if (attacks_file) exp.attacks = LoadAttacks(*attacks_file, constants);
+  exp.mentions_without_attacks = exp.mentions.size();
+  exp.vtypes_without_attacks = exp.vtypes_named.size();
+  AttackSet attacks;
+  if (attacks_file) attacks = LoadAttacks(*attacks_file, constants);
+  ReplaceAttacks(exp, std::move(attacks));
+  return exp;
+}
+
+void ReplaceAttacks(Experiment& exp, AttackSet attacks) {
+  exp.mentions.resize(exp.mentions_without_attacks);
+  exp.vtypes_named.resize(exp.vtypes_without_attacks);
+  exp.unverified_vehicles.clear();
+  exp.attacks = std::move(attacks);
   AddAttackMentions(exp);
   CheckVehicles(exp);
   // With selection by vType or share, whether a named vehicle is ACC is decided at departure.
@@ -430,11 +442,10 @@ Experiment LoadExperiment(const std::filesystem::path& file,
       if (exp.ControllerFor(v) == nullptr) {
         throw InvalidInput(exp.attacks.where[i] + ": attack '" + exp.attacks.attacks[i]->id() +
                            "' targets vehicle '" + v +
-                           "', which is not an ACC vehicle of the experiment " + file.string());
+                           "', which is not an ACC vehicle of the experiment " + exp.file.string());
       }
     }
   }
-  return exp;
 }
 
 }  // namespace accattack

@@ -101,6 +101,10 @@ struct Experiment {
   // Vehicle ids named that the scenario reader could not confirm because a SUMO file could not
   // be read up front (SumoScenario::unread): the run reports those that never depart.
   std::vector<VehicleMention> unverified_vehicles;
+  // How many mentions and named vTypes come from the experiment file itself (the rest from
+  // its attacks), so ReplaceAttacks can drop those of the old attacks.
+  size_t mentions_without_attacks = 0;
+  size_t vtypes_without_attacks = 0;
 
   // Controller of an ACC vehicle named by id, or null (rules by vType or share are resolved at
   // departure with AccRuleFor).
@@ -116,5 +120,10 @@ struct Experiment {
 Experiment LoadExperiment(const std::filesystem::path& file,
                           const std::optional<std::filesystem::path>& attacks_override = {},
                           const std::map<std::string, double>& constants = {});
+
+// Replaces the experiment's attacks (e.g. attacks built in code, the Python API) and checks
+// them as LoadExperiment checks an attack file: named vehicles exist in the scenario and are
+// ACC vehicles. Throws InvalidInput.
+void ReplaceAttacks(Experiment& exp, AttackSet attacks);
 
 }  // namespace accattack

@@ -20,7 +20,8 @@ ControlStep AccController::Step(double t, double dt, const Observation& measured
 }
 
 ControlStep AccController::Step(double dt, const Observation& measured,
-                                const SensorAttack* attack, bool attack_on, NoiseDraw noise) const {
+                                const SensorAttack* attack, bool attack_on, NoiseDraw noise,
+                                const NoiseDraw* falsify) const {
   ControlStep out;
   out.truth = measured;
   if (out.truth.has_leader && out.truth.s > sensor_range_m_) out.truth.has_leader = false;
@@ -30,7 +31,19 @@ ControlStep AccController::Step(double dt, const Observation& measured,
     out.sensed.dv += noise.ddv;
   }
   out.perceived = out.sensed;
-  if (attack != nullptr && attack_on) {
+  if (falsify != nullptr) {
+    out.attack_active = true;
+    if (out.sensed.has_leader) {
+      const double s = out.sensed.s + falsify->ds;
+      const double dv = out.sensed.dv + falsify->ddv;
+      if (std::isfinite(s) && std::isfinite(dv)) {
+        out.perceived.s = s;
+        out.perceived.dv = dv;
+      } else {
+        out.nonfinite_perceived = true;
+      }
+    }
+  } else if (attack != nullptr && attack_on) {
     out.attack_active = true;
     const Observation falsified = attack->Apply(out.sensed);
     if (std::isfinite(falsified.s) && std::isfinite(falsified.dv)) {

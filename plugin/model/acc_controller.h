@@ -36,8 +36,10 @@ class AccController {
                    const SensorAttack* attack) const;
   // The same step with the attack's activity decided by the caller (AttackActivation), and
   // the step's sensor noise added to the true spacing and relative speed first.
+  // `falsify`, when given, replaces the attack: its offsets are added to the sensed spacing and
+  // relative speed (a closed-loop attack set from outside, e.g. by the Python API).
   ControlStep Step(double dt, const Observation& measured, const SensorAttack* attack,
-                   bool attack_on, NoiseDraw noise = {}) const;
+                   bool attack_on, NoiseDraw noise = {}, const NoiseDraw* falsify = nullptr) const;
 
   const CarFollowingLaw& law() const { return *law_; }
   const ActuatorLimits& limits() const { return limits_; }

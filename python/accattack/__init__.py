@@ -1,0 +1,180 @@
+"""acc-attack from Python: run experiments, check attacks, sweep studies, step a simulation.
+
+    import accattack
+    run = accattack.run("scenarios/paper/experiment.xml",
+                        attacks=[accattack.Attack("a", spacing=lambda s: -0.9 * s,
+                                                  relative_speed="-0.9*dv",
+                                                  vehicles=["v2"], begin=50, end=80)])
+    run.summary["asv_mps"], run.trajectories.head()
+
+Errors carry the command line's messages (file:line, the value, what was expected):
+accattack.InvalidInput (a ValueError) for bad input, accattack.SimulationError (a
+RuntimeError) for a failed run; Ctrl-C stops a run within one step (KeyboardInterrupt).
+"""
+import json
+import os
+import shutil
+import tempfile
+
+from . import _core
+
+__version__ = _core.version
+InvalidInput = _core.InvalidInput
+SimulationError = _core.SimulationError
+
+__all__ = ["Attack", "Run", "run", "check", "sweep", "Simulation", "InvalidInput", "SimulationError"]
+
+
+class Attack:
+    """One false-data-injection attack (seed eq. 3.1/3.20), as <attack> in an attack file.
+
+    spacing, relative_speed: g1(s) and g2(dv), each an expression string ("-0.9*s") or a Python
+    callable (lambda s: -0.9 * s); type "additive" (s' = s + g1(s)) or "multiplicative"
+    (s' = s * g1(s)). Targets: exactly one of vehicles (ids), vtype, share (+ seed), count.
+    Window [begin, end) in s; schedules: period + duty, or mean_on + mean_off (+ seed).
+    """
+
+    _keys = ("id", "type", "spacing", "relative_speed", "vehicles", "vtype", "share", "count",
+             "seed", "begin", "end", "period", "duty", "mean_on", "mean_off")
+
+    def __init__(self, id, type="additive", *, spacing=None, relative_speed=None, vehicles=None,
+                 vtype=None, share=None, count=None, seed=None, begin=0.0, end=None, period=None,
+                 duty=None, mean_on=None, mean_off=None):
+        self.id, self.type = id, type
+        self.spacing, self.relative_speed = spacing, relative_speed
+        self.vehicles, self.vtype, self.share, self.count, self.seed = vehicles, vtype, share, count, seed
+        self.begin, self.end = begin, end
+        self.period, self.duty, self.mean_on, self.mean_off = period, duty, mean_on, mean_off
+
+    def _as_dict(self):
+        return {k: getattr(self, k) for k in self._keys}
+
+    def __repr__(self):
+        return "Attack(%r, %r, spacing=%r, relative_speed=%r)" % (self.id, self.type, self.spacing,
+                                                                  self.relative_speed)
+
+
+def _attacks_arg(attacks):
+    if attacks is None:
+        return None
+    if isinstance(attacks, (str, os.PathLike)):
+        return os.fspath(attacks)
+    items = list(attacks)
+    for a in items:
+        if not isinstance(a, Attack):
+            raise TypeError("attacks: expected a file path or a list of accattack.Attack, got %r" % (a,))
+    return [a._as_dict() for a in items]
+
+
+class Run:
+    """A finished run: .summary (summary.json as a dict), .trajectories and .vehicles (pandas
+    DataFrames of trajectories.csv and vehicles.csv), .out (the run folder, or None when the
+    run was written to a temporary folder that is gone)."""
+
+    def __init__(self, summary, trajectories, vehicles, out):
+        self.summary, self.trajectories, self.vehicles, self.out = summary, trajectories, vehicles, out
+
+    def __repr__(self):
+        return "Run(engine=%r, asv_mps=%r, collisions=%d, out=%r)" % (
+            self.summary.get("engine"), self.summary.get("asv_mps"),
+            len(self.summary.get("collisions", [])), self.out)
+
+
+def _read_run(folder, summary_text, keep):
+    import pandas as pd
+    summary = json.loads(summary_text)
+    trajectories = pd.read_csv(os.path.join(folder, "trajectories.csv"), keep_default_na=True,
+                               dtype={"vehicle": str, "lane": str})
+    vehicles = pd.read_csv(os.path.join(folder, "vehicles.csv"), dtype={"vehicle": str})
+    return Run(summary, trajectories, vehicles, folder if keep else None)
+
+
+def _with_folder(out, body):
+    if out is not None:
+        return body(os.fspath(out), True)
+    tmp = tempfile.mkdtemp(prefix="accattack-")
+    try:
+        return body(os.path.join(tmp, "run"), False)
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+
+
+def run(experiment, attacks=None, engine="sumo", end=None, out=None, **overrides):
+    """Runs an experiment file and returns a Run.
+
+    attacks: an attack file path or a list of Attack (replacing the experiment's <attacks>);
+    engine: "sumo" (embedded libsumo), "traci" or "ode"; end: simulated end [s];
+    out: the run folder to write (default: a temporary one, removed after reading).
+    overrides: seed, noise_seed, integrator, dt, rtol (ode), read (sumo), sumo_warnings,
+    trajectories ("all", "acc", "attacked", "none"), trajectory_period.
+    """
+    def body(folder, keep):
+        text = _core.run(os.fspath(experiment), _attacks_arg(attacks), engine, end, folder, overrides)
+        return _read_run(folder, text, keep)
+    return _with_folder(out, body)
+
+
+def check(attacks, experiment=None):
+    """`acc-attack check --json` of an attack file or a list of Attack, as a dict."""
+    return json.loads(_core.check(_attacks_arg(attacks),
+                                  None if experiment is None else os.fspath(experiment)))
+
+
+def sweep(study, out, jobs=1, resume=False):
+    """Runs a study file (acc-attack sweep) into `out`; returns results.csv as a DataFrame."""
+    import pandas as pd
+    path = _core.sweep(os.fspath(study), os.fspath(out), int(jobs), bool(resume))
+    return pd.read_csv(path)
+
+
+class Simulation:
+    """Step a SUMO run from Python (closed-loop attack policies).
+
+        sim = accattack.Simulation("scenarios/paper/experiment.xml")
+        obs = sim.observations            # the ACC vehicles at the first step
+        while obs is not None:
+            for o in obs:                 # o: vehicle, t, s, dv, v, perceived_s, perceived_dv
+                if 50 <= o["t"] < 80:
+                    sim.set_attack(o["vehicle"], ds=-0.9 * o["s"], ddv=-0.9 * o["dv"])
+            obs = sim.step()
+        run = sim.close()
+
+    Each observation is the truth at time t, before the controllers act; set_attack sets the
+    falsification (offsets added to the sensed spacing and relative speed) of that step;
+    step() applies it, advances one step and returns the next observations (None at the end).
+    perceived_s/perceived_dv are what the controller was fed at the previous step. close()
+    runs the remaining steps without falsification and returns the Run. SUMO only (embedded).
+    """
+
+    def __init__(self, experiment, attacks=None, end=None, out=None, **overrides):
+        self._keep = out is not None
+        self._tmp = None if self._keep else tempfile.mkdtemp(prefix="accattack-")
+        self._folder = os.fspath(out) if self._keep else os.path.join(self._tmp, "run")
+        self._sim = _core.Simulation(os.fspath(experiment), _attacks_arg(attacks), end, self._folder,
+                                     overrides)
+        self.observations = self._sim.current()
+        self._run = None
+
+    def step(self):
+        self.observations = self._sim.step()
+        return self.observations
+
+    def set_attack(self, vehicle, ds=0.0, ddv=0.0):
+        self._sim.set_attack(vehicle, float(ds), float(ddv))
+
+    def close(self):
+        if self._run is None:
+            try:
+                text = self._sim.finish()
+                self._run = _read_run(self._folder, text, self._keep)
+            finally:
+                if self._tmp is not None:
+                    shutil.rmtree(self._tmp, ignore_errors=True)
+        return self._run
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+        return False
