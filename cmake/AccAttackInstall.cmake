@@ -65,5 +65,5 @@ if(ACC_ATTACK_WITH_SUMO)
   set(CPACK_DEBIAN_PACKAGE_DEPENDS "sumo (>= 1.15), sumo (<< 1.16)")
 endif()
 # Figures (plot, reproduce); the headers' dependencies, for programs built against the package.
-set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "gnuplot-nox | gnuplot, libeigen3-dev, libpugixml-dev, nlohmann-json3-dev")
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "gnuplot-nox | gnuplot, libeigen3-dev, libpugixml-dev, nlohmann-json3-dev, python3 (>= 3.11), python3 (<< 3.12), python3-pandas")
 include(CPack)

@@ -28,5 +28,6 @@ add_test(NAME install.consumer
     -DMAKE_PROGRAM=${CMAKE_MAKE_PROGRAM}
     -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
     "-DCXX_FLAGS=${_consumer_flags}"
+    "-DPYTHON=${ACC_ATTACK_PYTHON_EXECUTABLE}"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)
 set_tests_properties(install.consumer PROPERTIES LABELS install TIMEOUT 180)

@@ -135,3 +135,35 @@ if(WITH_SUMO)
     message(FATAL_ERROR "acc-attack outside the prefix wrote no summary.json: ${out}")
   endif()
 endif()
+
+# 5. With the Python module: it is installed under LIBDIR/python3/dist-packages and, imported
+#    from there, runs the installed paper experiment (its libraries found through RUNPATH).
+if(DEFINED PYTHON AND NOT PYTHON STREQUAL "")
+  set(site ${prefix}/${LIBDIR}/python3/dist-packages)
+  foreach(f accattack/__init__.py)
+    if(NOT EXISTS ${site}/${f})
+      message(FATAL_ERROR "not installed: ${site}/${f}")
+    endif()
+  endforeach()
+  set(engine ode)
+  if(WITH_SUMO)
+    set(engine sumo)
+  endif()
+  # (A script file: the semicolons of a one-liner would split CMake's argument list.)
+  file(WRITE ${WORK_DIR}/installed_python.py
+"import sys
+import accattack
+assert accattack.__file__.startswith(sys.argv[1]), accattack.__file__
+r = accattack.run(sys.argv[2], engine=sys.argv[3])
+print('complete', r.summary['complete'], len(r.trajectories))
+")
+  run_checked("the installed Python module"
+    COMMAND ${CMAKE_COMMAND} -E env --unset=ACC_ATTACK_SUMO_MODULE PYTHONPATH=${site}
+            ${PYTHON} ${WORK_DIR}/installed_python.py
+            ${site} ${prefix}/${DATADIR}/acc-attack/scenarios/paper/experiment.xml ${engine}
+    OUTPUT_VARIABLE out)
+  if(NOT out MATCHES "complete True 20010")
+    message(FATAL_ERROR "the installed Python module's run: ${out}")
+  endif()
+endif()
+
