@@ -120,11 +120,14 @@ def check(attacks, experiment=None):
                                   None if experiment is None else os.fspath(experiment)))
 
 
-def sweep(study, out, jobs=1, resume=False):
-    """Runs a study file (acc-attack sweep) into `out`; returns results.csv as a DataFrame."""
+def sweep(study, out=None, jobs=1, resume=False):
+    """Runs a study file (acc-attack sweep) with `jobs` worker processes; returns results.csv
+    as a DataFrame. out: the sweep folder to keep (default: a temporary one, removed)."""
     import pandas as pd
-    path = _core.sweep(os.fspath(study), os.fspath(out), int(jobs), bool(resume))
-    return pd.read_csv(path)
+
+    def body(folder, keep):
+        return pd.read_csv(_core.sweep(os.fspath(study), folder, int(jobs), bool(resume)))
+    return _with_folder(out, body)
 
 
 class Simulation:
@@ -146,12 +149,12 @@ class Simulation:
     runs the remaining steps without falsification and returns the Run. SUMO only (embedded).
     """
 
-    def __init__(self, experiment, attacks=None, end=None, out=None, **overrides):
+    def __init__(self, experiment, attacks=None, end=None, out=None, engine="sumo", **overrides):
         self._keep = out is not None
         self._tmp = None if self._keep else tempfile.mkdtemp(prefix="accattack-")
         self._folder = os.fspath(out) if self._keep else os.path.join(self._tmp, "run")
-        self._sim = _core.Simulation(os.fspath(experiment), _attacks_arg(attacks), end, self._folder,
-                                     overrides)
+        self._sim = _core.Simulation(os.fspath(experiment), _attacks_arg(attacks), engine, end,
+                                     self._folder, overrides)
         self.observations = self._sim.current()
         self._run = None
 

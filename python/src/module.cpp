@@ -55,9 +55,15 @@ Expression FromCallable(const py::object& f, const std::string& name, const std:
   });
   std::string text = "python:" + name;
   return Expression::FromFunction(
-      [guarded](double x) {
+      [guarded, text, variable](double x) {
         py::gil_scoped_acquire gil;
-        return (*guarded)(x).cast<double>();
+        const py::object y = (*guarded)(x);
+        try {
+          return y.cast<double>();
+        } catch (const py::cast_error&) {
+          throw InvalidInput(text + "(" + variable + " = " + FormatNumber(x) + ") returned " +
+                             py::repr(y).cast<std::string>() + ", expected a float");
+        }
       },
       text, variable);
 }
@@ -423,9 +429,9 @@ PYBIND11_MODULE(_core, m) {
     return (opt.out_dir / "results.csv").string();
   });
   py::class_<Simulation>(m, "Simulation")
-      .def(py::init([](const std::string& experiment, py::object attacks, std::optional<double> end,
-                       const std::string& out, py::dict options) {
-        RunRequest r{experiment, std::move(attacks), "sumo", end, out, std::move(options)};
+      .def(py::init([](const std::string& experiment, py::object attacks, const std::string& engine,
+                       std::optional<double> end, const std::string& out, py::dict options) {
+        RunRequest r{experiment, std::move(attacks), engine, end, out, std::move(options)};
         return std::make_unique<Simulation>(std::move(r));
       }))
       .def("step", &Simulation::Step)

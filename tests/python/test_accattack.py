@@ -109,7 +109,7 @@ def test_sweep_returns_results(tmp_path):
                      '  <parameter name="r1" values="-0.9 0"/>\n  <parameter name="r2" values="-0.9"/>\n'
                      '  <engine name="ode"/>\n</study>\n'
                      % (EXPERIMENT, os.path.join(PAPER, "study_linear_attacks.xml")))
-    df = accattack.sweep(study, tmp_path / "out", jobs=2)
+    df = accattack.sweep(study, jobs=2)
     assert list(df["r1"]) == [-0.9, 0.0]
     assert (df["status"] == "ok").all()
     assert df["asv_mps"].iloc[0] > df["asv_mps"].iloc[1]
@@ -129,8 +129,28 @@ def test_errors_carry_the_cli_messages():
     with pytest.raises(accattack.SimulationError, match="ZeroDivisionError"):
         accattack.run(EXPERIMENT, attacks=[accattack.Attack("z", spacing=lambda s: 1 / 0, vehicles=["v2"],
                                                             begin=50, end=80)])
+    with pytest.raises(accattack.InvalidInput, match=r"python:<lambda>\(s = .*\) returned 'x', expected a float"):
+        accattack.run(EXPERIMENT, attacks=[accattack.Attack("w", spacing=lambda s: "x", vehicles=["v2"],
+                                                            begin=50, end=80)])
     with pytest.raises(TypeError):
         accattack.run(EXPERIMENT, attacks=[42])
+    with pytest.raises(accattack.InvalidInput, match="stepping is on engine=\"sumo\" only"):
+        accattack.Simulation(EXPERIMENT, engine="ode")
+    sim = accattack.Simulation(EXPERIMENT)
+    with pytest.raises(accattack.InvalidInput, match="'v3' is not an ACC vehicle"):
+        sim.set_attack("v3", ds=1.0)
+    sim.close()
+
+
+def test_an_abandoned_simulation_neither_hangs_nor_blocks_the_next_run(case3_xml):
+    sim = accattack.Simulation(EXPERIMENT)
+    for _ in range(10):
+        sim.step()
+    del sim  # never closed: its run is finished and its thread joined on destruction
+    import gc
+    gc.collect()
+    run = accattack.run(EXPERIMENT, attacks=CASE3)
+    assert run.summary["asv_mps"] == case3_xml.summary["asv_mps"]
 
 
 def test_interpreter_keeps_its_ctrl_c_after_a_run(case3_xml):
