@@ -14,6 +14,7 @@ packages=(
   libnlopt-cxx-dev                     # optimize: NLopt global + local search (optional)
   pybind11-dev python3-dev             # the Python module accattack (for /usr/bin/python3)
   python3-numpy python3-pandas python3-pytest  # its DataFrames and its tests
+  clang libclang-rt-14-dev             # tools/run-fuzz.sh: libFuzzer targets (CI runs them)
 )
 
 missing=()
