@@ -13,8 +13,6 @@
 
 namespace accattack::cli {
 
-EngineArgs EngineArgsOf(const StudyEngine& e);  // sweep_command.cpp
-
 Command AddDatasetCommand(CLI::App& app, const std::string& command_line) {
   struct Args {
     std::string study;

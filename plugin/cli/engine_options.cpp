@@ -9,6 +9,15 @@
 
 namespace accattack::cli {
 
+EngineArgs EngineArgsOf(const StudyEngine& e) {
+  EngineArgs a;
+  a.engine = e.name;
+  a.integrator = e.integrator;
+  a.dt = e.dt;
+  a.rtol = e.rtol;
+  return a;
+}
+
 void AddEngineOptions(CLI::App* cmd, EngineArgs& a) {
   cmd->add_option("--engine", a.engine,
                   "sumo: embedded SUMO (libsumo) drives the humans; traci: the same over TraCI "

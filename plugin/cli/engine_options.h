@@ -9,6 +9,7 @@
 
 #include "engine/run.h"
 #include "io/experiment.h"
+#include "study/study.h"
 
 namespace accattack::cli {
 
@@ -32,6 +33,9 @@ void AddEngineOptions(CLI::App* cmd, EngineArgs& args);
 // Runs one experiment on the chosen engine; throws InvalidInput when options do not fit it.
 nlohmann::ordered_json RunWithEngine(const Experiment& exp, const EngineArgs& args,
                                      RunOptions opt);
+
+// The engine a study file names (<engine name integrator dt rtol>).
+EngineArgs EngineArgsOf(const StudyEngine& e);
 
 // Throws InvalidInput if options that belong to another engine were given.
 void ValidateEngineArgs(const EngineArgs& args);

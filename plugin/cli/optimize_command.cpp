@@ -20,7 +20,6 @@
 
 namespace accattack::cli {
 
-EngineArgs EngineArgsOf(const StudyEngine& e);  // sweep_command.cpp
 
 namespace {
 

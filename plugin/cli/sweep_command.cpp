@@ -11,15 +11,6 @@
 
 namespace accattack::cli {
 
-EngineArgs EngineArgsOf(const StudyEngine& e) {
-  EngineArgs a;
-  a.engine = e.name;
-  a.integrator = e.integrator;
-  a.dt = e.dt;
-  a.rtol = e.rtol;
-  return a;
-}
-
 namespace {
 struct SweepArgs {
   std::string study;

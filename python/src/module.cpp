@@ -410,11 +410,7 @@ PYBIND11_MODULE(_core, m) {
   });
   m.def("sweep", [](const std::string& study_file, const std::string& out, int jobs, bool resume) {
     const Study study = LoadStudy(study_file);
-    cli::EngineArgs e;
-    e.engine = study.engine.name;
-    e.integrator = study.engine.integrator;
-    e.dt = study.engine.dt;
-    e.rtol = study.engine.rtol;
+    const cli::EngineArgs e = cli::EngineArgsOf(study.engine);
     cli::ValidateEngineArgs(e);
     SweepOptions opt;
     opt.out_dir = out;
