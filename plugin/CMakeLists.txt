@@ -4,27 +4,29 @@
 add_library(accattack_core SHARED
   util/error.cpp
   util/interrupt.cpp
+  util/seeded_hash.cpp
   model/validate.cpp
   model/ovrv.cpp
   model/idm.cpp
   model/actuator.cpp
   model/acc_controller.cpp
   model/junction.cpp
-  detect/noise.cpp
   detect/detector.cpp
   detect/detection.cpp
   attack/expression.cpp
   attack/sensor_attack.cpp
   attack/activation.cpp
+  pipeline/sensor.cpp
+  pipeline/vehicle_pipeline.cpp
   metrics/metrics.cpp
   io/xml_file.cpp
   io/attack_loader.cpp
   io/sumo_scenario.cpp
   io/experiment.cpp
   io/run_dir.cpp
-  io/recorder.cpp
-  io/summary.cpp
   engine/sumo_module.cpp
+  session/recorder.cpp
+  session/summary.cpp
   session/run_session.cpp
   report/run_table.cpp
   report/run_data.cpp

@@ -10,7 +10,7 @@
 // Car-following laws, actuator limits and the ACC controller (seed Sections 2-3).
 #include "detect/detection.h"
 #include "detect/detector.h"
-#include "detect/noise.h"
+#include "pipeline/sensor.h"
 #include "model/acc_controller.h"
 #include "model/actuator.h"
 #include "model/car_following.h"
@@ -30,8 +30,8 @@
 // Experiment and attack files, recorded runs and summary.json.
 #include "io/attack_loader.h"
 #include "io/experiment.h"
-#include "io/recorder.h"
-#include "io/summary.h"
+#include "session/recorder.h"
+#include "session/summary.h"
 
 // The stealth check (`acc-attack check`): set membership, equilibrium, stability.
-#include "analysis/check.h"
+#include "check/check.h"

@@ -6,7 +6,8 @@ target_sources(accattack_core PRIVATE
   stealth_set.cpp
   linearization.cpp
   string_stability.cpp
-  check.cpp
+  ../check/check.cpp
+  ../check/vehicle_string.cpp
   measured_stealth.cpp
 )
 

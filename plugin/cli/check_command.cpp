@@ -5,7 +5,7 @@
 #include <optional>
 #include <vector>
 
-#include "analysis/check.h"
+#include "check/check.h"
 #include "cli/commands.h"
 #include "io/attack_loader.h"
 #include "io/experiment.h"

@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "engine/run.h"
+#include "session/run_options.h"
 #include "io/experiment.h"
 #include "study/study.h"
 

@@ -10,7 +10,7 @@
 #include <memory>
 #include <sstream>
 
-#include "analysis/check.h"
+#include "check/check.h"
 #include "cli/commands.h"
 #include "cli/engine_options.h"
 #include "study/optimizer.h"

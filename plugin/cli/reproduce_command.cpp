@@ -5,9 +5,9 @@
 #include <memory>
 #include <sstream>
 
-#include "analysis/check.h"
+#include "check/check.h"
 #include "cli/commands.h"
-#include "engine/run.h"
+#include "session/run_options.h"
 #include "io/experiment.h"
 #include "io/run_dir.h"
 #include "report/figures.h"

@@ -6,7 +6,7 @@
 
 #include "cli/commands.h"
 #include "cli/engine_options.h"
-#include "engine/run.h"
+#include "session/run_options.h"
 #include "io/experiment.h"
 #include "util/error.h"
 

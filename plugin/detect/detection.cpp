@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "detect/noise.h"
+#include "pipeline/sensor.h"
 
 namespace accattack {
 

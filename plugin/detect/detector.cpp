@@ -7,7 +7,7 @@
 
 #include "analysis/measured_stealth.h"
 #include "attack/sensor_attack.h"
-#include "detect/noise.h"
+#include "pipeline/sensor.h"
 #include "util/error.h"
 
 namespace accattack {

@@ -9,14 +9,16 @@
 #include <unordered_map>
 
 #include "model/junction.h"
+#include "pipeline/vehicle_pipeline.h"
 
 #include "attack/activation.h"
-#include "engine/run.h"
+#include "engine/sumo_engine.h"
+#include "session/run_options.h"
 #include "engine/sumo/sumo_adapter.h"
-#include "io/recorder.h"
+#include "session/recorder.h"
 #include "io/run_dir.h"
 #include "io/sumo_scenario.h"
-#include "io/summary.h"
+#include "session/summary.h"
 #include "session/run_session.h"
 #include "util/error.h"
 #include "util/interrupt.h"
@@ -294,8 +296,8 @@ nlohmann::ordered_json RunOnSumo(const Experiment& exp, SumoAdapter& sumo, const
         if (d && d->controller) {
           const bool on = d->attack && d->activation->Update(t, st.edge, row.truth);
           const auto fit = falsify.find(id);
-          row.control = d->controller->Step(
-              dt, row.truth, d->attack, on,
+          row.control = StepAccVehicle(
+              *d->controller, dt, row.truth, d->attack, on,
               exp.noise.enabled() ? exp.noise.Draw(d->noise_key, k) : NoiseDraw{},
               fit == falsify.end() ? nullptr : &fit->second);
           d->last_perceived = row.control->perceived;

@@ -5,7 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "engine/run.h"
+#include "io/experiment.h"
+#include "session/run_options.h"
 
 namespace accattack {
 

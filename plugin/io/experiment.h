@@ -9,7 +9,7 @@
 
 #include "attack/expression.h"
 #include "detect/detector.h"
-#include "detect/noise.h"
+#include "pipeline/sensor.h"
 #include "io/attack_loader.h"
 #include "metrics/metrics.h"
 #include "model/acc_controller.h"

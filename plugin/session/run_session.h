@@ -8,11 +8,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "engine/run.h"
+#include "session/run_options.h"
 #include "io/experiment.h"
-#include "io/recorder.h"
+#include "session/recorder.h"
 #include "io/run_dir.h"
-#include "io/summary.h"
+#include "session/summary.h"
 #include "detect/detection.h"
 
 namespace accattack {

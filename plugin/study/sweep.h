@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "engine/run.h"
+#include "session/run_options.h"
 #include "io/experiment.h"
 #include "io/run_dir.h"  // WriteFileAtomically
 #include "study/study.h"

@@ -20,4 +20,12 @@ inline double UniformFromId(std::uint64_t seed, std::string_view id) {
   return static_cast<double>(z >> 11) * 0x1.0p-53;
 }
 
+// Counter-based pseudo-random numbers: a draw is a pure function of (key, step, channel), so
+// a vehicle's noise is the same whatever the engine, the transport, the order in which vehicles
+// are visited or the platform (std::normal_distribution is implementation-defined; this is
+// splitmix64 + Box-Muller, written out so the numbers are reproducible everywhere).
+std::uint64_t NoiseKey(std::uint64_t seed, std::string_view vehicle);
+// A standard normal number N(0, 1) for (key, step k, channel).
+double StandardNormal(std::uint64_t key, long k, unsigned channel);
+
 }  // namespace accattack

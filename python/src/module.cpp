@@ -11,9 +11,9 @@
 #include <mutex>
 #include <thread>
 
-#include "analysis/check.h"
+#include "check/check.h"
 #include "cli/engine_options.h"
-#include "engine/run.h"
+#include "session/run_options.h"
 #include "io/attack_loader.h"
 #include "io/experiment.h"
 #include "io/xml_file.h"

@@ -7,8 +7,8 @@
 
 #include "analysis/measured_stealth.h"
 #include "io/experiment.h"
-#include "io/recorder.h"
-#include "io/summary.h"
+#include "session/recorder.h"
+#include "session/summary.h"
 #include "test_util.h"
 
 namespace accattack {
@@ -107,7 +107,7 @@ TEST(MeasuredStealth, SummaryCarriesTheStealthObjectOfEachAttackedVehicle) {
     row.vehicle = "v2";
     row.speed = 21.0;
     row.truth = {57.42 + 0.01 * (k - 490), -0.05, 21.0, true};
-    row.control = ctl->Step(t, dt, row.truth, exp.attacks.ForVehicle("v2"));
+    row.control = StepAccVehicle(*ctl, t, dt, row.truth, exp.attacks.ForVehicle("v2"));
     attacked += row.control->attack_active ? 1 : 0;
     rec.Record(row);
     TrajectoryRow hdv = row;

@@ -6,6 +6,7 @@
 #include <complex>
 
 #include "analysis/string_stability.h"
+#include "check/vehicle_string.h"
 #include "io/experiment.h"
 #include "test_util.h"
 

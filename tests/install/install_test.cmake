@@ -42,7 +42,7 @@ set(expected
   ${LIBDIR}/libaccattack_core.so
   ${INCLUDEDIR}/accattack/accattack.h
   ${INCLUDEDIR}/accattack/model/ovrv.h
-  ${INCLUDEDIR}/accattack/analysis/check.h
+  ${INCLUDEDIR}/accattack/check/check.h
   ${INCLUDEDIR}/accattack/engine/sumo_module.h
   ${LIBDIR}/cmake/accattack/accattackConfig.cmake
   ${LIBDIR}/cmake/accattack/accattackConfigVersion.cmake

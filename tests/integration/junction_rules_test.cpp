@@ -9,7 +9,8 @@
 #include <map>
 #include <set>
 
-#include "engine/run.h"
+#include "engine/sumo_engine.h"
+#include "session/run_options.h"
 #include "engine/sumo/sumo_adapter.h"
 #include "io/experiment.h"
 #include "test_util.h"

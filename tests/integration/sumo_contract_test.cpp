@@ -6,7 +6,8 @@
 #include <cmath>
 #include <map>
 
-#include "engine/run.h"
+#include "engine/sumo_engine.h"
+#include "session/run_options.h"
 #include "engine/sumo/sumo_adapter.h"
 #include "io/experiment.h"
 #include "model/actuator.h"

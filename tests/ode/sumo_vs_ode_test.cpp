@@ -7,7 +7,8 @@
 #include <set>
 
 #include "engine/ode/ode_engine.h"
-#include "engine/run.h"
+#include "engine/sumo_engine.h"
+#include "session/run_options.h"
 #include "engine/sumo/sumo_adapter.h"
 #include "ode_test_util.h"
 

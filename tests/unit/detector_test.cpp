@@ -10,7 +10,7 @@
 #include "attack/sensor_attack.h"
 #include "detect/detection.h"
 #include "detect/detector.h"
-#include "detect/noise.h"
+#include "pipeline/sensor.h"
 #include "report/roc.h"
 #include "model/car_following.h"
 #include "util/error.h"

@@ -10,7 +10,7 @@
 #include "engine/ode/integrators.h"
 #include "engine/ode/string_dynamics.h"
 #include "io/run_dir.h"
-#include "io/summary.h"
+#include "session/summary.h"
 #include "session/run_session.h"
 #include "model/validate.h"
 #include "util/error.h"
@@ -95,7 +95,7 @@ class Sampler {
       row.truth = dyn_.Observe(i, y);
       if (veh.kind == DriverKind::kAcc) {
         row.control =
-            veh.controller->Step(dt_, row.truth, veh.attack, attack_on[i] != 0, dyn_.NoiseAt(i, k));
+            StepAccVehicle(*veh.controller, dt_, row.truth, veh.attack, attack_on[i] != 0, dyn_.NoiseAt(i, k));
         row.controller = veh.controller.get();
         row.attack = veh.attack;
       }

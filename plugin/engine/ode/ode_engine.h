@@ -6,9 +6,9 @@
 #include <string>
 
 #include "engine/ode/ode_scenario.h"
-#include "engine/run.h"
+#include "session/run_options.h"
 #include "io/experiment.h"
-#include "io/recorder.h"
+#include "session/recorder.h"
 #include "metrics/trajectory.h"
 
 namespace accattack {

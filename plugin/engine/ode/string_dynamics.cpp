@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "model/acc_controller.h"
+#include "pipeline/vehicle_pipeline.h"
 #include "util/error.h"
 
 namespace accattack {
@@ -73,9 +73,8 @@ void StringDynamics::SumoStep(double t, double dt, const OdeState& y, const Atta
     if (veh.kind == DriverKind::kProfile) {
       v_next = ProfileSpeed(veh, t + dt);  // as the SUMO engine imposes it
     } else {
-      v_next = veh.controller
-                   ->Step(dt, Observe(i, y), veh.attack, attack_on[i] != 0,
-                          NoiseAt(i, std::lround(t / dt)))
+      v_next = StepAccVehicle(*veh.controller, dt, Observe(i, y), veh.attack, attack_on[i] != 0,
+                              NoiseAt(i, std::lround(t / dt)))
                    .next_speed;
     }
     // MSVehicle::executeMove snaps |vNext| < NUMERICAL_EPS_SPEED = 0.1 * 0.001 * TS to 0 for
@@ -100,7 +99,7 @@ void StringDynamics::Derivative(double t, const OdeState& y, const AttackFlags& 
     }
     const double v = y[n_ + i];
     const Observation obs = ObserveWith(i, y, v_leader, v);
-    double a = veh.controller->Step(0.0, obs, veh.attack, attack_on[i] != 0).accel_applied;
+    double a = StepAccVehicle(*veh.controller, 0.0, obs, veh.attack, attack_on[i] != 0).accel_applied;
     if ((sides[i] > 0 && a > 0.0) || (sides[i] < 0 && a < 0.0)) a = 0.0;
     dydt[i] = std::clamp(v, 0.0, veh.speed_max_mps);
     dydt[n_ + i] = a;

@@ -4,7 +4,7 @@
 
 #include "engine/ode/integrators.h"
 #include "engine/ode/ode_scenario.h"
-#include "detect/noise.h"
+#include "pipeline/sensor.h"
 #include "model/observation.h"
 
 namespace accattack {

@@ -1,5 +1,6 @@
 // The SUMO engine module's entry point (see engine/sumo_module.h).
 #include "engine/sumo/sumo_adapter.h"
+#include "engine/sumo_engine.h"
 #include "engine/sumo_module.h"
 
 extern "C" const accattack::SumoModule* accattack_sumo_module() {

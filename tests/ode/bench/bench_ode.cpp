@@ -9,7 +9,8 @@
 #include <string>
 
 #include "engine/ode/ode_engine.h"
-#include "engine/run.h"
+#include "engine/sumo_engine.h"
+#include "session/run_options.h"
 #include "io/experiment.h"
 #ifdef ACC_ATTACK_BENCH_SUMO
 #include "engine/sumo/sumo_adapter.h"

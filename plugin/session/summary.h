@@ -5,7 +5,7 @@
 #include <string>
 
 #include "io/experiment.h"
-#include "io/recorder.h"
+#include "session/recorder.h"
 
 namespace accattack {
 

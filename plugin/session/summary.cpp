@@ -1,4 +1,4 @@
-#include "io/summary.h"
+#include "session/summary.h"
 
 #include <cmath>
 

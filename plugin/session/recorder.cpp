@@ -1,4 +1,4 @@
-#include "io/recorder.h"
+#include "session/recorder.h"
 
 #include <algorithm>
 #include <charconv>

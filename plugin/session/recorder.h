@@ -11,7 +11,7 @@
 
 #include "metrics/metrics.h"
 #include "metrics/trajectory.h"
-#include "model/acc_controller.h"
+#include "pipeline/vehicle_pipeline.h"
 #include "model/observation.h"
 
 namespace accattack {

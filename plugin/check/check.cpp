@@ -1,4 +1,4 @@
-#include "analysis/check.h"
+#include "check/check.h"
 
 #include <algorithm>
 #include <cmath>

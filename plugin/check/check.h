@@ -10,6 +10,7 @@
 #include "analysis/linearization.h"
 #include "analysis/stealth_set.h"
 #include "analysis/string_stability.h"
+#include "check/vehicle_string.h"
 #include "io/attack_loader.h"
 #include "io/experiment.h"
 

@@ -9,7 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "detect/noise.h"
+#include "pipeline/sensor.h"
 #include "io/experiment.h"
 #include "model/observation.h"
 
@@ -47,12 +47,5 @@ struct RunOptions {
   // SUMO engine: the step hook (none: the attacks of the experiment only).
   StepHook step_hook;
 };
-
-class SumoAdapter;
-
-// Runs the experiment with SUMO driving the humans and the ACC controllers driving the ACC
-// vehicles (one step: read all vehicles, falsify, control, impose speeds, step). Writes the
-// run folder atomically and returns summary.json. A collision is a result, not an error.
-nlohmann::ordered_json RunOnSumo(const Experiment& exp, SumoAdapter& sumo, const RunOptions& opt);
 
 }  // namespace accattack

@@ -1,9 +1,7 @@
-#include "detect/noise.h"
+#include "util/seeded_hash.h"
 
 #include <cmath>
 #include <numbers>
-
-#include "util/error.h"
 
 namespace accattack {
 
@@ -33,23 +31,6 @@ double StandardNormal(std::uint64_t key, long k, unsigned channel) {
   const double u1 = UnitOpenClosed(SplitMix64(base));
   const double u2 = UnitOpenClosed(SplitMix64(base ^ 0xd1b54a32d192ed03ull));
   return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
-}
-
-void SensorNoise::Validate() const {
-  if (!(std::isfinite(sigma_s_m) && sigma_s_m >= 0.0)) {
-    throw InvalidInput("spacing=" + FormatNumber(sigma_s_m) + ", expected a standard deviation >= 0 [m]");
-  }
-  if (!(std::isfinite(sigma_dv_mps) && sigma_dv_mps >= 0.0)) {
-    throw InvalidInput("relativeSpeed=" + FormatNumber(sigma_dv_mps) +
-                       ", expected a standard deviation >= 0 [m/s]");
-  }
-}
-
-NoiseDraw SensorNoise::Draw(std::uint64_t key, long k) const {
-  NoiseDraw d;
-  if (sigma_s_m > 0.0) d.ds = sigma_s_m * StandardNormal(key, k, 0);
-  if (sigma_dv_mps > 0.0) d.ddv = sigma_dv_mps * StandardNormal(key, k, 1);
-  return d;
 }
 
 }  // namespace accattack

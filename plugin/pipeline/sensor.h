@@ -4,15 +4,10 @@
 #include <string>
 #include <string_view>
 
-namespace accattack {
+#include "model/observation.h"
+#include "util/seeded_hash.h"
 
-// Counter-based pseudo-random numbers: a draw is a pure function of (key, step, channel), so
-// a vehicle's noise is the same whatever the engine, the transport, the order in which vehicles
-// are visited or the platform (std::normal_distribution is implementation-defined; this is
-// splitmix64 + Box-Muller, written out so the numbers are reproducible everywhere).
-std::uint64_t NoiseKey(std::uint64_t seed, std::string_view vehicle);
-// A standard normal number N(0, 1) for (key, step k, channel).
-double StandardNormal(std::uint64_t key, long k, unsigned channel);
+namespace accattack {
 
 // One step's additive sensor noise [m], [m/s].
 struct NoiseDraw {
@@ -36,5 +31,14 @@ struct SensorNoise {
   // The draw of the vehicle with key NoiseKey(seed, id) at step k.
   NoiseDraw Draw(std::uint64_t key, long k) const;
 };
+
+// The sensor stage of an ACC vehicle: the radar sees a leader only within `range_m` [m]
+// (beyond it, no leader), and its spacing and relative speed carry the step's noise.
+// Own speed (odometry) is exact.
+struct SensorReading {
+  Observation truth;   // after the range: what an ideal radar reports
+  Observation sensed;  // truth plus noise: what an attack on the radar falsifies
+};
+SensorReading Sense(const Observation& measured, double range_m, NoiseDraw noise);
 
 }  // namespace accattack
