@@ -25,9 +25,11 @@ add_library(accattack_core SHARED
   io/experiment.cpp
   io/run_dir.cpp
   engine/sumo_module.cpp
+  engine/engine_factory.cpp
   session/recorder.cpp
   session/summary.cpp
   session/run_session.cpp
+  session/run.cpp
   report/run_table.cpp
   report/run_data.cpp
   report/figures.cpp
@@ -50,6 +52,9 @@ target_link_libraries(accattack_core
 set_target_properties(accattack_core PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}
   EXPORT_NAME core)
 accattack_set_warnings(accattack_core)
+if(ACC_ATTACK_WITH_SUMO)
+  target_compile_definitions(accattack_core PRIVATE ACC_ATTACK_HAVE_SUMO=1)
+endif()
 
 if(ACC_ATTACK_WITH_SUMO)
   # accattack::sumo: the thin SUMO adapter (the only code that includes libsumo) + engine loop.
@@ -59,7 +64,7 @@ if(ACC_ATTACK_WITH_SUMO)
     engine/sumo/sumo_embedded.cpp
     engine/sumo/sumo_traci.cpp
     engine/sumo/sumo_module_entry.cpp
-    engine/sumo_engine.cpp
+    engine/sumo/sumo_engine.cpp
   )
   # Installed next to libaccattack_core.so: a program linking it finds the core through $ORIGIN.
   set_target_properties(accattack_sumo PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}

@@ -63,41 +63,48 @@ void MeasuredRange::Add(double x) {
   if (!(x <= max)) max = x;
 }
 
+StealthTally::StealthTally(const SensorAttack& attack, const CarFollowingLaw& law,
+                           const StealthCheckOptions& opt)
+    : attack_(&attack), law_(&law), opt_(opt) {
+  m_.attack = attack.id();
+  m_.type = attack.type();
+  m_.set = attack.type() == AttackType::kAdditive ? "C" : "D";
+  m_.g1.present = attack.g1().has_value();
+  m_.g2.present = attack.g2().has_value();
+  if (attack.g1()) m_.g1.expression = attack.g1()->text();
+  if (attack.g2()) m_.g2.expression = attack.g2()->text();
+}
+
+void StealthTally::Add(const Observation& truth) {
+  ++m_.attacked_steps;
+  if (!truth.has_leader) {
+    ++m_.samples_without_leader;
+    return;
+  }
+  ++m_.samples;
+  const Expression* g1 = attack_->g1() ? &*attack_->g1() : nullptr;
+  const Expression* g2 = attack_->g2() ? &*attack_->g2() : nullptr;
+  // Spacing is never negative; relative speed has no natural bound.
+  const AttackedPartials p = AttackedLawPartials(*law_, attack_, truth, opt_.derivative);
+  const bool ok1 = Tally(m_.g1, g1, m_.type, truth.s, p.spacing, opt_);
+  const bool ok2 = Tally(m_.g2, g2, m_.type, truth.dv, p.relative_speed, opt_);
+  if (ok1 && ok2) ++m_.in_set;
+  if (!p.partials.IsFinite() || !p.trusted) {
+    ++m_.rdc_untrusted;
+    return;
+  }
+  m_.beta1.Add(p.partials.f_s);
+  m_.beta2.Add(p.partials.f_dv);
+  m_.beta3.Add(p.partials.f_v);
+  if (p.partials.SatisfiesRdc()) ++m_.rdc_satisfied;
+}
+
 MeasuredStealth MeasureStealth(const SensorAttack& attack, const CarFollowingLaw& law,
                                const std::vector<Observation>& attacked_truth,
                                const StealthCheckOptions& opt) {
-  MeasuredStealth m;
-  m.attack = attack.id();
-  m.type = attack.type();
-  m.set = attack.type() == AttackType::kAdditive ? "C" : "D";
-  m.attacked_steps = static_cast<long>(attacked_truth.size());
-  const Expression* g1 = attack.g1() ? &*attack.g1() : nullptr;
-  const Expression* g2 = attack.g2() ? &*attack.g2() : nullptr;
-  m.g1.present = g1 != nullptr;
-  m.g2.present = g2 != nullptr;
-  if (g1) m.g1.expression = g1->text();
-  if (g2) m.g2.expression = g2->text();
-  for (const Observation& truth : attacked_truth) {
-    if (!truth.has_leader) {
-      ++m.samples_without_leader;
-      continue;
-    }
-    ++m.samples;
-    // Spacing is never negative; relative speed has no natural bound.
-    const AttackedPartials p = AttackedLawPartials(law, &attack, truth, opt.derivative);
-    const bool ok1 = Tally(m.g1, g1, m.type, truth.s, p.spacing, opt);
-    const bool ok2 = Tally(m.g2, g2, m.type, truth.dv, p.relative_speed, opt);
-    if (ok1 && ok2) ++m.in_set;
-    if (!p.partials.IsFinite() || !p.trusted) {
-      ++m.rdc_untrusted;
-      continue;
-    }
-    m.beta1.Add(p.partials.f_s);
-    m.beta2.Add(p.partials.f_dv);
-    m.beta3.Add(p.partials.f_v);
-    if (p.partials.SatisfiesRdc()) ++m.rdc_satisfied;
-  }
-  return m;
+  StealthTally tally(attack, law, opt);
+  for (const Observation& truth : attacked_truth) tally.Add(truth);
+  return tally.result();
 }
 
 bool SampleMeetsStealthConditions(const SensorAttack& attack, const CarFollowingLaw& law,

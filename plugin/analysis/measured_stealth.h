@@ -54,6 +54,23 @@ struct MeasuredStealth {
   MeasuredRange beta3;  // dF/dv [1/s]
 };
 
+// The same measurement one sample at a time: what a run keeps per attacked vehicle (a few
+// counters and ranges, not the samples). Holds references: attack and law outlive it.
+class StealthTally {
+ public:
+  StealthTally(const SensorAttack& attack, const CarFollowingLaw& law,
+               const StealthCheckOptions& opt = {});
+  // One attacked step's true observation (after the sensor range).
+  void Add(const Observation& truth);
+  const MeasuredStealth& result() const { return m_; }
+
+ private:
+  const SensorAttack* attack_;
+  const CarFollowingLaw* law_;
+  StealthCheckOptions opt_;
+  MeasuredStealth m_;
+};
+
 // Evaluates `attack` under `law` at every true observation of `attacked_truth` (the
 // ControlStep::truth of the steps at which the attack was active).
 MeasuredStealth MeasureStealth(const SensorAttack& attack, const CarFollowingLaw& law,

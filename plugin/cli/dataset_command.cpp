@@ -6,6 +6,7 @@
 
 #include "cli/commands.h"
 #include "cli/engine_options.h"
+#include "session/run.h"
 #include "study/dataset.h"
 #include "study/study.h"
 #include "study/sweep.h"
@@ -60,7 +61,7 @@ Command AddDatasetCommand(CLI::App& app, const std::string& command_line) {
             opt.progress = !args->no_progress;
             opt.command_line = command_line;
             const SweepReport r = RunSweep(study, opt, [&engine](const Experiment& exp, const RunOptions& ro) {
-              return RunWithEngine(exp, engine, ro);
+              return RunExperiment(exp, engine, ro);
             });
             if (!r.root) return 0;
             if (r.failed > 0) {

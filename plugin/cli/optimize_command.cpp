@@ -13,6 +13,7 @@
 #include "check/check.h"
 #include "cli/commands.h"
 #include "cli/engine_options.h"
+#include "session/run.h"
 #include "study/optimizer.h"
 #include "study/study.h"
 #include "study/sweep.h"
@@ -159,7 +160,7 @@ Command AddOptimizeCommand(CLI::App& app, const std::string& command_line) {
               ro.out_dir = dir;
               ro.command_line = command_line;
               if (!keep) ro.trajectories = TrajectoryFilter::kNone;
-              const Json m = MetricsOfSummary(RunWithEngine(exp, engine, ro));
+              const Json m = MetricsOfSummary(RunExperiment(exp, engine, ro));
               collisions = m["collisions"].is_number() ? m["collisions"].get<long>() : 0;
               return m[args->metric].is_number() ? m[args->metric].get<double>()
                                                  : std::numeric_limits<double>::quiet_NaN();

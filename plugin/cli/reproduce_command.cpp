@@ -7,16 +7,13 @@
 
 #include "check/check.h"
 #include "cli/commands.h"
+#include "session/run.h"
 #include "session/run_options.h"
 #include "io/experiment.h"
 #include "io/run_dir.h"
 #include "report/figures.h"
 #include "report/report.h"
 #include "util/error.h"
-#ifdef ACC_ATTACK_HAVE_SUMO
-#include "engine/sumo/sumo_adapter.h"
-#include "engine/sumo_module.h"
-#endif
 
 namespace accattack::cli {
 
@@ -92,13 +89,7 @@ Command AddReproduceCommand(CLI::App& app, const std::string& command_line) {
               RunOptions opt;
               opt.out_dir = out / cases[i].stem();
               opt.command_line = command_line;
-#ifdef ACC_ATTACK_HAVE_SUMO
-              const SumoModule& module = LoadSumoModule();
-              auto sumo = module.make_embedded();
-              module.run(exps[i], *sumo, opt);
-#else
-              throw InvalidInput("this acc-attack was built without SUMO");
-#endif
+              RunExperiment(exps[i], EngineArgs{}, opt);  // embedded SUMO
               std::cout << "ran " << cases[i].stem().string() << " -> " << opt.out_dir.string()
                         << "\n";
               runs.push_back(ReadRunData(opt.out_dir));
@@ -126,18 +117,14 @@ Command AddReproduceCommand(CLI::App& app, const std::string& command_line) {
                 RunOptions opt;
                 opt.out_dir = out / "detect" / cases[i].stem();
                 opt.command_line = command_line;
-#ifdef ACC_ATTACK_HAVE_SUMO
-                const SumoModule& module = LoadSumoModule();
-                auto sumo = module.make_embedded();
                 DetectionCase dc;
                 dc.name = cases[i].stem().string();
-                dc.summary = module.run(dexp, *sumo, opt);
+                dc.summary = RunExperiment(dexp, EngineArgs{}, opt);
                 dc.stealth = dexp.attacks.attacks.empty() ? "-"
                              : std::find(stealthy_runs.begin(), stealthy_runs.end(), i) != stealthy_runs.end()
                                  ? "in C"
                                  : "not in C";
                 dcases.push_back(std::move(dc));
-#endif
                 std::cout << "ran " << cases[i].stem().string() << " with detectors -> "
                           << opt.out_dir.string() << "\n";
               }

@@ -6,6 +6,7 @@
 
 #include "cli/commands.h"
 #include "cli/engine_options.h"
+#include "session/run.h"
 #include "session/run_options.h"
 #include "io/experiment.h"
 #include "util/error.h"
@@ -65,7 +66,7 @@ Command AddRunCommand(CLI::App& app, const std::string& command_line) {
               opt.trajectory_period = args->trajectory_period;
             }
             opt.progress = !args->no_progress;
-            const nlohmann::ordered_json summary = RunWithEngine(exp, args->engine, opt);
+            const nlohmann::ordered_json summary = RunExperiment(exp, args->engine, opt);
             std::cout << "wrote " << args->out_dir << ": asv_mps=" << summary["asv_mps"].dump()
                       << " fuel_mean_l=" << summary["fuel_mean_l"].dump()
                       << " collisions=" << summary["collisions"].size() << "\n";

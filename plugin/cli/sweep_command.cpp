@@ -5,6 +5,7 @@
 
 #include "cli/commands.h"
 #include "cli/engine_options.h"
+#include "session/run.h"
 #include "study/study.h"
 #include "study/sweep.h"
 #include "util/error.h"
@@ -52,7 +53,7 @@ Command AddSweepCommand(CLI::App& app, const std::string& command_line) {
             opt.progress = !args->no_progress;
             opt.command_line = command_line;
             const SweepReport r = RunSweep(study, opt, [&engine](const Experiment& exp, const RunOptions& ro) {
-              return RunWithEngine(exp, engine, ro);
+              return RunExperiment(exp, engine, ro);
             });
             if (!r.root) return 0;
             std::cout << "wrote " << (opt.out_dir / "results.csv").string() << ": " << r.total << " runs ("

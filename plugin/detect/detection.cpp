@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "pipeline/sensor.h"
+#include "util/seeded_hash.h"
 
 namespace accattack {
 
@@ -20,23 +20,28 @@ void Max(double& m, double x) {
 DetectionMonitor::DetectionMonitor(std::vector<DetectorSpec> specs, long noise_seed)
     : specs_(std::move(specs)), noise_seed_(noise_seed), tallies_(specs_.size()) {}
 
+DetectorBank DetectionMonitor::NewBank(const std::string& vehicle) const {
+  DetectorBank pv;
+  for (const DetectorSpec& d : specs_) {
+    pv.detectors.push_back(d.Make());
+    // Beacon noise: seeded by the <noise> seed and the detector's own seed.
+    const std::uint64_t seed = static_cast<std::uint64_t>(noise_seed_) * 0x9e3779b97f4a7c15ull ^
+                               static_cast<std::uint64_t>(d.crosscheck.seed + 1);
+    pv.keys.push_back(NoiseKey(seed, vehicle));
+  }
+  pv.alarm.assign(specs_.size(), 0);
+  pv.alarmed_ever.assign(specs_.size(), 0);
+  return pv;
+}
+
 const std::vector<std::uint8_t>& DetectionMonitor::Update(const std::string& vehicle,
                                                            DetectorInput in) {
-  auto it = vehicles_.find(vehicle);
-  if (it == vehicles_.end()) {
-    PerVehicle pv;
-    for (const DetectorSpec& d : specs_) {
-      pv.detectors.push_back(d.Make());
-      // Beacon noise: seeded by the <noise> seed and the detector's own seed.
-      const std::uint64_t seed = static_cast<std::uint64_t>(noise_seed_) * 0x9e3779b97f4a7c15ull ^
-                                 static_cast<std::uint64_t>(d.crosscheck.seed + 1);
-      pv.keys.push_back(NoiseKey(seed, vehicle));
-    }
-    pv.alarm.assign(specs_.size(), 0);
-    pv.alarmed_ever.assign(specs_.size(), 0);
-    it = vehicles_.emplace(vehicle, std::move(pv)).first;
-  }
-  PerVehicle& pv = it->second;
+  auto it = by_id_.find(vehicle);
+  if (it == by_id_.end()) it = by_id_.emplace(vehicle, NewBank(vehicle)).first;
+  return Update(it->second, in);
+}
+
+const std::vector<std::uint8_t>& DetectionMonitor::Update(DetectorBank& pv, DetectorInput in) {
   if (in.attack_active) {
     pv.attack_started = true;
     if (!(first_attack_s_ <= in.t)) first_attack_s_ = in.t;

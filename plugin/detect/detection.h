@@ -12,6 +12,15 @@
 
 namespace accattack {
 
+// One ACC vehicle's detectors (one instance of each of the run's), held by its slot.
+struct DetectorBank {
+  std::vector<std::unique_ptr<Detector>> detectors;
+  std::vector<std::uint8_t> alarm;
+  std::vector<std::uint64_t> keys;
+  std::vector<char> alarmed_ever;
+  bool attack_started = false;
+};
+
 // The detectors of an experiment on every ACC vehicle of a run: one instance of each per
 // vehicle, fed the vehicle's samples in time order; the per-detector results of summary.json.
 class DetectionMonitor {
@@ -21,8 +30,12 @@ class DetectionMonitor {
 
   const std::vector<DetectorSpec>& specs() const { return specs_; }
 
-  // One sample of an ACC vehicle (in.k, in.t, ...; in.key is set here). Returns one flag per
-  // detector (1: alarm), valid until the next call.
+  // A fresh bank for ACC vehicle `vehicle` (its beacon noise is seeded by the id).
+  DetectorBank NewBank(const std::string& vehicle) const;
+  // One sample of the vehicle whose bank it is (in.k, in.t, ...; in.key is set here). Returns
+  // one flag per detector (1: alarm), valid until the next call.
+  const std::vector<std::uint8_t>& Update(DetectorBank& bank, DetectorInput in);
+  // The same for callers without slots (tests): the bank is found by vehicle id.
   const std::vector<std::uint8_t>& Update(const std::string& vehicle, DetectorInput in);
 
   // summary.json "detection": {ID: {type, threshold, alarms, first_alarm_s, delay_s,
@@ -30,13 +43,6 @@ class DetectionMonitor {
   nlohmann::ordered_json ToJson() const;
 
  private:
-  struct PerVehicle {
-    std::vector<std::unique_ptr<Detector>> detectors;
-    std::vector<std::uint8_t> alarm;
-    std::vector<std::uint64_t> keys;
-    std::vector<char> alarmed_ever;
-    bool attack_started = false;
-  };
   struct Tally {
     long alarms = 0;        // alarm onsets, over all vehicles
     long false_alarms = 0;  // onsets on a vehicle whose attack was not active at that step
@@ -48,7 +54,7 @@ class DetectionMonitor {
   };
   std::vector<DetectorSpec> specs_;
   long noise_seed_;
-  std::unordered_map<std::string, PerVehicle> vehicles_;
+  std::unordered_map<std::string, DetectorBank> by_id_;  // Update(vehicle, in) only
   std::vector<Tally> tallies_;
   double first_attack_s_ = NAN;
 };

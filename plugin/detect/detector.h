@@ -12,8 +12,9 @@ class CarFollowingLaw;
 class SensorAttack;
 
 // What an ACC vehicle's detectors see at one step: its own stream (perceived spacing and
-// relative speed, its own speed, which no attack touches, and its commanded acceleration),
-// plus what two of them get from outside the radar (documented with each).
+// relative speed, and its own speed, which no attack touches), plus what two of them get from
+// outside the radar (documented with each). They observe after the attack stage and before the
+// decision stage (pipeline/vehicle_pipeline.h), so an alarm can act at the step it is raised.
 struct DetectorInput {
   long k = 0;          // step index
   double t = 0.0;      // [s]
@@ -23,7 +24,6 @@ struct DetectorInput {
   double s = 0.0;      // perceived spacing [m]
   double dv = 0.0;     // perceived relative speed, leader minus own [m/s]
   double v = 0.0;      // own speed [m/s] (trusted: odometry)
-  double accel = 0.0;  // commanded acceleration after the actuator stage [m/s^2]
   std::uint64_t key = 0;  // the vehicle's noise key (NoiseKey of the detector's seed and id)
   // crosscheck: the leader's true speed, the payload of its V2X beacon [m/s].
   bool leader_speed_known = false;

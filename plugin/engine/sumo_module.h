@@ -3,24 +3,23 @@
 #include <memory>
 #include <string>
 
-#include <nlohmann/json.hpp>
-
+#include "engine/engine.h"
+#include "engine/engine_args.h"
 #include "io/experiment.h"
-#include "session/run_options.h"
 
 namespace accattack {
 
 class SumoAdapter;
 
-// The SUMO engine is a shared module (libaccattack_sumo.so, plugin/engine/sumo and
-// engine/sumo_engine.cpp): it alone links libsumo/libtraci, whose ~230 shared libraries
-// (GDAL, FOX, Xerces, ...) cost about 0.2 s at start-up. The CLI loads it with dlopen the first
-// time a command runs SUMO; check, table, plot, reproduce of finished runs and --engine ode
-// never load it.
+// The SUMO engine is a shared module (libaccattack_sumo.so, plugin/engine/sumo/): it alone
+// links libsumo/libtraci, whose ~230 shared libraries (GDAL, FOX, Xerces, ...) cost about
+// 0.2 s at start-up. The core loads it with dlopen the first time a run needs SUMO; check,
+// table, plot, reproduce of finished runs and --engine ode never load it.
 struct SumoModule {
+  // The SUMO engine for `exp` over the transport `args` name (embedded or TraCI).
+  std::unique_ptr<Engine> (*make_engine)(const Experiment& exp, const EngineArgs& args);
   std::unique_ptr<SumoAdapter> (*make_embedded)();
   std::unique_ptr<SumoAdapter> (*make_traci)(const std::string& binary);
-  nlohmann::ordered_json (*run)(const Experiment& exp, SumoAdapter& sumo, const RunOptions& opt);
 };
 
 // Loads the module once (then returns the same). Looks for $ACC_ATTACK_SUMO_MODULE, then

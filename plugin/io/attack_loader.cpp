@@ -1,11 +1,13 @@
 #include "io/attack_loader.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <set>
 
 #include "io/xml_file.h"
 #include "util/error.h"
+#include "util/seeded_hash.h"
 
 namespace accattack {
 
@@ -13,6 +15,28 @@ const SensorAttack* AttackSet::ForVehicle(const std::string& vehicle) const {
   for (const auto& a : attacks) {
     for (const auto& v : a->vehicles()) {
       if (v == vehicle) return a.get();
+    }
+  }
+  return nullptr;
+}
+
+const SensorAttack* AttackAssigner::Assign(const std::string& id, const std::string& vtype) {
+  for (size_t i = 0; i < set_->attacks.size(); ++i) {
+    const SensorAttack& a = *set_->attacks[i];
+    const AttackTargets& tg = a.targets();
+    bool hit = false;
+    if (!a.vehicles().empty()) {
+      hit = std::find(a.vehicles().begin(), a.vehicles().end(), id) != a.vehicles().end();
+    } else if (!tg.vtype.empty()) {
+      hit = tg.vtype == vtype;
+    } else if (tg.share >= 0.0) {
+      hit = UniformFromId(static_cast<std::uint64_t>(tg.seed) ^ 0x5bd1e995ull, id) < tg.share;
+    } else if (tg.count >= 0) {
+      hit = taken_[i] < tg.count;
+    }
+    if (hit) {
+      ++taken_[i];
+      return &a;
     }
   }
   return nullptr;

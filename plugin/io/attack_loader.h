@@ -28,8 +28,23 @@ struct AttackSet {
   std::vector<std::string> where;  // "file:line" of attacks[i]
   AttackDomain domain;
 
-  // The attack targeting `vehicle` (at most one per vehicle), or null.
+  // The attack listing `vehicle` by id (at most one per vehicle), or null. Attacks that
+  // choose their targets at departure are assigned by AttackAssigner.
   const SensorAttack* ForVehicle(const std::string& vehicle) const;
+};
+
+// Which attack of a campaign takes an ACC vehicle at its departure: the first attack whose
+// selector picks it (its id listed; its vType; a seeded share drawn from seed and id; one of
+// the first `count` to depart), at most one per vehicle. The one assignment of a run (every
+// engine); it counts what each `count` attack has taken, so use one per run.
+class AttackAssigner {
+ public:
+  explicit AttackAssigner(const AttackSet& set) : set_(&set), taken_(set.attacks.size(), 0) {}
+  const SensorAttack* Assign(const std::string& vehicle, const std::string& vtype);
+
+ private:
+  const AttackSet* set_;
+  std::vector<long> taken_;
 };
 
 // Loads <attacks [spacingMin spacingMax relativeSpeedMin relativeSpeedMax]>

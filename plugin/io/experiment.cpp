@@ -11,6 +11,15 @@
 
 namespace accattack {
 
+double SpeedProfile::SpeedAt(double t) const {
+  const double v = (*speed)(t);
+  if (!std::isfinite(v) || v < 0.0) {
+    throw InvalidInput(where + ": speed profile gives " + FormatNumber(v) + " m/s at t = " +
+                       FormatNumber(t) + " s, expected a finite speed >= 0");
+  }
+  return v;
+}
+
 const AccController* Experiment::ControllerFor(const std::string& vehicle) const {
   for (const auto& a : acc) {
     for (const auto& v : a.vehicles) {
@@ -116,7 +125,11 @@ ControllerSpec ReadController(const ElementReader& head, const XmlFile& xml, pug
 // not be read up front, ids this reader does not know are left to the run (which checks vTypes
 // against SUMO after load and reports named vehicles that never depart).
 void CheckVehicles(Experiment& exp) {
-  const SumoScenario sc = LoadSumoScenario(exp.sumo_config, exp.sumo_additional);
+  if (!exp.scenario) {
+    exp.scenario = std::make_shared<const SumoScenario>(
+        LoadSumoScenario(exp.sumo_config, exp.sumo_additional));
+  }
+  const SumoScenario& sc = *exp.scenario;
   for (const auto& m : exp.mentions) {
     if (sc.Defines(m.vehicle)) continue;
     if (!sc.Complete()) {

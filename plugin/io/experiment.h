@@ -11,6 +11,7 @@
 #include "detect/detector.h"
 #include "pipeline/sensor.h"
 #include "io/attack_loader.h"
+#include "io/sumo_scenario.h"
 #include "metrics/metrics.h"
 #include "model/acc_controller.h"
 
@@ -58,6 +59,10 @@ struct SpeedProfile {
   std::vector<std::string> vehicles;
   std::shared_ptr<const Expression> speed;  // expression in t
   std::string where;
+
+  // v(t) [m/s]; throws InvalidInput (where, t, value) unless it is finite and >= 0. The one
+  // check of a profile's value, wherever it is evaluated.
+  double SpeedAt(double t) const;
 };
 
 // <metrics asvVehicles asvBegin asvEnd referenceSpeed/> (seed eq. 4.1).
@@ -81,6 +86,8 @@ struct Experiment {
   // <sumo additional="a.xml b.xml">: loaded after the config's own additional files (e.g. a
   // vType for setType), so an installed scenario runs unchanged.
   std::vector<std::filesystem::path> sumo_additional;
+  // What the SUMO files define (read once, by the loader; engines use it, never re-read).
+  std::shared_ptr<const SumoScenario> scenario;
   double step_length = 0.1;  // [s], > 0
   double end = 0.0;          // [s], > 0
   long seed = 42;            // SUMO's --seed

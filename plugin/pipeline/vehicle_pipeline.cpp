@@ -6,24 +6,18 @@
 
 namespace accattack {
 
-ControlStep StepAccVehicle(const AccController& controller, double t, double dt,
-                           const Observation& measured, const SensorAttack* attack) {
-  return StepAccVehicle(controller, dt, measured, attack, attack != nullptr && attack->ActiveAt(t));
-}
-
-ControlStep StepAccVehicle(const AccController& controller, double dt, const Observation& measured,
-                           const SensorAttack* attack, bool attack_on, NoiseDraw noise,
-                           const NoiseDraw* falsify) {
-  ControlStep out;
+Perception Perceive(const AccController& controller, const Observation& measured, NoiseDraw noise,
+                    const SensorAttack* attack, bool attack_on, const NoiseDraw* offsets) {
+  Perception out;
   const SensorReading r = Sense(measured, controller.sensor_range_m(), noise);
   out.truth = r.truth;
   out.sensed = r.sensed;
   out.perceived = out.sensed;
-  if (falsify != nullptr) {
+  if (offsets != nullptr) {
     out.attack_active = true;
     if (out.sensed.has_leader) {
-      const double s = out.sensed.s + falsify->ds;
-      const double dv = out.sensed.dv + falsify->ddv;
+      const double s = out.sensed.s + offsets->ds;
+      const double dv = out.sensed.dv + offsets->ddv;
       if (std::isfinite(s) && std::isfinite(dv)) {
         out.perceived.s = s;
         out.perceived.dv = dv;
@@ -40,10 +34,45 @@ ControlStep StepAccVehicle(const AccController& controller, double dt, const Obs
       out.nonfinite_perceived = true;  // never let NaN/inf reach the plant
     }
   }
-  const ActuatorLimits& lim = controller.limits();
-  out.accel_law = controller.law().Accel(out.perceived);
+  return out;
+}
+
+Decision Decide(const AccController& own, const Perception& p) { return {&own, p.perceived}; }
+
+ControlStep Control(const Perception& p, const Decision& d, double dt) {
+  ControlStep out;
+  static_cast<Perception&>(out) = p;
+  const ActuatorLimits& lim = d.controller->limits();
+  out.accel_law = d.controller->law().Accel(d.input);
   out.accel_applied = SaturateAccel(out.accel_law, lim);
-  out.next_speed = NextSpeed(out.truth.v, out.accel_law, dt, lim);
+  out.next_speed = NextSpeed(p.truth.v, out.accel_law, dt, lim);
+  return out;
+}
+
+ControlStep StepAccVehicle(const AccController& controller, double dt, const Observation& measured,
+                           const SensorAttack* attack, bool attack_on, NoiseDraw noise,
+                           const NoiseDraw* offsets) {
+  const Perception p = Perceive(controller, measured, noise, attack, attack_on, offsets);
+  return Control(p, Decide(controller, p), dt);
+}
+
+ControlStep StepAccVehicle(const AccController& controller, double t, double dt,
+                           const Observation& measured, const SensorAttack* attack) {
+  return StepAccVehicle(controller, dt, measured, attack, attack != nullptr && attack->ActiveAt(t));
+}
+
+bool InJunctionArea(bool internal_lane, double to_lane_end_m, double speed_mps, double decel_mps2) {
+  if (internal_lane) return true;  // inside
+  return to_lane_end_m < speed_mps * speed_mps / (2.0 * decel_mps2) + kJunctionAreaMargin;
+}
+
+Supervision Supervise(double next_speed, double v, bool supervised, bool near_junction,
+                      const NextSignal& signal, const JunctionLimits& limits, double dt) {
+  Supervision out;
+  out.junction_supervised = !supervised && near_junction;
+  out.safe_speed_cap = supervised || near_junction;
+  out.speed = JunctionSpeed(next_speed, v, signal, limits, dt);
+  out.junction_braking = out.speed < next_speed;
   return out;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "model/acc_controller.h"
+#include "model/junction.h"
 #include "model/observation.h"
 #include "pipeline/sensor.h"
 
@@ -8,27 +9,74 @@ namespace accattack {
 
 class SensorAttack;
 
-// Everything one control step of an ACC vehicle decided, for the recorder and the detectors.
-struct ControlStep {
+// One ACC vehicle's step, as named stages (STYLE.md 12):
+//   sensor (range, noise) -> attack -> [detectors observe] -> decide -> law -> actuator
+//   -> supervisor.
+// The run session calls them in this order for every driven vehicle; the detectors are the
+// session's (detect/), the rest lives here, each a pure function of its inputs.
+
+// What the vehicle perceives at one step: the sensor stage and the attack stage.
+struct Perception {
   Observation truth;      // after the sensor range was applied
   Observation sensed;     // truth plus sensor noise (<noise>): what the attack falsifies
-  Observation perceived;  // what the law was fed
+  Observation perceived;  // what the law will be fed (unless the decision stage says otherwise)
   bool attack_active = false;
-  bool nonfinite_perceived = false;  // falsified value was NaN/inf: the truth was used instead
+  bool nonfinite_perceived = false;  // falsified value was NaN/inf: the sensed one was used
+};
+
+// Sensor and attack stages. `attack` (may be null) is applied when `attack_on`; `offsets`,
+// when given, replace it: they are added to the sensed spacing and relative speed (a
+// closed-loop attack set from outside, e.g. by the Python API). NaN/inf never reach the law.
+Perception Perceive(const AccController& controller, const Observation& measured, NoiseDraw noise,
+                    const SensorAttack* attack, bool attack_on, const NoiseDraw* offsets = nullptr);
+
+// The decision stage: which controller drives the vehicle this step and what it is fed.
+// Today it is always the vehicle's own controller on what it perceives (the mitigation issue
+// adds fallbacks that act on the detectors' alarms).
+struct Decision {
+  const AccController* controller = nullptr;
+  Observation input;
+};
+Decision Decide(const AccController& own, const Perception& p);
+
+// Everything one control step of an ACC vehicle decided, for the recorder and the detectors.
+struct ControlStep : Perception {
   double accel_law = 0.0;      // output of the car-following law [m/s^2]
   double accel_applied = 0.0;  // after the actuator stage [m/s^2]
   double next_speed = 0.0;     // speed to impose for the end of the step [m/s]
 };
 
-// One step of length dt [s] of an ACC vehicle: sensor (range, noise) -> attack -> law ->
-// actuator. `attack` may be null (not attacked); it is applied when `attack_on`. `falsify`,
-// when given, replaces the attack: its offsets are added to the sensed spacing and relative
-// speed (a closed-loop attack set from outside, e.g. by the Python API).
+// Law and actuator stages over a step of dt [s] from own speed p.truth.v.
+ControlStep Control(const Perception& p, const Decision& d, double dt);
+
+// Sensor -> attack -> decide -> law -> actuator in one call (no detectors): what an integrator
+// evaluates between samples, and the tests.
 ControlStep StepAccVehicle(const AccController& controller, double dt, const Observation& measured,
                            const SensorAttack* attack, bool attack_on, NoiseDraw noise = {},
-                           const NoiseDraw* falsify = nullptr);
+                           const NoiseDraw* offsets = nullptr);
 // The same with the attack on when its time-only schedule says so at t (SensorAttack::ActiveAt).
 ControlStep StepAccVehicle(const AccController& controller, double t, double dt,
                            const Observation& measured, const SensorAttack* attack);
+
+// The supervisor stage on roads with junctions (SUMO engine).
+// An unsupervised controlled vehicle near or inside an intersection gets SUMO's safe speed
+// too: SUMO's right-of-way model lets foes decide on the approach speed and arrival time a
+// vehicle announces, so one that then speeds up into the junction at its own law's pace meets
+// them inside (seen on the grid: OVRV alone had junction collisions with foes). "Near" is
+// within the distance it needs to stop at its vType's decel plus kJunctionAreaMargin [m].
+inline constexpr double kJunctionAreaMargin = 10.0;
+bool InJunctionArea(bool internal_lane, double to_lane_end_m, double speed_mps, double decel_mps2);
+
+// What the supervisor stage commands.
+struct Supervision {
+  double speed = 0.0;             // [m/s] for the end of the step
+  bool safe_speed_cap = false;    // SUMO's safe speed caps it (supervisor="sumo", or near a junction)
+  bool junction_braking = false;  // the junction stage braked for a signal
+  bool junction_supervised = false;  // unsupervised, but near a junction
+};
+// `supervised`: the controller has supervisor="sumo". The junction stage brakes for a red or
+// yellow signal ahead (model/junction.h).
+Supervision Supervise(double next_speed, double v, bool supervised, bool near_junction,
+                      const NextSignal& signal, const JunctionLimits& limits, double dt);
 
 }  // namespace accattack

@@ -19,10 +19,9 @@ void AppendNumber(std::string& line, double x) {
 
 RunRecorder::RunRecorder(const std::filesystem::path& csv_path, FuelEnvelope fuel_envelope,
                          const std::vector<std::string>& alarm_columns)
-    : csv_path_(csv_path),
-      fuel_envelope_(fuel_envelope),
-      csv_(csv_path, std::ios::binary | std::ios::trunc),
-      alarm_columns_(alarm_columns.size()) {
+    : csv_path_(csv_path), fuel_envelope_(fuel_envelope), alarm_columns_(alarm_columns.size()) {
+  if (csv_path_.empty()) return;
+  csv_.open(csv_path, std::ios::binary | std::ios::trunc);
   if (!csv_) throw SimulationError("cannot write " + csv_path.string());
   csv_ << "time,vehicle,lane,pos_m,speed_mps,accel_mps2,spacing_m,rel_speed_mps,"
           "perceived_spacing_m,perceived_rel_speed_mps,attack_active";
@@ -36,6 +35,13 @@ void RunRecorder::KeepSeriesOnlyFor(std::vector<std::string> vehicles) {
   std::sort(keep_series_.begin(), keep_series_.end());
 }
 
+VehicleSeries* RunRecorder::SeriesFor(const std::string& id) {
+  if (!keep_all_series_ && !std::binary_search(keep_series_.begin(), keep_series_.end(), id)) {
+    return nullptr;
+  }
+  return &trajectory_.vehicles[id];  // std::map: the address stays valid
+}
+
 double RunRecorder::speed_std() const {
   if (speed_n_ < 2) return NAN;
   const double n = static_cast<double>(speed_n_);
@@ -43,10 +49,8 @@ double RunRecorder::speed_std() const {
   return std::sqrt(std::max(0.0, var));
 }
 
-void RunRecorder::Record(const TrajectoryRow& row, bool write_row,
-                         const std::vector<std::uint8_t>* alarms) {
-  // Aggregates of every vehicle, whatever is written.
-  VehicleAggregate& agg = vehicles_[row.vehicle];
+void RunRecorder::Aggregate(const TrajectoryRow& row, VehicleRecord& r) {
+  VehicleAggregate& agg = r.agg;
   const double rate = VtMicroFuelRate(row.speed, row.accel, fuel_envelope_);
   if (fuel_envelope_.Outside(row.speed, row.accel)) {
     ++agg.fuel_extrapolated_samples;
@@ -69,26 +73,45 @@ void RunRecorder::Record(const TrajectoryRow& row, bool write_row,
   ++speed_n_;
   speed_sum_ += row.speed;
   speed_sq_sum_ += row.speed * row.speed;
-  if (keep_all_series_ ||
-      std::binary_search(keep_series_.begin(), keep_series_.end(), row.vehicle)) {
-    trajectory_.vehicles[row.vehicle].Append(row.t, row.speed, row.accel);
+  if (r.series != nullptr) r.series->Append(row.t, row.speed, row.accel);
+  if (!row.control) return;
+  if (!r.acc) r.acc.emplace();
+  AccStats& st = *r.acc;
+  if (row.controller != nullptr) st.controller = row.controller;
+  if (row.attack != nullptr) st.attack = row.attack;
+  // Every attacked vehicle has a stealth measurement, also one whose attack never switched on.
+  if (!r.stealth && st.attack != nullptr && st.controller != nullptr) {
+    r.stealth.emplace(*st.attack, st.controller->law());
   }
-  if (row.control) {
-    AccStats& st = acc_stats_[row.vehicle];
-    if (row.controller != nullptr) st.controller = row.controller;
-    if (row.attack != nullptr) st.attack = row.attack;
-    if (row.control->attack_active) {
-      ++st.attacked_steps;
-      attacked_observations_[row.vehicle].push_back(row.control->truth);
-    }
-    if (row.control->nonfinite_perceived) ++st.nonfinite_perceived;
-    if (row.supervisor_intervened) ++st.supervisor_interventions;
-    if (row.sumo_override) ++st.sumo_overrides;
-    if (row.junction_braking) ++st.junction_braking_steps;
-    if (row.junction_supervised) ++st.junction_supervised_steps;
-    st.supervised = st.supervised || row.supervised;
+  if (row.control->attack_active) {
+    ++st.attacked_steps;
+    if (r.stealth) r.stealth->Add(row.control->truth);
   }
-  if (!write_row) return;
+  if (row.control->nonfinite_perceived) ++st.nonfinite_perceived;
+  if (row.supervisor_intervened) ++st.supervisor_interventions;
+  if (row.sumo_override) ++st.sumo_overrides;
+  if (row.junction_braking) ++st.junction_braking_steps;
+  if (row.junction_supervised) ++st.junction_supervised_steps;
+  st.supervised = st.supervised || row.supervised;
+}
+
+void RunRecorder::Record(const TrajectoryRow& row, VehicleRecord& r, bool write_row,
+                         const std::vector<std::uint8_t>* alarms) {
+  Aggregate(row, r);  // every vehicle, whatever is written
+  if (write_row && csv_.is_open()) WriteRow(row, alarms);
+}
+
+void RunRecorder::Record(const TrajectoryRow& row, bool write_row,
+                         const std::vector<std::uint8_t>* alarms) {
+  auto it = by_id_.find(row.vehicle);
+  if (it == by_id_.end()) {
+    it = by_id_.emplace(std::string(row.vehicle), VehicleRecord{}).first;
+    it->second.series = SeriesFor(it->first);
+  }
+  Record(row, it->second, write_row, alarms);
+}
+
+void RunRecorder::WriteRow(const TrajectoryRow& row, const std::vector<std::uint8_t>* alarms) {
   line_.clear();
   AppendNumber(line_, row.t);
   line_ += ',';
@@ -128,6 +151,20 @@ void RunRecorder::Record(const TrajectoryRow& row, bool write_row,
   ++rows_;
 }
 
+void RunRecorder::Finish(const std::string& id, VehicleRecord&& r) {
+  r.series = nullptr;
+  finished_.insert_or_assign(id, std::move(r));
+}
+
+std::optional<VehicleRecord> RunRecorder::Reopen(const std::string& id) {
+  const auto it = finished_.find(id);
+  if (it == finished_.end()) return std::nullopt;
+  VehicleRecord r = std::move(it->second);
+  finished_.erase(it);
+  r.series = SeriesFor(id);
+  return r;
+}
+
 void RunRecorder::RecordCollision(const CollisionEvent& event) {
   for (const auto& c : collisions_) {
     if (c.collider == event.collider && c.victim == event.victim) return;
@@ -136,6 +173,9 @@ void RunRecorder::RecordCollision(const CollisionEvent& event) {
 }
 
 void RunRecorder::Close() {
+  for (auto& [id, r] : by_id_) Finish(id, std::move(r));
+  by_id_.clear();
+  if (!csv_.is_open()) return;
   csv_.flush();
   if (!csv_) throw SimulationError("writing " + csv_path_.string() + " failed");
   csv_.close();

@@ -1,37 +1,39 @@
 #pragma once
 
 #include <cmath>
-#include <filesystem>
 #include <cstdint>
+#include <filesystem>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
+#include "analysis/measured_stealth.h"
 #include "metrics/metrics.h"
 #include "metrics/trajectory.h"
-#include "pipeline/vehicle_pipeline.h"
+#include "model/acc_controller.h"
 #include "model/observation.h"
+#include "pipeline/vehicle_pipeline.h"
 
 namespace accattack {
+
 class SensorAttack;
-}
 
-namespace accattack {
-
-// One vehicle at one recorded instant, as any engine reports it.
+// One vehicle at one recorded instant, as any engine reports it. It refers to the strings of
+// the slot and the engine's state (no copy per sample): valid while they are.
 struct TrajectoryRow {
-  double t = 0.0;        // [s]
-  std::string vehicle;
-  std::string lane;      // SUMO lane id ("" in engines without lanes)
-  double pos = 0.0;      // front bumper position along the lane/road [m]
-  double speed = 0.0;    // [m/s]
-  double accel = 0.0;    // realised over the step ending at t [m/s^2]
-  Observation truth;     // true spacing / relative speed to the leader
+  double t = 0.0;          // [s]
+  std::string_view vehicle;
+  std::string_view lane;   // SUMO lane id ("" in engines without lanes)
+  double pos = 0.0;        // front bumper position along the lane/road [m]
+  double speed = 0.0;      // [m/s]
+  double accel = 0.0;      // realised over the step ending at t [m/s^2]
+  Observation truth;       // true spacing / relative speed to the leader
   std::optional<ControlStep> control;  // ACC vehicles: what the controller saw and did
-  // Engines that assign controllers and attacks at departure (networks) name them here; when
-  // null, the summary looks them up in the experiment by vehicle id.
+  // The ACC vehicle's controller and attack, as assigned at its departure.
   const AccController* controller = nullptr;
   const SensorAttack* attack = nullptr;
   // The supervisor (SUMO's safe speed) realised a lower speed than the controller commanded.
@@ -55,7 +57,7 @@ struct AccStats {
   long junction_braking_steps = 0;    // steps the junction stage braked for a signal
   long junction_supervised_steps = 0; // unsupervised: steps with SUMO's safe speed near a junction
   bool supervised = false;
-  const AccController* controller = nullptr;  // as assigned at departure (may be null)
+  const AccController* controller = nullptr;  // as assigned at departure
   const SensorAttack* attack = nullptr;
 };
 
@@ -81,60 +83,78 @@ struct VehicleAggregate {
   double last_v = 0.0, last_rate = 0.0;
 };
 
-// Observer of a run: streams trajectories.csv and keeps what metrics need in memory.
+// Everything recorded of one vehicle: held by its slot while it drives, then by the
+// recorder (RunRecorder::Finish) until the summary is built.
+struct VehicleRecord {
+  VehicleAggregate agg;
+  std::optional<AccStats> acc;  // ACC vehicles, from their first control sample
+  // Attacked ACC vehicles: the measured stealth of their attack, sample by sample.
+  std::optional<StealthTally> stealth;
+  VehicleSeries* series = nullptr;  // the full series (ASV vehicles only), owned by the recorder
+};
+
+// Observer of a run: streams trajectories.csv and keeps what metrics need. Per-sample work
+// takes the vehicle's record by reference (the session's slot): no look-up by id.
 class RunRecorder {
  public:
   // Fuel is integrated with speeds and accelerations clamped into `fuel_envelope`.
-  // `alarm_columns`: detector ids, one column alarm_<id> each (1/0 on ACC rows).
+  // `alarm_columns`: detector ids, one column alarm_<id> each (1/0 on ACC rows). An empty
+  // `csv_path` writes no file (the run is kept in memory).
   explicit RunRecorder(const std::filesystem::path& csv_path, FuelEnvelope fuel_envelope = {},
                        const std::vector<std::string>& alarm_columns = {});
 
   // Keep full in-memory series (for ASV) only for these vehicles (none: an empty list);
   // default: every vehicle.
   void KeepSeriesOnlyFor(std::vector<std::string> vehicles);
-  // Records a sample; `write_row` false keeps it out of trajectories.csv (filter/period).
-  // `alarms`: one flag per alarm column (ACC rows of runs with detectors), else null.
+  // The series to keep for vehicle `id`, or null (call once, at its departure).
+  VehicleSeries* SeriesFor(const std::string& id);
+
+  // Records a sample of the vehicle whose record is `r`; `write_row` false keeps it out of
+  // trajectories.csv (filter/period). `alarms`: one flag per alarm column (ACC rows of runs
+  // with detectors), else null.
+  void Record(const TrajectoryRow& row, VehicleRecord& r, bool write_row = true,
+              const std::vector<std::uint8_t>* alarms = nullptr);
+  // The same for callers without slots (tests, offline use): the record is found by id.
   void Record(const TrajectoryRow& row, bool write_row = true,
               const std::vector<std::uint8_t>* alarms = nullptr);
-  // Per-vehicle facts the engine knows (network runs).
-  VehicleAggregate& Vehicle(const std::string& id) { return vehicles_[id]; }
+  // A vehicle's record is complete (it left, or the run ended): kept for the summary.
+  void Finish(const std::string& id, VehicleRecord&& r);
+  // Takes back the finished record of `id` (a vehicle that departs again under its id).
+  std::optional<VehicleRecord> Reopen(const std::string& id);
   // Keeps the first report of each (collider, victim) pair.
   void RecordCollision(const CollisionEvent& event);
-  // Flushes and closes the CSV; throws SimulationError if writing failed.
+  // Flushes and closes the CSV and finishes the records kept by id; throws SimulationError if
+  // writing failed.
   void Close();
 
   const Trajectory& trajectory() const { return trajectory_; }
   const std::vector<CollisionEvent>& collisions() const { return collisions_; }
-  const std::map<std::string, AccStats>& acc_stats() const { return acc_stats_; }
-  // Per ACC vehicle, the true observation (after the sensor range) of every step at which its
-  // attack was active, in time order: what summary.json's "stealth" object is measured on.
-  // Kept in memory (4 numbers per attacked step).
-  const std::map<std::string, std::vector<Observation>>& attacked_observations() const {
-    return attacked_observations_;
-  }
+  // Finished records, by vehicle id (every vehicle after Close).
+  const std::map<std::string, VehicleRecord>& vehicles() const { return finished_; }
   long rows() const { return rows_; }
   const FuelEnvelope& fuel_envelope() const { return fuel_envelope_; }
   // Samples whose speed or acceleration lay outside the fuel envelope, over all vehicles.
   long fuel_extrapolated_samples() const { return fuel_extrapolated_; }
-  const std::map<std::string, VehicleAggregate>& vehicles() const { return vehicles_; }
   // Speed statistics over all recorded vehicle-samples.
   long speed_samples() const { return speed_n_; }
   double speed_mean() const { return speed_n_ ? speed_sum_ / static_cast<double>(speed_n_) : NAN; }
   double speed_std() const;
 
  private:
+  void Aggregate(const TrajectoryRow& row, VehicleRecord& r);
+  void WriteRow(const TrajectoryRow& row, const std::vector<std::uint8_t>* alarms);
+
   std::filesystem::path csv_path_;
   FuelEnvelope fuel_envelope_;
   long fuel_extrapolated_ = 0;
   std::ofstream csv_;
   Trajectory trajectory_;
   std::vector<CollisionEvent> collisions_;
-  std::map<std::string, AccStats> acc_stats_;
-  std::map<std::string, std::vector<Observation>> attacked_observations_;
+  std::map<std::string, VehicleRecord> finished_;
+  std::map<std::string, VehicleRecord, std::less<>> by_id_;  // Record(row) without slots
   long rows_ = 0;
   size_t alarm_columns_ = 0;
   std::string line_;
-  std::map<std::string, VehicleAggregate> vehicles_;
   bool keep_all_series_ = true;
   std::vector<std::string> keep_series_;
   long speed_n_ = 0;

@@ -4,48 +4,39 @@
 #include <functional>
 #include <map>
 #include <optional>
-#include <vector>
 #include <string>
+#include <vector>
 
-#include <nlohmann/json.hpp>
-
-#include "pipeline/sensor.h"
 #include "io/experiment.h"
 #include "model/observation.h"
+#include "pipeline/sensor.h"
+#include "session/recorder.h"
 
 namespace accattack {
 
-// One ACC vehicle at a step, for a step hook (closed-loop attack policies, the Python API).
+// One ACC vehicle at a step, for a stepping caller (closed-loop attack policies, the Python
+// API): what its sensors truly see and what its controller was fed at the previous step.
 struct StepObservation {
   std::string vehicle;
   Observation truth;           // true spacing and relative speed (before the sensor range)
   Observation last_perceived;  // what its controller was fed at the previous step
   bool has_last = false;       // false at its first step
 };
-// Called once per acting step with the ACC vehicles' observations at time t; it may set, per
-// vehicle, offsets (ds, ddv) added to the sensed spacing and relative speed at this step (the
-// falsification of a closed-loop attack: the vehicle counts as attacked at this step).
-using StepHook = std::function<void(double t, const std::vector<StepObservation>& observations,
-                                    std::map<std::string, NoiseDraw>& falsify)>;
 
+// How one run is recorded (the engine's own options are engine/engine_args.h).
 struct RunOptions {
-  std::filesystem::path out_dir;       // receives trajectories.csv and summary.json
+  // Receives trajectories.csv, summary.json and vehicles.csv (replaced as a whole). Empty: no
+  // folder and no file; the run is kept in memory and Finish returns summary.json.
+  std::filesystem::path out_dir;
   std::optional<double> end_override;  // --end [s]
-  bool simulator_warnings = false;     // let SUMO print its warnings
   std::string command_line;            // recorded in summary.json
   // Overrides of the experiment's <output> (command line --trajectories/--trajectory-period).
   std::optional<TrajectoryFilter> trajectories;
   std::optional<double> trajectory_period;
-  // SUMO engine: how per-step state is read (subscriptions unless benchmarking).
-  bool read_with_getters = false;
-  // SUMO engine: a progress line on stderr (simulated time, vehicles, real-time factor).
+  // A progress line on stderr when it is a terminal (simulated time, vehicles, real-time factor).
   bool progress = false;
-  // SUMO engine over TraCI: attach to a running server instead of starting one.
-  std::optional<std::pair<std::string, int>> connect;
-  // With connect: this client's order among several TraCI clients (Simulation::setOrder).
-  std::optional<int> client_order;
-  // SUMO engine: the step hook (none: the attacks of the experiment only).
-  StepHook step_hook;
+  // Every recorded sample and its step index, as it is recorded (tests, in-memory studies).
+  std::function<void(const TrajectoryRow&, long k)> on_row;
 };
 
 }  // namespace accattack

@@ -1,21 +1,34 @@
 #include "session/run_session.h"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <set>
 
+#include "attack/sensor_attack.h"
 #include "util/error.h"
 #include "util/interrupt.h"
+#include "util/seeded_hash.h"
 
 namespace accattack {
 
 namespace {
 std::string Num(double x) { return FormatNumber(x); }
 constexpr long kMaxSteps = 1000000000;
+bool IsTerminal() { return ::isatty(STDERR_FILENO) == 1; }
+
+// SUMO's own outputs of a run kept in memory go to a temporary folder, removed at the end.
+std::filesystem::path TemporarySumoOutputs() {
+  static int counter = 0;
+  return std::filesystem::temp_directory_path() /
+         ("acc-attack-sumo-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+}
 }  // namespace
 
-RunSession::RunSession(const Experiment& exp, const RunOptions& opt, double step_s,
-                       std::string engine)
-    : exp_(exp), opt_(opt), engine_(std::move(engine)), step_(step_s) {
+RunSession::RunSession(const Experiment& exp, const RunOptions& opt, Engine& engine)
+    : exp_(exp), opt_(opt), engine_(engine), step_(engine.StepLength()), assign_(exp.attacks) {
   end_ = opt.end_override.value_or(exp.end);
   if (!(end_ > 0.0) || !std::isfinite(end_)) {
     throw InvalidInput("--end " + Num(end_) + ": expected > 0");
@@ -33,25 +46,28 @@ RunSession::RunSession(const Experiment& exp, const RunOptions& opt, double step
   filter_ = opt.trajectories.value_or(exp.output.trajectories);
   const double period = opt.trajectory_period.value_or(exp.output.period);
   period_steps_ = period > 0.0 ? std::max(1L, std::lround(period / step_)) : 1;
+  engine_.CheckRun(end_);
+  CheckOutputFits(engine_.VehicleEstimate());
+  CheckProfiles();
+}
+
+RunSession::~RunSession() {
+  if (!dir_ && !sumo_out_.empty()) {
+    std::error_code ec;
+    std::filesystem::remove_all(sumo_out_, ec);
+  }
 }
 
 void RunSession::CheckProfiles() const {
-  // The loop checks every step again.
+  // Act checks every step again.
   const long stride = std::max(1L, steps_ / 1000000);
   for (const auto& p : exp_.profiles) {
-    for (long k = 1; k <= steps_ + 1; k += stride) {
-      const double tk = static_cast<double>(k) * step_;
-      const double v = (*p.speed)(tk);
-      if (!std::isfinite(v) || v < 0.0) {
-        throw InvalidInput(p.where + ": speed profile gives " + Num(v) + " m/s at t = " + Num(tk) +
-                           " s, expected a finite speed >= 0");
-      }
-    }
+    for (long k = 1; k <= steps_ + 1; k += stride) p.SpeedAt(static_cast<double>(k) * step_);
   }
 }
 
 void RunSession::CheckOutputFits(double vehicles) const {
-  if (filter_ == TrajectoryFilter::kNone) return;
+  if (filter_ == TrajectoryFilter::kNone || opt_.out_dir.empty()) return;
   const double rows = vehicles * static_cast<double>(steps_ / period_steps_ + 1);
   const double bytes = rows * 120.0;
   std::error_code ec;
@@ -68,55 +84,398 @@ void RunSession::CheckOutputFits(double vehicles) const {
   }
 }
 
-void RunSession::Open() {
-  dir_ = std::make_unique<StagedDir>(opt_.out_dir);
+template <class F>
+auto RunSession::Guarded(F&& f) -> decltype(f()) {
+  try {
+    return f();
+  } catch (const std::exception& e) {
+    if (!stepping_) throw;  // nothing ran: no folder is left (the staging folder is removed)
+    Fail(e);
+  }
+}
+
+void RunSession::Start() {
+  if (started_) throw SimulationError("RunSession::Start called twice");
+  started_ = true;
+  wall_start_ = last_progress_ = std::chrono::steady_clock::now();
+  progress_ = opt_.progress && IsTerminal();
+  std::filesystem::path csv;
+  if (!opt_.out_dir.empty()) {
+    dir_ = std::make_unique<StagedDir>(opt_.out_dir);
+    csv = dir_->staging() / "trajectories.csv";
+    // SUMO's own outputs (those the sumocfg or its additional files name) go into DIR/sumo/.
+    sumo_out_ = dir_->staging() / "sumo";
+  } else {
+    sumo_out_ = TemporarySumoOutputs();
+  }
   std::vector<std::string> alarm_columns;
   for (const auto& d : exp_.detectors) alarm_columns.push_back(d.id);
-  rec_ = std::make_unique<RunRecorder>(dir_->staging() / "trajectories.csv", exp_.fuel, alarm_columns);
+  rec_ = std::make_unique<RunRecorder>(csv, exp_.fuel, alarm_columns);
   if (!exp_.detectors.empty()) {
     detection_ = std::make_unique<DetectionMonitor>(exp_.detectors, exp_.noise.seed);
   }
   // Full speed series only for the ASV vehicles (memory stays flat in run length otherwise).
   rec_->KeepSeriesOnlyFor(exp_.metrics ? exp_.metrics->asv_vehicles : std::vector<std::string>{});
+  engine_.SetStageLaw(this);
+  engine_.Start(sumo_out_, end_);
+  InstallInterruptHandlers();  // SUMO installs its own when it starts
+  stepping_ = true;
+  t0_ = t_ = Guarded([&] { return engine_.StartTime(); });
+  Guarded([&] { Sense(); });
 }
 
-void RunSession::ThrowIfInterrupted() const {
+bool RunSession::Step() {
+  if (!started_) Start();
+  if (done_) return false;
+  return Guarded([&] {
+    Act();
+    if (done_) return false;
+    Sense();
+    return true;
+  });
+}
+
+void RunSession::AdvanceTo(double t) {
+  if (!started_) Start();
+  const double eps = 1e-9 * step_;
+  // At the run's end the last sensed step is acted on too (recorded, not commanded).
+  while (!done_ && (t_ < t - eps || (k_ == steps_ && t >= t_ - eps))) Step();
+}
+
+nlohmann::ordered_json RunSession::Run() {
+  Start();
+  AdvanceTo(end_);
+  return Finish();
+}
+
+// ---------------------------------------------------------------------------------------------
+// One step: Sense (the engine moves, events, read), then Act (the pipeline of every vehicle).
+
+void RunSession::Sense() {
   if (const int sig = PendingSignal()) throw Interrupted(sig);
+  engine_.Advance();  // step k: departures and movement up to time t0 + k*dt
+  ++k_;
+  t_ = t0_ + static_cast<double>(k_) * step_;
+  ApplyEvents(engine_.Events());
+  BuildReads();
+  if (states_.size() < slots_.size()) states_.resize(slots_.size());
+  engine_.Read(reads_, states_);
 }
 
-void RunSession::Record(const TrajectoryRow& row, long k, double decel_mps2) {
-  VehicleAggregate& agg = rec_->Vehicle(row.vehicle);
-  if (row.accel < -decel_mps2 - 1e-9) ++agg.hard_braking_steps;
-  bool write = k % period_steps_ == 0 && filter_ != TrajectoryFilter::kNone;
+void RunSession::ApplyEvents(const EngineEvents& ev) {
+  for (CollisionEvent c : ev.collisions) {
+    c.time = t_;
+    rec_->RecordCollision(c);
+  }
+  for (const std::string& id : ev.departed) Depart(id);
+  for (const std::string& id : ev.teleported) {
+    // A teleported vehicle leaves control: the engine moves it, not the pipeline.
+    const auto it = slot_of_.find(id);
+    if (it == slot_of_.end()) continue;
+    Slot& s = slots_[static_cast<size_t>(it->second)];
+    if (s.driver != Driver::kHuman) engine_.Release(it->second);
+    s.driver = Driver::kHuman;
+    s.acc = AccState{};
+    s.profile = nullptr;
+    s.record.agg.teleported = true;
+    s.record.agg.restart = true;  // the next sample starts a new segment
+  }
+  for (const std::string& id : ev.arrived) Leave(id, /*arrived=*/true);
+}
+
+void RunSession::Depart(const std::string& id) {
+  int slot = 0;
+  if (!free_.empty()) {
+    slot = free_.back();
+    free_.pop_back();
+  } else {
+    slot = static_cast<int>(slots_.size());
+    slots_.emplace_back();
+  }
+  Slot& s = slots_[static_cast<size_t>(slot)];
+  s = Slot{};
+  s.id = id;
+  slot_of_[id] = slot;
+  const auto pos = std::lower_bound(order_.begin(), order_.end(), id, [&](int a, const std::string& b) {
+    return slots_[static_cast<size_t>(a)].id < b;
+  });
+  order_.insert(pos, slot);
+  engine_.Admit(slot, id);
+  std::string type = engine_.TypeOf(slot);
+  unsigned what = kReadMotion;
+  if (const AccAssignment* rule = exp_.AccRuleFor(id, type)) {
+    AssignAcc(s, slot, *rule, type);
+    what |= kReadPlace | kReadLeader | kReadControl;
+  } else if ((s.profile = exp_.ProfileFor(id)) != nullptr) {
+    s.driver = Driver::kProfile;
+  }
+  if (s.driver != Driver::kAcc && filter_ == TrajectoryFilter::kAll) what |= kReadPlace | kReadLeader;
+  engine_.Watch(slot, what);
+  if (std::optional<VehicleRecord> before = rec_->Reopen(id)) {
+    s.record = std::move(*before);  // the same id departs again
+    s.record.agg.restart = true;
+  } else {
+    s.record.series = rec_->SeriesFor(id);
+  }
+  s.record.agg.type = type;
+  s.decel = engine_.Limits(slot).decel;
+}
+
+void RunSession::AssignAcc(Slot& s, int slot, const AccAssignment& rule, std::string& type) {
+  if (!rule.set_type.empty() && rule.set_type != type) {
+    engine_.SetType(slot, rule.set_type);
+    type = rule.set_type;
+  }
+  const ControllerSpec& spec = exp_.controllers.at(rule.controller);
+  AccState& a = s.acc;
+  s.driver = Driver::kAcc;
+  a.controller = spec.controller.get();
+  a.supervised = spec.sumo_supervisor;
+  const VehicleLimits lim = engine_.Limits(slot);
+  a.junction = {lim.decel, lim.emergency_decel};
+  a.attack = assign_.Assign(s.id, type);
+  a.noise_key = NoiseKey(static_cast<std::uint64_t>(exp_.noise.seed), s.id);
+  if (a.attack) a.activation.emplace(*a.attack, s.id, t_);
+  if (detection_) a.detectors.emplace(detection_->NewBank(s.id));
+}
+
+void RunSession::Leave(const std::string& id, bool arrived) {
+  const auto it = slot_of_.find(id);
+  if (it == slot_of_.end()) return;
+  const int slot = it->second;
+  slot_of_.erase(it);
+  Slot& s = slots_[static_cast<size_t>(slot)];
+  if (arrived) s.record.agg.arrive = t_;
+  const auto pos = std::lower_bound(order_.begin(), order_.end(), id, [&](int a, const std::string& b) {
+    return slots_[static_cast<size_t>(a)].id < b;
+  });
+  if (pos != order_.end() && *pos == slot) order_.erase(pos);
+  rec_->Finish(id, std::move(s.record));
+  engine_.Leave(slot);
+  s = Slot{};
+  free_.push_back(slot);
+}
+
+// What is read of each vehicle this step: motion always; lane, position and leader for the ACC
+// vehicles (their pipeline) and for rows that will be written.
+void RunSession::BuildReads() {
+  reads_.clear();
+  const bool rows = filter_ == TrajectoryFilter::kAll && k_ % period_steps_ == 0;
+  for (const int slot : order_) {
+    const Slot& s = slots_[static_cast<size_t>(slot)];
+    unsigned what = kReadMotion;
+    if (s.acc.controller != nullptr) {
+      what |= kReadPlace | kReadLeader | kReadControl;
+    } else if (rows) {
+      what |= kReadPlace | kReadLeader;
+    }
+    reads_.push_back({slot, what});
+  }
+}
+
+void RunSession::Act() {
+  const bool apply = k_ < steps_;  // the last sample is recorded, not acted on
+  const bool write_step = filter_ != TrajectoryFilter::kNone && k_ % period_steps_ == 0;
+  for (const int slot : order_) ActOn(slot, apply, write_step);
+  if (progress_) Progress();
+  if (!apply) done_ = true;
+}
+
+void RunSession::ActOn(int slot, bool apply, bool write_step) {
+  Slot& s = slots_[static_cast<size_t>(slot)];
+  const VehicleState& st = states_[static_cast<size_t>(slot)];
+  if (!st.present) return;
+  if (!st.valid) {  // e.g. in a teleport: no state to record or to act on
+    ++invalid_samples_;
+    return;
+  }
+  VehicleAggregate& agg = s.record.agg;
+  TrajectoryRow row;
+  row.t = t_;
+  row.vehicle = s.id;
+  row.lane = st.lane;
+  row.pos = st.pos;
+  row.speed = st.speed;
+  // A vehicle's first sample has no previous step: SUMO reports departSpeed / dt for a vehicle
+  // inserted moving, which is not an acceleration (and overflows VT-Micro). The same after a
+  // teleport: SUMO reports the jump as an acceleration (0 -> 33 m/s in a step, seen on the
+  // freeway), which the vehicle never drove.
+  row.accel = agg.samples == 0 || agg.restart ? 0.0 : st.accel;
+  row.truth = st.Truth();
+  const std::vector<std::uint8_t>* alarms = nullptr;
+  if (s.driver == Driver::kAcc) {
+    DriveAcc(slot, row, st, apply, alarms);
+  } else if (s.driver == Driver::kProfile) {
+    DriveProfile(slot, apply);
+  }
+  agg.time_loss_s = st.time_loss;
+  if (row.accel < -s.decel - 1e-9) ++agg.hard_braking_steps;
+  bool write = write_step;
   if (filter_ == TrajectoryFilter::kAcc) write = write && row.control.has_value();
   if (filter_ == TrajectoryFilter::kAttacked) write = write && row.attack != nullptr;
-  const std::vector<std::uint8_t>* alarms = nullptr;
-  if (detection_ && row.control) {
-    const ControlStep& c = *row.control;
-    DetectorInput in;
-    in.k = k;
-    in.t = row.t;
-    in.dt = step_;
-    in.has_leader = c.perceived.has_leader;
-    in.new_track = row.leader_changed;
-    in.s = c.perceived.s;
-    in.dv = c.perceived.dv;
-    in.v = row.speed;
-    in.accel = c.accel_applied;
-    in.leader_speed_known = row.truth.has_leader;
-    in.leader_speed_true = row.truth.v + row.truth.dv;
-    in.truth = c.truth;
-    in.attack = row.attack ? row.attack : exp_.attacks.ForVehicle(row.vehicle);
-    in.attack_active = c.attack_active;
-    const AccController* ctl = row.controller ? row.controller : exp_.ControllerFor(row.vehicle);
-    in.law = ctl ? &ctl->law() : nullptr;
-    alarms = &detection_->Update(row.vehicle, in);
-  }
-  rec_->Record(row, write, alarms);
+  rec_->Record(row, s.record, write, alarms);
+  if (opt_.on_row) opt_.on_row(row, k_);
 }
 
-nlohmann::ordered_json RunSession::Finish(const RunInfo& info) {
+// sensor -> attack -> detectors -> decide -> law -> actuator -> supervisor -> command.
+void RunSession::DriveAcc(int slot, TrajectoryRow& row, const VehicleState& st, bool apply,
+                          const std::vector<std::uint8_t>*& alarms) {
+  Slot& s = slots_[static_cast<size_t>(slot)];
+  AccState& a = s.acc;
+  const bool on = a.activation && a.activation->Update(t_, st.edge, row.truth);
+  const NoiseDraw noise = exp_.noise.enabled() ? exp_.noise.Draw(a.noise_key, k_) : NoiseDraw{};
+  const Perception p = Perceive(*a.controller, row.truth, noise, a.attack, on,
+                                a.offsets ? &*a.offsets : nullptr);
+  a.offsets.reset();
+  a.last_perceived = p.perceived;
+  if (detection_) {
+    row.leader_changed = st.leader != a.leader;
+    if (row.leader_changed) a.leader = st.leader;
+    alarms = Detect(s, row, p, st);
+  }
+  const ControlStep c = Control(p, Decide(*a.controller, p), step_);
+  row.control = c;
+  row.controller = a.controller;
+  row.attack = a.attack;
+  row.supervised = a.supervised;
+  if (engine_.MayOverrideCommands()) {
+    const bool overridden = a.commanded && st.speed < *a.commanded - 1e-6;
+    row.supervisor_intervened = a.supervised && overridden;
+    row.sumo_override = !a.supervised && overridden;
+  }
+  if (!apply) return;
+  Supervision sv{c.next_speed, a.supervised, false, false};
+  if (engine_.HasJunctions()) {
+    const bool near = !a.supervised && InJunctionArea(st.internal_lane, st.to_lane_end, st.speed,
+                                                      a.junction.decel_mps2);
+    sv = Supervise(c.next_speed, st.speed, a.supervised, near, st.signal, a.junction, step_);
+  }
+  row.junction_supervised = sv.junction_supervised;
+  row.junction_braking = sv.junction_braking;
+  engine_.Command(slot, {sv.speed, sv.safe_speed_cap});
+  a.commanded = sv.speed;
+}
+
+const std::vector<std::uint8_t>* RunSession::Detect(Slot& s, const TrajectoryRow& row,
+                                                    const Perception& p, const VehicleState& st) {
+  DetectorInput in;
+  in.k = k_;
+  in.t = t_;
+  in.dt = step_;
+  in.has_leader = p.perceived.has_leader;
+  in.new_track = row.leader_changed;
+  in.s = p.perceived.s;
+  in.dv = p.perceived.dv;
+  in.v = st.speed;
+  in.leader_speed_known = row.truth.has_leader;
+  in.leader_speed_true = row.truth.v + row.truth.dv;
+  in.truth = p.truth;
+  in.attack = s.acc.attack;
+  in.attack_active = p.attack_active;
+  in.law = &s.acc.controller->law();
+  return &detection_->Update(*s.acc.detectors, in);
+}
+
+void RunSession::DriveProfile(int slot, bool apply) {
+  if (!apply) return;
+  const double v = slots_[static_cast<size_t>(slot)].profile->SpeedAt(t_ + step_);
+  engine_.Command(slot, {v, false});
+}
+
+void RunSession::Progress() {
+  const auto now = std::chrono::steady_clock::now();
+  if (now - last_progress_ <= std::chrono::seconds(1) && !done_ && k_ != steps_) return;
+  last_progress_ = now;
+  const double wall = std::chrono::duration<double>(now - wall_start_).count();
+  std::fprintf(stderr, "\r  t = %8.1f s  vehicles %6zu  real-time factor %7.1fx ", t_,
+               order_.size(), wall > 0 ? (t_ - t0_) / wall : 0.0);
+  if (k_ == steps_) std::fprintf(stderr, "\n");
+}
+
+double RunSession::Accel(int slot, double t, double schedule_t, const Observation& truth) const {
+  (void)t;
+  const AccState& a = slots_[static_cast<size_t>(slot)].acc;
+  const bool on = a.attack != nullptr && a.attack->ActiveAt(schedule_t);
+  return StepAccVehicle(*a.controller, 0.0, truth, a.attack, on).accel_applied;
+}
+
+// ---------------------------------------------------------------------------------------------
+// The stepping interface.
+
+std::vector<StepObservation> RunSession::Observations() const {
+  std::vector<StepObservation> out;
+  if (done_) return out;
+  for (const int slot : order_) {
+    const Slot& s = slots_[static_cast<size_t>(slot)];
+    const VehicleState& st = states_[static_cast<size_t>(slot)];
+    if (s.driver != Driver::kAcc || !st.present || !st.valid) continue;
+    StepObservation o;
+    o.vehicle = s.id;
+    o.truth = st.Truth();
+    if (s.acc.last_perceived) {
+      o.last_perceived = *s.acc.last_perceived;
+      o.has_last = true;
+    }
+    out.push_back(std::move(o));
+  }
+  return out;
+}
+
+void RunSession::Falsify(const std::string& vehicle, NoiseDraw offsets) {
+  if (!started_ || done_) throw InvalidInput("falsify '" + vehicle + "': the run is not stepping");
+  if (!engine_.ObeysCommands()) {
+    throw InvalidInput("falsify '" + vehicle + "': the " + std::string(engine_.Name()) +
+                       " engine integrates between samples, where a per-step offset does not "
+                       "reach the dynamics (use the ODE engine's euler integrator or SUMO)");
+  }
+  const auto it = slot_of_.find(vehicle);
+  if (it == slot_of_.end() || slots_[static_cast<size_t>(it->second)].driver != Driver::kAcc) {
+    throw InvalidInput("vehicle '" + vehicle + "' is not an ACC vehicle in the run at t = " +
+                       Num(t_) + " s");
+  }
+  slots_[static_cast<size_t>(it->second)].acc.offsets = offsets;
+}
+
+// ---------------------------------------------------------------------------------------------
+// The finish and the failure.
+
+EngineReport RunSession::CloseEngine() {
+  engine_.Close();
+  return engine_.Report();
+}
+
+RunInfo RunSession::Info(const EngineReport& report) const {
+  RunInfo info;
+  info.engine = engine_.Name();
+  info.transport = report.transport;
+  info.command_line = opt_.command_line;
+  info.simulated_begin = t0_;
+  info.simulated_end = t_;
+  info.detector_vehicles = report.detector_vehicles;
+  info.invalid_samples_dropped = invalid_samples_;
+  // Named vehicles that never departed (an attack on them never ran): warned and reported.
+  std::set<std::string> reported;
+  for (const auto& m : exp_.mentions) {
+    if (rec_->vehicles().count(m.vehicle) || !reported.insert(m.vehicle).second) continue;
+    info.never_departed.push_back(m);
+    std::fprintf(stderr, "acc-attack: warning: %s: vehicle '%s' never departed in the run\n",
+                 m.where.c_str(), m.vehicle.c_str());
+  }
+  return info;
+}
+
+nlohmann::ordered_json RunSession::Finish() {
+  if (!started_) throw SimulationError("RunSession::Finish before Start");
+  if (finished_) throw SimulationError("RunSession::Finish called twice");
+  finished_ = true;
+  const EngineReport report = Guarded([&] { return CloseEngine(); });
+  for (const int slot : order_) {
+    Slot& s = slots_[static_cast<size_t>(slot)];
+    rec_->Finish(s.id, std::move(s.record));
+  }
+  order_.clear();
   rec_->Close();
+  const RunInfo info = Info(report);
   nlohmann::ordered_json summary = BuildSummary(exp_, *rec_, info);
   if (exp_.noise.enabled()) {
     summary["noise"] = {{"spacing_m", exp_.noise.sigma_s_m},
@@ -124,44 +483,53 @@ nlohmann::ordered_json RunSession::Finish(const RunInfo& info) {
                         {"seed", exp_.noise.seed}};
   }
   if (detection_) summary["detection"] = detection_->ToJson();
-  if (engine_ == "ode") summary["step_length_s"] = step_;  // the sampling step
+  if (std::string(engine_.Name()) == "ode") summary["step_length_s"] = step_;  // the sampling step
+  if (!dir_) return summary;
+  std::error_code ec;
+  if (std::filesystem::is_empty(sumo_out_, ec)) std::filesystem::remove(sumo_out_, ec);
   WriteFileAtomically(dir_->staging() / "summary.json", summary.dump(2) + "\n");
   WriteFileAtomically(dir_->staging() / "vehicles.csv", FormatVehiclesCsv(*rec_));
   dir_->Commit(/*complete=*/true);
   return summary;
 }
 
-void RunSession::Fail(const std::exception& e, double t, const RunInfo& info) {
-  // A failure mid-run (SUMO error, lost TraCI connection, bad profile value): keep the rows
+void RunSession::Fail(const std::exception& e) {
+  // A failure mid-run (engine error, lost TraCI connection, bad profile value): keep the rows
   // written so far and mark the folder incomplete, so no one mistakes it for a finished run.
   const bool bad_input = dynamic_cast<const InvalidInput*>(&e) != nullptr;
   const int sig = PendingSignal();
+  stepping_ = false;
+  done_ = true;
   try {
     rec_->Close();
   } catch (...) {
   }
-  nlohmann::ordered_json partial;
-  partial["tool"] = "acc-attack";
-  partial["complete"] = false;
-  partial["reason"] = sig != 0 ? "interrupted" : e.what();
-  if (sig != 0) {
-    partial["signal"] = SignalName(sig);
-    if (dynamic_cast<const Interrupted*>(&e) == nullptr) partial["error"] = e.what();
+  const std::string transport = engine_.Report().transport;
+  std::string where = "no folder: the run was kept in memory";
+  if (dir_) {
+    nlohmann::ordered_json partial;
+    partial["tool"] = "acc-attack";
+    partial["complete"] = false;
+    partial["reason"] = sig != 0 ? "interrupted" : e.what();
+    if (sig != 0) {
+      partial["signal"] = SignalName(sig);
+      if (dynamic_cast<const Interrupted*>(&e) == nullptr) partial["error"] = e.what();
+    }
+    partial["failed_at_s"] = t_;
+    partial["engine"] = engine_.Name();
+    if (!transport.empty()) partial["transport"] = transport;
+    partial["experiment"] = exp_.file.string();
+    partial["trajectory_rows"] = rec_->rows();
+    partial["command"] = opt_.command_line;
+    WriteFileAtomically(dir_->staging() / "summary.json", partial.dump(2) + "\n");
+    const bool beside = std::filesystem::exists(opt_.out_dir) && IsCompleteRun(opt_.out_dir);
+    const std::filesystem::path kept = dir_->Commit(/*complete=*/false);
+    where = "partial run kept in " + kept.string() + ", summary.json says \"complete\": false";
+    if (beside) where += "; the complete run in " + opt_.out_dir.string() + " is unchanged";
   }
-  partial["failed_at_s"] = t;
-  partial["engine"] = engine_;
-  if (!info.transport.empty()) partial["transport"] = info.transport;
-  partial["experiment"] = exp_.file.string();
-  partial["trajectory_rows"] = rec_->rows();
-  partial["command"] = opt_.command_line;
-  WriteFileAtomically(dir_->staging() / "summary.json", partial.dump(2) + "\n");
-  const bool beside = std::filesystem::exists(opt_.out_dir) && IsCompleteRun(opt_.out_dir);
-  const std::filesystem::path kept = dir_->Commit(/*complete=*/false);
-  std::string where = "partial run kept in " + kept.string() + ", summary.json says \"complete\": false";
-  if (beside) where += "; the complete run in " + opt_.out_dir.string() + " is unchanged";
-  if (sig != 0) throw Interrupted(sig, "at t = " + Num(t) + " s; " + where);
+  if (sig != 0) throw Interrupted(sig, "at t = " + Num(t_) + " s; " + where);
   if (bad_input) throw InvalidInput(std::string(e.what()) + " (" + where + ")");
-  throw SimulationError(std::string(e.what()) + " (at t = " + Num(t) + " s; " + where + ")");
+  throw SimulationError(std::string(e.what()) + " (at t = " + Num(t_) + " s; " + where + ")");
 }
 
 }  // namespace accattack

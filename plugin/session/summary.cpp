@@ -3,15 +3,20 @@
 #include <cmath>
 
 #include "analysis/measured_stealth.h"
+#include "attack/sensor_attack.h"
 #include "metrics/metrics.h"
 #include "util/error.h"
 #include "util/version.h"
 
 namespace accattack {
 
-nlohmann::ordered_json BuildSummary(const Experiment& exp, const RunRecorder& rec,
-                                    const RunInfo& info) {
-  nlohmann::ordered_json j;
+namespace {
+using Json = nlohmann::ordered_json;
+
+Json NumberOrNull(bool ok, double x) { return ok ? Json(x) : Json(nullptr); }
+
+// What produced the run, and the per-vehicle figures of the paper's tables.
+void AddRunAndVehicles(Json& j, const Experiment& exp, const RunRecorder& rec, const RunInfo& info) {
   j["tool"] = "acc-attack";
   j["version"] = kVersion;
   j["complete"] = true;
@@ -26,17 +31,15 @@ nlohmann::ordered_json BuildSummary(const Experiment& exp, const RunRecorder& re
                         {"accel_min_mps2", env.accel_min_mps2},
                         {"accel_max_mps2", env.accel_max_mps2}};
   j["fuel_extrapolated_samples"] = rec.fuel_extrapolated_samples();
-  const Trajectory& traj = rec.trajectory();
-
-  nlohmann::ordered_json fuel = nlohmann::ordered_json::object();
-  nlohmann::ordered_json vmin = nlohmann::ordered_json::object();
-  for (const auto& [id, agg] : rec.vehicles()) {
-    fuel[id] = agg.fuel_l;  // == FuelLitres(series) (same trapezoid sum, same order)
-    vmin[id] = agg.min_speed;
+  Json fuel = Json::object();
+  Json vmin = Json::object();
+  for (const auto& [id, r] : rec.vehicles()) {
+    fuel[id] = r.agg.fuel_l;  // == FuelLitres(series) (same trapezoid sum, same order)
+    vmin[id] = r.agg.min_speed;
   }
   if (exp.metrics) {
     const MetricsSpec& m = *exp.metrics;
-    j["asv_mps"] = AverageSpeedVariation(traj, m.asv_vehicles, m.asv_begin, m.asv_end,
+    j["asv_mps"] = AverageSpeedVariation(rec.trajectory(), m.asv_vehicles, m.asv_begin, m.asv_end,
                                          m.reference_speed);
     j["asv_vehicles"] = m.asv_vehicles;
     j["asv_window_s"] = {m.asv_begin, m.asv_end};
@@ -49,16 +52,23 @@ nlohmann::ordered_json BuildSummary(const Experiment& exp, const RunRecorder& re
   }
   j["fuel_l"] = fuel;
   j["speed_min_mps"] = vmin;
-  nlohmann::ordered_json col = nlohmann::ordered_json::array();
+  Json col = Json::array();
   for (const auto& c : rec.collisions()) {
     col.push_back({{"time", c.time}, {"collider", c.collider}, {"victim", c.victim}});
   }
   j["collisions"] = col;
-  nlohmann::ordered_json acc = nlohmann::ordered_json::object();
+}
+
+// "acc_vehicles" and "stealth" (issue 3: how stealthy each applied attack really was, at the
+// measurements actually seen).
+void AddAccVehicles(Json& j, const RunRecorder& rec) {
+  Json acc = Json::object();
+  Json stealth = Json::object();
   long nonfinite = 0;
-  for (const auto& [id, st] : rec.acc_stats()) {
-    const SensorAttack* a = st.attack ? st.attack : exp.attacks.ForVehicle(id);
-    acc[id] = {{"attack", a ? nlohmann::ordered_json(a->id()) : nlohmann::ordered_json(nullptr)},
+  for (const auto& [id, r] : rec.vehicles()) {
+    if (!r.acc) continue;
+    const AccStats& st = *r.acc;
+    acc[id] = {{"attack", st.attack ? Json(st.attack->id()) : Json(nullptr)},
                {"attacked_steps", st.attacked_steps},
                {"nonfinite_perceived_samples", st.nonfinite_perceived},
                {"supervised", st.supervised},
@@ -67,27 +77,20 @@ nlohmann::ordered_json BuildSummary(const Experiment& exp, const RunRecorder& re
                {"junction_braking_steps", st.junction_braking_steps},
                {"junction_supervised_steps", st.junction_supervised_steps}};
     nonfinite += st.nonfinite_perceived;
+    if (r.stealth) stealth[id] = MeasuredStealthToJson(r.stealth->result());
   }
   j["acc_vehicles"] = acc;
-  // issue 3: how stealthy each applied attack really was, at the measurements actually seen.
-  nlohmann::ordered_json stealth = nlohmann::ordered_json::object();
-  const std::vector<Observation> no_samples;
-  for (const auto& [id, st] : rec.acc_stats()) {
-    const SensorAttack* a = st.attack ? st.attack : exp.attacks.ForVehicle(id);
-    const AccController* ctl = st.controller ? st.controller : exp.ControllerFor(id);
-    if (a == nullptr || ctl == nullptr) continue;
-    const auto it = rec.attacked_observations().find(id);
-    const auto& samples = it == rec.attacked_observations().end() ? no_samples : it->second;
-    stealth[id] = MeasuredStealthToJson(MeasureStealth(*a, ctl->law(), samples));
-  }
   j["stealth"] = stealth;
   j["nonfinite_perceived_samples"] = nonfinite;
+}
 
-  // Network-level metrics (issue 6): every vehicle's aggregates, whatever rows were written.
+// Network-level metrics (issue 6) from every vehicle's aggregates, whatever rows were written.
+void AddTraffic(Json& net, const RunRecorder& rec, const RunInfo& info) {
   long departed = 0, arrived = 0, teleported = 0, hard_braking_vehicles = 0, hard_braking = 0;
   double travel_sum = 0.0, loss_sum = 0.0, fuel_total = 0.0, distance_total = 0.0;
   long loss_n = 0;
-  for (const auto& [id, v] : rec.vehicles()) {
+  for (const auto& [id, r] : rec.vehicles()) {
+    const VehicleAggregate& v = r.agg;
     ++departed;
     fuel_total += v.fuel_l;
     distance_total += v.distance_m;
@@ -104,37 +107,39 @@ nlohmann::ordered_json BuildSummary(const Experiment& exp, const RunRecorder& re
     }
   }
   const double span_h = (info.simulated_end - info.simulated_begin) / 3600.0;
-  nlohmann::ordered_json net;
   net["vehicles_departed"] = departed;
   net["vehicles_arrived"] = arrived;
   net["vehicles_teleported"] = teleported;
-  net["mean_travel_time_s"] = arrived ? nlohmann::ordered_json(travel_sum / static_cast<double>(arrived)) : nullptr;
-  net["mean_time_loss_s"] = loss_n ? nlohmann::ordered_json(loss_sum / static_cast<double>(loss_n)) : nullptr;
-  net["throughput_vph"] = span_h > 0 ? nlohmann::ordered_json(static_cast<double>(arrived) / span_h) : nullptr;
-  nlohmann::ordered_json det = nlohmann::ordered_json::object();
+  net["mean_travel_time_s"] = NumberOrNull(arrived > 0, travel_sum / static_cast<double>(arrived));
+  net["mean_time_loss_s"] = NumberOrNull(loss_n > 0, loss_sum / static_cast<double>(loss_n));
+  net["throughput_vph"] = NumberOrNull(span_h > 0, static_cast<double>(arrived) / span_h);
+  Json det = Json::object();
   for (const auto& [loop, n] : info.detector_vehicles) {
     det[loop] = {{"vehicles", n}, {"vph", span_h > 0 ? static_cast<double>(n) / span_h : 0.0}};
   }
   net["detectors"] = det;
-  net["speed_mean_mps"] = rec.speed_samples() ? nlohmann::ordered_json(rec.speed_mean()) : nullptr;
-  net["speed_std_mps"] = rec.speed_samples() > 1 ? nlohmann::ordered_json(rec.speed_std()) : nullptr;
+  net["speed_mean_mps"] = NumberOrNull(rec.speed_samples() > 0, rec.speed_mean());
+  net["speed_std_mps"] = NumberOrNull(rec.speed_samples() > 1, rec.speed_std());
   net["fuel_total_l"] = fuel_total;
   net["fuel_l_per_vehicle_km"] =
-      distance_total > 0 ? nlohmann::ordered_json(fuel_total / (distance_total / 1000.0)) : nullptr;
+      NumberOrNull(distance_total > 0, fuel_total / (distance_total / 1000.0));
   net["fuel_l_per_100km"] =
-      distance_total > 0 ? nlohmann::ordered_json(100.0 * fuel_total / (distance_total / 1000.0))
-                         : nullptr;
+      NumberOrNull(distance_total > 0, 100.0 * fuel_total / (distance_total / 1000.0));
   net["distance_total_km"] = distance_total / 1000.0;
   net["hard_braking_steps"] = hard_braking;
   net["hard_braking_vehicles"] = hard_braking_vehicles;
   net["collisions"] = rec.collisions().size();
-  long attacked_vehicles = 0;
-  for (const auto& [id, st] : rec.acc_stats()) {
-    attacked_vehicles += (st.attack != nullptr || exp.attacks.ForVehicle(id) != nullptr);
-  }
-  long interventions = 0, overrides = 0, junction_braking = 0, supervised = 0,
-       junction_supervised = 0;
-  for (const auto& [id, st] : rec.acc_stats()) {
+}
+
+// The ACC fleet's figures: supervisor, junction rules, attacks and their pooled stealth.
+void AddFleet(Json& net, const RunRecorder& rec, const Json& stealth) {
+  long acc_vehicles = 0, attacked_vehicles = 0, interventions = 0, overrides = 0,
+       junction_braking = 0, supervised = 0, junction_supervised = 0;
+  for (const auto& [id, r] : rec.vehicles()) {
+    if (!r.acc) continue;
+    const AccStats& st = *r.acc;
+    ++acc_vehicles;
+    attacked_vehicles += st.attack != nullptr;
     interventions += st.supervisor_interventions;
     overrides += st.sumo_overrides;
     junction_braking += st.junction_braking_steps;
@@ -146,24 +151,35 @@ nlohmann::ordered_json BuildSummary(const Experiment& exp, const RunRecorder& re
   net["sumo_overrides"] = overrides;
   net["junction_braking_steps"] = junction_braking;
   net["junction_supervised_steps"] = junction_supervised;
-  net["acc_vehicles"] = rec.acc_stats().size();
+  net["acc_vehicles"] = acc_vehicles;
   net["attacked_vehicles"] = attacked_vehicles;
   // Stealth aggregates: share of attacked samples that satisfied the conditions, pooled.
   long pooled = 0;
-  double rdc_ok = 0.0;
+  double in_set = 0.0;
   for (const auto& [id, s] : stealth.items()) {
     if (s.contains("samples") && s.contains("fraction_in_set") &&
         s["fraction_in_set"].is_number()) {
       const long n = s["samples"].get<long>();
       pooled += n;
-      rdc_ok += static_cast<double>(n) * s["fraction_in_set"].get<double>();
+      in_set += static_cast<double>(n) * s["fraction_in_set"].get<double>();
     }
   }
   net["attacked_samples"] = pooled;
   net["fraction_attacked_samples_in_set"] =
-      pooled ? nlohmann::ordered_json(rdc_ok / static_cast<double>(pooled)) : nullptr;
+      NumberOrNull(pooled > 0, in_set / static_cast<double>(pooled));
+}
+}  // namespace
+
+nlohmann::ordered_json BuildSummary(const Experiment& exp, const RunRecorder& rec,
+                                    const RunInfo& info) {
+  Json j;
+  AddRunAndVehicles(j, exp, rec, info);
+  AddAccVehicles(j, rec);
+  Json net;
+  AddTraffic(net, rec, info);
+  AddFleet(net, rec, j["stealth"]);
   j["network"] = net;
-  nlohmann::ordered_json missing = nlohmann::ordered_json::array();
+  Json missing = Json::array();
   for (const auto& m : info.never_departed) {
     missing.push_back({{"vehicle", m.vehicle}, {"named_at", m.where}});
   }
@@ -179,10 +195,10 @@ std::string FormatVehiclesCsv(const RunRecorder& rec) {
       "vehicle,type,acc,attack,depart_s,arrive_s,travel_time_s,time_loss_s,fuel_l,distance_m,"
       "min_speed_mps,hard_braking_steps,teleported,fuel_extrapolated_samples\n";
   auto num = [](double x) { return std::isnan(x) ? std::string() : FormatNumber(x); };
-  for (const auto& [id, v] : rec.vehicles()) {
-    const auto st = rec.acc_stats().find(id);
-    const bool acc = st != rec.acc_stats().end();
-    const std::string attack = acc && st->second.attack ? st->second.attack->id() : "";
+  for (const auto& [id, r] : rec.vehicles()) {
+    const VehicleAggregate& v = r.agg;
+    const bool acc = r.acc.has_value();
+    const std::string attack = acc && r.acc->attack ? r.acc->attack->id() : "";
     out += id + "," + v.type + "," + (acc ? "1" : "0") + "," + attack + "," + num(v.depart) +
            "," + num(v.arrive) + "," + num(std::isnan(v.arrive) ? NAN : v.arrive - v.depart) +
            "," + num(v.time_loss_s) + "," + num(v.fuel_l) + "," + num(v.distance_m) + "," +

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/engine_args.h"
 #include "io/experiment.h"
 
 namespace accattack {
@@ -28,6 +29,16 @@ struct StudyEngine {
   std::optional<double> rtol;             // ode dopri5 only
   std::string where;
 };
+
+// The engine arguments every run of the study gets.
+inline EngineArgs EngineArgsOf(const StudyEngine& e) {
+  EngineArgs a;
+  a.engine = e.name;
+  a.integrator = e.integrator;
+  a.dt = e.dt;
+  a.rtol = e.rtol;
+  return a;
+}
 
 // A study file (acc-attack sweep / optimize): a base experiment and a grid over named parameters,
 // ACC penetration, attacked share and SUMO seeds. Runs are the Cartesian product.

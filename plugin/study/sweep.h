@@ -14,7 +14,7 @@
 
 namespace accattack {
 
-// Runs one experiment and returns its summary.json (the CLI passes RunWithEngine with the
+// Runs one experiment and returns its summary.json (the CLI passes RunExperiment with the
 // study's engine). Throws InvalidInput or SimulationError when the run fails.
 using RunFunction = std::function<nlohmann::ordered_json(const Experiment&, const RunOptions&)>;
 

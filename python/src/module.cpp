@@ -5,15 +5,14 @@
 #include <pybind11/stl.h>
 
 #include <csignal>
-#include <condition_variable>
 #include <exception>
 #include <filesystem>
-#include <mutex>
-#include <thread>
 
 #include "check/check.h"
-#include "cli/engine_options.h"
+#include "engine/engine_factory.h"
+#include "session/run.h"
 #include "session/run_options.h"
+#include "session/run_session.h"
 #include "io/attack_loader.h"
 #include "io/experiment.h"
 #include "io/xml_file.h"
@@ -186,8 +185,8 @@ Experiment ExperimentOf(const RunRequest& r) {
   return exp;
 }
 
-std::pair<cli::EngineArgs, RunOptions> OptionsOf(const RunRequest& r) {
-  cli::EngineArgs e;
+std::pair<EngineArgs, RunOptions> OptionsOf(const RunRequest& r) {
+  EngineArgs e;
   e.engine = r.engine;
   RunOptions o;
   o.out_dir = r.out;
@@ -218,7 +217,7 @@ std::pair<cli::EngineArgs, RunOptions> OptionsOf(const RunRequest& r) {
   if (e.engine != "sumo" && e.engine != "traci" && e.engine != "ode") {
     throw InvalidInput("engine=\"" + e.engine + "\", expected sumo, traci or ode");
   }
-  cli::ValidateEngineArgs(e);
+  ValidateEngineArgs(e);
   return {e, o};
 }
 
@@ -226,33 +225,19 @@ std::string Run(const RunRequest& r) {
   Experiment exp = ExperimentOf(r);
   auto [e, o] = OptionsOf(r);
   SignalGuard guard;
-  return cli::RunWithEngine(exp, e, o).dump();
+  return RunExperiment(exp, e, o).dump();
 }
 
-// The stepping interface: the run goes on in a thread of its own; step() lets it advance one
-// step and waits for the next one (the GIL is released meanwhile).
+// The stepping interface: the run session itself, stepped from Python (no thread). The
+// observations are those of the sensed step; set_attack's offsets apply to it at step().
 class Simulation {
  public:
   explicit Simulation(RunRequest r) : exp_(ExperimentOf(r)) {
     auto [e, o] = OptionsOf(r);
-    if (e.engine != "sumo") throw InvalidInput("Simulation: engine=\"" + e.engine + "\": stepping is on engine=\"sumo\" only");
-    opt_ = o;
-    args_ = e;
-    opt_.step_hook = [this](double t, const std::vector<StepObservation>& obs,
-                            std::map<std::string, NoiseDraw>& falsify) { Hook(t, obs, falsify); };
-    thread_ = std::thread([this] {
-      try {
-        summary_ = cli::RunWithEngine(exp_, args_, opt_).dump();
-      } catch (...) {
-        error_ = std::current_exception();
-      }
-      std::lock_guard<std::mutex> lock(m_);
-      finished_ = true;
-      at_hook_ = false;
-      cv_.notify_all();
-    });
-    WaitForEngine();
-    Rethrow();
+    engine_ = MakeEngine(exp_, e);
+    session_ = std::make_unique<RunSession>(exp_, o, *engine_);
+    session_->Start();
+    obs_ = session_->Observations();
   }
   ~Simulation() {
     try {
@@ -264,86 +249,48 @@ class Simulation {
   // Advances one step; returns the ACC vehicles' observations at the new step, or None once
   // the run has ended.
   py::object Step() {
-    if (finished_) return py::none();
-    {
-      std::lock_guard<std::mutex> lock(m_);
-      go_ = true;
-      at_hook_ = false;
-      cv_.notify_all();
-    }
-    WaitForEngine();
-    Rethrow();
-    return Observations();
+    if (!session_ || session_->done()) return py::none();
+    for (const auto& [vehicle, offsets] : pending_) session_->Falsify(vehicle, offsets);
+    pending_.clear();
+    const bool more = session_->Step();
+    obs_ = more ? session_->Observations() : std::vector<StepObservation>{};
+    return more ? Observations() : py::object(py::none());
   }
 
-  py::object Current() { return finished_ ? py::object(py::none()) : Observations(); }
+  py::object Current() {
+    return !session_ || session_->done() ? py::object(py::none()) : Observations();
+  }
 
   void SetAttack(const std::string& vehicle, double ds, double ddv) {
-    if (finished_) throw InvalidInput("set_attack: the simulation has ended");
+    if (!session_ || session_->done()) throw InvalidInput("set_attack: the simulation has ended");
     bool known = false;
     for (const auto& o : obs_) known = known || o.vehicle == vehicle;
     if (!known) {
       throw InvalidInput("set_attack: '" + vehicle + "' is not an ACC vehicle on the road at t = " +
-                         FormatNumber(t_) + " s");
+                         FormatNumber(session_->time()) + " s");
     }
     pending_[vehicle] = {ds, ddv};
   }
 
   // Runs the remaining steps without falsification and returns summary.json (as text).
   std::string Finish() {
-    if (!thread_.joinable()) {
-      Rethrow();
-      return summary_;
-    }
-    {
-      std::lock_guard<std::mutex> lock(m_);
-      closing_ = true;
-      go_ = true;
-      cv_.notify_all();
-    }
-    {
-      py::gil_scoped_release release;
-      thread_.join();
-    }
-    Rethrow();
+    if (!session_) return summary_;
+    std::unique_ptr<RunSession> session = std::move(session_);
+    pending_.clear();
+    obs_.clear();
+    session->AdvanceTo(session->end());
+    summary_ = session->Finish().dump();
     return summary_;
   }
 
  private:
-  void Hook(double t, const std::vector<StepObservation>& obs, std::map<std::string, NoiseDraw>& falsify) {
-    std::unique_lock<std::mutex> lock(m_);
-    if (closing_) return;
-    t_ = t;
-    obs_ = obs;
-    at_hook_ = true;
-    go_ = false;
-    cv_.notify_all();
-    cv_.wait(lock, [this] { return go_; });
-    if (!closing_) falsify = pending_;
-    pending_.clear();
-  }
-  void WaitForEngine() {
-    py::gil_scoped_release release;
-    std::unique_lock<std::mutex> lock(m_);
-    cv_.wait(lock, [this] { return at_hook_ || finished_; });
-  }
-  void Rethrow() {
-    if (error_) {
-      auto e = error_;
-      error_ = nullptr;
-      if (thread_.joinable()) {
-        py::gil_scoped_release release;
-        thread_.join();
-      }
-      std::rethrow_exception(e);
-    }
-  }
   py::object Observations() {
     py::list out;
+    const double t = session_->time();
     for (const auto& o : obs_) {
       py::dict d;
       d["vehicle"] = o.vehicle;
-      d["t"] = t_;
+      d["t"] = t;
       d["has_leader"] = o.truth.has_leader;
       d["s"] = o.truth.has_leader ? py::object(py::float_(o.truth.s)) : py::object(py::none());
       d["dv"] = o.truth.has_leader ? py::object(py::float_(o.truth.dv)) : py::object(py::none());
@@ -358,17 +305,11 @@ class Simulation {
 
   SignalGuard signals_;  // the interpreter's handlers, put back when the simulation is gone
   Experiment exp_;
-  cli::EngineArgs args_;
-  RunOptions opt_;
-  std::thread thread_;
-  std::mutex m_;
-  std::condition_variable cv_;
-  bool at_hook_ = false, go_ = false, finished_ = false, closing_ = false;
-  double t_ = 0.0;
+  std::unique_ptr<Engine> engine_;
+  std::unique_ptr<RunSession> session_;
   std::vector<StepObservation> obs_;
   std::map<std::string, NoiseDraw> pending_;
   std::string summary_;
-  std::exception_ptr error_;
 };
 
 }  // namespace
@@ -410,8 +351,8 @@ PYBIND11_MODULE(_core, m) {
   });
   m.def("sweep", [](const std::string& study_file, const std::string& out, int jobs, bool resume) {
     const Study study = LoadStudy(study_file);
-    const cli::EngineArgs e = cli::EngineArgsOf(study.engine);
-    cli::ValidateEngineArgs(e);
+    const EngineArgs e = EngineArgsOf(study.engine);
+    ValidateEngineArgs(e);
     SweepOptions opt;
     opt.out_dir = out;
     opt.jobs = jobs;
@@ -420,7 +361,7 @@ PYBIND11_MODULE(_core, m) {
     opt.command_line = "python: accattack.sweep(" + study_file + ")";
     SignalGuard guard;
     const SweepReport rep = RunSweep(study, opt, [&e](const Experiment& exp, const RunOptions& ro) {
-      return cli::RunWithEngine(exp, e, ro);
+      return RunExperiment(exp, e, ro);
     });
     return (opt.out_dir / "results.csv").string();
   });

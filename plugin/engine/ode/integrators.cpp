@@ -97,87 +97,115 @@ double Dopri5::InitialStep(const OdeRhs& f, double t0, const OdeState& y0, const
 void Dopri5::Integrate(const OdeRhs& f, double t0, double t_end, OdeState& y,
                        const std::function<void(const Dopri5DenseStep&)>& on_step,
                        const std::function<bool(double t, OdeState& y)>& project) {
+  Begin(f, t0, t_end, y);
+  while (Step(project)) {
+    if (on_step) on_step(dense_);
+  }
+  y = y_;
+}
+
+void Dopri5::Begin(const OdeRhs& f, double t0, double t_end, const OdeState& y) {
+  f_ = f;
+  t0_ = t0;
+  t_end_ = t_end;
+  t_ = t0;
+  y_ = y;
+  steps_ = 0;
+  rejected_last_ = false;
   if (!(t_end > t0)) return;
   const Eigen::Index n = y.size();
   for (OdeState* v : {&k1_, &k2_, &k3_, &k4_, &k5_, &k6_, &k7_, &ytmp_, &ynew_, &err_}) {
     v->resize(n);
   }
-  double t = t0;
-  f(t, y, k1_);  // the RHS may differ from the previous segment's: no FSAL across calls
+  f_(t_, y_, k1_);  // the RHS may differ from the previous segment's: no FSAL across calls
   ++stats_.evaluations;
-  double h = h_ > 0.0 ? h_
-                      : (opt_.initial_step > 0.0 ? opt_.initial_step
-                                                 : InitialStep(f, t0, y, k1_, t_end - t0));
-  h = std::min(h, opt_.max_step);
-  bool rejected_last = false;
-  long steps = 0;
-  while (t < t_end) {
-    if (++steps > opt_.max_steps) {
+  h_try_ = h_ > 0.0 ? h_
+                    : (opt_.initial_step > 0.0 ? opt_.initial_step
+                                               : InitialStep(f_, t0, y_, k1_, t_end - t0));
+  h_try_ = std::min(h_try_, opt_.max_step);
+}
+
+// Tries steps from (t_, y_) until one is accepted: the error norm of the step of length hs.
+double Dopri5::TryStep(double hs, double t_new) {
+  const double t = t_;
+  const OdeState& y = y_;
+  ytmp_ = y + hs * (a21 * k1_);
+  f_(t + c2 * hs, ytmp_, k2_);
+  ytmp_ = y + hs * (a31 * k1_ + a32 * k2_);
+  f_(t + c3 * hs, ytmp_, k3_);
+  ytmp_ = y + hs * (a41 * k1_ + a42 * k2_ + a43 * k3_);
+  f_(t + c4 * hs, ytmp_, k4_);
+  ytmp_ = y + hs * (a51 * k1_ + a52 * k2_ + a53 * k3_ + a54 * k4_);
+  f_(t + c5 * hs, ytmp_, k5_);
+  ytmp_ = y + hs * (a61 * k1_ + a62 * k2_ + a63 * k3_ + a64 * k4_ + a65 * k5_);
+  f_(t_new, ytmp_, k6_);
+  ynew_ = y + hs * (a71 * k1_ + a73 * k3_ + a74 * k4_ + a75 * k5_ + a76 * k6_);
+  f_(t_new, ynew_, k7_);
+  stats_.evaluations += 6;
+  err_ = hs * (e1 * k1_ + e3 * k3_ + e4 * k4_ + e5 * k5_ + e6 * k6_ + e7 * k7_);
+  const double err = ErrorNorm(y, ynew_, err_);
+  if (!std::isfinite(err)) {
+    throw SimulationError("dopri5: non-finite state or error estimate at t = " + FormatNumber(t) +
+                          " s (h = " + FormatNumber(hs) + " s)");
+  }
+  return err;
+}
+
+void Dopri5::KeepDense(double hs, double t_new) {
+  dense_.t0_ = t_;
+  dense_.t1_ = t_new;
+  dense_.h_ = hs;
+  dense_.r1_ = y_;
+  dense_.r2_ = ynew_ - y_;
+  dense_.r3_ = hs * k1_ - dense_.r2_;
+  dense_.r4_ = dense_.r2_ - hs * k7_ - dense_.r3_;
+  dense_.r5_ = hs * (d1 * k1_ + d3 * k3_ + d4 * k4_ + d5 * k5_ + d6 * k6_ + d7 * k7_);
+  dense_.y1_ = ynew_;
+}
+
+bool Dopri5::Step(const std::function<bool(double t, OdeState& y)>& project) {
+  while (t_ < t_end_) {
+    if (++steps_ > opt_.max_steps) {
       throw SimulationError("dopri5: more than " + std::to_string(opt_.max_steps) +
-                            " steps between t = " + FormatNumber(t0) + " s and " +
-                            FormatNumber(t_end) + " s");
+                            " steps between t = " + FormatNumber(t0_) + " s and " +
+                            FormatNumber(t_end_) + " s");
     }
     // Land exactly on t_end; never leave a sliver shorter than 1 % of a step before it.
-    const bool last = t + 1.01 * h >= t_end;
-    const double hs = last ? t_end - t : h;  // the step taken now
-    if (hs <= 1e-12 * std::max(1.0, std::abs(t))) {
+    const bool last = t_ + 1.01 * h_try_ >= t_end_;
+    const double hs = last ? t_end_ - t_ : h_try_;  // the step taken now
+    if (hs <= 1e-12 * std::max(1.0, std::abs(t_))) {
       throw SimulationError("dopri5: step size underflow (h = " + FormatNumber(hs) +
-                            " s) at t = " + FormatNumber(t) + " s");
+                            " s) at t = " + FormatNumber(t_) + " s");
     }
-    ytmp_ = y + hs * (a21 * k1_);
-    f(t + c2 * hs, ytmp_, k2_);
-    ytmp_ = y + hs * (a31 * k1_ + a32 * k2_);
-    f(t + c3 * hs, ytmp_, k3_);
-    ytmp_ = y + hs * (a41 * k1_ + a42 * k2_ + a43 * k3_);
-    f(t + c4 * hs, ytmp_, k4_);
-    ytmp_ = y + hs * (a51 * k1_ + a52 * k2_ + a53 * k3_ + a54 * k4_);
-    f(t + c5 * hs, ytmp_, k5_);
-    ytmp_ = y + hs * (a61 * k1_ + a62 * k2_ + a63 * k3_ + a64 * k4_ + a65 * k5_);
-    const double t_new = last ? t_end : t + hs;
-    f(t_new, ytmp_, k6_);
-    ynew_ = y + hs * (a71 * k1_ + a73 * k3_ + a74 * k4_ + a75 * k5_ + a76 * k6_);
-    f(t_new, ynew_, k7_);
-    stats_.evaluations += 6;
-    err_ = hs * (e1 * k1_ + e3 * k3_ + e4 * k4_ + e5 * k5_ + e6 * k6_ + e7 * k7_);
-    const double err = ErrorNorm(y, ynew_, err_);
-    if (!std::isfinite(err)) {
-      throw SimulationError("dopri5: non-finite state or error estimate at t = " + FormatNumber(t) +
-                            " s (h = " + FormatNumber(hs) + " s)");
-    }
+    const double t_new = last ? t_end_ : t_ + hs;
+    const double err = TryStep(hs, t_new);
     const double fac =
         err == 0.0 ? kFacMax : std::clamp(opt_.safety * std::pow(err, -0.2), kFacMin, kFacMax);
     if (err > 1.0) {
       ++stats_.rejected;
-      h = hs * std::min(1.0, fac);
-      rejected_last = true;
+      h_try_ = hs * std::min(1.0, fac);
+      rejected_last_ = true;
       continue;
     }
     ++stats_.accepted;
-    dense_.t0_ = t;
-    dense_.t1_ = t_new;
-    dense_.h_ = hs;
-    dense_.r1_ = y;
-    dense_.r2_ = ynew_ - y;
-    dense_.r3_ = hs * k1_ - dense_.r2_;
-    dense_.r4_ = dense_.r2_ - hs * k7_ - dense_.r3_;
-    dense_.r5_ = hs * (d1 * k1_ + d3 * k3_ + d4 * k4_ + d5 * k5_ + d6 * k6_ + d7 * k7_);
-    dense_.y1_ = ynew_;
-    if (on_step) on_step(dense_);
-    y = ynew_;
-    t = t_new;
+    KeepDense(hs, t_new);
+    y_ = ynew_;
+    t_ = t_new;
     k1_ = k7_;  // FSAL
-    if (project && project(t, y)) {
-      f(t, y, k1_);
+    if (project && project(t_, y_)) {
+      f_(t_, y_, k1_);
       ++stats_.evaluations;
     }
-    const double h_next = std::min(hs * (rejected_last ? std::min(1.0, fac) : fac), opt_.max_step);
-    rejected_last = false;
+    const double h_next = std::min(hs * (rejected_last_ ? std::min(1.0, fac) : fac), opt_.max_step);
+    rejected_last_ = false;
     if (last) {
-      h_ = std::min(std::max(h, h_next), opt_.max_step);  // the untruncated proposal
+      h_ = std::min(std::max(h_try_, h_next), opt_.max_step);  // the untruncated proposal
     } else {
-      h = h_next;
+      h_try_ = h_next;
     }
+    return true;
   }
+  return false;
 }
 
 }  // namespace accattack

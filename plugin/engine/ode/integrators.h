@@ -78,16 +78,33 @@ class Dopri5 {
                  const std::function<void(const Dopri5DenseStep&)>& on_step,
                  const std::function<bool(double t, OdeState& y)>& project = {});
 
+  // The same one accepted step at a time, for a caller that owns the loop: Begin a segment,
+  // then Step() until it returns false (the segment's end is reached). After a true, dense()
+  // is the accepted step and y(), t() its end. Integrate is Begin + Step.
+  void Begin(const OdeRhs& f, double t0, double t_end, const OdeState& y);
+  bool Step(const std::function<bool(double t, OdeState& y)>& project = {});
+  const Dopri5DenseStep& dense() const { return dense_; }
+  const OdeState& y() const { return y_; }
+  double t() const { return t_; }
+
   const Dopri5Stats& stats() const { return stats_; }
 
  private:
   double InitialStep(const OdeRhs& f, double t0, const OdeState& y0, const OdeState& f0,
                      double span);
   double ErrorNorm(const OdeState& y0, const OdeState& y1, const OdeState& err) const;
+  double TryStep(double hs, double t_new);
+  void KeepDense(double hs, double t_new);
 
   Dopri5Options opt_;
-  double h_ = 0.0;  // step to try next (0: unknown)
+  double h_ = 0.0;  // step to try first in the next segment (0: unknown)
   Dopri5Stats stats_;
+  // The segment being integrated (Begin).
+  OdeRhs f_;
+  double t0_ = 0.0, t_end_ = 0.0, t_ = 0.0, h_try_ = 0.0;
+  OdeState y_;
+  long steps_ = 0;
+  bool rejected_last_ = false;
   OdeState k1_, k2_, k3_, k4_, k5_, k6_, k7_, ytmp_, ynew_, err_;
   Dopri5DenseStep dense_;
 };

@@ -2,16 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
-#include <numeric>
-#include <optional>
 
-#include "attack/activation.h"
-#include "engine/ode/integrators.h"
-#include "engine/ode/string_dynamics.h"
-#include "io/run_dir.h"
-#include "session/summary.h"
-#include "session/run_session.h"
 #include "model/validate.h"
 #include "util/error.h"
 
@@ -53,85 +44,20 @@ namespace {
 
 std::string Num(double x) { return FormatNumber(x); }
 
-using AttackFlags = StringDynamics::AttackFlags;
-
-// Recording and per-sample checks shared by the three integrators.
-class Sampler {
- public:
-  Sampler(const StringDynamics& dyn, double dt, const OdeSinks& sinks)
-      : dyn_(dyn), sc_(dyn.scenario()), dt_(dt), sinks_(sinks), order_(sc_.vehicles.size()) {
-    std::iota(order_.begin(), order_.end(), Eigen::Index{0});
-    std::sort(order_.begin(), order_.end(), [&](Eigen::Index a, Eigen::Index b) {
-      return sc_.vehicles[a].id < sc_.vehicles[b].id;  // SUMO's getIDList order
-    });
-  }
-
-  // Sample k at time t of state y (y_prev: the previous sample's state, unused at k = 0), with
-  // the attacks on as `attack_on` says at t.
-  void Record(long k, double t, const OdeState& y, const OdeState& y_prev,
-              const AttackFlags& attack_on) {
-    const Eigen::Index n = dyn_.vehicles();
-    if (!y.allFinite()) {
-      throw SimulationError("ODE state is not finite at t = " + Num(t) + " s");
-    }
-    for (Eigen::Index i = 0; i < n; ++i) {
-      if (y[i] > sc_.lane_length_m) {
-        throw InvalidInput(sc_.vehicles[i].where + ": vehicle '" + sc_.vehicles[i].id +
-                           "' reaches the end of edge '" + sc_.edge_id + "' (" +
-                           Num(sc_.lane_length_m) + " m) at t = " + Num(t) +
-                           " s; SUMO would remove it, which the ODE engine does not model "
-                           "(lengthen the edge or shorten the run with --end)");
-      }
-    }
-    for (const Eigen::Index i : order_) {
-      const OdeVehicle& veh = sc_.vehicles[i];
-      TrajectoryRow row;
-      row.t = t;
-      row.vehicle = veh.id;
-      row.lane = sc_.lane_id;
-      row.pos = y[i];
-      row.speed = y[n + i];
-      row.accel = k == 0 ? 0.0 : (y[n + i] - y_prev[n + i]) / dt_;
-      row.truth = dyn_.Observe(i, y);
-      if (veh.kind == DriverKind::kAcc) {
-        row.control =
-            StepAccVehicle(*veh.controller, dt_, row.truth, veh.attack, attack_on[i] != 0, dyn_.NoiseAt(i, k));
-        row.controller = veh.controller.get();
-        row.attack = veh.attack;
-      }
-      if (sinks_.row) sinks_.row(row, k);
-    }
-    for (Eigen::Index i = 1; i < n; ++i) {
-      if (dyn_.Observe(i, y).s <= 0.0 && sinks_.collision) {
-        sinks_.collision({t, sc_.vehicles[i].id, sc_.vehicles[i - 1].id});
-      }
-    }
-    ++samples_;
-  }
-
-  long samples() const { return samples_; }
-
- private:
-  const StringDynamics& dyn_;
-  const OdeScenario& sc_;
-  double dt_;
-  const OdeSinks& sinks_;
-  std::vector<Eigen::Index> order_;
-  long samples_ = 0;
-};
-
-// Which attacks are on at time t, for schedules that depend on time alone.
-AttackFlags TimeOnlyFlags(const OdeScenario& sc, double t) {
-  AttackFlags on(sc.vehicles.size(), 0);
+// The attack on each ACC vehicle of the string, as the run will assign it (one assigner, the
+// same the session uses at departure).
+std::vector<const SensorAttack*> AttacksOf(const Experiment& exp, const OdeScenario& sc) {
+  AttackAssigner assign(exp.attacks);
+  std::vector<const SensorAttack*> out(sc.vehicles.size(), nullptr);
   for (size_t i = 0; i < sc.vehicles.size(); ++i) {
-    if (sc.vehicles[i].attack != nullptr) on[i] = sc.vehicles[i].attack->ActiveAt(t) ? 1 : 0;
+    if (sc.vehicles[i].kind == DriverKind::kAcc) out[i] = assign.Assign(sc.vehicles[i].id, sc.vehicles[i].type);
   }
-  return on;
+  return out;
 }
 
 // Instants strictly inside (0, end) where a time-only attack schedule switches: the RHS is
 // discontinuous there, so rk4 and dopri5 end a step exactly on each.
-std::vector<double> Breakpoints(const OdeScenario& sc, double end) {
+std::vector<double> Breakpoints(const std::vector<const SensorAttack*>& attacks, double end) {
   constexpr size_t kMaxBreakpoints = 10'000'000;
   std::vector<double> out;
   const auto add = [&](double b) {
@@ -141,10 +67,10 @@ std::vector<double> Breakpoints(const OdeScenario& sc, double end) {
                          " times before t = " + Num(end) + " s");
     }
   };
-  for (const OdeVehicle& veh : sc.vehicles) {
-    if (veh.attack == nullptr) continue;
-    const TimeWindow& w = veh.attack->window();
-    const AttackSchedule& s = veh.attack->schedule();
+  for (const SensorAttack* attack : attacks) {
+    if (attack == nullptr) continue;
+    const TimeWindow& w = attack->window();
+    const AttackSchedule& s = attack->schedule();
     add(w.begin);
     add(w.end);
     if (s.kind() == AttackSchedule::Kind::kPeriodic) {
@@ -180,10 +106,11 @@ void CheckEulerMatchesSumo(const OdeScenario& sc, double dt) {
   }
 }
 
-void CheckTimeOnlySchedules(const OdeScenario& sc, Integrator integrator) {
-  for (const OdeVehicle& veh : sc.vehicles) {
-    if (veh.attack != nullptr && !veh.attack->DependsOnTimeOnly()) {
-      throw InvalidInput("attack '" + veh.attack->id() + "' on vehicle '" + veh.id +
+void CheckTimeOnlySchedules(const OdeScenario& sc, const std::vector<const SensorAttack*>& attacks,
+                            Integrator integrator) {
+  for (size_t i = 0; i < sc.vehicles.size(); ++i) {
+    if (attacks[i] != nullptr && !attacks[i]->DependsOnTimeOnly()) {
+      throw InvalidInput("attack '" + attacks[i]->id() + "' on vehicle '" + sc.vehicles[i].id +
                          "' has a random or triggered schedule, which is switched per step "
                          "(as in SUMO): --integrator " +
                          std::string(ToString(integrator)) +
@@ -192,10 +119,8 @@ void CheckTimeOnlySchedules(const OdeScenario& sc, Integrator integrator) {
   }
 }
 
-}  // namespace
-
 // Sensor noise is drawn once per step: only the sampled euler update takes it.
-static void CheckNoiseIntegrator(const Experiment& exp, Integrator integrator) {
+void CheckNoiseIntegrator(const Experiment& exp, Integrator integrator) {
   if (exp.noise.enabled() && integrator != Integrator::kEuler) {
     throw InvalidInput(exp.noise.where + ": sensor noise is drawn once per step, which only "
                        "--integrator euler samples (rk4 and dopri5 integrate a smooth "
@@ -203,177 +128,244 @@ static void CheckNoiseIntegrator(const Experiment& exp, Integrator integrator) {
   }
 }
 
-OdeRunStats SimulateOde(const Experiment& exp, const OdeScenario& scenario, const OdeOptions& opt,
-                        double end, const OdeSinks& sinks) {
-  opt.Validate();
-  const double dt = opt.dt.value_or(exp.step_length);
-  if (!(end > 0.0) || !std::isfinite(end))
-    throw InvalidInput("--end " + Num(end) + ": expected > 0");
-  const long steps = std::lround(end / dt);
-  if (steps < 1) {
-    throw InvalidInput("--dt " + Num(dt) + " s is longer than the run (" + Num(end) + " s)");
-  }
-  if (opt.integrator == Integrator::kEuler) {
-    CheckEulerMatchesSumo(scenario, dt);
+}  // namespace
+
+OdeEngine::OdeEngine(const Experiment& exp, OdeOptions opt)
+    : exp_(exp), opt_(std::move(opt)), dt_(0.0) {
+  opt_.Validate();
+  dt_ = opt_.dt.value_or(exp.step_length);
+  sc_ = LoadOdeScenario(exp);
+  if (opt_.integrator == Integrator::kEuler) {
+    CheckEulerMatchesSumo(sc_, dt_);
   } else {
-    CheckTimeOnlySchedules(scenario, opt.integrator);
+    CheckTimeOnlySchedules(sc_, AttacksOf(exp, sc_), opt_.integrator);
   }
-
-  CheckNoiseIntegrator(exp, opt.integrator);
-  StringDynamics dyn(scenario);
-  dyn.SetNoise(exp.noise);
-  const Eigen::Index n = dyn.vehicles();
-  Sampler sampler(dyn, dt, sinks);
-  OdeRunStats stats;
-  OdeState y = dyn.InitialState();
-  OdeState y_prev = y;
-  const auto sample_time = [dt](long k) { return static_cast<double>(k) * dt; };
-  const double t_end = sample_time(steps);
-
-  switch (opt.integrator) {
-    case Integrator::kEuler: {
-      // Attack activity decided once per step from the state at t, exactly as RunOnSumo does.
-      std::vector<std::optional<AttackActivation>> activation(n);
-      for (Eigen::Index i = 0; i < n; ++i) {
-        if (scenario.vehicles[i].attack)
-          activation[i].emplace(*scenario.vehicles[i].attack, scenario.vehicles[i].id, 0.0);
-      }
-      AttackFlags on(n, 0);
-      OdeState y_next(y.size());
-      for (long k = 0; k <= steps; ++k) {
-        const double t = sample_time(k);
-        for (Eigen::Index i = 0; i < n; ++i) {
-          if (activation[i]) on[i] = activation[i]->Update(t, scenario.edge_id, dyn.Observe(i, y));
-        }
-        sampler.Record(k, t, y, y_prev, on);
-        if (k == steps) break;
-        dyn.SumoStep(t, dt, y, on, y_next);
-        y_prev.swap(y);
-        y = y_next;
-        ++stats.steps;
-      }
-      break;
-    }
-    case Integrator::kRk4: {
-      const std::vector<double> breaks = Breakpoints(scenario, t_end);
-      Rk4 rk4(y.size());
-      StringDynamics::BoundSides sides;
-      dyn.Project(0.0, y, &sides);
-      sampler.Record(0, 0.0, y, y_prev, TimeOnlyFlags(scenario, 0.0));
-      for (long k = 1; k <= steps; ++k) {
-        y_prev = y;
-        const double ta = sample_time(k - 1);
-        const double tb = sample_time(k);
-        double u = ta;
-        auto next_break = std::upper_bound(breaks.begin(), breaks.end(), ta + 1e-12 * dt);
-        while (u < tb) {
-          double w = tb;
-          if (next_break != breaks.end() && *next_break < tb - 1e-12 * dt) w = *next_break++;
-          const AttackFlags on = TimeOnlyFlags(scenario, 0.5 * (u + w));
-          rk4.Step([&](double t, const OdeState& yy,
-                       OdeState& dy) { dyn.Derivative(t, yy, on, sides, dy); },
-                   u, w - u, y);
-          dyn.Project(w, y, &sides);
-          ++stats.steps;
-          u = w;
-        }
-        sampler.Record(k, tb, y, y_prev, TimeOnlyFlags(scenario, tb));
-      }
-      stats.rhs_evaluations = rk4.evaluations();
-      break;
-    }
-    case Integrator::kDopri5: {
-      const std::vector<double> breaks = Breakpoints(scenario, t_end);
-      Dopri5Options dp;
-      dp.rtol = opt.rtol.value_or(kDefaultRtol);
-      dp.atol = dp.rtol;
-      // Never step over a sampling interval: no feature of a speed profile v(t) can hide
-      // between two stages. It also keeps the laws' kinks (acceleration saturation, IDM's
-      // max(0, .), speed bounds), which the embedded error estimate does not see, inside short
-      // steps: with a 1 s cap and rtol 1e-8, Case 3 was 1.5e-4 m/s off a tight reference.
-      dp.max_step = dt;
-      Dopri5 dopri(dp);
-      StringDynamics::BoundSides sides;
-      dyn.Project(0.0, y, &sides);
-      sampler.Record(0, 0.0, y, y_prev, TimeOnlyFlags(scenario, 0.0));
-      long next_k = 1;
-      const double eps = 1e-9 * dt;
-      OdeState y_sample(y.size());
-      OdeState y_last_sample = y;
-      std::vector<double> edges{0.0};
-      edges.insert(edges.end(), breaks.begin(), breaks.end());
-      edges.push_back(t_end);
-      for (size_t s = 0; s + 1 < edges.size(); ++s) {
-        const AttackFlags on = TimeOnlyFlags(scenario, 0.5 * (edges[s] + edges[s + 1]));
-        dopri.Integrate([&](double t, const OdeState& yy,
-                            OdeState& dy) { dyn.Derivative(t, yy, on, sides, dy); },
-                        edges[s], edges[s + 1], y,
-                        [&](const Dopri5DenseStep& step) {
-                          while (next_k <= steps && sample_time(next_k) <= step.t1() + eps) {
-                            const double tk = sample_time(next_k);
-                            y_sample = tk >= step.t1() - eps ? step.y1() : step.Eval(tk);
-                            dyn.Project(tk, y_sample);
-                            sampler.Record(next_k, tk, y_sample, y_last_sample,
-                                           TimeOnlyFlags(scenario, tk));
-                            y_last_sample = y_sample;
-                            ++next_k;
-                          }
-                        },
-                        [&](double t, OdeState& yy) { return dyn.Project(t, yy, &sides); });
-      }
-      if (next_k != steps + 1) {
-        throw SimulationError("dopri5 produced " + std::to_string(next_k - 1) + " of " +
-                              std::to_string(steps) + " samples");
-      }
-      stats.rhs_evaluations = dopri.stats().evaluations;
-      stats.steps = dopri.stats().accepted;
-      stats.rejected_steps = dopri.stats().rejected;
-      break;
-    }
-  }
-  stats.samples = sampler.samples();
-  stats.end_s = t_end;
-  return stats;
+  CheckNoiseIntegrator(exp, opt_.integrator);
+  dyn_ = std::make_unique<StringDynamics>(sc_);
+  const size_t n = sc_.vehicles.size();
+  slot_.assign(n, -1);
+  type_.resize(n);
+  for (size_t i = 0; i < n; ++i) type_[i] = sc_.vehicles[i].type;
+  commanded_.assign(n, 0.0);
 }
 
-nlohmann::ordered_json RunOnOde(const Experiment& exp, const OdeOptions& ode, const RunOptions& opt,
-                                OdeRunStats* stats_out) {
-  ode.Validate();
-  const double dt = ode.dt.value_or(exp.step_length);
-  RunSession session(exp, opt, dt, "ode");
-  const OdeScenario scenario = LoadOdeScenario(exp);
-  CheckNoiseIntegrator(exp, ode.integrator);  // before the folder exists
+OdeEngine::~OdeEngine() = default;
 
-  session.Open();
-  RunRecorder& rec = session.recorder();
-  std::map<std::string, double> decel;
-  for (const OdeVehicle& veh : scenario.vehicles) {
-    rec.Vehicle(veh.id).type = veh.type;
-    decel[veh.id] = veh.decel_mps2;
+void OdeEngine::CheckRun(double end) const {
+  if (std::lround(end / dt_) < 1) {
+    throw InvalidInput("--dt " + Num(dt_) + " s is longer than the run (" + Num(end) + " s)");
   }
-  OdeSinks sinks;
-  double t_last = 0.0;
-  sinks.row = [&](const TrajectoryRow& row, long k) {
-    session.ThrowIfInterrupted();
-    t_last = row.t;
-    session.Record(row, k, decel[row.vehicle]);
-  };
-  sinks.collision = [&rec](const CollisionEvent& c) { rec.RecordCollision(c); };
-  OdeRunStats stats;
-  try {
-    stats = SimulateOde(exp, scenario, ode, session.end(), sinks);
-  } catch (const std::exception& e) {
-    RunInfo failed;
-    session.Fail(e, t_last, failed);
+  if (opt_.integrator != Integrator::kEuler) {
+    Breakpoints(AttacksOf(exp_, sc_), static_cast<double>(std::lround(end / dt_)) * dt_);
   }
-  if (stats_out != nullptr) *stats_out = stats;
+}
 
-  RunInfo info;
-  info.engine = "ode";
-  info.command_line = opt.command_line;
-  info.simulated_begin = 0.0;
-  info.simulated_end = stats.end_s;
-  return session.Finish(info);
+void OdeEngine::Start(const std::filesystem::path& sumo_outputs, double end) {
+  (void)sumo_outputs;
+  steps_ = std::lround(end / dt_);
+  const double t_end = static_cast<double>(steps_) * dt_;
+  y_ = dyn_->InitialState();
+  if (opt_.integrator == Integrator::kEuler) return;
+  breaks_ = Breakpoints(AttacksOf(exp_, sc_), t_end);
+  dyn_->Project(0.0, y_, &sides_);
+  if (opt_.integrator == Integrator::kRk4) {
+    rk4_ = std::make_unique<Rk4>(y_.size());
+    return;
+  }
+  Dopri5Options dp;
+  dp.rtol = opt_.rtol.value_or(kDefaultRtol);
+  dp.atol = dp.rtol;
+  // Never step over a sampling interval: no feature of a speed profile v(t) can hide between
+  // two stages. It also keeps the laws' kinks (acceleration saturation, IDM's max(0, .), speed
+  // bounds), which the embedded error estimate does not see, inside short steps: with a 1 s
+  // cap and rtol 1e-8, Case 3 was 1.5e-4 m/s off a tight reference.
+  dp.max_step = dt_;
+  dopri_ = std::make_unique<Dopri5>(dp);
+  edges_ = {0.0};
+  edges_.insert(edges_.end(), breaks_.begin(), breaks_.end());
+  edges_.push_back(t_end);
+  segment_ = 0;
+}
+
+void OdeEngine::Advance() {
+  ++k_;
+  events_ = EngineEvents{};
+  const double t = static_cast<double>(k_) * dt_;
+  if (k_ == 0) {
+    y_prev_ = y_;
+    for (const OdeVehicle& v : sc_.vehicles) events_.departed.push_back(v.id);
+  } else if (k_ > steps_) {
+    throw SimulationError("ODE engine: advanced past the end of the run (" +
+                          std::to_string(steps_) + " steps)");
+  } else {
+    if (k_ == 1) dyn_->SetStageLaw(law_, slot_);  // every vehicle has its slot since k = 0
+    y_prev_ = y_;
+    switch (opt_.integrator) {
+      case Integrator::kEuler:
+        StepEuler();
+        break;
+      case Integrator::kRk4:
+        StepRk4(static_cast<double>(k_ - 1) * dt_, t);
+        break;
+      case Integrator::kDopri5:
+        StepDopri5(t);
+        break;
+    }
+  }
+  CheckState(t, y_);
+  FindCollisions(t);
+}
+
+void OdeEngine::StepEuler() {
+  OdeState next(y_.size());
+  dyn_->SumoStep(dt_, y_prev_, commanded_, next);
+  y_ = std::move(next);
+  ++rk4_steps_;
+}
+
+void OdeEngine::StepRk4(double ta, double tb) {
+  double u = ta;
+  auto next_break = std::upper_bound(breaks_.begin(), breaks_.end(), ta + 1e-12 * dt_);
+  while (u < tb) {
+    double w = tb;
+    if (next_break != breaks_.end() && *next_break < tb - 1e-12 * dt_) w = *next_break++;
+    const double mid = 0.5 * (u + w);
+    rk4_->Step([&](double tt, const OdeState& yy,
+                   OdeState& dy) { dyn_->Derivative(tt, mid, yy, sides_, dy); },
+               u, w - u, y_);
+    dyn_->Project(w, y_, &sides_);
+    ++rk4_steps_;
+    u = w;
+  }
+}
+
+void OdeEngine::StepDopri5(double tb) {
+  const double eps = 1e-9 * dt_;
+  if (k_ == 1) BeginSegment(y_);
+  for (;;) {
+    if (dense_ready_ && tb <= dopri_->dense().t1() + eps) {
+      const Dopri5DenseStep& step = dopri_->dense();
+      y_ = tb >= step.t1() - eps ? step.y1() : step.Eval(tb);
+      dyn_->Project(tb, y_);
+      return;
+    }
+    if (dopri_->Step([this](double tt, OdeState& yy) { return dyn_->Project(tt, yy, &sides_); })) {
+      dense_ready_ = true;
+      continue;
+    }
+    dense_ready_ = false;
+    if (++segment_ + 1 >= edges_.size()) {
+      throw SimulationError("dopri5 produced " + std::to_string(k_ - 1) + " of " +
+                            std::to_string(steps_) + " samples");
+    }
+    BeginSegment(OdeState(dopri_->y()));
+  }
+}
+
+void OdeEngine::BeginSegment(const OdeState& y) {
+  segment_mid_ = 0.5 * (edges_[segment_] + edges_[segment_ + 1]);
+  dopri_->Begin([this](double tt, const OdeState& yy,
+                       OdeState& dy) { dyn_->Derivative(tt, segment_mid_, yy, sides_, dy); },
+                edges_[segment_], edges_[segment_ + 1], y);
+}
+
+void OdeEngine::CheckState(double t, const OdeState& y) const {
+  if (!y.allFinite()) {
+    throw SimulationError("ODE state is not finite at t = " + Num(t) + " s");
+  }
+  for (Eigen::Index i = 0; i < dyn_->vehicles(); ++i) {
+    if (y[i] > sc_.lane_length_m) {
+      throw InvalidInput(sc_.vehicles[i].where + ": vehicle '" + sc_.vehicles[i].id +
+                         "' reaches the end of edge '" + sc_.edge_id + "' (" +
+                         Num(sc_.lane_length_m) + " m) at t = " + Num(t) +
+                         " s; SUMO would remove it, which the ODE engine does not model "
+                         "(lengthen the edge or shorten the run with --end)");
+    }
+  }
+}
+
+void OdeEngine::FindCollisions(double t) {
+  for (Eigen::Index i = 1; i < dyn_->vehicles(); ++i) {
+    if (dyn_->Observe(i, y_).s <= 0.0) {
+      events_.collisions.push_back({t, sc_.vehicles[i].id, sc_.vehicles[i - 1].id});
+    }
+  }
+}
+
+Eigen::Index OdeEngine::VehicleOf(int slot) const { return vehicle_[static_cast<size_t>(slot)]; }
+
+void OdeEngine::Admit(int slot, const std::string& id) {
+  const auto it = std::find_if(sc_.vehicles.begin(), sc_.vehicles.end(),
+                               [&](const OdeVehicle& v) { return v.id == id; });
+  const Eigen::Index i = it - sc_.vehicles.begin();
+  if (static_cast<size_t>(slot) >= vehicle_.size()) vehicle_.resize(static_cast<size_t>(slot) + 1, -1);
+  vehicle_[static_cast<size_t>(slot)] = i;
+  slot_[static_cast<size_t>(i)] = slot;
+}
+
+std::string OdeEngine::TypeOf(int slot) { return type_[static_cast<size_t>(VehicleOf(slot))]; }
+
+void OdeEngine::SetType(int slot, const std::string& type) {
+  type_[static_cast<size_t>(VehicleOf(slot))] = type;
+}
+
+VehicleLimits OdeEngine::Limits(int slot) {
+  const OdeVehicle& v = sc_.vehicles[static_cast<size_t>(VehicleOf(slot))];
+  return {v.decel_mps2, v.decel_mps2};
+}
+
+void OdeEngine::Leave(int slot) {
+  slot_[static_cast<size_t>(VehicleOf(slot))] = -1;
+  vehicle_[static_cast<size_t>(slot)] = -1;
+}
+
+void OdeEngine::Read(const std::vector<SlotRead>& requests, std::vector<VehicleState>& states) {
+  const Eigen::Index n = dyn_->vehicles();
+  for (const SlotRead& r : requests) {
+    const Eigen::Index i = VehicleOf(r.slot);
+    VehicleState& s = states[static_cast<size_t>(r.slot)];
+    s.present = true;
+    s.valid = true;
+    s.speed = y_[n + i];
+    s.accel = k_ == 0 ? 0.0 : (y_[n + i] - y_prev_[n + i]) / dt_;
+    s.time_loss = NAN;
+    s.lane = sc_.lane_id;
+    s.edge = sc_.edge_id;
+    s.pos = y_[i];
+    const Observation truth = dyn_->Observe(i, y_);
+    s.has_leader = truth.has_leader;
+    s.spacing = truth.s;
+    s.leader_speed = truth.has_leader ? y_[n + i - 1] : 0.0;  // Truth(): dv = v_leader - v
+    if (truth.has_leader) s.leader = sc_.vehicles[static_cast<size_t>(i - 1)].id;
+    s.to_lane_end = sc_.lane_length_m - s.pos;
+  }
+}
+
+void OdeEngine::Command(int slot, const SpeedCommand& command) {
+  commanded_[static_cast<size_t>(VehicleOf(slot))] = command.speed;
+}
+
+OdeRunStats OdeEngine::stats() const {
+  OdeRunStats st;
+  st.samples = k_ + 1;
+  st.end_s = static_cast<double>(std::max(k_, 0L)) * dt_;
+  switch (opt_.integrator) {
+    case Integrator::kEuler:
+      st.steps = rk4_steps_;
+      break;
+    case Integrator::kRk4:
+      st.steps = rk4_steps_;
+      st.rhs_evaluations = rk4_ ? rk4_->evaluations() : 0;
+      break;
+    case Integrator::kDopri5:
+      if (dopri_) {
+        st.rhs_evaluations = dopri_->stats().evaluations;
+        st.steps = dopri_->stats().accepted;
+        st.rejected_steps = dopri_->stats().rejected;
+      }
+      break;
+  }
+  return st;
 }
 
 }  // namespace accattack

@@ -1,14 +1,14 @@
 #pragma once
 
-#include <functional>
-#include <nlohmann/json.hpp>
+#include <memory>
 #include <optional>
 #include <string>
 
 #include "engine/ode/ode_scenario.h"
-#include "session/run_options.h"
+#include "engine/engine.h"
+#include "engine/ode/integrators.h"
+#include "engine/ode/string_dynamics.h"
 #include "io/experiment.h"
-#include "session/recorder.h"
 #include "metrics/trajectory.h"
 
 namespace accattack {
@@ -52,31 +52,85 @@ struct OdeRunStats {
   double end_s = 0.0;        // last sampling instant [s]
 };
 
-// Receivers of a run's output: one row per vehicle per sample k (at t = k dt, in the SUMO
-// engine's order: vehicle ids sorted as strings), and each sample's contacts (spacing <= 0)
-// between successive vehicles, the follower as collider.
-struct OdeSinks {
-  std::function<void(const TrajectoryRow&, long k)> row;
-  std::function<void(const CollisionEvent&)> collision;
+// The reference ODE engine as a passive engine under the run session (engine/engine.h): the
+// single-lane string of the experiment's SUMO files, all departing at t = 0. Advance() moves
+// to the next sampling instant k dt: euler takes SUMO's update with the speeds the session
+// commanded; rk4 and dopri5 integrate the right-hand side with the driven vehicles' law from
+// the StageLaw (dopri5 chooses its own steps, never longer than dt, and interpolates).
+// Attack schedules: fixed and periodic ones switch exactly at their edges (rk4 and dopri5 stop
+// there); random and triggered ones are decided per step, as in the SUMO engine, so only
+// euler takes them. Collisions (spacing <= 0 between successive vehicles, the follower as
+// collider) are events of the sample where they are seen; the run goes on, as SUMO's
+// collision.action=warn does.
+class OdeEngine final : public Engine {
+ public:
+  // Validates the options and reads the string; throws InvalidInput for anything the ODE
+  // engine does not model (LoadOdeScenario), euler with SUMO's multi-iteration IDM, random or
+  // triggered schedules or sensor noise with rk4/dopri5. `exp` must outlive the engine.
+  OdeEngine(const Experiment& exp, OdeOptions opt);
+  ~OdeEngine() override;
+
+  const char* Name() const override { return "ode"; }
+  double StepLength() const override { return dt_; }
+  double VehicleEstimate() const override { return static_cast<double>(sc_.vehicles.size()); }
+  // A run of at least one step; rk4/dopri5: at most 1e7 attack switches before the end.
+  void CheckRun(double end) const override;
+  bool HasJunctions() const override { return false; }
+  bool MayOverrideCommands() const override { return false; }
+  bool ObeysCommands() const override { return opt_.integrator == Integrator::kEuler; }
+  void Start(const std::filesystem::path& sumo_outputs, double end) override;
+  double StartTime() override { return 0.0; }
+  void Advance() override;
+  const EngineEvents& Events() override { return events_; }
+  void Admit(int slot, const std::string& id) override;
+  std::string TypeOf(int slot) override;
+  void SetType(int slot, const std::string& type) override;
+  VehicleLimits Limits(int slot) override;
+  void Leave(int slot) override;
+  void Release(int slot) override { (void)slot; }
+  void Read(const std::vector<SlotRead>& requests, std::vector<VehicleState>& states) override;
+  void Command(int slot, const SpeedCommand& command) override;
+  void SetStageLaw(const StageLaw* law) override { law_ = law; }
+  void Close() override {}
+  EngineReport Report() override { return {}; }
+
+  const OdeScenario& scenario() const { return sc_; }
+  // The integrator's counters so far.
+  OdeRunStats stats() const;
+
+ private:
+  Eigen::Index VehicleOf(int slot) const;
+  void StepEuler();
+  void StepRk4(double ta, double tb);
+  void StepDopri5(double tb);
+  void BeginSegment(const OdeState& y);
+  void CheckState(double t, const OdeState& y) const;
+  void FindCollisions(double t);
+
+  const Experiment& exp_;
+  OdeOptions opt_;
+  double dt_;
+  OdeScenario sc_;
+  std::unique_ptr<StringDynamics> dyn_;
+  const StageLaw* law_ = nullptr;
+  std::vector<int> slot_;             // vehicle index -> slot (-1: not admitted)
+  std::vector<Eigen::Index> vehicle_;  // slot -> vehicle index
+  std::vector<std::string> type_;      // vehicle index -> vType (setType)
+  std::vector<double> commanded_;      // vehicle index -> commanded speed [m/s]
+  std::vector<double> breaks_;         // rk4/dopri5: attack switch instants
+  long k_ = -1;                        // sample index
+  long steps_ = 0;
+  OdeState y_, y_prev_;
+  EngineEvents events_;
+  // rk4 / dopri5
+  std::unique_ptr<Rk4> rk4_;
+  std::unique_ptr<Dopri5> dopri_;
+  StringDynamics::BoundSides sides_;
+  std::vector<double> edges_;  // dopri5 segment edges
+  size_t segment_ = 0;
+  double segment_mid_ = 0.0;
+  bool dense_ready_ = false;
+  long rk4_steps_ = 0;
 };
-
-// Integrates the string from t = 0 to `end` [s] and streams the samples. No files. Attack
-// schedules: fixed and periodic ones switch exactly at their edges (rk4 and dopri5 stop
-// there); random and triggered ones are decided per step (AttackActivation) as in the SUMO
-// engine, so only euler takes them. Throws InvalidInput for unsupported combinations (also
-// euler with SUMO's multi-iteration IDM) and when a vehicle reaches the end of the edge (SUMO
-// would remove it); SimulationError if the integration fails (non-finite state, step-size
-// underflow).
-OdeRunStats SimulateOde(const Experiment& exp, const OdeScenario& scenario, const OdeOptions& opt,
-                        double end, const OdeSinks& sinks);
-
-// acc-attack run --engine ode: loads the string from the experiment's SUMO files, simulates it,
-// writes trajectories.csv, summary.json and vehicles.csv (the SUMO engine's columns and keys,
-// <output> filter and period included; engine "ode", step_length_s the sampling step, no
-// "transport" and no time loss, which are SUMO's) atomically into opt.out_dir and returns
-// summary.json. A collision is a result, not an error: the run goes on as SUMO's
-// collision.action=warn does. `stats`, if given, receives the integrator's counters.
-nlohmann::ordered_json RunOnOde(const Experiment& exp, const OdeOptions& ode, const RunOptions& opt,
-                                OdeRunStats* stats = nullptr);
 
 }  // namespace accattack

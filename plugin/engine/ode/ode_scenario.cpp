@@ -357,7 +357,8 @@ void FillHuman(const VTypeReader& vt, const std::string& cf_model, const Lane& l
 }  // namespace
 
 OdeScenario LoadOdeScenario(const Experiment& exp) {
-  const SumoScenario sc = LoadSumoScenario(exp.sumo_config);
+  // Read once by the experiment loader (no additional files here: refused below).
+  const SumoScenario sc = exp.scenario ? *exp.scenario : LoadSumoScenario(exp.sumo_config);
   CheckConfig(sc.config);
   if (!exp.sumo_additional.empty()) {
     throw InvalidInput(exp.file.string() + ": <sumo additional=...> loads SUMO additional files, "
@@ -491,7 +492,6 @@ OdeScenario LoadOdeScenario(const Experiment& exp) {
                            kOutside);
       }
       veh.controller = spec.controller;
-      veh.attack = exp.attacks.ForVehicle(v.id);
       veh.speed_max_mps = veh.controller->limits().speed_max;
     } else if (const SpeedProfile* prof = exp.ProfileFor(v.id)) {
       veh.kind = DriverKind::kProfile;

@@ -11,7 +11,7 @@ namespace accattack {
 
 // Who decides a vehicle's speed in the reference ODE engine.
 enum class DriverKind {
-  kAcc,      // an <acc> vehicle of the experiment: its AccController (sensor -> attack -> law)
+  kAcc,      // an <acc> vehicle of the experiment: the run session's vehicle pipeline drives it
   kHuman,    // driven by SUMO's IDM in the SUMO engine: IdmAccel with its vType's parameters
   kProfile,  // a <profile> vehicle: speed prescribed as v(t)
 };
@@ -29,10 +29,10 @@ struct OdeVehicle {
   double decel_mps2 = 4.5;  // vType decel [m/s^2]: "hard braking" in summary.json counts beyond it
   double depart_pos_m = 0.0;      // front bumper at t = 0 [m]
   double depart_speed_mps = 0.0;  // speed at t = 0 [m/s]
-  // kAcc: the experiment's controller. kHuman: IdmLaw (seed eq. 3.4-3.5) with SUMO's bounds as
-  // the actuator stage (accel, max(decel, emergencyDecel), maxSpeed) and an unlimited sensor.
+  // kAcc: the experiment's controller (the session drives it; its speedMax bounds the state).
+  // kHuman: IdmLaw (seed eq. 3.4-3.5) with SUMO's bounds as the actuator stage (accel,
+  // max(decel, emergencyDecel), maxSpeed) and an unlimited sensor.
   std::shared_ptr<const AccController> controller;
-  const SensorAttack* attack = nullptr;   // kAcc: the attack on it (listed by id), or null
   const SpeedProfile* profile = nullptr;  // kProfile
   double speed_max_mps = 0.0;  // upper speed bound (actuator speedMax / vType maxSpeed) [m/s]
   // kHuman: SUMO's IDM "stepping" [s] (default 0.25): SUMO integrates its IDM with

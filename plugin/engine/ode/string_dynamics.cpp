@@ -40,15 +40,9 @@ Observation StringDynamics::ObserveWith(Eigen::Index i, const OdeState& y, doubl
   return obs;
 }
 
-void StringDynamics::SetNoise(const SensorNoise& noise) {
-  noise_ = noise;
-  noise_keys_.clear();
-  for (const OdeVehicle& veh : sc_.vehicles) noise_keys_.push_back(NoiseKey(noise.seed, veh.id));
-}
-
-NoiseDraw StringDynamics::NoiseAt(Eigen::Index i, long k) const {
-  if (!noise_.enabled() || noise_keys_.empty()) return {};
-  return noise_.Draw(noise_keys_[static_cast<size_t>(i)], k);
+void StringDynamics::SetStageLaw(const StageLaw* law, std::vector<int> slots) {
+  law_ = law;
+  slots_ = std::move(slots);
 }
 
 Observation StringDynamics::Observe(Eigen::Index i, const OdeState& y) const {
@@ -56,26 +50,19 @@ Observation StringDynamics::Observe(Eigen::Index i, const OdeState& y) const {
 }
 
 double StringDynamics::ProfileSpeed(const OdeVehicle& veh, double t) const {
-  const double v = (*veh.profile->speed)(t);
-  if (!std::isfinite(v) || v < 0.0) {
-    throw InvalidInput(veh.profile->where + ": speed profile gives " + FormatNumber(v) +
-                       " m/s at t = " + FormatNumber(t) + " s, expected a finite speed >= 0");
-  }
-  return v;
+  return veh.profile->SpeedAt(t);
 }
 
-void StringDynamics::SumoStep(double t, double dt, const OdeState& y, const AttackFlags& attack_on,
+void StringDynamics::SumoStep(double dt, const OdeState& y, const std::vector<double>& commanded,
                               OdeState& y_next) const {
   y_next.resize(2 * n_);
   for (Eigen::Index i = 0; i < n_; ++i) {
     const OdeVehicle& veh = sc_.vehicles[i];
     double v_next = 0.0;
-    if (veh.kind == DriverKind::kProfile) {
-      v_next = ProfileSpeed(veh, t + dt);  // as the SUMO engine imposes it
+    if (veh.kind == DriverKind::kHuman) {
+      v_next = StepAccVehicle(*veh.controller, dt, Observe(i, y), nullptr, false).next_speed;
     } else {
-      v_next = StepAccVehicle(*veh.controller, dt, Observe(i, y), veh.attack, attack_on[i] != 0,
-                              NoiseAt(i, std::lround(t / dt)))
-                   .next_speed;
+      v_next = commanded[static_cast<size_t>(i)];  // as the SUMO engine imposes it
     }
     // MSVehicle::executeMove snaps |vNext| < NUMERICAL_EPS_SPEED = 0.1 * 0.001 * TS to 0 for
     // every vehicle (SUMO's guard against creeping in standing queues).
@@ -85,7 +72,7 @@ void StringDynamics::SumoStep(double t, double dt, const OdeState& y, const Atta
   }
 }
 
-void StringDynamics::Derivative(double t, const OdeState& y, const AttackFlags& attack_on,
+void StringDynamics::Derivative(double t, double schedule_t, const OdeState& y,
                                 const BoundSides& sides, OdeState& dydt) const {
   double v_leader = 0.0;
   for (Eigen::Index i = 0; i < n_; ++i) {
@@ -99,7 +86,9 @@ void StringDynamics::Derivative(double t, const OdeState& y, const AttackFlags& 
     }
     const double v = y[n_ + i];
     const Observation obs = ObserveWith(i, y, v_leader, v);
-    double a = StepAccVehicle(*veh.controller, 0.0, obs, veh.attack, attack_on[i] != 0).accel_applied;
+    double a = veh.kind == DriverKind::kAcc
+                   ? law_->Accel(slots_[static_cast<size_t>(i)], t, schedule_t, obs)
+                   : StepAccVehicle(*veh.controller, 0.0, obs, nullptr, false).accel_applied;
     if ((sides[i] > 0 && a > 0.0) || (sides[i] < 0 && a < 0.0)) a = 0.0;
     dydt[i] = std::clamp(v, 0.0, veh.speed_max_mps);
     dydt[n_ + i] = a;

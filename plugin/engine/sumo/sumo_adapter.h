@@ -5,40 +5,20 @@
 #include <string>
 #include <vector>
 
+#include "engine/engine.h"
 #include "metrics/trajectory.h"
 #include "model/junction.h"
 
 namespace accattack {
 
-// One vehicle as SUMO reports it after a step.
-struct SumoVehicleState {
-  std::string id;
-  std::string lane;
-  std::string edge;
-  double pos = 0.0;    // front bumper along the lane [m]
-  double speed = 0.0;  // [m/s]
-  double accel = 0.0;  // realised over the last step [m/s^2]
-  bool has_leader = false;
-  std::string leader;
-  double spacing = 0.0;       // bumper-to-bumper to the leader [m] (getLeader gap + own minGap)
-  double leader_speed = 0.0;  // [m/s]
-  double time_loss = 0.0;     // SUMO's accumulated time loss [s]
-  // False when SUMO reports no valid state (INVALID_DOUBLE_VALUE: a vehicle in a teleport or
-  // not on a lane); such a sample is neither recorded nor acted on.
-  bool valid = true;
-};
-
 // What happened in the last step.
 struct SumoStepEvents {
   std::vector<std::string> departed;
   std::vector<std::string> arrived;
-  std::vector<std::string> teleported;  // started a teleport (jam, collision)
+  std::vector<std::string> teleported;      // started a teleport (jam, collision)
+  std::vector<std::string> teleport_ended;  // back on a lane after a teleport
   std::vector<CollisionEvent> collisions;
 };
-
-// How per-step vehicle state is read: one batch of subscription results, or one getter call
-// per value per vehicle (kept for the benchmark that measures the difference).
-enum class SumoReadMode { kSubscriptions, kGetters };
 
 // The only door to SUMO. Implementations include libsumo (embedded) or libtraci (socket);
 // nothing else in the project sees their types. Every SUMO exception becomes
@@ -60,13 +40,21 @@ class SumoAdapter {
   virtual SumoStepEvents Events() = 0;
   virtual double Time() = 0;  // current simulation time [s]
   virtual std::vector<std::string> VehicleIds() = 0;
-  // Starts watching a vehicle for ReadAll (subscriptions); leader looked up to `leader_range`.
-  virtual void Watch(const std::string& id, double leader_range) = 0;
-  // State of every vehicle in the network, by id (sorted).
-  virtual std::map<std::string, SumoVehicleState> ReadAll(double leader_range,
-                                                          SumoReadMode mode) = 0;
-  // State of one vehicle with its leader looked up to `leader_range` [m] (getters).
-  virtual SumoVehicleState Read(const std::string& id, double leader_range) = 0;
+  // Subscribes to what ReadSubscribed will read of a vehicle (engine/engine.h ReadBits); the
+  // leader is looked up to `leader_range` [m].
+  virtual void Watch(const std::string& id, unsigned what, double leader_range) = 0;
+  // Fetches this step's subscription results (one batch); then ReadSubscribed per vehicle, in
+  // ascending id order (the results are walked once, not searched).
+  virtual void FetchSubscriptions() = 0;
+  // Fills `s` from the fetched results of `id` (present = false if SUMO sent none). The
+  // leader's speed is taken from its own results when it has any, else left to the caller
+  // (s.leader_speed is NaN).
+  virtual void ReadSubscribed(const std::string& id, unsigned what, VehicleState& s) = 0;
+  // Fills `s` with one getter call per value; the leader is looked up to `leader_range` [m]
+  // and its speed is left to the caller (NaN).
+  virtual void ReadGetters(const std::string& id, unsigned what, double leader_range,
+                           VehicleState& s) = 0;
+  virtual double Speed(const std::string& id) = 0;  // [m/s]
   virtual std::string TypeOf(const std::string& id) = 0;
   virtual void SetType(const std::string& id, const std::string& type) = 0;
   virtual double Decel(const std::string& id) = 0;  // vType decel [m/s^2]

@@ -72,6 +72,7 @@ class ApiAdapter final : public SumoAdapter {
       ev.departed = api::Simulation::getDepartedIDList();
       ev.arrived = api::Simulation::getArrivedIDList();
       ev.teleported = api::Simulation::getStartingTeleportIDList();
+      ev.teleport_ended = api::Simulation::getEndingTeleportIDList();
       const double t = api::Simulation::getTime();
       for (const auto& c : api::Simulation::getCollisions()) {
         ev.collisions.push_back({t, c.collider, c.victim});
@@ -83,76 +84,77 @@ class ApiAdapter final : public SumoAdapter {
   std::vector<std::string> VehicleIds() override {
     return Guard("getIDList", "", [] { return api::Vehicle::getIDList(); });
   }
-  void Watch(const std::string& id, double leader_range) override {
+  void Watch(const std::string& id, unsigned what, double leader_range) override {
+    std::vector<int> vars{libsumo::VAR_SPEED, libsumo::VAR_ACCELERATION, libsumo::VAR_TIMELOSS};
+    if (what & kReadPlace) vars.insert(vars.end(), {libsumo::VAR_LANE_ID, libsumo::VAR_LANEPOSITION});
+    if (what & kReadControl) vars.push_back(libsumo::VAR_ROAD_ID);
+    libsumo::TraCIResults params;
+    if (what & kReadLeader) {
+      vars.insert(vars.end(), {libsumo::VAR_MINGAP, libsumo::VAR_LEADER});
+      params[libsumo::VAR_LEADER] = std::make_shared<libsumo::TraCIDouble>(leader_range);
+    }
     Guard("subscribe", id, [&] {
-      api::Vehicle::subscribe(id,
-                              {libsumo::VAR_LANE_ID, libsumo::VAR_ROAD_ID,
-                               libsumo::VAR_LANEPOSITION, libsumo::VAR_SPEED,
-                               libsumo::VAR_ACCELERATION, libsumo::VAR_MINGAP,
-                               libsumo::VAR_TIMELOSS, libsumo::VAR_LEADER},
-                              libsumo::INVALID_DOUBLE_VALUE, libsumo::INVALID_DOUBLE_VALUE,
-                              {{libsumo::VAR_LEADER,
-                                std::make_shared<libsumo::TraCIDouble>(leader_range)}});
+      api::Vehicle::subscribe(id, vars, libsumo::INVALID_DOUBLE_VALUE,
+                              libsumo::INVALID_DOUBLE_VALUE, params);
     });
   }
-  std::map<std::string, SumoVehicleState> ReadAll(double leader_range,
-                                                  SumoReadMode mode) override {
-    std::map<std::string, SumoVehicleState> out;
-    if (mode == SumoReadMode::kGetters) {
-      for (const auto& id : VehicleIds()) out.emplace(id, Read(id, leader_range));
-      return out;
-    }
-    const auto all = Guard("getAllSubscriptionResults", "",
-                           [] { return api::Vehicle::getAllSubscriptionResults(); });
-    for (const auto& [id, res] : all) {
-      SumoVehicleState s;
-      s.id = id;
+  void FetchSubscriptions() override {
+    results_ = Guard("getAllSubscriptionResults", "",
+                     [] { return api::Vehicle::getAllSubscriptionResults(); });
+    cursor_ = results_.begin();
+  }
+  void ReadSubscribed(const std::string& id, unsigned what, VehicleState& s) override {
+    while (cursor_ != results_.end() && cursor_->first < id) ++cursor_;
+    s.present = cursor_ != results_.end() && cursor_->first == id;
+    if (!s.present) return;
+    const libsumo::TraCIResults& res = cursor_->second;
+    s.speed = Double(res, libsumo::VAR_SPEED);
+    s.accel = Double(res, libsumo::VAR_ACCELERATION);
+    s.time_loss = Double(res, libsumo::VAR_TIMELOSS);
+    if (what & kReadPlace) {
       s.lane = res.at(libsumo::VAR_LANE_ID)->getString();
-      s.edge = res.at(libsumo::VAR_ROAD_ID)->getString();
       s.pos = Double(res, libsumo::VAR_LANEPOSITION);
-      s.speed = Double(res, libsumo::VAR_SPEED);
-      s.accel = Double(res, libsumo::VAR_ACCELERATION);
-      s.time_loss = Double(res, libsumo::VAR_TIMELOSS);
-      s.valid = ValidState(s);
+    }
+    if (what & kReadControl) s.edge = res.at(libsumo::VAR_ROAD_ID)->getString();
+    s.has_leader = false;
+    if (what & kReadLeader) {
       const auto* leader =
           dynamic_cast<const libsumo::TraCIRoadPosition*>(res.at(libsumo::VAR_LEADER).get());
       if (leader != nullptr && !leader->edgeID.empty()) {
         s.has_leader = true;
         s.leader = leader->edgeID;  // the leader's id travels in edgeID
         s.spacing = leader->pos + Double(res, libsumo::VAR_MINGAP);
+        const auto it = results_.find(s.leader);
+        s.leader_speed = it != results_.end() ? Double(it->second, libsumo::VAR_SPEED) : NAN;
       }
-      out.emplace(id, std::move(s));
     }
-    for (auto& [id, s] : out) {
-      if (!s.has_leader) continue;
-      const auto it = out.find(s.leader);
-      s.leader_speed = it != out.end() ? it->second.speed
-                                       : Guard("getSpeed", s.leader, [&] {
-                                           return api::Vehicle::getSpeed(s.leader);
-                                         });
-    }
-    return out;
+    s.valid = ValidState(s, what);
   }
-  SumoVehicleState Read(const std::string& id, double leader_range) override {
-    return Guard("read", id, [&] {
-      SumoVehicleState s;
-      s.id = id;
-      s.lane = api::Vehicle::getLaneID(id);
-      s.edge = api::Vehicle::getRoadID(id);
-      s.pos = api::Vehicle::getLanePosition(id);
+  void ReadGetters(const std::string& id, unsigned what, double leader_range,
+                   VehicleState& s) override {
+    Guard("read", id, [&] {
+      s.present = true;
+      if (what & kReadPlace) s.lane = api::Vehicle::getLaneID(id);
+      if (what & kReadControl) s.edge = api::Vehicle::getRoadID(id);
+      if (what & kReadPlace) s.pos = api::Vehicle::getLanePosition(id);
       s.speed = api::Vehicle::getSpeed(id);
       s.accel = api::Vehicle::getAcceleration(id);
       s.time_loss = api::Vehicle::getTimeLoss(id);
-      const auto leader = api::Vehicle::getLeader(id, leader_range);
-      if (!leader.first.empty()) {
-        s.has_leader = true;
-        s.leader = leader.first;
-        s.spacing = leader.second + api::Vehicle::getMinGap(id);
-        s.leader_speed = api::Vehicle::getSpeed(leader.first);
+      s.has_leader = false;
+      if (what & kReadLeader) {
+        const auto leader = api::Vehicle::getLeader(id, leader_range);
+        if (!leader.first.empty()) {
+          s.has_leader = true;
+          s.leader = leader.first;
+          s.spacing = leader.second + api::Vehicle::getMinGap(id);
+          s.leader_speed = NAN;
+        }
       }
-      s.valid = ValidState(s);
-      return s;
+      s.valid = ValidState(s, what);
     });
+  }
+  double Speed(const std::string& id) override {
+    return Guard("getSpeed", id, [&] { return api::Vehicle::getSpeed(id); });
   }
   std::string TypeOf(const std::string& id) override {
     return Guard("getTypeID", id, [&] { return api::Vehicle::getTypeID(id); });
@@ -211,16 +213,19 @@ class ApiAdapter final : public SumoAdapter {
 
  private:
   // SUMO reports INVALID_DOUBLE_VALUE (-2^30) for a vehicle that is not on a lane.
-  static bool ValidState(const SumoVehicleState& s) {
+  static bool ValidState(const VehicleState& s, unsigned what) {
     const double invalid = libsumo::INVALID_DOUBLE_VALUE;
-    return !s.lane.empty() && s.speed > invalid / 2 && s.pos > invalid / 2 &&
-           s.accel > invalid / 2 && std::isfinite(s.speed) && std::isfinite(s.accel);
+    const bool place = !(what & kReadPlace) || (!s.lane.empty() && s.pos > invalid / 2);
+    return place && s.speed > invalid / 2 && s.accel > invalid / 2 && std::isfinite(s.speed) &&
+           std::isfinite(s.accel);
   }
   static double Double(const libsumo::TraCIResults& res, int var) {
     return static_cast<const libsumo::TraCIDouble*>(res.at(var).get())->value;
   }
   std::string binary_;
   bool started_ = false;
+  libsumo::SubscriptionResults results_;  // this step's (FetchSubscriptions)
+  libsumo::SubscriptionResults::const_iterator cursor_ = results_.end();
 };
 
 }  // namespace

@@ -1,0 +1,17 @@
+#pragma once
+
+#include <memory>
+
+#include "engine/engine.h"
+#include "engine/engine_args.h"
+#include "io/experiment.h"
+
+namespace accattack {
+
+// The engine `args` name, for `exp` (which must outlive it): the ODE engine (part of the
+// core), or SUMO through the SUMO module (engine/sumo_module.h, loaded on first use). Checks
+// the arguments and whatever the engine can check before a run; throws InvalidInput, or
+// SimulationError when the SUMO module cannot be loaded.
+std::unique_ptr<Engine> MakeEngine(const Experiment& exp, const EngineArgs& args);
+
+}  // namespace accattack

@@ -1,0 +1,244 @@
+#include "engine/sumo/sumo_engine.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "util/error.h"
+
+namespace accattack {
+
+namespace {
+// Speed mode for a driven vehicle (SUMO docs, TraCI "speed mode"; SUMO-NOTES): SUMO's own
+// safe speed (1), acceleration (2) and deceleration (4) limits off, so the session's pipeline
+// owns car following; right of way at intersections (8) and braking for red lights (16) kept;
+// bit 32 ("disregard foes already inside the intersection") clear, so those foes bind too. A
+// command with a safe-speed cap adds bit 1 (SUMO's safe speed caps it).
+constexpr int kControlledSpeedMode = 16 | 8;
+constexpr int kSafeSpeedBit = 1;
+// Leader look-up distance for the true spacing of every vehicle [m] (at least).
+constexpr double kMinLeaderLookup = 250.0;
+
+std::string Num(double x) { return FormatNumber(x); }
+
+// SUMO joins --output-prefix to the folder of the file that names each output (an absolute
+// prefix "/run/" turns cross/tls.xml into cross//run/tls.xml). A prefix that first climbs to
+// the root ("../" more times than any folder is deep; ".." of "/" is "/") and then descends to
+// the run folder lands every output there, whichever file named it: the sumocfg's tripinfo and
+// log, an additional file's detectors, edgeData and tls states. The config's own output-prefix
+// is kept after it (it names files, "TIME" included).
+std::string OutputPrefixInto(const std::filesystem::path& dir, const std::string& config_prefix) {
+  const std::filesystem::path abs = std::filesystem::absolute(dir).lexically_normal();
+  const std::string rel = abs.relative_path().string();
+  if (rel.find("TIME") != std::string::npos) {
+    throw InvalidInput("output folder " + abs.string() +
+                       ": SUMO replaces \"TIME\" in its output prefix by a time stamp, so SUMO's "
+                       "outputs cannot be put in a folder whose path contains TIME; choose another --out");
+  }
+  std::string prefix;
+  for (int i = 0; i < 64; ++i) prefix += "../";
+  return prefix + rel + "/" + config_prefix;
+}
+
+std::string JoinComma(const std::vector<std::filesystem::path>& files) {
+  std::string out;
+  for (const auto& f : files) out += (out.empty() ? "" : ",") + std::filesystem::absolute(f).string();
+  return out;
+}
+}  // namespace
+
+SumoEngine::SumoEngine(const Experiment& exp, std::unique_ptr<SumoAdapter> sumo,
+                       SumoEngineOptions opt)
+    : exp_(exp), sumo_(std::move(sumo)), opt_(std::move(opt)) {
+  const SumoScenario scenario =
+      exp.scenario ? *exp.scenario : LoadSumoScenario(exp.sumo_config, exp.sumo_additional);
+  // Vehicles the scenario defines (flows: about 50 each) for the size of the log.
+  estimate_ = static_cast<double>(
+      std::max<size_t>(1, scenario.vehicles.size() + 50 * scenario.flow_ids.size()));
+  output_prefix_ = scenario.output_prefix;
+  additional_files_ = scenario.additional_files;
+  leader_range_ = kMinLeaderLookup;
+  for (const auto& [id, spec] : exp.controllers) {
+    leader_range_ = std::max(leader_range_, spec.controller->sensor_range_m());
+  }
+}
+
+SumoEngine::~SumoEngine() = default;
+
+std::vector<std::string> SumoEngine::StartArguments(const std::filesystem::path& sumo_outputs,
+                                                    double end) const {
+  const double dt = exp_.step_length;
+  std::vector<std::string> args{"-c", exp_.sumo_config.string(),
+                                "--step-length", Num(dt),
+                                "--begin", "0",
+                                "--end", Num(end + 10 * dt),
+                                "--seed", std::to_string(exp_.seed),
+                                "--collision.mingap-factor", "0",
+                                "--collision.action", "warn",
+                                "--no-step-log", "true",
+                                "--verbose", "false",
+                                "--duration-log.disable", "true",
+                                "--xml-validation", "never"};
+  if (!opt_.warnings) args.insert(args.end(), {"--no-warnings", "true"});
+  args.insert(args.end(), {"--output-prefix", OutputPrefixInto(sumo_outputs, output_prefix_)});
+  if (!exp_.sumo_additional.empty()) {
+    args.insert(args.end(), {"--additional-files", JoinComma(additional_files_)});
+  }
+  return args;
+}
+
+void SumoEngine::Start(const std::filesystem::path& sumo_outputs, double end) {
+  std::filesystem::create_directories(sumo_outputs);
+  if (opt_.connect) {
+    sumo_->Connect(opt_.connect->first, opt_.connect->second);
+    if (opt_.client_order) sumo_->SetOrder(*opt_.client_order);
+  } else {
+    sumo_->Start(StartArguments(sumo_outputs, end));
+  }
+  started_ = true;
+  CheckVehicleTypes();
+  loops_ = sumo_->InductionLoops();
+  loop_vehicles_.assign(loops_.size(), {});
+}
+
+// vTypes named by the experiment or its attacks must exist once SUMO has loaded the scenario
+// (the up-front check cannot see files it could not read).
+void SumoEngine::CheckVehicleTypes() {
+  const std::vector<std::string> loaded = sumo_->VehicleTypes();
+  for (const auto& named : exp_.vtypes_named) {
+    if (std::find(loaded.begin(), loaded.end(), named.vehicle) == loaded.end()) {
+      throw InvalidInput(named.where + ": vType '" + named.vehicle +
+                         "' is not defined by the scenario " + exp_.sumo_config.string() +
+                         " (SUMO loaded " + std::to_string(loaded.size()) + " vTypes)");
+    }
+  }
+}
+
+double SumoEngine::StartTime() { return sumo_->Time(); }
+
+void SumoEngine::Advance() {
+  sumo_->Step();
+  SumoStepEvents ev = sumo_->Events();
+  events_.departed = std::move(ev.departed);
+  events_.arrived = std::move(ev.arrived);
+  events_.teleported = std::move(ev.teleported);
+  events_.collisions = std::move(ev.collisions);
+  // Visibility (getIDList's vehicles): a vehicle in a teleport is not on a lane.
+  for (const std::string& id : events_.teleported) {
+    if (const int slot = SlotOf(id); slot >= 0) slots_[static_cast<size_t>(slot)].visible = false;
+  }
+  for (const std::string& id : ev.teleport_ended) {
+    if (const int slot = SlotOf(id); slot >= 0) slots_[static_cast<size_t>(slot)].visible = true;
+  }
+  for (size_t i = 0; i < loops_.size(); ++i) {
+    for (auto& v : sumo_->InductionLoopVehicles(loops_[i])) loop_vehicles_[i].insert(std::move(v));
+  }
+}
+
+int SumoEngine::SlotOf(const std::string& id) const {
+  const auto it = slot_of_.find(id);
+  return it == slot_of_.end() ? -1 : it->second;
+}
+
+void SumoEngine::Admit(int slot, const std::string& id) {
+  if (static_cast<size_t>(slot) >= slots_.size()) slots_.resize(static_cast<size_t>(slot) + 1);
+  Vehicle& v = slots_[static_cast<size_t>(slot)];
+  v = Vehicle{};
+  v.id = id;
+  v.visible = true;
+  slot_of_[id] = slot;
+}
+
+void SumoEngine::Watch(int slot, unsigned what) {
+  if (!opt_.getters) sumo_->Watch(Id(slot), what, leader_range_);
+}
+
+VehicleLimits SumoEngine::Limits(int slot) {
+  const std::string& id = Id(slot);
+  return {sumo_->Decel(id), sumo_->EmergencyDecel(id)};
+}
+
+void SumoEngine::Leave(int slot) {
+  Vehicle& v = slots_[static_cast<size_t>(slot)];
+  slot_of_.erase(v.id);
+  v = Vehicle{};
+}
+
+void SumoEngine::Release(int slot) {
+  Vehicle& v = slots_[static_cast<size_t>(slot)];
+  if (v.speed_mode >= 0) sumo_->Release(v.id);
+  v.speed_mode = -1;
+}
+
+void SumoEngine::Read(const std::vector<SlotRead>& requests, std::vector<VehicleState>& states) {
+  // After Watch: a subscription made at this step has its first results already.
+  if (!opt_.getters) sumo_->FetchSubscriptions();
+  for (const SlotRead& r : requests) {
+    VehicleState& s = states[static_cast<size_t>(r.slot)];
+    const Vehicle& v = slots_[static_cast<size_t>(r.slot)];
+    if (opt_.getters) {
+      s.present = v.visible;
+      if (s.present) sumo_->ReadGetters(v.id, r.what, leader_range_, s);
+    } else {
+      sumo_->ReadSubscribed(v.id, r.what, s);  // requests come in ascending id order
+    }
+    if (s.present && s.valid && (r.what & kReadControl)) ReadControl(r.slot, s);
+  }
+  ResolveLeaders(requests, states);
+}
+
+// The leaders' speeds: from their own state of this step when it was read (the leader of a
+// vehicle seldom changes, so its slot is remembered and only confirmed by its id), else asked.
+void SumoEngine::ResolveLeaders(const std::vector<SlotRead>& requests,
+                                std::vector<VehicleState>& states) {
+  for (const SlotRead& r : requests) {
+    VehicleState& s = states[static_cast<size_t>(r.slot)];
+    if (!s.present || !s.has_leader || std::isfinite(s.leader_speed)) continue;
+    Vehicle& v = slots_[static_cast<size_t>(r.slot)];
+    int hint = v.leader_hint;
+    if (hint < 0 || static_cast<size_t>(hint) >= slots_.size() ||
+        slots_[static_cast<size_t>(hint)].id != s.leader) {
+      hint = v.leader_hint = SlotOf(s.leader);
+    }
+    const VehicleState* leader = hint >= 0 ? &states[static_cast<size_t>(hint)] : nullptr;
+    s.leader_speed = leader != nullptr && leader->present && opt_.getters
+                         ? leader->speed
+                         : sumo_->Speed(s.leader);
+  }
+}
+
+void SumoEngine::ReadControl(int slot, VehicleState& s) {
+  Vehicle& v = slots_[static_cast<size_t>(slot)];
+  s.internal_lane = !s.lane.empty() && s.lane[0] == ':';
+  if (s.lane != v.lane) {  // lane lengths: asked once per lane change, not per step
+    v.lane = s.lane;
+    v.lane_length = sumo_->LaneLength(s.lane);
+  }
+  s.to_lane_end = v.lane_length - s.pos;
+  s.signal = sumo_->NextSignalOf(v.id);
+}
+
+void SumoEngine::Command(int slot, const SpeedCommand& command) {
+  Vehicle& v = slots_[static_cast<size_t>(slot)];
+  const int mode = kControlledSpeedMode | (command.safe_speed_cap ? kSafeSpeedBit : 0);
+  if (mode != v.speed_mode) {
+    sumo_->TakeOver(v.id, mode);
+    v.speed_mode = mode;
+  }
+  sumo_->SetSpeed(v.id, command.speed);
+}
+
+void SumoEngine::Close() {
+  if (started_) sumo_->Close();
+  started_ = false;
+}
+
+EngineReport SumoEngine::Report() {
+  EngineReport r;
+  r.transport = sumo_->Transport();
+  for (size_t i = 0; i < loops_.size(); ++i) {
+    r.detector_vehicles[loops_[i]] = static_cast<long>(loop_vehicles_[i].size());
+  }
+  return r;
+}
+
+}  // namespace accattack

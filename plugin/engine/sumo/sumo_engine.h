@@ -1,0 +1,91 @@
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <set>
+#include <string>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include "engine/engine.h"
+#include "engine/sumo/sumo_adapter.h"
+#include "io/experiment.h"
+
+namespace accattack {
+
+// How the SUMO engine talks to SUMO (acc-attack run --engine sumo|traci ...).
+struct SumoEngineOptions {
+  bool getters = false;        // one getter call per value (else one batch of subscriptions)
+  bool warnings = false;       // let SUMO print its warnings
+  // TraCI: attach to a running `sumo --remote-port PORT` instead of starting one, and this
+  // client's order among several (Simulation::setOrder).
+  std::optional<std::pair<std::string, int>> connect;
+  std::optional<int> client_order;
+};
+
+// SUMO as a passive engine (engine/engine.h) over the one adapter (embedded libsumo or
+// libtraci). It keeps what only SUMO's side needs: each slot's id, whether SUMO still shows the
+// vehicle (teleports), the speed mode it last set, lane lengths, and the induction loops'
+// vehicle counts.
+class SumoEngine final : public Engine {
+ public:
+  // `exp` must outlive the engine. Reads the scenario's files for the up-front estimate.
+  SumoEngine(const Experiment& exp, std::unique_ptr<SumoAdapter> sumo, SumoEngineOptions opt);
+  ~SumoEngine() override;
+
+  const char* Name() const override { return "sumo"; }
+  double StepLength() const override { return exp_.step_length; }
+  double VehicleEstimate() const override { return estimate_; }
+  bool HasJunctions() const override { return true; }
+  bool MayOverrideCommands() const override { return true; }
+  void Start(const std::filesystem::path& sumo_outputs, double end) override;
+  double StartTime() override;
+  void Advance() override;
+  const EngineEvents& Events() override { return events_; }
+  void Admit(int slot, const std::string& id) override;
+  void Watch(int slot, unsigned what) override;
+  std::string TypeOf(int slot) override { return sumo_->TypeOf(Id(slot)); }
+  void SetType(int slot, const std::string& type) override { sumo_->SetType(Id(slot), type); }
+  VehicleLimits Limits(int slot) override;
+  void Leave(int slot) override;
+  void Release(int slot) override;
+  void Read(const std::vector<SlotRead>& requests, std::vector<VehicleState>& states) override;
+  void Command(int slot, const SpeedCommand& command) override;
+  void Close() override;
+  EngineReport Report() override;
+
+  SumoAdapter& adapter() { return *sumo_; }
+
+ private:
+  struct Vehicle {
+    std::string id;
+    bool visible = false;    // SUMO shows it (not in a teleport)
+    int speed_mode = -1;     // as last set (-1: SUMO drives it)
+    std::string lane;        // the lane whose length is cached
+    double lane_length = 0.0;
+    int leader_hint = -1;    // the slot its leader had at the last look-up
+  };
+  const std::string& Id(int slot) const { return slots_[static_cast<size_t>(slot)].id; }
+  int SlotOf(const std::string& id) const;
+  void ResolveLeaders(const std::vector<SlotRead>& requests, std::vector<VehicleState>& states);
+  void ReadControl(int slot, VehicleState& s);
+  std::vector<std::string> StartArguments(const std::filesystem::path& sumo_outputs, double end) const;
+  void CheckVehicleTypes();
+
+  const Experiment& exp_;
+  std::unique_ptr<SumoAdapter> sumo_;
+  SumoEngineOptions opt_;
+  double estimate_ = 1.0;
+  std::string output_prefix_;  // the scenario's own output-prefix
+  std::vector<std::filesystem::path> additional_files_;
+  double leader_range_ = 0.0;
+  bool started_ = false;
+  std::vector<Vehicle> slots_;
+  std::unordered_map<std::string, int> slot_of_;  // events only, never per step
+  EngineEvents events_;
+  std::vector<std::string> loops_;
+  std::vector<std::set<std::string>> loop_vehicles_;
+};
+
+}  // namespace accattack
