@@ -34,7 +34,11 @@ class SignalGuard {
     sigaction(SIGINT, nullptr, &int_);
     sigaction(SIGTERM, nullptr, &term_);
   }
-  ~SignalGuard() {
+  ~SignalGuard() { Restore(); }
+  // Puts the interpreter's handlers back (once).
+  void Restore() {
+    if (restored_) return;
+    restored_ = true;
     sigaction(SIGINT, &int_, nullptr);
     sigaction(SIGTERM, &term_, nullptr);
     ClearPendingSignal();
@@ -42,6 +46,7 @@ class SignalGuard {
 
  private:
   struct sigaction int_ {}, term_ {};
+  bool restored_ = false;
 };
 
 // A Python callable g(x) as an Expression; the GIL is taken for each call (the stepping
@@ -250,8 +255,6 @@ class Simulation {
   // the run has ended.
   py::object Step() {
     if (!session_ || session_->done()) return py::none();
-    for (const auto& [vehicle, offsets] : pending_) session_->Falsify(vehicle, offsets);
-    pending_.clear();
     const bool more = session_->Step();
     obs_ = more ? session_->Observations() : std::vector<StepObservation>{};
     return more ? Observations() : py::object(py::none());
@@ -269,17 +272,22 @@ class Simulation {
       throw InvalidInput("set_attack: '" + vehicle + "' is not an ACC vehicle on the road at t = " +
                          FormatNumber(session_->time()) + " s");
     }
-    pending_[vehicle] = {ds, ddv};
+    session_->Falsify(vehicle, {ds, ddv});  // for the next step
   }
 
   // Runs the remaining steps without falsification and returns summary.json (as text).
   std::string Finish() {
     if (!session_) return summary_;
     std::unique_ptr<RunSession> session = std::move(session_);
-    pending_.clear();
     obs_.clear();
-    session->AdvanceTo(session->end());
-    summary_ = session->Finish().dump();
+    try {
+      session->AdvanceTo(session->end());
+      summary_ = session->Finish().dump();
+    } catch (...) {
+      signals_.Restore();
+      throw;
+    }
+    signals_.Restore();  // Ctrl-C is the interpreter's again once the run is over
     return summary_;
   }
 
@@ -308,7 +316,6 @@ class Simulation {
   std::unique_ptr<Engine> engine_;
   std::unique_ptr<RunSession> session_;
   std::vector<StepObservation> obs_;
-  std::map<std::string, NoiseDraw> pending_;
   std::string summary_;
 };
 

@@ -108,11 +108,15 @@ TEST(MeasuredStealth, SummaryCarriesTheStealthObjectOfEachAttackedVehicle) {
     row.speed = 21.0;
     row.truth = {57.42 + 0.01 * (k - 490), -0.05, 21.0, true};
     row.control = StepAccVehicle(*ctl, t, dt, row.truth, exp.attacks.ForVehicle("v2"));
+    row.controller = ctl;  // as the session assigns them at departure
+    row.attack = exp.attacks.ForVehicle("v2");
     attacked += row.control->attack_active ? 1 : 0;
     rec.Record(row);
     TrajectoryRow hdv = row;
     hdv.vehicle = "v3";
     hdv.control.reset();
+    hdv.controller = nullptr;
+    hdv.attack = nullptr;
     rec.Record(hdv);
   }
   rec.Close();

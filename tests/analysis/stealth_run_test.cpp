@@ -3,7 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "engine/sumo_engine.h"
+#include "sumo_test_util.h"
 #include "session/run_options.h"
 #include "engine/sumo/sumo_adapter.h"
 #include "io/experiment.h"
@@ -11,6 +11,8 @@
 
 namespace accattack {
 namespace {
+
+using testing::RunOnSumo;
 
 using testing::PaperDir;
 using testing::ReadText;

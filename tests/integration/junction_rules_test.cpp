@@ -9,7 +9,7 @@
 #include <map>
 #include <set>
 
-#include "engine/sumo_engine.h"
+#include "sumo_test_util.h"
 #include "session/run_options.h"
 #include "engine/sumo/sumo_adapter.h"
 #include "io/experiment.h"
@@ -17,6 +17,8 @@
 
 namespace accattack {
 namespace {
+
+using testing::RunOnSumo;
 
 using testing::SourceDir;
 using testing::TempDir;
@@ -69,11 +71,15 @@ class JunctionWatch final : public SumoAdapter {
   SumoStepEvents Events() override { return inner_->Events(); }
   double Time() override { return inner_->Time(); }
   std::vector<std::string> VehicleIds() override { return inner_->VehicleIds(); }
-  void Watch(const std::string& id, double r) override { inner_->Watch(id, r); }
-  std::map<std::string, SumoVehicleState> ReadAll(double r, SumoReadMode m) override {
-    return inner_->ReadAll(r, m);
+  void Watch(const std::string& id, unsigned what, double r) override { inner_->Watch(id, what, r); }
+  void FetchSubscriptions() override { inner_->FetchSubscriptions(); }
+  void ReadSubscribed(const std::string& id, unsigned what, VehicleState& s) override {
+    inner_->ReadSubscribed(id, what, s);
   }
-  SumoVehicleState Read(const std::string& id, double r) override { return inner_->Read(id, r); }
+  void ReadGetters(const std::string& id, unsigned what, double r, VehicleState& s) override {
+    inner_->ReadGetters(id, what, r, s);
+  }
+  double Speed(const std::string& id) override { return inner_->Speed(id); }
   std::string TypeOf(const std::string& id) override { return inner_->TypeOf(id); }
   void SetType(const std::string& id, const std::string& t) override { inner_->SetType(id, t); }
   double Decel(const std::string& id) override { return inner_->Decel(id); }

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <map>
 
-#include "engine/sumo_engine.h"
+#include "sumo_test_util.h"
 #include "session/run_options.h"
 #include "engine/sumo/sumo_adapter.h"
 #include "io/experiment.h"
@@ -12,6 +12,8 @@
 
 namespace accattack {
 namespace {
+
+using testing::RunOnSumo;
 
 using testing::PaperDir;
 

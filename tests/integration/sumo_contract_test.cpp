@@ -6,7 +6,7 @@
 #include <cmath>
 #include <map>
 
-#include "engine/sumo_engine.h"
+#include "sumo_test_util.h"
 #include "session/run_options.h"
 #include "engine/sumo/sumo_adapter.h"
 #include "io/experiment.h"
@@ -17,6 +17,8 @@
 
 namespace accattack {
 namespace {
+
+using testing::RunOnSumo;
 
 using testing::PaperDir;
 

@@ -21,6 +21,7 @@ using testing::OdeRun;
 using testing::PaperCaseNames;
 using testing::PaperDir;
 using testing::SimulateInMemory;
+using testing::RunOnOde;
 using testing::TempDir;
 
 OdeOptions Options(Integrator integrator, std::optional<double> dt = std::nullopt) {

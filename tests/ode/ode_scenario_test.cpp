@@ -42,8 +42,10 @@ TEST(OdeScenario, LoadsThePaperStringFrontToBack) {
   EXPECT_EQ(sc.vehicles[0].kind, DriverKind::kProfile);
   EXPECT_EQ(sc.vehicles[1].kind, DriverKind::kAcc);
   EXPECT_EQ(sc.vehicles[1].controller.get(), exp.ControllerFor("v2"));
-  EXPECT_EQ(sc.vehicles[1].attack, exp.attacks.ForVehicle("v2"));
-  ASSERT_NE(sc.vehicles[1].attack, nullptr);
+  // The run's one assignment gives v2 its attack (the scenario describes vehicles only).
+  AttackAssigner assign(exp.attacks);
+  EXPECT_EQ(assign.Assign("v2", sc.vehicles[1].type), exp.attacks.ForVehicle("v2"));
+  ASSERT_NE(exp.attacks.ForVehicle("v2"), nullptr);
   for (size_t i = 2; i < sc.vehicles.size(); ++i) {
     const OdeVehicle& v = sc.vehicles[i];
     ASSERT_EQ(v.kind, DriverKind::kHuman);

@@ -14,6 +14,7 @@
 #include "engine/ode/ode_engine.h"
 #include "engine/ode/ode_scenario.h"
 #include "io/experiment.h"
+#include "session/run_session.h"
 #include "test_util.h"
 #include "util/error.h"
 
@@ -55,32 +56,44 @@ struct OdeRun {
   }
 };
 
+// The run session over the ODE engine with no folder: every sample kept in memory.
 inline OdeRun SimulateInMemory(const Experiment& exp, const OdeOptions& opt,
                                std::optional<double> end = std::nullopt) {
-  const OdeScenario sc = LoadOdeScenario(exp);
   OdeRun run;
-  OdeSinks sinks;
-  sinks.row = [&run](const TrajectoryRow& row, long k) {
+  RunOptions ro;
+  ro.end_override = end;
+  ro.on_row = [&run](const TrajectoryRow& row, long k) {
     if (static_cast<size_t>(k) >= run.speeds.size()) {
       run.speeds.emplace_back();
       run.positions.emplace_back();
       run.spacings.emplace_back();
       run.attack_active.emplace_back();
     }
-    if (k == 0) run.ids.push_back(row.vehicle);
+    if (k == 0) run.ids.emplace_back(row.vehicle);
     run.speeds[k].push_back(row.speed);
     run.positions[k].push_back(row.pos);
     run.spacings[k].push_back(row.truth.has_leader ? row.truth.s : NAN);
     run.attack_active[k].push_back(row.control && row.control->attack_active ? 1 : 0);
   };
-  sinks.collision = [&run](const CollisionEvent& c) {
-    for (const auto& seen : run.collisions) {
-      if (seen.collider == c.collider && seen.victim == c.victim) return;
-    }
-    run.collisions.push_back(c);
-  };
-  run.stats = SimulateOde(exp, sc, opt, end.value_or(exp.end), sinks);
+  OdeEngine engine(exp, opt);
+  RunSession session(exp, ro, engine);
+  const auto summary = session.Run();
+  for (const auto& c : summary["collisions"]) {
+    run.collisions.push_back({c["time"].get<double>(), c["collider"].get<std::string>(),
+                              c["victim"].get<std::string>()});
+  }
+  run.stats = engine.stats();
   return run;
+}
+
+// A run written to a folder, as `acc-attack run --engine ode` does.
+inline nlohmann::ordered_json RunOnOde(const Experiment& exp, const OdeOptions& opt,
+                                       const RunOptions& ro, OdeRunStats* stats = nullptr) {
+  OdeEngine engine(exp, opt);
+  RunSession session(exp, ro, engine);
+  const auto summary = session.Run();
+  if (stats != nullptr) *stats = engine.stats();
+  return summary;
 }
 
 // Largest speed difference of two runs on the same sampling grid, over samples [0, last).

@@ -7,13 +7,16 @@
 #include <set>
 
 #include "engine/ode/ode_engine.h"
-#include "engine/sumo_engine.h"
+#include "sumo_test_util.h"
 #include "session/run_options.h"
 #include "engine/sumo/sumo_adapter.h"
 #include "ode_test_util.h"
 
 namespace accattack {
 namespace {
+
+using testing::RunOnSumo;
+using testing::RunOnOde;
 
 using testing::PaperCaseNames;
 

@@ -46,6 +46,39 @@ def test_expression_strings_in_attack_objects(case3_xml):
     assert run.trajectories.equals(case3_xml.trajectories)
 
 
+def _step_case3(sim):
+    """Case 3 set from outside, step by step; every step's observations."""
+    obs, seen = sim.observations, []
+    while obs is not None:
+        seen.append(obs)
+        for o in obs:
+            if 50 <= o["t"] < 80 and o["has_leader"]:
+                sim.set_attack(o["vehicle"], ds=-0.9 * o["s"], ddv=-0.9 * o["dv"])
+        obs = sim.step()
+    return seen, sim.close()
+
+
+def test_stepping_the_ode_engine_matches_stepping_sumo():
+    # The same session steps either engine: on the paper string, the ODE engine's euler update
+    # is SUMO's arithmetic, so observations and trajectories agree to rounding.
+    sumo_obs, sumo = _step_case3(accattack.Simulation(EXPERIMENT))
+    ode_obs, ode = _step_case3(accattack.Simulation(EXPERIMENT, engine="ode", integrator="euler"))
+    assert len(ode_obs) == len(sumo_obs) == 2001
+    for a, b in zip(sumo_obs, ode_obs):
+        assert [o["vehicle"] for o in a] == [o["vehicle"] for o in b]
+        for x, y in zip(a, b):
+            assert x["t"] == y["t"]
+            for key in ("s", "dv", "v", "perceived_s", "perceived_dv"):
+                assert (x[key] is None) == (y[key] is None)
+                if x[key] is not None:
+                    assert abs(x[key] - y[key]) < 1e-9, (key, x, y)
+    assert ode.summary["engine"] == "ode"
+    assert ode.summary["acc_vehicles"]["v2"]["attacked_steps"] == 300
+    assert ode.summary["asv_mps"] == pytest.approx(sumo.summary["asv_mps"], abs=1e-9)
+    diff = (ode.trajectories["speed_mps"] - sumo.trajectories["speed_mps"]).abs().max()
+    assert diff < 1e-9
+
+
 def test_stepping_interface_reproduces_case3(case3_xml):
     sim = accattack.Simulation(EXPERIMENT)
     obs, steps, attacked = sim.observations, 0, 0
@@ -134,8 +167,9 @@ def test_errors_carry_the_cli_messages():
                                                             begin=50, end=80)])
     with pytest.raises(TypeError):
         accattack.run(EXPERIMENT, attacks=[42])
-    with pytest.raises(accattack.InvalidInput, match="stepping is on engine=\"sumo\" only"):
-        accattack.Simulation(EXPERIMENT, engine="ode")
+    with accattack.Simulation(EXPERIMENT, engine="ode", integrator="rk4") as rk4:
+        with pytest.raises(accattack.InvalidInput, match="integrates between samples"):
+            rk4.set_attack("v2", ds=1.0)
     sim = accattack.Simulation(EXPERIMENT)
     with pytest.raises(accattack.InvalidInput, match="'v3' is not an ACC vehicle"):
         sim.set_attack("v3", ds=1.0)

@@ -48,7 +48,12 @@ std::string JoinComma(const std::vector<std::filesystem::path>& files) {
 
 SumoEngine::SumoEngine(const Experiment& exp, std::unique_ptr<SumoAdapter> sumo,
                        SumoEngineOptions opt)
-    : exp_(exp), sumo_(std::move(sumo)), opt_(std::move(opt)) {
+    : SumoEngine(exp, *sumo, std::move(opt)) {
+  owned_ = std::move(sumo);
+}
+
+SumoEngine::SumoEngine(const Experiment& exp, SumoAdapter& sumo, SumoEngineOptions opt)
+    : exp_(exp), sumo_(&sumo), opt_(std::move(opt)) {
   const SumoScenario scenario =
       exp.scenario ? *exp.scenario : LoadSumoScenario(exp.sumo_config, exp.sumo_additional);
   // Vehicles the scenario defines (flows: about 50 each) for the size of the log.

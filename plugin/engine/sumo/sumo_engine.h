@@ -32,6 +32,8 @@ class SumoEngine final : public Engine {
  public:
   // `exp` must outlive the engine. Reads the scenario's files for the up-front estimate.
   SumoEngine(const Experiment& exp, std::unique_ptr<SumoAdapter> sumo, SumoEngineOptions opt);
+  // The same over an adapter the caller keeps (e.g. a decorator that watches the calls).
+  SumoEngine(const Experiment& exp, SumoAdapter& sumo, SumoEngineOptions opt);
   ~SumoEngine() override;
 
   const char* Name() const override { return "sumo"; }
@@ -74,7 +76,8 @@ class SumoEngine final : public Engine {
   void CheckVehicleTypes();
 
   const Experiment& exp_;
-  std::unique_ptr<SumoAdapter> sumo_;
+  std::unique_ptr<SumoAdapter> owned_;
+  SumoAdapter* sumo_;
   SumoEngineOptions opt_;
   double estimate_ = 1.0;
   std::string output_prefix_;  // the scenario's own output-prefix

@@ -3,6 +3,7 @@
 add_executable(bench_ode bench_ode.cpp)
 target_link_libraries(bench_ode PRIVATE accattack::core benchmark::benchmark)
 target_compile_definitions(bench_ode PRIVATE ACC_ATTACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(bench_ode PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 if(ACC_ATTACK_WITH_SUMO)
   # The same case on embedded SUMO, for comparison.
   target_link_libraries(bench_ode PRIVATE accattack::sumo)

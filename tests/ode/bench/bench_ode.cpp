@@ -9,15 +9,19 @@
 #include <string>
 
 #include "engine/ode/ode_engine.h"
-#include "engine/sumo_engine.h"
-#include "session/run_options.h"
 #include "io/experiment.h"
+#include "session/run_options.h"
+#include "session/run_session.h"
 #ifdef ACC_ATTACK_BENCH_SUMO
-#include "engine/sumo/sumo_adapter.h"
+#include "sumo_test_util.h"
 #endif
 
 namespace accattack {
 namespace {
+
+#ifdef ACC_ATTACK_BENCH_SUMO
+using testing::RunOnSumo;
+#endif
 
 const std::filesystem::path kPaper =
     std::filesystem::path(ACC_ATTACK_SOURCE_DIR) / "scenarios" / "paper";
@@ -40,17 +44,20 @@ OdeOptions Options(Integrator integrator, double dt) {
   return opt;
 }
 
-// Integration and controllers only; rows go to a sink that just counts them.
+// Integration, the session and the vehicle pipeline, without files; rows go to a sink that
+// just counts them.
 void BM_OdeSimulate(benchmark::State& state, Integrator integrator, double dt) {
   const Experiment& exp = Case3();
-  const OdeScenario sc = LoadOdeScenario(exp);
   const OdeOptions opt = Options(integrator, dt);
   long rows = 0;
-  OdeSinks sinks;
-  sinks.row = [&rows](const TrajectoryRow&, long) { ++rows; };
+  RunOptions ro;  // no folder: the session keeps the run in memory
+  ro.on_row = [&rows](const TrajectoryRow&, long) { ++rows; };
   OdeRunStats stats;
   for (auto _ : state) {
-    stats = SimulateOde(exp, sc, opt, exp.end, sinks);
+    OdeEngine engine(exp, opt);
+    RunSession session(exp, ro, engine);
+    session.Run();
+    stats = engine.stats();
     benchmark::DoNotOptimize(rows);
   }
   state.counters["steps"] = static_cast<double>(stats.steps);
@@ -68,7 +75,9 @@ void BM_OdeRun(benchmark::State& state, Integrator integrator, double dt) {
   run.out_dir = OutDir(ToString(integrator));
   const OdeOptions opt = Options(integrator, dt);
   for (auto _ : state) {
-    benchmark::DoNotOptimize(RunOnOde(exp, opt, run));
+    OdeEngine engine(exp, opt);
+    RunSession session(exp, run, engine);
+    benchmark::DoNotOptimize(session.Run());
   }
   std::filesystem::remove_all(run.out_dir);
 }
