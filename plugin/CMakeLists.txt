@@ -22,6 +22,7 @@ add_library(accattack_core SHARED
   io/sumo_scenario.cpp
   io/experiment.cpp
   io/run_dir.cpp
+  io/out_dir.cpp
   io/recorder.cpp
   io/summary.cpp
   engine/sumo_module.cpp

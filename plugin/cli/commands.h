@@ -15,6 +15,15 @@ struct Command {
   std::function<int()> action;
 };
 
+// --force of every command with --out (io/out_dir.h): --out may then be (or hold) the current
+// folder. It never lets --out be /, the home folder, a folder holding the command's inputs, or
+// a folder acc-attack did not make.
+inline void AddForceFlag(CLI::App* cmd, bool& force) {
+  cmd->add_flag("--force", force,
+                "Let --out be (or hold) the current folder (never /, the home folder, a folder "
+                "holding the inputs, or one acc-attack did not make)");
+}
+
 // Each subcommand lives in its own cli/<name>_command.cpp and registers itself here
 // (explicitly, from main(): no self-registering statics).
 Command AddRunCommand(CLI::App& app, const std::string& command_line);

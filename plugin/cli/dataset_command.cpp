@@ -21,6 +21,7 @@ Command AddDatasetCommand(CLI::App& app, const std::string& command_line) {
     bool resume = false;
     bool gzip = false;
     bool no_progress = false;
+    bool force = false;
     double test_fraction = 0.25;
     long split_seed = 0;
   };
@@ -40,6 +41,7 @@ Command AddDatasetCommand(CLI::App& app, const std::string& command_line) {
       ->capture_default_str();
   cmd->add_option("--split-seed", args->split_seed, "Seed of the split's draw")->capture_default_str();
   cmd->add_flag("--no-progress", args->no_progress, "No progress line on a terminal");
+  AddForceFlag(cmd, args->force);
   return {cmd, [args, command_line]() {
             const Study study = LoadStudy(args->study);
             const EngineArgs engine = EngineArgsOf(study.engine);
@@ -54,6 +56,8 @@ Command AddDatasetCommand(CLI::App& app, const std::string& command_line) {
             }
             SweepOptions opt;
             opt.out_dir = args->out_dir;
+            opt.kind = OutKind::kDataset;
+            opt.force = args->force;
             opt.jobs = args->jobs;
             opt.resume = args->resume;
             opt.keep_runs = true;

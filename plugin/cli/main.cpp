@@ -1,5 +1,6 @@
 // acc-attack: command-line entry point. Subcommands live in cli/<name>_command.cpp.
 #include <csignal>
+#include <filesystem>
 #include <iostream>
 #include <sstream>
 
@@ -46,7 +47,8 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help and --version exit 0; every other parse error is bad input: exit 2, as any other.
+    return app.exit(e) == 0 ? 0 : kExitInvalidInput;
   }
   try {
     for (const auto& c : commands) {
@@ -60,6 +62,14 @@ int main(int argc, char** argv) {
     return kExitInvalidInput;
   } catch (const SimulationError& e) {
     std::cerr << "acc-attack: simulation failed: " << e.what() << "\n";
+    return kExitSimulation;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // Last resort (the commands check their paths up front): a path that cannot be used.
+    std::cerr << "acc-attack: error: " << e.what() << "\n";
+    return kExitInvalidInput;
+  } catch (const std::exception& e) {
+    // Last resort: never an abort.
+    std::cerr << "acc-attack: failed: " << e.what() << "\n";
     return kExitSimulation;
   }
   return 1;

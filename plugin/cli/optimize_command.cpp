@@ -32,6 +32,7 @@ struct OptimizeArgs {
   std::string metric;
   OptimizeOptions search;
   bool no_confirm = false;
+  bool force = false;
 };
 
 // The study's single point for the dimensions optimize does not search.
@@ -118,6 +119,7 @@ Command AddOptimizeCommand(CLI::App& app, const std::string& command_line) {
   cmd->add_option("--xtol", args->search.xtol_rel, "Relative x tolerance of the local phase")
       ->capture_default_str();
   cmd->add_flag("--no-confirm", args->no_confirm, "Skip the confirmation run on SUMO");
+  AddForceFlag(cmd, args->force);
 
   return {cmd, [args, command_line]() {
             const Study study = LoadStudy(args->study);
@@ -141,8 +143,8 @@ Command AddOptimizeCommand(CLI::App& app, const std::string& command_line) {
             if (searched.empty()) {
               throw InvalidInput(study.file.string() + ": optimize needs a <parameter> with a range (from < to)");
             }
-            const fs::path out = args->out_dir;
-            fs::create_directories(out);
+            const fs::path out = MakeOutDir(args->out_dir, OutKind::kOptimize,
+                                            {StudyInputs(study), args->force});
             const fs::path work = out / ".eval";
 
             const auto point_of = [&](const std::vector<double>& x) {
@@ -157,6 +159,7 @@ Command AddOptimizeCommand(CLI::App& app, const std::string& command_line) {
               const Experiment exp = BuildExperiment(study, p);
               RunOptions ro;
               ro.out_dir = dir;
+              ro.force = args->force;
               ro.command_line = command_line;
               if (!keep) ro.trajectories = TrajectoryFilter::kNone;
               const Json m = MetricsOfSummary(RunWithEngine(exp, engine, ro));

@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "cli/commands.h"
+#include "io/out_dir.h"
 #include "report/report.h"
 #include "report/figures.h"
 #include "report/roc.h"
@@ -13,6 +14,7 @@ Command AddPlotCommand(CLI::App& app) {
   struct Args {
     std::vector<std::string> dirs;
     std::string out = "figures";
+    bool force = false;
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
@@ -24,17 +26,31 @@ Command AddPlotCommand(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingDirectory);
   cmd->add_option("--out", args->out, "Folder for the figures")->capture_default_str();
+  AddForceFlag(cmd, args->force);
   return {cmd, [args]() {
+            namespace fs = std::filesystem;
             std::vector<RunData> runs;
             FindGnuplot();  // say what to install before reading anything
+            const OutDirRules rules{std::vector<fs::path>(args->dirs.begin(), args->dirs.end()),
+                                    args->force};
+            CheckOutDir(args->out, OutKind::kFigures, rules);
             for (const auto& d : args->dirs) {
-              if (std::filesystem::is_regular_file(std::filesystem::path(d) / "results.csv")) {
-                const auto out = std::filesystem::path(args->out) /
-                                 ("roc_" + std::filesystem::weakly_canonical(d).filename().string());
-                const auto files = WriteRoc(RocOfSweep(d), out);
-                std::cout << "wrote " << files.size() << " ROC files to " << out.string() << "\n";
+              if (fs::is_regular_file(fs::path(d) / "results.csv")) {
+                const fs::path sweep_out =
+                    fs::path(args->out) / ("roc_" + fs::weakly_canonical(d).filename().string());
+                CheckOutDir(sweep_out, OutKind::kRoc, rules);
               } else {
                 runs.push_back(ReadRunData(d));
+              }
+            }
+            MakeOutDir(args->out, OutKind::kFigures, rules);
+            for (const auto& d : args->dirs) {
+              if (fs::is_regular_file(fs::path(d) / "results.csv")) {
+                const fs::path out = MakeOutDir(
+                    fs::path(args->out) / ("roc_" + fs::weakly_canonical(d).filename().string()),
+                    OutKind::kRoc, rules);
+                const auto files = WriteRoc(RocOfSweep(d), out);
+                std::cout << "wrote " << files.size() << " ROC files to " << out.string() << "\n";
               }
             }
             if (runs.empty()) return 0;

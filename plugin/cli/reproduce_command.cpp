@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "analysis/check.h"
 #include "cli/commands.h"
 #include "engine/run.h"
 #include "io/experiment.h"
+#include "io/out_dir.h"
 #include "io/run_dir.h"
 #include "report/figures.h"
 #include "report/report.h"
@@ -59,7 +61,8 @@ std::string Describe(const AttackSet& set) {
 Command AddReproduceCommand(CLI::App& app, const std::string& command_line) {
   struct Args {
     std::string scenario;
-    std::string out;
+    std::optional<std::string> out;
+    bool force = false;
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
@@ -70,10 +73,11 @@ Command AddReproduceCommand(CLI::App& app, const std::string& command_line) {
       ->required()
       ->check(CLI::ExistingDirectory);
   cmd->add_option("--out", args->out, "Output folder (default results/<scenario name>)");
+  AddForceFlag(cmd, args->force);
   return {cmd, [args, command_line]() {
             const fs::path scenario = args->scenario;
             const fs::path name = fs::weakly_canonical(scenario).filename();
-            const fs::path out = args->out.empty() ? fs::path("results") / name : fs::path(args->out);
+            const fs::path out = args->out ? fs::path(*args->out) : fs::path("results") / name;
             const fs::path experiment = scenario / "experiment.xml";
             if (!fs::is_regular_file(experiment)) {
               throw InvalidInput(scenario.string() + ": no experiment.xml");
@@ -84,6 +88,17 @@ Command AddReproduceCommand(CLI::App& app, const std::string& command_line) {
             // Load everything first: bad input stops the command before any run.
             std::vector<Experiment> exps;
             for (const auto& c : cases) exps.push_back(LoadExperiment(experiment, c));
+            OutDirRules rules{{experiment, scenario / "experiment_detect.xml"}, args->force};
+            for (const auto& e : exps) {
+              for (const auto& f : ExperimentInputs(e)) rules.inputs.push_back(f);
+            }
+            CheckOutDir(out, OutKind::kReport, rules);
+            for (const auto& c : cases) {  // every folder it will write, before the first run
+              CheckOutDir(out / c.stem(), OutKind::kRun, rules);
+              CheckOutDir(out / "detect" / c.stem(), OutKind::kRun, rules);
+            }
+            CheckOutDir(out / "figures", OutKind::kFigures, rules);
+            MakeOutDir(out, OutKind::kReport, rules);
 
             std::vector<RunData> runs;
             std::vector<ReportCaseInfo> info;
@@ -91,6 +106,7 @@ Command AddReproduceCommand(CLI::App& app, const std::string& command_line) {
             for (size_t i = 0; i < cases.size(); ++i) {
               RunOptions opt;
               opt.out_dir = out / cases[i].stem();
+              opt.force = args->force;
               opt.command_line = command_line;
 #ifdef ACC_ATTACK_HAVE_SUMO
               const SumoModule& module = LoadSumoModule();
@@ -125,6 +141,7 @@ Command AddReproduceCommand(CLI::App& app, const std::string& command_line) {
                 const Experiment dexp = LoadExperiment(detect_experiment, cases[i]);
                 RunOptions opt;
                 opt.out_dir = out / "detect" / cases[i].stem();
+                opt.force = args->force;
                 opt.command_line = command_line;
 #ifdef ACC_ATTACK_HAVE_SUMO
                 const SumoModule& module = LoadSumoModule();
@@ -143,7 +160,8 @@ Command AddReproduceCommand(CLI::App& app, const std::string& command_line) {
               }
               detection = FormatDetectionSection(dcases, "experiment_detect.xml");
             }
-            const FigureFiles figs = DrawFigures(runs, stealthy_runs, out / "figures");
+            const FigureFiles figs =
+                DrawFigures(runs, stealthy_runs, MakeOutDir(out / "figures", OutKind::kFigures, rules));
             const fs::path report = out / "report.md";
             WriteFileAtomically(report, FormatReport("acc-attack report: " + name.string(), runs,
                                                      info, figs, report, command_line) +

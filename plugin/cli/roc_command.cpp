@@ -1,8 +1,10 @@
 // acc-attack roc SWEEP_DIR [--out DIR]: ROC curves of every detector of a finished sweep.
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "cli/commands.h"
+#include "io/out_dir.h"
 #include "report/roc.h"
 
 namespace accattack::cli {
@@ -10,7 +12,8 @@ namespace accattack::cli {
 Command AddRocCommand(CLI::App& app) {
   struct Args {
     std::string dir;
-    std::string out;
+    std::optional<std::string> out;
+    bool force = false;
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
@@ -21,10 +24,14 @@ Command AddRocCommand(CLI::App& app) {
       "OUT/roc_<detector>.png/.svg");
   cmd->add_option("sweep", args->dir, "Folder written by 'acc-attack sweep'")->required()->check(CLI::ExistingDirectory);
   cmd->add_option("--out", args->out, "Output folder (default: SWEEP/roc)");
+  AddForceFlag(cmd, args->force);
   return {cmd, [args]() {
+            namespace fs = std::filesystem;
+            const fs::path out = args->out ? fs::path(*args->out) : fs::path(args->dir) / "roc";
+            const OutDirRules rules{{fs::path(args->dir) / "results.csv"}, args->force};
+            CheckOutDir(out, OutKind::kRoc, rules);
             const auto roc = RocOfSweep(args->dir);
-            const std::filesystem::path out = args->out.empty() ? std::filesystem::path(args->dir) / "roc" : std::filesystem::path(args->out);
-            const auto files = WriteRoc(roc, out);
+            const auto files = WriteRoc(roc, MakeOutDir(out, OutKind::kRoc, rules));
             std::cout << "wrote " << files.size() << " files to " << out.string() << " (" << roc.size()
                       << " detector x attack curves)\n";
             return 0;

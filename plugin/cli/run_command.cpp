@@ -22,6 +22,7 @@ struct RunArgs {
   std::optional<std::string> trajectories;
   std::optional<double> trajectory_period;
   bool no_progress = false;
+  bool force = false;
 };
 }  // namespace
 
@@ -35,7 +36,8 @@ Command AddRunCommand(CLI::App& app, const std::string& command_line) {
   run->add_option("--attacks", args->attacks,
                   "Attack XML file replacing the one named by the experiment's <attacks>")
       ->check(CLI::ExistingFile);
-  run->add_option("--out", args->out_dir, "Output folder (replaced as a whole)")
+  run->add_option("--out", args->out_dir,
+                  "Output folder: new, empty, or a run folder of acc-attack (replaced as a whole)")
       ->capture_default_str();
   run->add_option("--end", args->end, "Simulated end time [s], overriding <sumo end>");
   AddEngineOptions(run, args->engine);
@@ -46,6 +48,7 @@ Command AddRunCommand(CLI::App& app, const std::string& command_line) {
                   "Sampling period of trajectories.csv [s] (overrides <output period>)");
   run->add_flag("--no-progress", args->no_progress,
                 "No progress line on a terminal (simulated time, vehicles, real-time factor)");
+  AddForceFlag(run, args->force);
 
   return {run, [args, command_line]() {
             ValidateEngineArgs(args->engine);
@@ -54,6 +57,7 @@ Command AddRunCommand(CLI::App& app, const std::string& command_line) {
             const Experiment exp = LoadExperiment(args->experiment, attacks);
             RunOptions opt;
             opt.out_dir = args->out_dir;
+            opt.force = args->force;
             opt.end_override = args->end;
             opt.command_line = command_line;
             if (args->trajectories) opt.trajectories = ParseTrajectoryFilter(*args->trajectories);

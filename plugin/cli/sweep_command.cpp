@@ -19,6 +19,7 @@ struct SweepArgs {
   bool resume = false;
   bool keep_runs = false;
   bool no_progress = false;
+  bool force = false;
 };
 }  // namespace
 
@@ -39,6 +40,7 @@ Command AddSweepCommand(CLI::App& app, const std::string& command_line) {
   cmd->add_flag("--keep-runs", args->keep_runs,
                 "Keep every run's folder (trajectories.csv, summary.json, vehicles.csv) in DIR/runs/<run>/");
   cmd->add_flag("--no-progress", args->no_progress, "No progress line on a terminal");
+  AddForceFlag(cmd, args->force);
 
   return {cmd, [args, command_line]() {
             const Study study = LoadStudy(args->study);
@@ -46,6 +48,7 @@ Command AddSweepCommand(CLI::App& app, const std::string& command_line) {
             ValidateEngineArgs(engine);
             SweepOptions opt;
             opt.out_dir = args->out_dir;
+            opt.force = args->force;
             opt.jobs = args->jobs;
             opt.resume = args->resume;
             opt.keep_runs = args->keep_runs;

@@ -30,6 +30,7 @@ using StepHook = std::function<void(double t, const std::vector<StepObservation>
 
 struct RunOptions {
   std::filesystem::path out_dir;       // receives trajectories.csv and summary.json
+  bool force = false;                  // --force: out_dir may be the current folder (io/out_dir.h)
   std::optional<double> end_override;  // --end [s]
   bool simulator_warnings = false;     // let SUMO print its warnings
   std::string command_line;            // recorded in summary.json

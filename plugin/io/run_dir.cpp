@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "io/out_dir.h"
 #include "util/error.h"
 
 namespace accattack {
@@ -24,6 +25,7 @@ StagedDir::StagedDir(fs::path target) : target_(std::move(target)) {
   fs::remove_all(staging_, ec);
   fs::create_directories(staging_, ec);
   if (ec) throw InvalidInput("cannot create output folder " + staging_.string() + ": " + ec.message());
+  WriteOutMarker(staging_, OutKind::kRun);  // what lets a later run replace it (io/out_dir.h)
 }
 
 StagedDir::~StagedDir() {

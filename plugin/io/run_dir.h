@@ -7,7 +7,8 @@ namespace accattack {
 
 // An output folder written atomically: files go to a staging folder next to the target
 // ("<dir>.partial-<pid>"); Commit() puts it in place. Without Commit() the staging folder is
-// removed, so a run refused before it started leaves nothing half-written.
+// removed, so a run refused before it started leaves nothing half-written. The folder holds
+// the run marker (io/out_dir.h); the target must have passed CheckOutDir.
 class StagedDir {
  public:
   explicit StagedDir(std::filesystem::path target);

@@ -9,6 +9,67 @@
 
 namespace accattack {
 
+namespace {
+
+std::string Shown(const nlohmann::json& v) {
+  std::string s = v.dump();
+  return s.size() > 80 ? s.substr(0, 80) + "..." : s;
+}
+
+[[noreturn]] void Refuse(const std::filesystem::path& file, const std::string& key,
+                         const nlohmann::json* value, const char* expected) {
+  throw InvalidInput(file.string() + ": \"" + key + "\" " +
+                     (value ? "is " + Shown(*value) : std::string("is missing")) + ", expected " +
+                     expected + " (not a summary.json acc-attack wrote?)");
+}
+
+const nlohmann::json* Member(const nlohmann::json& j, const std::string& key) {
+  const auto it = j.find(key);
+  return it == j.end() ? nullptr : &*it;
+}
+
+// An object whose values are numbers (or null: a value JSON cannot hold, NaN or inf).
+void CheckNumberMap(const std::filesystem::path& file, const nlohmann::json& s, const char* key) {
+  const nlohmann::json* m = Member(s, key);
+  if (m == nullptr || !m->is_object()) Refuse(file, key, m, "an object of numbers by vehicle");
+  for (const auto& [id, v] : m->items()) {
+    if (!v.is_number() && !v.is_null()) Refuse(file, std::string(key) + "." + id, &v, "a number");
+  }
+}
+
+}  // namespace
+
+void CheckRunSummary(const nlohmann::json& s, const std::filesystem::path& file) {
+  if (!s.is_object()) Refuse(file, "(top level)", &s, "an object");
+  const nlohmann::json* tool = Member(s, "tool");
+  if (tool == nullptr || *tool != "acc-attack") Refuse(file, "tool", tool, "\"acc-attack\"");
+  for (const char* key : {"asv_mps", "fuel_mean_l"}) {
+    const nlohmann::json* v = Member(s, key);
+    if (v == nullptr || !(v->is_number() || v->is_null())) Refuse(file, key, v, "a number or null");
+  }
+  CheckNumberMap(file, s, "fuel_l");
+  CheckNumberMap(file, s, "speed_min_mps");
+  const nlohmann::json* acc = Member(s, "acc_vehicles");
+  if (acc == nullptr || !acc->is_object()) Refuse(file, "acc_vehicles", acc, "an object by vehicle");
+  for (const auto& [id, v] : acc->items()) {
+    const nlohmann::json* attack = v.is_object() ? Member(v, "attack") : nullptr;
+    if (attack == nullptr || !(attack->is_string() || attack->is_null())) {
+      Refuse(file, "acc_vehicles." + id + ".attack", attack, "an attack id or null");
+    }
+  }
+  const nlohmann::json* col = Member(s, "collisions");
+  if (col == nullptr || !col->is_array()) Refuse(file, "collisions", col, "an array");
+  for (size_t i = 0; i < col->size(); ++i) {
+    const nlohmann::json& c = (*col)[i];
+    const std::string at = "collisions[" + std::to_string(i) + "]";
+    if (!c.is_object()) Refuse(file, at, &c, "an object");
+    for (const char* k : {"collider", "victim"}) {
+      if (!c.contains(k) || !c[k].is_string()) Refuse(file, at + "." + k, Member(c, k), "a vehicle id");
+    }
+    if (!c.contains("time") || !c["time"].is_number()) Refuse(file, at + ".time", Member(c, "time"), "a time [s]");
+  }
+}
+
 std::vector<RunSummaryRow> ReadRunSummaries(const std::vector<std::filesystem::path>& dirs) {
   std::vector<RunSummaryRow> rows;
   for (const auto& d : dirs) {
@@ -22,9 +83,13 @@ std::vector<RunSummaryRow> ReadRunSummaries(const std::vector<std::filesystem::p
     } catch (const nlohmann::json::exception& e) {
       throw InvalidInput(file.string() + ": not valid JSON: " + e.what());
     }
-    if (!row.summary.value("complete", false)) {
+    if (!row.summary.is_object()) Refuse(file, "(top level)", &row.summary, "an object");
+    const nlohmann::json* complete = Member(row.summary, "complete");
+    if (complete != nullptr && *complete == false) {
       throw InvalidInput(file.string() + ": the run is marked incomplete");
     }
+    if (complete == nullptr || *complete != true) Refuse(file, "complete", complete, "true (a finished run)");
+    CheckRunSummary(row.summary, file);
     rows.push_back(std::move(row));
   }
   return rows;

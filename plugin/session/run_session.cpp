@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "io/out_dir.h"
 #include "util/error.h"
 #include "util/interrupt.h"
 
@@ -16,6 +17,8 @@ constexpr long kMaxSteps = 1000000000;
 RunSession::RunSession(const Experiment& exp, const RunOptions& opt, double step_s,
                        std::string engine)
     : exp_(exp), opt_(opt), engine_(std::move(engine)), step_(step_s) {
+  // --out before anything else: a folder acc-attack did not make is never replaced.
+  opt_.out_dir = CheckOutDir(opt.out_dir, OutKind::kRun, {ExperimentInputs(exp), opt.force});
   end_ = opt.end_override.value_or(exp.end);
   if (!(end_ > 0.0) || !std::isfinite(end_)) {
     throw InvalidInput("--end " + Num(end_) + ": expected > 0");

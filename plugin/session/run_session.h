@@ -29,8 +29,8 @@ namespace accattack {
 //   return s.Finish(info);                // summary.json, vehicles.csv, DIR renamed into place
 class RunSession {
  public:
-  // Throws InvalidInput for an end that is not > 0, an ASV window past the end, or more than
-  // 1e9 steps of `step_s`.
+  // Throws InvalidInput for an --out that may not be written (io/out_dir.h: CheckOutDir), an
+  // end that is not > 0, an ASV window past the end, or more than 1e9 steps of `step_s`.
   RunSession(const Experiment& exp, const RunOptions& opt, double step_s, std::string engine);
 
   const Experiment& experiment() const { return exp_; }

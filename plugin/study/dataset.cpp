@@ -245,6 +245,9 @@ DatasetReport WriteDataset(const Study& study, const fs::path& dir, const Datase
                 {"test_runs", n_test}, {"train_runs", static_cast<long>(points.size()) - n_test}};
   m["runs"] = runs;
   WriteFileAtomically(rep.manifest_file, m.dump(2) + "\n");
+  // A dataset written before with the other --gzip setting: its samples are stale now.
+  std::error_code ec;
+  fs::remove(dir / (opt.gzip ? "samples.csv" : "samples.csv.gz"), ec);
   rep.test_runs = n_test;
   return rep;
 }

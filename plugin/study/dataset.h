@@ -25,7 +25,8 @@ struct DatasetReport {
 // (`sweep_dir`/runs/<run>/trajectories.csv and summary.json) into `sweep_dir`/samples.csv[.gz]
 // and `sweep_dir`/manifest.json (columns with units; every run's parameters, seeds, attack
 // file, attack ids, types and set-C verdicts; the train/test split, by run). Throws
-// InvalidInput when a run folder is missing. Both files are written atomically.
+// InvalidInput when a run folder is missing. Both files are written atomically; the samples file
+// of the other --gzip setting, left by an earlier dataset in the folder, is removed.
 DatasetReport WriteDataset(const Study& study, const std::filesystem::path& sweep_dir,
                            const DatasetOptions& opt);
 

@@ -139,6 +139,13 @@ std::string CsvField(const std::string& text) {
   return out + "\"";
 }
 
+std::vector<fs::path> StudyInputs(const Study& study) {
+  std::vector<fs::path> files{study.file, study.experiment};
+  if (study.attacks) files.push_back(*study.attacks);
+  files.insert(files.end(), study.attack_files.begin(), study.attack_files.end());
+  return files;
+}
+
 namespace {
 
 constexpr const char* kGridFile = "study-grid.txt";
@@ -177,6 +184,7 @@ Json RunPoint(const Study& st, const StudyPoint& p, const SweepOptions& opt, con
     const Experiment exp = BuildExperiment(st, p);
     RunOptions ro;
     ro.out_dir = dir;
+    ro.force = opt.force;
     ro.command_line = opt.command_line;
     if (!opt.keep_runs) ro.trajectories = TrajectoryFilter::kNone;
     ro.progress = false;
@@ -379,10 +387,29 @@ void RunPool(const Study& st, const std::vector<StudyPoint>& points, const std::
   }
 }
 
+// What killed runs leave in out/runs/ (their StagedDir): "<n>.partial-<pid>", "<n>.old-<pid>".
+// Called before this sweep starts any worker.
+void RemoveStaleStaging(const fs::path& out) {
+  std::error_code ec;
+  std::vector<fs::path> stale;
+  for (const auto& e : fs::directory_iterator(out / "runs", ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.find(".partial-") != std::string::npos || name.find(".old-") != std::string::npos) {
+      stale.push_back(e.path());
+    }
+  }
+  for (const auto& p : stale) fs::remove_all(p, ec);
+  fs::remove_all(out / ".work", ec);
+}
+
 // Checks/creates the output folder and returns the runs still to do (rank 0 only).
 std::vector<long> PrepareOutDir(const Study& st, const SweepOptions& opt, long total, long& skipped) {
   const std::string grid = DescribeGrid(st);
-  fs::create_directories(RecordsDir(opt.out_dir));
+  MakeOutDir(opt.out_dir, opt.kind, {StudyInputs(st), opt.force});
+  RemoveStaleStaging(opt.out_dir);
+  std::error_code ec;
+  fs::create_directories(RecordsDir(opt.out_dir), ec);
+  if (ec) throw InvalidInput("cannot create " + RecordsDir(opt.out_dir).string() + ": " + ec.message());
   const fs::path grid_file = opt.out_dir / kGridFile;
   if (fs::exists(grid_file)) {
     std::ifstream in(grid_file);

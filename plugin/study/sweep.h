@@ -9,6 +9,7 @@
 
 #include "engine/run.h"
 #include "io/experiment.h"
+#include "io/out_dir.h"
 #include "io/run_dir.h"  // WriteFileAtomically
 #include "study/study.h"
 
@@ -25,6 +26,8 @@ struct SweepOptions {
   bool keep_runs = false;         // keep each run's folder as out_dir/runs/<index>/
   bool progress = true;           // progress line on stderr when it is a terminal
   std::string command_line;       // recorded in each run's summary.json
+  OutKind kind = OutKind::kSweep;  // the folder's marker (io/out_dir.h): dataset's is kDataset
+  bool force = false;              // --force: out_dir may be the current folder
 
   void Validate() const;  // throws InvalidInput
 };
@@ -54,9 +57,14 @@ nlohmann::ordered_json MetricsOfSummary(const nlohmann::ordered_json& summary);
 // to the ranks and rank 0 gathers the records and writes results.csv. Each finished run is
 // recorded atomically as out_dir/runs.d/<index>.json (tmp + rename); a failed run is recorded
 // with status "failed" and its message. results.csv is rebuilt from runs.d atomically, one row
-// per recorded run in index order. Throws InvalidInput when out_dir holds another study's sweep
-// or holds records and resume is false.
+// per recorded run in index order. Throws InvalidInput, before any run, when out_dir may not
+// be written (io/out_dir.h: CheckOutDir with opt.kind), holds another study's sweep, or holds
+// records and resume is false. Staging folders of killed runs (runs/<n>.partial-<pid>) are
+// removed first.
 SweepReport RunSweep(const Study& study, const SweepOptions& opt, const RunFunction& run);
+
+// The files a study reads (study, experiment, attack files): --out must not hold them.
+std::vector<std::filesystem::path> StudyInputs(const Study& study);
 
 // True when this process was started by mpirun/srun and the binary has MPI.
 bool SweepUnderMpi();

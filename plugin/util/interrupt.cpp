@@ -26,6 +26,7 @@ void InstallInterruptHandlers() {
 
 int PendingSignal() { return static_cast<int>(g_signal); }
 void ClearPendingSignal() { g_signal = 0; }
+void NotePendingSignal(int signal_number) { g_signal = signal_number; }
 
 Interrupted::Interrupted(int signal_number, const std::string& detail)
     : std::runtime_error("interrupted by " + SignalName(signal_number) +

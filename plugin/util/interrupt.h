@@ -14,6 +14,9 @@ void InstallInterruptHandlers();
 int PendingSignal();
 // For tests and for the sweep's workers: forget a pending signal.
 void ClearPendingSignal();
+// A SIGINT/SIGTERM that another handler caught (the Python interpreter's, while a callable of
+// an attack ran): the running command stops as if this one had.
+void NotePendingSignal(int signal_number);
 
 // Thrown where a run notices a pending signal. Exit code 128 + signal (130, 143).
 class Interrupted : public std::runtime_error {

@@ -10,11 +10,14 @@
 Errors carry the command line's messages (file:line, the value, what was expected):
 accattack.InvalidInput (a ValueError) for bad input, accattack.SimulationError (a
 RuntimeError) for a failed run; Ctrl-C stops a run within one step (KeyboardInterrupt).
+out= follows the command line's --out rules (docs/failures.md): only a new or empty folder, or
+one acc-attack made, is written.
 """
 import json
 import os
 import shutil
 import tempfile
+import weakref
 
 from . import _core
 
@@ -89,14 +92,27 @@ def _read_run(folder, summary_text, keep):
     return Run(summary, trajectories, vehicles, folder if keep else None)
 
 
+def _discard(tmp, folder, error=None):
+    """Removes a temporary folder, unless `error` says it kept a (partial) run there."""
+    if tmp is None:
+        return
+    if error is not None and folder in str(error) and os.path.isdir(folder):
+        return  # "partial run kept in <folder>": it is
+    shutil.rmtree(tmp, ignore_errors=True)
+
+
 def _with_folder(out, body):
     if out is not None:
         return body(os.fspath(out), True)
     tmp = tempfile.mkdtemp(prefix="accattack-")
+    folder = os.path.join(tmp, "run")
     try:
-        return body(os.path.join(tmp, "run"), False)
-    finally:
-        shutil.rmtree(tmp, ignore_errors=True)
+        result = body(folder, False)
+    except BaseException as e:
+        _discard(tmp, folder, e)
+        raise
+    _discard(tmp, folder)
+    return result
 
 
 def run(experiment, attacks=None, engine="sumo", end=None, out=None, **overrides):
@@ -104,9 +120,11 @@ def run(experiment, attacks=None, engine="sumo", end=None, out=None, **overrides
 
     attacks: an attack file path or a list of Attack (replacing the experiment's <attacks>);
     engine: "sumo" (embedded libsumo), "traci" or "ode"; end: simulated end [s];
-    out: the run folder to write (default: a temporary one, removed after reading).
+    out: the run folder to write (default: a temporary one, removed after reading; a failed run
+    whose error says "partial run kept in" that folder keeps it).
     overrides: seed, noise_seed, integrator, dt, rtol (ode), read (sumo), sumo_warnings,
-    trajectories ("all", "acc", "attacked", "none"), trajectory_period.
+    trajectories ("all", "acc", "attacked", "none"), trajectory_period, force (out may be the
+    current folder).
     """
     def body(folder, keep):
         text = _core.run(os.fspath(experiment), _attacks_arg(attacks), engine, end, folder, overrides)
@@ -120,13 +138,14 @@ def check(attacks, experiment=None):
                                   None if experiment is None else os.fspath(experiment)))
 
 
-def sweep(study, out=None, jobs=1, resume=False):
+def sweep(study, out=None, jobs=1, resume=False, force=False):
     """Runs a study file (acc-attack sweep) with `jobs` worker processes; returns results.csv
-    as a DataFrame. out: the sweep folder to keep (default: a temporary one, removed)."""
+    as a DataFrame. out: the sweep folder to keep (default: a temporary one, removed); force:
+    out may be the current folder."""
     import pandas as pd
 
     def body(folder, keep):
-        return pd.read_csv(_core.sweep(os.fspath(study), folder, int(jobs), bool(resume)))
+        return pd.read_csv(_core.sweep(os.fspath(study), folder, int(jobs), bool(resume), bool(force)))
     return _with_folder(out, body)
 
 
@@ -146,17 +165,35 @@ class Simulation:
     falsification (offsets added to the sensed spacing and relative speed) of that step;
     step() applies it, advances one step and returns the next observations (None at the end).
     perceived_s/perceived_dv are what the controller was fed at the previous step. close()
-    runs the remaining steps without falsification and returns the Run. SUMO only (embedded).
+    runs the remaining steps without falsification and returns the Run; after a step() that
+    raised, it raises SimulationError saying why the simulation had stopped. SUMO only
+    (embedded); one at a time in a process (libsumo holds one simulation): a second one, or
+    run(engine="sumo") while one is open, raises InvalidInput.
     """
 
     def __init__(self, experiment, attacks=None, end=None, out=None, engine="sumo", **overrides):
         self._keep = out is not None
         self._tmp = None if self._keep else tempfile.mkdtemp(prefix="accattack-")
         self._folder = os.fspath(out) if self._keep else os.path.join(self._tmp, "run")
-        self._sim = _core.Simulation(os.fspath(experiment), _attacks_arg(attacks), engine, end,
-                                     self._folder, overrides)
-        self.observations = self._sim.current()
         self._run = None
+        try:
+            self._sim = _core.Simulation(os.fspath(experiment), _attacks_arg(attacks), engine, end,
+                                         self._folder, overrides)
+        except BaseException as e:
+            _discard(self._tmp, self._folder, e)
+            raise
+        # Never closed: the run is finished and the temporary folder removed when this object
+        # is collected (or at exit).
+        self._finalizer = weakref.finalize(self, Simulation._abandon, self._sim, self._tmp)
+        self.observations = self._sim.current()
+
+    @staticmethod
+    def _abandon(sim, tmp):
+        try:
+            sim.finish()
+        except BaseException:
+            pass
+        _discard(tmp, None)
 
     def step(self):
         self.observations = self._sim.step()
@@ -170,14 +207,22 @@ class Simulation:
             try:
                 text = self._sim.finish()
                 self._run = _read_run(self._folder, text, self._keep)
-            finally:
-                if self._tmp is not None:
-                    shutil.rmtree(self._tmp, ignore_errors=True)
+            except BaseException as e:
+                self._finalizer.detach()
+                _discard(self._tmp, self._folder, e)
+                raise
+            self._finalizer()
         return self._run
 
     def __enter__(self):
         return self
 
-    def __exit__(self, *exc):
-        self.close()
+    def __exit__(self, exc_type, exc, tb):
+        if exc_type is None:
+            self.close()
+        else:  # the block's own error is the one to see
+            try:
+                self.close()
+            except BaseException:
+                pass
         return False

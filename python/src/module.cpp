@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "analysis/check.h"
+#include "embedded_sumo_claim.h"
 #include "cli/engine_options.h"
 #include "engine/run.h"
 #include "io/attack_loader.h"
@@ -34,6 +35,7 @@ class SignalGuard {
   SignalGuard() {
     sigaction(SIGINT, nullptr, &int_);
     sigaction(SIGTERM, nullptr, &term_);
+    ClearPendingSignal();  // a signal an earlier run left is not this run's
   }
   ~SignalGuard() {
     sigaction(SIGINT, &int_, nullptr);
@@ -45,8 +47,41 @@ class SignalGuard {
   struct sigaction int_ {}, term_ {};
 };
 
+// A Python str as UTF-8 text, or InvalidInput naming `what` (a str with lone surrogates, e.g.
+// bytes decoded with surrogateescape, has no UTF-8 form).
+std::string Text(const py::handle& value, const std::string& what) {
+  if (!py::isinstance<py::str>(value)) {
+    throw InvalidInput(what + ": expected a str, got " + py::str(value.get_type()).cast<std::string>());
+  }
+  Py_ssize_t size = 0;
+  const char* utf8 = PyUnicode_AsUTF8AndSize(value.ptr(), &size);
+  if (utf8 == nullptr) {
+    PyErr_Clear();
+    throw InvalidInput(what + ": " + py::repr(value).cast<std::string>() +
+                       " is not valid UTF-8 text (it holds a lone surrogate such as '\\udcff')");
+  }
+  return std::string(utf8, static_cast<size_t>(size));
+}
+
+// Ctrl-C while a callable ran, seen by the interpreter's handler (it is acc-attack's only while
+// SUMO runs): the run stops at this step, as after acc-attack's own handler.
+[[noreturn]] void StopForKeyboardInterrupt() {
+  NotePendingSignal(SIGINT);
+  throw Interrupted(SIGINT);
+}
+
+// Runs the interpreter's signal handlers now: a callable that spent long in C code (which does
+// not look at signals) returns with the Ctrl-C still pending.
+void CheckPythonSignals() {
+  if (PyErr_CheckSignals() == 0) return;
+  py::error_already_set e;
+  if (e.matches(PyExc_KeyboardInterrupt)) StopForKeyboardInterrupt();
+  throw e;
+}
+
 // A Python callable g(x) as an Expression; the GIL is taken for each call (the stepping
-// interface evaluates it on the engine's thread).
+// interface evaluates it on the engine's thread). A Ctrl-C during a call stops the run at the
+// step of that call.
 Expression FromCallable(const py::object& f, const std::string& name, const std::string& variable) {
   // Released with the GIL held, whichever thread drops the last reference.
   std::shared_ptr<py::object> guarded(new py::object(f), [](py::object* p) {
@@ -57,7 +92,14 @@ Expression FromCallable(const py::object& f, const std::string& name, const std:
   return Expression::FromFunction(
       [guarded, text, variable](double x) {
         py::gil_scoped_acquire gil;
-        const py::object y = (*guarded)(x);
+        py::object y;
+        try {
+          y = (*guarded)(x);
+        } catch (py::error_already_set& e) {
+          if (e.matches(PyExc_KeyboardInterrupt)) StopForKeyboardInterrupt();
+          throw;
+        }
+        CheckPythonSignals();
         try {
           return y.cast<double>();
         } catch (const py::cast_error&) {
@@ -72,12 +114,12 @@ std::optional<Expression> Function(const py::dict& a, const char* key, const cha
                                    const std::map<std::string, double>& constants) {
   if (!a.contains(key) || a[key].is_none()) return std::nullopt;
   const py::object f = a[key];
-  if (py::isinstance<py::str>(f)) return Expression::Compile(f.cast<std::string>(), variable, constants);
+  if (py::isinstance<py::str>(f)) return Expression::Compile(Text(f, key), variable, constants);
   if (!PyCallable_Check(f.ptr())) {
     throw InvalidInput(std::string(key) + ": expected an expression string in " + variable +
                        " or a callable g(" + variable + "), got " + py::str(f.get_type()).cast<std::string>());
   }
-  std::string name = py::hasattr(f, "__name__") ? py::str(f.attr("__name__")).cast<std::string>() : "callable";
+  std::string name = py::hasattr(f, "__name__") ? Text(py::str(f.attr("__name__")), "__name__") : "callable";
   return FromCallable(f, name, variable);
 }
 
@@ -93,14 +135,19 @@ AttackSet AttacksFrom(const py::list& list) {
   std::map<std::string, std::string> attacked;  // vehicle -> attack id
   for (size_t i = 0; i < list.size(); ++i) {
     const py::dict a = list[i].cast<py::dict>();
-    const std::string id = a.contains("id") ? a["id"].cast<std::string>() : "";
+    std::string id;
+    try {
+      id = a.contains("id") ? Text(a["id"], "id") : "";
+    } catch (const InvalidInput& e) {
+      throw InvalidInput("accattack.Attack #" + std::to_string(i) + ": " + e.what());
+    }
     const std::string where = "accattack.Attack #" + std::to_string(i) + " '" + id + "'";
     try {
       if (id.empty()) throw InvalidInput("id: expected a non-empty name");
       for (const auto& other : set.attacks) {
         if (other->id() == id) throw InvalidInput("duplicate attack id '" + id + "'");
       }
-      const std::string type_name = a.contains("type") ? a["type"].cast<std::string>() : "additive";
+      const std::string type_name = a.contains("type") ? Text(a["type"], "type") : "additive";
       AttackType type;
       if (type_name == "additive") {
         type = AttackType::kAdditive;
@@ -117,13 +164,13 @@ AttackSet AttacksFrom(const py::list& list) {
       if (a.contains("vehicles") && !a["vehicles"].is_none()) {
         const py::object v = a["vehicles"];
         if (py::isinstance<py::str>(v)) {
-          vehicles = SplitIds(v.cast<std::string>());
+          vehicles = SplitIds(Text(v, "vehicles"));
         } else {
-          vehicles = v.cast<std::vector<std::string>>();
+          for (const auto& item : v) vehicles.push_back(Text(item, "vehicles"));
         }
       }
       AttackTargets tg;
-      if (a.contains("vtype") && !a["vtype"].is_none()) tg.vtype = a["vtype"].cast<std::string>();
+      if (a.contains("vtype") && !a["vtype"].is_none()) tg.vtype = Text(a["vtype"], "vtype");
       tg.share = Number(a, "share", -1.0);
       tg.count = a.contains("count") && !a["count"].is_none() ? a["count"].cast<long>() : -1;
       tg.seed = a.contains("seed") && !a["seed"].is_none() ? a["seed"].cast<long>() : 0;
@@ -177,12 +224,20 @@ struct RunRequest {
 Experiment ExperimentOf(const RunRequest& r) {
   std::optional<std::filesystem::path> file;
   const bool list = !r.attacks.is_none() && py::isinstance<py::list>(r.attacks);
-  if (!r.attacks.is_none() && !list) file = py::str(r.attacks).cast<std::string>();
+  if (!r.attacks.is_none() && !list) file = Text(py::str(r.attacks), "attacks");
   Experiment exp = LoadExperiment(r.experiment, file);
   if (list) ReplaceAttacks(exp, AttacksFrom(r.attacks.cast<py::list>()));
-  const auto opt = [&](const char* k) { return r.options.contains(k) ? r.options[k] : py::none(); };
-  if (!opt("seed").is_none()) exp.seed = opt("seed").cast<long>();
-  if (!opt("noise_seed").is_none()) exp.noise.seed = opt("noise_seed").cast<long>();
+  const auto opt = [&](const char* k) -> py::object {
+    return r.options.contains(k) ? py::object(r.options[k]) : py::object(py::none());
+  };
+  for (const char* key : {"seed", "noise_seed"}) {
+    const py::object v = opt(key);
+    if (v.is_none()) continue;
+    if (!py::isinstance<py::int_>(v) || py::isinstance<py::bool_>(v)) {
+      throw InvalidInput(std::string(key) + "=" + py::repr(v).cast<std::string>() + ": expected an int");
+    }
+    (std::string(key) == "seed" ? exp.seed : exp.noise.seed) = v.cast<long>();
+  }
   return exp;
 }
 
@@ -194,25 +249,31 @@ std::pair<cli::EngineArgs, RunOptions> OptionsOf(const RunRequest& r) {
   o.end_override = r.end;
   o.command_line = "python: accattack.run(" + r.experiment + ")";
   for (const auto& [k, v] : r.options) {
-    const std::string key = py::str(k).cast<std::string>();
+    const std::string key = Text(py::str(k), "option");
     if (key == "seed" || key == "noise_seed") continue;
-    if (key == "integrator") {
-      e.integrator = v.cast<std::string>();
+    try {
+    if (key == "force") {
+      o.force = v.cast<bool>();
+    } else if (key == "integrator") {
+      e.integrator = Text(v, "integrator");
     } else if (key == "dt") {
       e.dt = v.cast<double>();
     } else if (key == "rtol") {
       e.rtol = v.cast<double>();
     } else if (key == "read") {
-      e.read = v.cast<std::string>();
+      e.read = Text(v, "read");
     } else if (key == "sumo_warnings") {
       e.sumo_warnings = v.cast<bool>();
     } else if (key == "trajectories") {
-      o.trajectories = ParseTrajectoryFilter(v.cast<std::string>());
+      o.trajectories = ParseTrajectoryFilter(Text(v, "trajectories"));
     } else if (key == "trajectory_period") {
       o.trajectory_period = v.cast<double>();
     } else {
       throw InvalidInput("unknown option " + key + "= (expected seed, noise_seed, integrator, dt, rtol, read, "
-                         "sumo_warnings, trajectories, trajectory_period)");
+                         "sumo_warnings, trajectories, trajectory_period, force)");
+    }
+    } catch (const py::cast_error&) {
+      throw InvalidInput(key + "=" + py::repr(v).cast<std::string>() + ": not of the type this option takes");
     }
   }
   if (e.engine != "sumo" && e.engine != "traci" && e.engine != "ode") {
@@ -225,12 +286,15 @@ std::pair<cli::EngineArgs, RunOptions> OptionsOf(const RunRequest& r) {
 std::string Run(const RunRequest& r) {
   Experiment exp = ExperimentOf(r);
   auto [e, o] = OptionsOf(r);
+  std::optional<EmbeddedSumoClaim> claim;
+  if (e.engine == "sumo") claim.emplace("accattack.run('" + r.experiment + "')");
   SignalGuard guard;
   return cli::RunWithEngine(exp, e, o).dump();
 }
 
 // The stepping interface: the run goes on in a thread of its own; step() lets it advance one
-// step and waits for the next one (the GIL is released meanwhile).
+// step and waits for the next one (the GIL is released meanwhile). It holds the embedded SUMO
+// (EmbeddedSumoClaim) until its run has ended.
 class Simulation {
  public:
   explicit Simulation(RunRequest r) : exp_(ExperimentOf(r)) {
@@ -240,12 +304,14 @@ class Simulation {
     args_ = e;
     opt_.step_hook = [this](double t, const std::vector<StepObservation>& obs,
                             std::map<std::string, NoiseDraw>& falsify) { Hook(t, obs, falsify); };
-    thread_ = std::thread([this] {
+    auto claim = std::make_unique<EmbeddedSumoClaim>("accattack.Simulation('" + r.experiment + "')");
+    thread_ = std::thread([this, claim = std::move(claim)]() mutable {
       try {
         summary_ = cli::RunWithEngine(exp_, args_, opt_).dump();
       } catch (...) {
         error_ = std::current_exception();
       }
+      claim.reset();  // libsumo is closed: another run may use it
       std::lock_guard<std::mutex> lock(m_);
       finished_ = true;
       at_hook_ = false;
@@ -264,6 +330,7 @@ class Simulation {
   // Advances one step; returns the ACC vehicles' observations at the new step, or None once
   // the run has ended.
   py::object Step() {
+    Rethrow();
     if (finished_) return py::none();
     {
       std::lock_guard<std::mutex> lock(m_);
@@ -327,15 +394,22 @@ class Simulation {
     std::unique_lock<std::mutex> lock(m_);
     cv_.wait(lock, [this] { return at_hook_ || finished_; });
   }
+  // The run's error: the first time as it was thrown, afterwards (step() or close() again) as a
+  // SimulationError that says the simulation had stopped, and why.
   void Rethrow() {
-    if (error_) {
-      auto e = error_;
-      error_ = nullptr;
-      if (thread_.joinable()) {
-        py::gil_scoped_release release;
-        thread_.join();
-      }
-      std::rethrow_exception(e);
+    if (!error_) return;
+    if (thread_.joinable()) {
+      py::gil_scoped_release release;
+      thread_.join();
+    }
+    if (!reported_) {
+      reported_ = true;
+      std::rethrow_exception(error_);
+    }
+    try {
+      std::rethrow_exception(error_);
+    } catch (const std::exception& e) {
+      throw SimulationError(std::string("the simulation had already stopped: ") + e.what());
     }
   }
   py::object Observations() {
@@ -369,6 +443,7 @@ class Simulation {
   std::map<std::string, NoiseDraw> pending_;
   std::string summary_;
   std::exception_ptr error_;
+  bool reported_ = false;
 };
 
 }  // namespace
@@ -408,7 +483,7 @@ PYBIND11_MODULE(_core, m) {
     CheckOptions opt;
     return CheckReportToJson(CheckAttacks(set, exp ? &*exp : nullptr, opt)).dump();
   });
-  m.def("sweep", [](const std::string& study_file, const std::string& out, int jobs, bool resume) {
+  m.def("sweep", [](const std::string& study_file, const std::string& out, int jobs, bool resume, bool force) {
     const Study study = LoadStudy(study_file);
     const cli::EngineArgs e = cli::EngineArgsOf(study.engine);
     cli::ValidateEngineArgs(e);
@@ -416,6 +491,7 @@ PYBIND11_MODULE(_core, m) {
     opt.out_dir = out;
     opt.jobs = jobs;
     opt.resume = resume;
+    opt.force = force;
     opt.progress = false;
     opt.command_line = "python: accattack.sweep(" + study_file + ")";
     SignalGuard guard;

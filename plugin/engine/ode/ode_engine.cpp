@@ -203,8 +203,9 @@ static void CheckNoiseIntegrator(const Experiment& exp, Integrator integrator) {
   }
 }
 
-OdeRunStats SimulateOde(const Experiment& exp, const OdeScenario& scenario, const OdeOptions& opt,
-                        double end, const OdeSinks& sinks) {
+// Everything SimulateOde refuses before its first step; returns the number of steps.
+static long CheckOdeRun(const Experiment& exp, const OdeScenario& scenario, const OdeOptions& opt,
+                        double end) {
   opt.Validate();
   const double dt = opt.dt.value_or(exp.step_length);
   if (!(end > 0.0) || !std::isfinite(end))
@@ -218,8 +219,14 @@ OdeRunStats SimulateOde(const Experiment& exp, const OdeScenario& scenario, cons
   } else {
     CheckTimeOnlySchedules(scenario, opt.integrator);
   }
-
   CheckNoiseIntegrator(exp, opt.integrator);
+  return steps;
+}
+
+OdeRunStats SimulateOde(const Experiment& exp, const OdeScenario& scenario, const OdeOptions& opt,
+                        double end, const OdeSinks& sinks) {
+  const long steps = CheckOdeRun(exp, scenario, opt, end);
+  const double dt = opt.dt.value_or(exp.step_length);
   StringDynamics dyn(scenario);
   dyn.SetNoise(exp.noise);
   const Eigen::Index n = dyn.vehicles();
@@ -342,7 +349,7 @@ nlohmann::ordered_json RunOnOde(const Experiment& exp, const OdeOptions& ode, co
   const double dt = ode.dt.value_or(exp.step_length);
   RunSession session(exp, opt, dt, "ode");
   const OdeScenario scenario = LoadOdeScenario(exp);
-  CheckNoiseIntegrator(exp, ode.integrator);  // before the folder exists
+  CheckOdeRun(exp, scenario, ode, session.end());  // before the folder exists
 
   session.Open();
   RunRecorder& rec = session.recorder();
