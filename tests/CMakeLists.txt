@@ -39,6 +39,7 @@ if(ACC_ATTACK_WITH_SUMO)
       integration/paper_cases_test.cpp
       integration/sumo_contract_test.cpp
       integration/cli_test.cpp
+      integration/out_dir_test.cpp
       integration/report_test.cpp
       integration/traci_test.cpp
       integration/fault_test.cpp

@@ -33,7 +33,7 @@ namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
 
 void SweepOptions::Validate() const {
-  if (out_dir.empty()) throw InvalidInput("--out: an output folder is required");
+  if (out_dir.empty()) throw InvalidInput("--out is empty: expected a folder");
   if (jobs < 1 || jobs > 4096) throw InvalidInput("--jobs " + std::to_string(jobs) + ": expected 1..4096");
 }
 

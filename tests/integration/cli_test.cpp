@@ -34,6 +34,60 @@ TEST(Cli, VersionAndHelp) {
   EXPECT_NE(h.output.find("--attacks"), std::string::npos);
 }
 
+// CLI11's own parse errors (exit 105, 104, 109 before) are bad input like any other: exit 2.
+TEST(Cli, ParseErrorsExitTwo) {
+  const std::string exp = Q(PaperDir() / "experiment.xml");
+  for (const std::string& args : {std::string("run nonexist.xml"), "run " + exp + " --end abc",
+                                  "run " + exp + " --no-such-option", std::string("no-such-command"),
+                                  std::string("run")}) {
+    const auto r = RunCli(args);
+    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
+    EXPECT_NE(r.output.find("--help"), std::string::npos) << r.output;
+  }
+}
+
+// The ODE engine's up-front refusals come before the run folder exists (issue 19).
+TEST(Cli, OdeStepThatDoesNotFitTheRunLeavesNoFolder) {
+  TempDir dir("cli-ode");
+  for (const char* dt : {"1e308", "300"}) {
+    const auto r = RunCli("run " + Q(PaperDir() / "experiment.xml") + " --engine ode --dt " + dt +
+                          " --out " + Q(dir / "o"));
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_EQ(r.output.find("partial run kept"), std::string::npos) << r.output;
+    EXPECT_FALSE(std::filesystem::exists(dir / "o")) << dt;
+  }
+  EXPECT_TRUE(std::filesystem::is_empty(dir.path()));
+}
+
+// table on a summary.json that is not this project's: file, key, value, what was expected.
+TEST(Cli, TableRefusesASummaryItDidNotWrite) {
+  TempDir dir("cli-table");
+  ASSERT_EQ(RunCli("run " + Q(PaperDir() / "experiment.xml") + " --out " + Q(dir / "run")).exit_code, 0);
+  const std::string original = ReadText(dir / "run" / "summary.json");
+  const auto with = [&](const char* key, const nlohmann::json& value) {
+    nlohmann::json j = nlohmann::json::parse(original);
+    j[key] = value;
+    WriteText(dir / "run" / "summary.json", j.dump());
+    return RunCli("table " + Q(dir / "run"));
+  };
+  const auto fast = with("asv_mps", "fast");
+  EXPECT_EQ(fast.exit_code, 2) << fast.output;
+  EXPECT_NE(fast.output.find((dir / "run" / "summary.json").string() +
+                             ": \"asv_mps\" is \"fast\", expected a number or null"),
+            std::string::npos)
+      << fast.output;
+  EXPECT_EQ(fast.output.find("nan"), std::string::npos) << fast.output;
+  const auto tool = with("tool", "other");
+  EXPECT_EQ(tool.exit_code, 2) << tool.output;
+  EXPECT_NE(tool.output.find("\"tool\" is \"other\", expected \"acc-attack\""), std::string::npos)
+      << tool.output;
+  const auto collisions = with("collisions", nlohmann::json::array({{{"collider", 1}}}));
+  EXPECT_EQ(collisions.exit_code, 2) << collisions.output;
+  EXPECT_NE(collisions.output.find("collisions[0].collider"), std::string::npos) << collisions.output;
+  WriteText(dir / "run" / "summary.json", original);
+  EXPECT_EQ(RunCli("table " + Q(dir / "run")).exit_code, 0);
+}
+
 TEST(Cli, CollisionIsAResultNotAnError) {
   TempDir dir("cli");
   const auto r = RunCli("run " + Q(PaperDir() / "experiment.xml") + " --attacks " +
@@ -83,9 +137,10 @@ TEST(Cli, EndOverrideWithoutMetrics) {
 
 TEST(Cli, RerunReplacesTheOutputFolderAsAWhole) {
   TempDir dir("cli");
-  std::filesystem::create_directories(dir / "run");
+  const std::string run = "run " + Q(PaperDir() / "experiment.xml") + " --out " + Q(dir / "run");
+  ASSERT_EQ(RunCli(run).exit_code, 0);  // a run folder: acc-attack's to replace (io/out_dir.h)
   WriteText(dir / "run" / "stale.txt", "old");
-  const auto r = RunCli("run " + Q(PaperDir() / "experiment.xml") + " --out " + Q(dir / "run"));
+  const auto r = RunCli(run);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_FALSE(std::filesystem::exists(dir / "run" / "stale.txt"));
   EXPECT_TRUE(std::filesystem::exists(dir / "run" / "summary.json"));

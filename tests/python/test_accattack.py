@@ -115,6 +115,15 @@ def test_sweep_returns_results(tmp_path):
     assert df["asv_mps"].iloc[0] > df["asv_mps"].iloc[1]
 
 
+def _remove_kept_partial_run(error):
+    """A failed run without out= keeps its partial run in the temporary folder it names."""
+    import re
+    import shutil
+    m = re.search(r"partial run kept in (\S+?),", str(error))
+    if m:
+        shutil.rmtree(os.path.dirname(m.group(1)), ignore_errors=True)
+
+
 def test_errors_carry_the_cli_messages():
     with pytest.raises(accattack.InvalidInput, match=r"unknown variable 'q' in expression '-0.9\*q'"):
         accattack.run(EXPERIMENT, attacks=[accattack.Attack("x", spacing="-0.9*q", vehicles=["v2"], begin=50, end=80)])
@@ -126,12 +135,14 @@ def test_errors_carry_the_cli_messages():
         accattack.run(EXPERIMENT, colour="red")
     with pytest.raises(ValueError):  # InvalidInput is a ValueError
         accattack.run(EXPERIMENT, engine="carla")
-    with pytest.raises(accattack.SimulationError, match="ZeroDivisionError"):
+    with pytest.raises(accattack.SimulationError, match="ZeroDivisionError") as e:
         accattack.run(EXPERIMENT, attacks=[accattack.Attack("z", spacing=lambda s: 1 / 0, vehicles=["v2"],
                                                             begin=50, end=80)])
-    with pytest.raises(accattack.InvalidInput, match=r"python:<lambda>\(s = .*\) returned 'x', expected a float"):
+    _remove_kept_partial_run(e.value)
+    with pytest.raises(accattack.InvalidInput, match=r"python:<lambda>\(s = .*\) returned 'x', expected a float") as e:
         accattack.run(EXPERIMENT, attacks=[accattack.Attack("w", spacing=lambda s: "x", vehicles=["v2"],
                                                             begin=50, end=80)])
+    _remove_kept_partial_run(e.value)
     with pytest.raises(TypeError):
         accattack.run(EXPERIMENT, attacks=[42])
     with pytest.raises(accattack.InvalidInput, match="stepping is on engine=\"sumo\" only"):
@@ -160,3 +171,170 @@ def test_interpreter_keeps_its_ctrl_c_after_a_run(case3_xml):
         os.kill(os.getpid(), signal.SIGINT)
         for _ in range(1000):
             math.sqrt(2.0)
+
+
+# Issue 19: overrides, Ctrl-C in callables, temporary folders, UTF-8, one libsumo, out= rules.
+
+DETECT = os.path.join(PAPER, "experiment_detect.xml")
+
+
+def test_seed_and_noise_seed_overrides():
+    base = accattack.run(DETECT, attacks=CASE3, engine="ode", trajectories="acc")
+    other = accattack.run(DETECT, attacks=CASE3, engine="ode", trajectories="acc", seed=1, noise_seed=7)
+    assert base.summary["noise"]["seed"] == 1  # the experiment's <noise seed="1">
+    assert other.summary["noise"]["seed"] == 7
+    assert not other.trajectories["perceived_spacing_m"].equals(base.trajectories["perceived_spacing_m"])
+    with accattack.Simulation(EXPERIMENT, seed=3) as sim:
+        while sim.step() is not None:
+            pass
+    assert sim.close().summary["complete"] is True
+    with pytest.raises(accattack.InvalidInput, match="seed='1': expected an int"):
+        accattack.run(EXPERIMENT, engine="ode", seed="1")
+
+
+def _interrupt_me_soon():
+    """SIGINT from another process in a moment: this thread may be busy in C without the GIL's
+    switches, so no Python thread could send it."""
+    import subprocess
+    return subprocess.Popen(["sh", "-c", "sleep 0.2; kill -INT %d" % os.getpid()])
+
+
+def _slow_attack(slow):
+    calls = []
+
+    def g(s):
+        calls.append(s)
+        if len(calls) == 1:
+            killer = _interrupt_me_soon()
+            slow()
+            killer.wait()
+        return -0.5 * s
+    return accattack.Attack("slow", spacing=g, vehicles=["v2"], begin=50, end=80), calls
+
+
+@pytest.mark.parametrize("engine", ["ode", "sumo"])
+@pytest.mark.parametrize("slow", ["c_loop", "sleep"])
+def test_ctrl_c_in_a_slow_callable_stops_the_run_at_that_step(tmp_path, engine, slow):
+    # A C loop (sum) does not look at signals: the Ctrl-C is seen when the callable returns. With
+    # the interpreter's handler (engine ode) a sleep is cut short by it (KeyboardInterrupt inside
+    # the callable); with acc-attack's (engine sumo) it is seen when the callable returns. Either
+    # way the run stops at the callable's step: KeyboardInterrupt, the partial run marked
+    # interrupted.
+    body = {"c_loop": lambda: sum(range(60_000_000)), "sleep": lambda: __import__("time").sleep(3)}[slow]
+    attack, calls = _slow_attack(body)
+    out = tmp_path / "run"
+    with pytest.raises(KeyboardInterrupt, match="interrupted by SIGINT"):
+        accattack.run(EXPERIMENT, attacks=[attack], engine=engine, out=out)
+    import json
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["complete"] is False
+    assert summary["reason"] == "interrupted" and summary["signal"] == "SIGINT"
+    assert 50.0 <= summary["failed_at_s"] <= 50.2
+    assert len(calls) <= 2  # no further step ran the callable
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+
+
+def test_close_after_ctrl_c_in_step_says_why_the_simulation_stopped():
+    sim = accattack.Simulation(EXPERIMENT)
+    sim.step()
+    os.kill(os.getpid(), signal.SIGINT)
+    with pytest.raises(KeyboardInterrupt, match="interrupted by SIGINT"):
+        for _ in range(10):
+            sim.step()
+    with pytest.raises(accattack.SimulationError, match="had already stopped: interrupted by SIGINT"):
+        sim.close()
+    with pytest.raises(accattack.SimulationError, match="had already stopped"):
+        sim.step()
+    del sim
+    import gc
+    gc.collect()
+    assert accattack.run(EXPERIMENT).summary["complete"] is True  # libsumo is free again
+
+
+def test_a_failed_run_keeps_the_partial_run_it_names():
+    import re
+    with pytest.raises(accattack.SimulationError, match="ZeroDivisionError") as e:
+        accattack.run(EXPERIMENT, attacks=[accattack.Attack("z", spacing=lambda s: 1 / 0, vehicles=["v2"],
+                                                            begin=50, end=80)])
+    kept = re.search(r"partial run kept in (\S+?),", str(e.value)).group(1)
+    try:
+        assert os.path.isfile(os.path.join(kept, "summary.json"))
+        assert os.path.isfile(os.path.join(kept, "trajectories.csv"))
+    finally:
+        _remove_kept_partial_run(e.value)
+    assert not os.path.exists(kept)
+
+
+def test_simulations_leave_no_temporary_folder(tmp_path, monkeypatch):
+    import gc
+    import tempfile
+    temp = tmp_path / "temp"
+    temp.mkdir()
+    monkeypatch.setattr(tempfile, "tempdir", str(temp))
+    with pytest.raises(accattack.InvalidInput, match="stepping is on engine=\"sumo\" only"):
+        accattack.Simulation(EXPERIMENT, engine="ode")  # fails in its constructor
+    assert os.listdir(temp) == []
+    sim = accattack.Simulation(EXPERIMENT)
+    sim.step()
+    del sim  # never closed
+    gc.collect()
+    assert os.listdir(temp) == []
+    sim = accattack.Simulation(EXPERIMENT)
+    sim.close()
+    assert os.listdir(temp) == []
+    accattack.run(EXPERIMENT)
+    assert os.listdir(temp) == []
+
+
+def test_an_attack_id_that_is_not_utf8_is_invalid_input():
+    bad = b"caf\xe9".decode("utf-8", "surrogateescape")  # a Latin-1 id read as UTF-8
+    with pytest.raises(accattack.InvalidInput, match=r"accattack.Attack #0: id: 'caf\\udce9' is not valid UTF-8"):
+        accattack.run(EXPERIMENT, attacks=[accattack.Attack(bad, spacing="-0.5*s", vehicles=["v2"], begin=50, end=80)])
+    with pytest.raises(accattack.InvalidInput, match="vehicles: .* is not valid UTF-8"):
+        accattack.run(EXPERIMENT, attacks=[accattack.Attack("a", spacing="-0.5*s", vehicles=[bad], begin=50, end=80)])
+    with pytest.raises(accattack.InvalidInput, match="spacing: .* is not valid UTF-8"):
+        accattack.check([accattack.Attack("a", spacing="-0.5*s" + bad, vehicles=["v2"], begin=50, end=80)])
+
+
+def test_one_embedded_sumo_run_at_a_time(case3_xml):
+    first = accattack.Simulation(EXPERIMENT, attacks=CASE3)
+    try:
+        for _ in range(100):
+            first.step()
+        busy = r"accattack.Simulation\('.*experiment.xml'\) is still running on the embedded SUMO"
+        with pytest.raises(accattack.InvalidInput, match=busy):
+            accattack.Simulation(EXPERIMENT)
+        with pytest.raises(accattack.InvalidInput, match=busy):
+            accattack.run(EXPERIMENT, attacks=CASE3)
+        ode = accattack.run(EXPERIMENT, attacks=CASE3, engine="ode")  # shares nothing: allowed
+        assert ode.summary["complete"] is True
+    finally:
+        run = first.close()
+    assert run.summary["asv_mps"] == case3_xml.summary["asv_mps"]  # no cross-talk
+    assert run.trajectories.equals(case3_xml.trajectories)
+    assert accattack.run(EXPERIMENT).summary["complete"] is True
+
+
+def test_out_follows_the_command_line_rules(tmp_path):
+    f = tmp_path / "notes.txt"
+    f.write_text("mine")
+    with pytest.raises(accattack.InvalidInput, match="is a regular file"):
+        accattack.run(EXPERIMENT, out=f)
+    assert f.read_text() == "mine"
+    mine = tmp_path / "mine"
+    mine.mkdir()
+    (mine / "thesis.tex").write_text("years")
+    with pytest.raises(accattack.InvalidInput, match="did not write"):
+        accattack.run(EXPERIMENT, out=mine)
+    with pytest.raises(accattack.InvalidInput, match="did not write"):
+        accattack.Simulation(EXPERIMENT, out=mine)
+    with pytest.raises(accattack.InvalidInput, match="did not write"):
+        accattack.sweep(os.path.join(SRC, "tests", "study", "data", "grid.xml"), out=mine)
+    assert os.listdir(mine) == ["thesis.tex"]
+    target = tmp_path / "target"
+    target.mkdir()
+    link = tmp_path / "link"
+    link.symlink_to(target)
+    run = accattack.run(EXPERIMENT, out=link)
+    assert link.is_symlink() and (target / "summary.json").is_file()
+    assert run.summary["complete"] is True

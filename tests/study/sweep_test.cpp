@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <functional>
 #include <set>
 #include <thread>
 
@@ -28,17 +29,20 @@ long CountRecords(const fs::path& dir) {
   return n;
 }
 
-// Starts `sweep STUDY --out DIR --jobs 2` in the background and returns once it has recorded
-// `records` runs (or after 60 s); -1 if it could not be started.
-pid_t SpawnSweepUntilRecords(const std::string& study, const fs::path& dir, long records) {
-  std::vector<std::string> argv_s = {ACC_ATTACK_BINARY, "sweep", study, "--out", dir.string(), "--jobs", "2", "--no-progress"};
+// Starts `COMMAND STUDY --out DIR --jobs 2` (sweep or dataset) in the background and returns
+// once it has recorded `records` runs and `ready` holds (or after 60 s); -1 if it could not be
+// started.
+pid_t SpawnSweepUntilRecords(const std::string& study, const fs::path& dir, long records,
+                             const std::string& command = "sweep",
+                             const std::function<bool()>& ready = [] { return true; }) {
+  std::vector<std::string> argv_s = {ACC_ATTACK_BINARY, command, study, "--out", dir.string(), "--jobs", "2", "--no-progress"};
   std::vector<char*> argv;
   for (auto& a : argv_s) argv.push_back(a.data());
   argv.push_back(nullptr);
   pid_t pid = 0;
   if (posix_spawn(&pid, ACC_ATTACK_BINARY, nullptr, nullptr, argv.data(), environ) != 0) return -1;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (CountRecords(dir) < records && std::chrono::steady_clock::now() < deadline) {
+  while ((CountRecords(dir) < records || !ready()) && std::chrono::steady_clock::now() < deadline) {
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
   return pid;
@@ -176,6 +180,73 @@ TEST(Sweep, ResumeRefusesAnotherStudysFolder) {
   const Cmd r = RunCli("sweep '" + StudyData("grid.xml").string() + "' --out '" + dir.string() + "' --resume");
   EXPECT_EQ(r.code, 2) << r.out;
   EXPECT_NE(r.out.find("different study"), std::string::npos) << r.out;
+}
+
+// A dataset study on the ODE engine: the paper string under linear attacks, `r1` values x r2 in
+// {-1, 0}, rows of the ACC vehicle once a second (small run folders).
+fs::path WriteDatasetStudy(const fs::path& dir, const std::string& r1, const std::string& engine) {
+  const fs::path paper = fs::path(ACC_ATTACK_SOURCE_DIR) / "scenarios" / "paper";
+  std::string exp = ReadText(paper / "experiment.xml");
+  exp.replace(exp.find("paper.sumocfg"), 13, (paper / "paper.sumocfg").string());
+  exp.replace(exp.find("attacks/baseline.xml"), 20, (paper / "attacks" / "baseline.xml").string());
+  exp.replace(exp.find("</experiment>"), 13, "    <output trajectories=\"acc\" period=\"1\"/>\n</experiment>");
+  fs::create_directories(dir);
+  testing::WriteText(dir / "e.xml", exp);
+  testing::WriteText(dir / "study.xml",
+                     "<study experiment=\"" + (dir / "e.xml").string() + "\" attacks=\"" +
+                         (paper / "study_linear_attacks.xml").string() + "\">\n  <parameter name=\"r1\" " +
+                         r1 + "/>\n  <parameter name=\"r2\" values=\"-1 0\"/>\n  " + engine + "\n</study>\n");
+  return dir / "study.xml";
+}
+
+std::vector<std::string> StaleStaging(const fs::path& runs) {
+  std::vector<std::string> stale;
+  if (!fs::is_directory(runs)) return stale;
+  for (const auto& e : fs::directory_iterator(runs)) {
+    const std::string name = e.path().filename().string();
+    if (name.find(".partial-") != std::string::npos || name.find(".old-") != std::string::npos) {
+      stale.push_back(name);
+    }
+  }
+  return stale;
+}
+
+// kill -9 leaves runs/<n>.partial-<pid> of the runs it cut short; --resume removes them.
+TEST(Dataset, ResumeAfterKillLeavesNoStagingFolder) {
+  const fs::path in = FreshDir("dataset-kill-in"), dir = FreshDir("dataset-kill");
+  const fs::path study =
+      WriteDatasetStudy(in, "from=\"-1\" to=\"0\" count=\"8\"", "<engine name=\"ode\" integrator=\"rk4\" dt=\"0.01\"/>");
+  const pid_t pid = SpawnSweepUntilRecords(study.string(), dir, 3, "dataset",
+                                           [&] { return !StaleStaging(dir / "runs").empty(); });
+  ASSERT_GT(pid, 0);
+  ASSERT_EQ(::kill(pid, SIGKILL), 0);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));  // workers receive their SIGKILL
+  ASSERT_FALSE(StaleStaging(dir / "runs").empty()) << "the dataset was not killed mid-run";
+  ASSERT_LT(CountRecords(dir), 16) << "the dataset finished before it could be killed";
+  const Cmd resumed = RunCli("dataset '" + study.string() + "' --out '" + dir.string() + "' --jobs 2 --resume --no-progress");
+  ASSERT_EQ(resumed.code, 0) << resumed.out;
+  EXPECT_EQ(StaleStaging(dir / "runs"), std::vector<std::string>{});
+  EXPECT_FALSE(fs::exists(dir / ".work"));
+  for (int i = 0; i < 16; ++i) EXPECT_TRUE(fs::exists(dir / "runs" / std::to_string(i) / "summary.json")) << i;
+}
+
+// Toggling --gzip on --resume: the samples of the other setting are removed, not left stale.
+TEST(Dataset, ToggledGzipLeavesOneSamplesFile) {
+  const fs::path in = FreshDir("dataset-gzip-in"), dir = FreshDir("dataset-gzip");
+  const fs::path study = WriteDatasetStudy(in, "values=\"-0.9 0\"", "<engine name=\"ode\"/>");
+  const std::string cmd = "dataset '" + study.string() + "' --out '" + dir.string() + "' --no-progress";
+  ASSERT_EQ(RunCli(cmd).code, 0);
+  EXPECT_TRUE(fs::exists(dir / "samples.csv"));
+  const Cmd gz = RunCli(cmd + " --resume --gzip");
+  ASSERT_EQ(gz.code, 0) << gz.out;
+  EXPECT_TRUE(fs::exists(dir / "samples.csv.gz"));
+  EXPECT_FALSE(fs::exists(dir / "samples.csv"));
+  ASSERT_EQ(RunCli(cmd + " --resume").code, 0);
+  EXPECT_TRUE(fs::exists(dir / "samples.csv"));
+  EXPECT_FALSE(fs::exists(dir / "samples.csv.gz"));
+  EXPECT_NE(ReadText(dir / "manifest.json").find("\"samples_file\": \"samples.csv\""), std::string::npos);
 }
 
 }  // namespace
