@@ -80,6 +80,7 @@ bool IsAccAttackJson(const fs::path& file, const char* tool) {
 }
 
 bool IsLegacyFigures(const fs::path& dir);
+bool IsLegacyReport(const fs::path& dir);
 
 // Folders written before the marker existed (acc-attack 0.x): recognised by their files.
 bool LooksLikeLegacy(const fs::path& dir, OutKind kind) {
@@ -91,7 +92,7 @@ bool LooksLikeLegacy(const fs::path& dir, OutKind kind) {
     case OutKind::kDataset:  // a dataset is a sweep with its runs kept (+ samples, manifest)
       return fs::is_regular_file(dir / "study-grid.txt", ec) && fs::is_directory(dir / "runs.d", ec);
     case OutKind::kReport:
-      return StartsWith(FirstLine(dir / "report.md"), "# acc-attack report");
+      return IsLegacyReport(dir);
     case OutKind::kOptimize:
       return IsAccAttackJson(dir / "optimum.json", "acc-attack optimize") ||
              StartsWith(FirstLine(dir / "evaluations.csv"), "eval,phase,");
@@ -118,6 +119,20 @@ bool IsLegacyFigures(const fs::path& dir) {
     any = true;
   }
   return any;
+}
+
+// reproduce's folder: report.md, or (stopped before it) only run folders, figures/, detect/.
+bool IsLegacyReport(const fs::path& dir) {
+  if (StartsWith(FirstLine(dir / "report.md"), "# acc-attack report")) return true;
+  std::error_code ec;
+  bool any_run = false;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    const bool run = e.is_directory(ec) && LooksLikeLegacy(e.path(), OutKind::kRun);
+    if (!run && !(e.is_directory(ec) && (name == "figures" || name == "detect"))) return false;
+    any_run = any_run || run;
+  }
+  return any_run;
 }
 
 std::optional<OutKind> KindNamed(const std::string& name) {

@@ -405,11 +405,8 @@ void RemoveStaleStaging(const fs::path& out) {
 // Checks/creates the output folder and returns the runs still to do (rank 0 only).
 std::vector<long> PrepareOutDir(const Study& st, const SweepOptions& opt, long total, long& skipped) {
   const std::string grid = DescribeGrid(st);
-  MakeOutDir(opt.out_dir, opt.kind, {StudyInputs(st), opt.force});
-  RemoveStaleStaging(opt.out_dir);
-  std::error_code ec;
-  fs::create_directories(RecordsDir(opt.out_dir), ec);
-  if (ec) throw InvalidInput("cannot create " + RecordsDir(opt.out_dir).string() + ": " + ec.message());
+  const OutDirRules rules{StudyInputs(st), opt.force};
+  CheckOutDir(opt.out_dir, opt.kind, rules);
   const fs::path grid_file = opt.out_dir / kGridFile;
   if (fs::exists(grid_file)) {
     std::ifstream in(grid_file);
@@ -425,6 +422,12 @@ std::vector<long> PrepareOutDir(const Study& st, const SweepOptions& opt, long t
     throw InvalidInput(opt.out_dir.string() + " already holds " + std::to_string(recs.size()) +
                        " finished runs of this study: pass --resume to continue it, or use another --out");
   }
+  // Checked: now the folder is changed.
+  MakeOutDir(opt.out_dir, opt.kind, rules);
+  RemoveStaleStaging(opt.out_dir);
+  std::error_code ec;
+  fs::create_directories(RecordsDir(opt.out_dir), ec);
+  if (ec) throw InvalidInput("cannot create " + RecordsDir(opt.out_dir).string() + ": " + ec.message());
   if (!fs::exists(grid_file)) WriteFileAtomically(grid_file, grid);
   std::vector<long> todo;
   for (long i = 0; i < total; ++i) {
