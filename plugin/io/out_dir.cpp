@@ -21,8 +21,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr OutKind kAllKinds[] = {OutKind::kRun,      OutKind::kSweep, OutKind::kDataset,
-                                 OutKind::kReport,   OutKind::kOptimize, OutKind::kRoc,
+constexpr OutKind kAllKinds[] = {OutKind::kRun, OutKind::kSweep, OutKind::kDataset,
+                                 OutKind::kReport, OutKind::kOptimize, OutKind::kRoc,
                                  OutKind::kFigures};
 
 // A path for a message: very long ones are cut (the user knows what they typed).
@@ -199,7 +199,7 @@ void CheckPlace(const fs::path& shown, const fs::path& dir, const OutDirRules& r
     if (IsWithin(Canonical(input), c)) {
       throw InvalidInput("--out " + Shown(shown) + (Canonical(input) == c ? " is" : " holds") +
                          " the input " + input.string() +
-                         ", which writing the output would delete: use another --out");
+                         ": acc-attack never writes over its inputs; use another --out");
     }
   }
   std::error_code ec;

@@ -12,7 +12,6 @@
 #include <thread>
 
 #include "analysis/check.h"
-#include "embedded_sumo_claim.h"
 #include "cli/engine_options.h"
 #include "engine/run.h"
 #include "io/attack_loader.h"
@@ -22,6 +21,8 @@
 #include "study/sweep.h"
 #include "util/error.h"
 #include "util/interrupt.h"
+
+#include "embedded_sumo_claim.h"
 
 namespace py = pybind11;
 using namespace accattack;
@@ -241,6 +242,30 @@ Experiment ExperimentOf(const RunRequest& r) {
   return exp;
 }
 
+// One entry of **overrides (seed and noise_seed are the experiment's, see ExperimentOf).
+void ApplyOption(const std::string& key, const py::handle& v, cli::EngineArgs& e, RunOptions& o) {
+  if (key == "force") {
+    o.force = v.cast<bool>();
+  } else if (key == "integrator") {
+    e.integrator = Text(v, "integrator");
+  } else if (key == "dt") {
+    e.dt = v.cast<double>();
+  } else if (key == "rtol") {
+    e.rtol = v.cast<double>();
+  } else if (key == "read") {
+    e.read = Text(v, "read");
+  } else if (key == "sumo_warnings") {
+    e.sumo_warnings = v.cast<bool>();
+  } else if (key == "trajectories") {
+    o.trajectories = ParseTrajectoryFilter(Text(v, "trajectories"));
+  } else if (key == "trajectory_period") {
+    o.trajectory_period = v.cast<double>();
+  } else {
+    throw InvalidInput("unknown option " + key + "= (expected seed, noise_seed, integrator, dt, rtol, read, "
+                       "sumo_warnings, trajectories, trajectory_period, force)");
+  }
+}
+
 std::pair<cli::EngineArgs, RunOptions> OptionsOf(const RunRequest& r) {
   cli::EngineArgs e;
   e.engine = r.engine;
@@ -252,26 +277,7 @@ std::pair<cli::EngineArgs, RunOptions> OptionsOf(const RunRequest& r) {
     const std::string key = Text(py::str(k), "option");
     if (key == "seed" || key == "noise_seed") continue;
     try {
-    if (key == "force") {
-      o.force = v.cast<bool>();
-    } else if (key == "integrator") {
-      e.integrator = Text(v, "integrator");
-    } else if (key == "dt") {
-      e.dt = v.cast<double>();
-    } else if (key == "rtol") {
-      e.rtol = v.cast<double>();
-    } else if (key == "read") {
-      e.read = Text(v, "read");
-    } else if (key == "sumo_warnings") {
-      e.sumo_warnings = v.cast<bool>();
-    } else if (key == "trajectories") {
-      o.trajectories = ParseTrajectoryFilter(Text(v, "trajectories"));
-    } else if (key == "trajectory_period") {
-      o.trajectory_period = v.cast<double>();
-    } else {
-      throw InvalidInput("unknown option " + key + "= (expected seed, noise_seed, integrator, dt, rtol, read, "
-                         "sumo_warnings, trajectories, trajectory_period, force)");
-    }
+      ApplyOption(key, v, e, o);
     } catch (const py::cast_error&) {
       throw InvalidInput(key + "=" + py::repr(v).cast<std::string>() + ": not of the type this option takes");
     }

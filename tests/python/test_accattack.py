@@ -296,7 +296,13 @@ def test_an_attack_id_that_is_not_utf8_is_invalid_input():
         accattack.check([accattack.Attack("a", spacing="-0.5*s" + bad, vehicles=["v2"], begin=50, end=80)])
 
 
-def test_one_embedded_sumo_run_at_a_time(case3_xml):
+def test_one_embedded_sumo_run_at_a_time(case3_xml, tmp_path):
+    study = tmp_path / "study.xml"
+    study.write_text('<study experiment="%s" attacks="%s">\n'
+                     '  <parameter name="r1" values="-0.9 0"/>\n  <parameter name="r2" values="-0.9"/>\n'
+                     '  <engine name="sumo"/>\n</study>\n'
+                     % (EXPERIMENT, os.path.join(PAPER, "study_linear_attacks.xml")))
+    alone = accattack.sweep(study, jobs=2)
     first = accattack.Simulation(EXPERIMENT, attacks=CASE3)
     try:
         for _ in range(100):
@@ -308,6 +314,8 @@ def test_one_embedded_sumo_run_at_a_time(case3_xml):
             accattack.run(EXPERIMENT, attacks=CASE3)
         ode = accattack.run(EXPERIMENT, attacks=CASE3, engine="ode")  # shares nothing: allowed
         assert ode.summary["complete"] is True
+        # A sweep's runs are worker processes, each with a libsumo of its own: allowed.
+        assert accattack.sweep(study, jobs=2)["asv_mps"].equals(alone["asv_mps"])
     finally:
         run = first.close()
     assert run.summary["asv_mps"] == case3_xml.summary["asv_mps"]  # no cross-talk
