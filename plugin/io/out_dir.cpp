@@ -54,6 +54,15 @@ fs::path Canonical(const fs::path& p) {
   return c;
 }
 
+// "DIR/", ".", "..", "a/./b", "a/../b": a path whose folder is not simply its last name.
+bool HasDotParts(const fs::path& p) {
+  if (p.filename().empty()) return true;
+  for (const auto& part : p) {
+    if (part == "." || part == "..") return true;
+  }
+  return false;
+}
+
 std::vector<fs::path> HomeFolders() {
   std::vector<fs::path> homes;
   if (const char* h = std::getenv("HOME"); h != nullptr && *h != '\0') homes.push_back(Canonical(h));
@@ -282,8 +291,8 @@ fs::path CheckOutDir(const fs::path& out, OutKind kind, const OutDirRules& rules
       throw InvalidInput("--out " + Shown(out) + " is a symlink to " +
                          fs::read_symlink(out, ec).string() + ", which does not exist");
     }
-  } else if (out.filename().empty() || out.filename() == "." || out.filename() == "..") {
-    dir = Canonical(out);  // "DIR/", ".", "..": the folder by its name, so it can be renamed
+  } else if (HasDotParts(out)) {
+    dir = Canonical(out);  // "DIR/", ".", "a/../b": the folder by its own name, to rename it
   }
   CheckPlace(out, dir, rules);
   const fs::file_status st = fs::status(dir, ec);

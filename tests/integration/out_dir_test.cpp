@@ -3,8 +3,10 @@
 // with exit 2; a symlink is followed; path errors never abort. The real binary on real SUMO.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -119,6 +121,21 @@ TEST(OutDir, ASymlinkIsFollowedNotReplaced) {
   fs::create_directory_symlink(dir / "nowhere", dir / "dangling");
   ExpectRefused(RunCli(RunArgs() + " --out " + Q(dir / "dangling")), "which does not exist");
   EXPECT_TRUE(fs::is_symlink(dir / "dangling"));
+}
+
+// "a/../run" used to rename the old run away, then fail to find "a/.." (exit 3, two leftovers).
+TEST(OutDir, APathWithDotDotIsReplacedByItsOwnName) {
+  TempDir dir("out-dotdot");
+  fs::create_directories(dir / "a");
+  for (const char* out : {"a/../run", "a/../run", "./run/", "run/."}) {
+    const auto r = RunCli(RunArgs() + " --out " + Q(dir / out));
+    ASSERT_EQ(r.exit_code, 0) << out << "\n" << r.output;
+  }
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir.path())) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names, (std::vector<std::string>{"a", "run"}));
+  EXPECT_TRUE(fs::exists(dir / "run" / "summary.json"));
 }
 
 // --out . used to run the whole simulation and then fail with "cannot replace .".
