@@ -2,16 +2,20 @@
 
 #include <unistd.h>
 
+#include <atomic>
 #include <csignal>
 
 namespace accattack {
 
 namespace {
 volatile std::sig_atomic_t g_signal = 0;
+std::atomic<InterruptForwarder> g_forwarder{nullptr};  // lock-free: usable in the handler
+static_assert(std::atomic<InterruptForwarder>::is_always_lock_free);
 
 extern "C" void OnInterrupt(int sig) {
   if (g_signal != 0) ::_exit(128 + sig);  // the second Ctrl-C: at once
   g_signal = sig;
+  if (const InterruptForwarder f = g_forwarder.load()) f(sig);
 }
 }  // namespace
 
@@ -27,6 +31,9 @@ void InstallInterruptHandlers() {
 int PendingSignal() { return static_cast<int>(g_signal); }
 void ClearPendingSignal() { g_signal = 0; }
 void NotePendingSignal(int signal_number) { g_signal = signal_number; }
+InterruptForwarder SetInterruptForwarder(InterruptForwarder forwarder) {
+  return g_forwarder.exchange(forwarder);
+}
 
 Interrupted::Interrupted(int signal_number, const std::string& detail)
     : std::runtime_error("interrupted by " + SignalName(signal_number) +

@@ -14,6 +14,11 @@ void InstallInterruptHandlers();
 int PendingSignal();
 // For tests and for the sweep's workers: forget a pending signal.
 void ClearPendingSignal();
+// Called by the handler at the first signal, after it noted it, e.g. to let the Python
+// interpreter raise KeyboardInterrupt in the Python code that runs (async-signal-safe code
+// only). Returns the previous one; nullptr: none.
+using InterruptForwarder = void (*)(int signal_number);
+InterruptForwarder SetInterruptForwarder(InterruptForwarder forwarder);
 // A SIGINT/SIGTERM that another handler caught (the Python interpreter's, while a callable of
 // an attack ran): the running command stops as if this one had.
 void NotePendingSignal(int signal_number);

@@ -29,23 +29,42 @@ using namespace accattack;
 
 namespace {
 
-// The run installs its own SIGINT/SIGTERM handlers (a Ctrl-C stops it within one step); the
-// interpreter's are put back afterwards, so Ctrl-C raises KeyboardInterrupt again.
+// A Ctrl-C that acc-attack's handler saw also trips the interpreter's: Python code that runs
+// (an attack's callable, the loop around a Simulation) raises KeyboardInterrupt at once, a
+// sleep in it is cut short. PyErr_SetInterruptEx is async-signal-safe.
+void ForwardToPython(int signal_number) {
+  if (signal_number == SIGINT) PyErr_SetInterruptEx(SIGINT);
+}
+
+// The interpreter's own record of that Ctrl-C, once the run has reported it (as
+// KeyboardInterrupt from Interrupted): it must not raise a second time. GIL held.
+void ConsumePythonInterrupt() {
+  if (PendingSignal() != 0 && PyErr_CheckSignals() != 0) PyErr_Clear();
+}
+
+// acc-attack's SIGINT/SIGTERM handlers while a run is on (a Ctrl-C stops it within one step,
+// whatever the engine); the interpreter's are put back afterwards, so Ctrl-C raises
+// KeyboardInterrupt again.
 class SignalGuard {
  public:
   SignalGuard() {
     sigaction(SIGINT, nullptr, &int_);
     sigaction(SIGTERM, nullptr, &term_);
     ClearPendingSignal();  // a signal an earlier run left is not this run's
+    InstallInterruptHandlers();
+    forwarder_ = SetInterruptForwarder(&ForwardToPython);
   }
   ~SignalGuard() {
+    SetInterruptForwarder(forwarder_);
     sigaction(SIGINT, &int_, nullptr);
     sigaction(SIGTERM, &term_, nullptr);
+    ConsumePythonInterrupt();
     ClearPendingSignal();
   }
 
  private:
   struct sigaction int_ {}, term_ {};
+  InterruptForwarder forwarder_ = nullptr;
 };
 
 // A Python str as UTF-8 text, or InvalidInput naming `what` (a str with lone surrogates, e.g.
@@ -408,6 +427,7 @@ class Simulation {
       py::gil_scoped_release release;
       thread_.join();
     }
+    ConsumePythonInterrupt();  // reported as this error
     if (!reported_) {
       reported_ = true;
       std::rethrow_exception(error_);

@@ -215,16 +215,18 @@ def _slow_attack(slow):
 @pytest.mark.parametrize("engine", ["ode", "sumo"])
 @pytest.mark.parametrize("slow", ["c_loop", "sleep"])
 def test_ctrl_c_in_a_slow_callable_stops_the_run_at_that_step(tmp_path, engine, slow):
-    # A C loop (sum) does not look at signals: the Ctrl-C is seen when the callable returns. With
-    # the interpreter's handler (engine ode) a sleep is cut short by it (KeyboardInterrupt inside
-    # the callable); with acc-attack's (engine sumo) it is seen when the callable returns. Either
-    # way the run stops at the callable's step: KeyboardInterrupt, the partial run marked
-    # interrupted.
-    body = {"c_loop": lambda: sum(range(60_000_000)), "sleep": lambda: __import__("time").sleep(3)}[slow]
+    # A C loop (sum) does not look at signals: the Ctrl-C is seen when the callable returns. A
+    # sleep is cut short by it (KeyboardInterrupt inside the callable). Either way the run stops
+    # at the callable's step: KeyboardInterrupt, the partial run marked interrupted.
+    body = {"c_loop": lambda: sum(range(60_000_000)), "sleep": lambda: __import__("time").sleep(30)}[slow]
     attack, calls = _slow_attack(body)
+    import time
     out = tmp_path / "run"
+    t0 = time.monotonic()
     with pytest.raises(KeyboardInterrupt, match="interrupted by SIGINT"):
         accattack.run(EXPERIMENT, attacks=[attack], engine=engine, out=out)
+    if slow == "sleep":
+        assert time.monotonic() - t0 < 15  # the 30 s sleep was cut short
     import json
     summary = json.loads((out / "summary.json").read_text())
     assert summary["complete"] is False
@@ -234,12 +236,32 @@ def test_ctrl_c_in_a_slow_callable_stops_the_run_at_that_step(tmp_path, engine, 
     assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
 
 
+def test_ctrl_c_stops_a_long_ode_run_within_a_step(tmp_path):
+    # The ODE engine runs no Python code: the interpreter alone would see the Ctrl-C only after
+    # the whole run.
+    import json
+    out = tmp_path / "run"
+    killer = _interrupt_me_soon()
+    with pytest.raises(KeyboardInterrupt, match="interrupted by SIGINT"):
+        accattack.run(EXPERIMENT, engine="ode", integrator="rk4", dt=0.0001, trajectories="none", out=out)
+    killer.wait()
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["complete"] is False and summary["reason"] == "interrupted"
+    assert summary["failed_at_s"] < 200
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+
+
 def test_close_after_ctrl_c_in_step_says_why_the_simulation_stopped():
+    import time
     sim = accattack.Simulation(EXPERIMENT)
     sim.step()
-    os.kill(os.getpid(), signal.SIGINT)
+    try:
+        os.kill(os.getpid(), signal.SIGINT)  # Ctrl-C in the loop around the simulation ...
+        time.sleep(1)
+    except KeyboardInterrupt:
+        pass  # ... raises at once in that Python code
     with pytest.raises(KeyboardInterrupt, match="interrupted by SIGINT"):
-        for _ in range(10):
+        for _ in range(10):  # and the simulation stops at its next step
             sim.step()
     with pytest.raises(accattack.SimulationError, match="had already stopped: interrupted by SIGINT"):
         sim.close()
