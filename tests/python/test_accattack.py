@@ -251,6 +251,19 @@ def test_ctrl_c_stops_a_long_ode_run_within_a_step(tmp_path):
     assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
 
 
+def test_ctrl_c_stops_a_sweep_and_resume_does_the_rest(tmp_path):
+    slow = os.path.join(SRC, "tests", "study", "data", "slow.xml")  # 16 runs
+    out = tmp_path / "sweep"
+    killer = _interrupt_me_soon()
+    with pytest.raises(KeyboardInterrupt, match="continue with --resume"):
+        accattack.sweep(slow, out=out, jobs=2)
+    killer.wait()
+    assert not (out / "results.csv").exists()
+    assert len(os.listdir(out / "runs.d")) < 16
+    df = accattack.sweep(slow, out=out, jobs=2, resume=True)
+    assert len(df) == 16 and (df["status"] == "ok").all()
+
+
 def test_close_after_ctrl_c_in_step_says_why_the_simulation_stopped():
     import time
     sim = accattack.Simulation(EXPERIMENT)
