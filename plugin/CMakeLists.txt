@@ -24,6 +24,7 @@ add_library(accattack_core SHARED
   io/sumo_scenario.cpp
   io/experiment.cpp
   io/run_dir.cpp
+  io/out_dir.cpp
   engine/sumo_module.cpp
   engine/engine_factory.cpp
   session/recorder.cpp

@@ -28,6 +28,7 @@ struct RunOptions {
   // Receives trajectories.csv, summary.json and vehicles.csv (replaced as a whole). Empty: no
   // folder and no file; the run is kept in memory and Finish returns summary.json.
   std::filesystem::path out_dir;
+  bool force = false;                  // --force: out_dir may be the current folder (io/out_dir.h)
   std::optional<double> end_override;  // --end [s]
   std::string command_line;            // recorded in summary.json
   // Overrides of the experiment's <output> (command line --trajectories/--trajectory-period).

@@ -8,6 +8,7 @@
 #include <set>
 
 #include "attack/sensor_attack.h"
+#include "io/out_dir.h"
 #include "util/error.h"
 #include "util/interrupt.h"
 #include "util/seeded_hash.h"
@@ -29,6 +30,10 @@ std::filesystem::path TemporarySumoOutputs() {
 
 RunSession::RunSession(const Experiment& exp, const RunOptions& opt, Engine& engine)
     : exp_(exp), opt_(opt), engine_(engine), step_(engine.StepLength()), assign_(exp.attacks) {
+  // --out before anything else: a folder acc-attack did not make is never replaced.
+  if (!opt.out_dir.empty()) {
+    opt_.out_dir = CheckOutDir(opt.out_dir, OutKind::kRun, {ExperimentInputs(exp), opt.force});
+  }
   end_ = opt.end_override.value_or(exp.end);
   if (!(end_ > 0.0) || !std::isfinite(end_)) {
     throw InvalidInput("--end " + Num(end_) + ": expected > 0");

@@ -33,7 +33,7 @@ namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
 
 void SweepOptions::Validate() const {
-  if (out_dir.empty()) throw InvalidInput("--out: an output folder is required");
+  if (out_dir.empty()) throw InvalidInput("--out is empty: expected a folder");
   if (jobs < 1 || jobs > 4096) throw InvalidInput("--jobs " + std::to_string(jobs) + ": expected 1..4096");
 }
 
@@ -139,6 +139,13 @@ std::string CsvField(const std::string& text) {
   return out + "\"";
 }
 
+std::vector<fs::path> StudyInputs(const Study& study) {
+  std::vector<fs::path> files{study.file, study.experiment};
+  if (study.attacks) files.push_back(*study.attacks);
+  files.insert(files.end(), study.attack_files.begin(), study.attack_files.end());
+  return files;
+}
+
 namespace {
 
 constexpr const char* kGridFile = "study-grid.txt";
@@ -177,6 +184,7 @@ Json RunPoint(const Study& st, const StudyPoint& p, const SweepOptions& opt, con
     const Experiment exp = BuildExperiment(st, p);
     RunOptions ro;
     ro.out_dir = dir;
+    ro.force = opt.force;
     ro.command_line = opt.command_line;
     if (!opt.keep_runs) ro.trajectories = TrajectoryFilter::kNone;
     ro.progress = false;
@@ -379,10 +387,26 @@ void RunPool(const Study& st, const std::vector<StudyPoint>& points, const std::
   }
 }
 
+// What killed runs leave in out/runs/ (their StagedDir): "<n>.partial-<pid>", "<n>.old-<pid>".
+// Called before this sweep starts any worker.
+void RemoveStaleStaging(const fs::path& out) {
+  std::error_code ec;
+  std::vector<fs::path> stale;
+  for (const auto& e : fs::directory_iterator(out / "runs", ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.find(".partial-") != std::string::npos || name.find(".old-") != std::string::npos) {
+      stale.push_back(e.path());
+    }
+  }
+  for (const auto& p : stale) fs::remove_all(p, ec);
+  fs::remove_all(out / ".work", ec);
+}
+
 // Checks/creates the output folder and returns the runs still to do (rank 0 only).
 std::vector<long> PrepareOutDir(const Study& st, const SweepOptions& opt, long total, long& skipped) {
   const std::string grid = DescribeGrid(st);
-  fs::create_directories(RecordsDir(opt.out_dir));
+  const OutDirRules rules{StudyInputs(st), opt.force};
+  CheckOutDir(opt.out_dir, opt.kind, rules);
   const fs::path grid_file = opt.out_dir / kGridFile;
   if (fs::exists(grid_file)) {
     std::ifstream in(grid_file);
@@ -398,6 +422,12 @@ std::vector<long> PrepareOutDir(const Study& st, const SweepOptions& opt, long t
     throw InvalidInput(opt.out_dir.string() + " already holds " + std::to_string(recs.size()) +
                        " finished runs of this study: pass --resume to continue it, or use another --out");
   }
+  // Checked: now the folder is changed.
+  MakeOutDir(opt.out_dir, opt.kind, rules);
+  RemoveStaleStaging(opt.out_dir);
+  std::error_code ec;
+  fs::create_directories(RecordsDir(opt.out_dir), ec);
+  if (ec) throw InvalidInput("cannot create " + RecordsDir(opt.out_dir).string() + ": " + ec.message());
   if (!fs::exists(grid_file)) WriteFileAtomically(grid_file, grid);
   std::vector<long> todo;
   for (long i = 0; i < total; ++i) {

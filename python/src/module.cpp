@@ -10,47 +10,102 @@
 
 #include "check/check.h"
 #include "engine/engine_factory.h"
-#include "session/run.h"
-#include "session/run_options.h"
-#include "session/run_session.h"
 #include "io/attack_loader.h"
 #include "io/experiment.h"
 #include "io/xml_file.h"
 #include "study/study.h"
+#include "session/run.h"
+#include "session/run_options.h"
+#include "session/run_session.h"
 #include "study/sweep.h"
 #include "util/error.h"
 #include "util/interrupt.h"
+
+#include "embedded_sumo_claim.h"
 
 namespace py = pybind11;
 using namespace accattack;
 
 namespace {
 
-// The run installs its own SIGINT/SIGTERM handlers (a Ctrl-C stops it within one step); the
-// interpreter's are put back afterwards, so Ctrl-C raises KeyboardInterrupt again.
+// A Ctrl-C that acc-attack's handler saw also trips the interpreter's: Python code that runs
+// (an attack's callable, the loop around a Simulation) raises KeyboardInterrupt at once, a
+// sleep in it is cut short. PyErr_SetInterruptEx is async-signal-safe.
+void ForwardToPython(int signal_number) {
+  if (signal_number == SIGINT) PyErr_SetInterruptEx(SIGINT);
+}
+
+// The interpreter's own record of that Ctrl-C, once the run has reported it (as
+// KeyboardInterrupt from Interrupted): it must not raise a second time. GIL held.
+void ConsumePythonInterrupt() {
+  if (PendingSignal() != 0 && PyErr_CheckSignals() != 0) PyErr_Clear();
+}
+
+// acc-attack's SIGINT/SIGTERM handlers while a run is on (a Ctrl-C stops it within one step,
+// whatever the engine); the interpreter's are put back afterwards, so Ctrl-C raises
+// KeyboardInterrupt again.
 class SignalGuard {
  public:
   SignalGuard() {
     sigaction(SIGINT, nullptr, &int_);
     sigaction(SIGTERM, nullptr, &term_);
+    ClearPendingSignal();  // a signal an earlier run left is not this run's
+    InstallInterruptHandlers();
+    forwarder_ = SetInterruptForwarder(&ForwardToPython);
   }
   ~SignalGuard() { Restore(); }
   // Puts the interpreter's handlers back (once).
   void Restore() {
     if (restored_) return;
     restored_ = true;
+    SetInterruptForwarder(forwarder_);
     sigaction(SIGINT, &int_, nullptr);
     sigaction(SIGTERM, &term_, nullptr);
+    ConsumePythonInterrupt();
     ClearPendingSignal();
   }
 
  private:
   struct sigaction int_ {}, term_ {};
+  InterruptForwarder forwarder_ = nullptr;
   bool restored_ = false;
 };
 
+// A Python str as UTF-8 text, or InvalidInput naming `what` (a str with lone surrogates, e.g.
+// bytes decoded with surrogateescape, has no UTF-8 form).
+std::string Text(const py::handle& value, const std::string& what) {
+  if (!py::isinstance<py::str>(value)) {
+    throw InvalidInput(what + ": expected a str, got " + py::str(value.get_type()).cast<std::string>());
+  }
+  Py_ssize_t size = 0;
+  const char* utf8 = PyUnicode_AsUTF8AndSize(value.ptr(), &size);
+  if (utf8 == nullptr) {
+    PyErr_Clear();
+    throw InvalidInput(what + ": " + py::repr(value).cast<std::string>() +
+                       " is not valid UTF-8 text (it holds a lone surrogate such as '\\udcff')");
+  }
+  return std::string(utf8, static_cast<size_t>(size));
+}
+
+// Ctrl-C while a callable ran, seen by the interpreter's handler (it is acc-attack's only while
+// SUMO runs): the run stops at this step, as after acc-attack's own handler.
+[[noreturn]] void StopForKeyboardInterrupt() {
+  NotePendingSignal(SIGINT);
+  throw Interrupted(SIGINT);
+}
+
+// Runs the interpreter's signal handlers now: a callable that spent long in C code (which does
+// not look at signals) returns with the Ctrl-C still pending.
+void CheckPythonSignals() {
+  if (PyErr_CheckSignals() == 0) return;
+  py::error_already_set e;
+  if (e.matches(PyExc_KeyboardInterrupt)) StopForKeyboardInterrupt();
+  throw e;
+}
+
 // A Python callable g(x) as an Expression; the GIL is taken for each call (the stepping
-// interface evaluates it on the engine's thread).
+// interface evaluates it on the engine's thread). A Ctrl-C during a call stops the run at the
+// step of that call.
 Expression FromCallable(const py::object& f, const std::string& name, const std::string& variable) {
   // Released with the GIL held, whichever thread drops the last reference.
   std::shared_ptr<py::object> guarded(new py::object(f), [](py::object* p) {
@@ -61,7 +116,14 @@ Expression FromCallable(const py::object& f, const std::string& name, const std:
   return Expression::FromFunction(
       [guarded, text, variable](double x) {
         py::gil_scoped_acquire gil;
-        const py::object y = (*guarded)(x);
+        py::object y;
+        try {
+          y = (*guarded)(x);
+        } catch (py::error_already_set& e) {
+          if (e.matches(PyExc_KeyboardInterrupt)) StopForKeyboardInterrupt();
+          throw;
+        }
+        CheckPythonSignals();
         try {
           return y.cast<double>();
         } catch (const py::cast_error&) {
@@ -76,12 +138,12 @@ std::optional<Expression> Function(const py::dict& a, const char* key, const cha
                                    const std::map<std::string, double>& constants) {
   if (!a.contains(key) || a[key].is_none()) return std::nullopt;
   const py::object f = a[key];
-  if (py::isinstance<py::str>(f)) return Expression::Compile(f.cast<std::string>(), variable, constants);
+  if (py::isinstance<py::str>(f)) return Expression::Compile(Text(f, key), variable, constants);
   if (!PyCallable_Check(f.ptr())) {
     throw InvalidInput(std::string(key) + ": expected an expression string in " + variable +
                        " or a callable g(" + variable + "), got " + py::str(f.get_type()).cast<std::string>());
   }
-  std::string name = py::hasattr(f, "__name__") ? py::str(f.attr("__name__")).cast<std::string>() : "callable";
+  std::string name = py::hasattr(f, "__name__") ? Text(py::str(f.attr("__name__")), "__name__") : "callable";
   return FromCallable(f, name, variable);
 }
 
@@ -97,14 +159,19 @@ AttackSet AttacksFrom(const py::list& list) {
   std::map<std::string, std::string> attacked;  // vehicle -> attack id
   for (size_t i = 0; i < list.size(); ++i) {
     const py::dict a = list[i].cast<py::dict>();
-    const std::string id = a.contains("id") ? a["id"].cast<std::string>() : "";
+    std::string id;
+    try {
+      id = a.contains("id") ? Text(a["id"], "id") : "";
+    } catch (const InvalidInput& e) {
+      throw InvalidInput("accattack.Attack #" + std::to_string(i) + ": " + e.what());
+    }
     const std::string where = "accattack.Attack #" + std::to_string(i) + " '" + id + "'";
     try {
       if (id.empty()) throw InvalidInput("id: expected a non-empty name");
       for (const auto& other : set.attacks) {
         if (other->id() == id) throw InvalidInput("duplicate attack id '" + id + "'");
       }
-      const std::string type_name = a.contains("type") ? a["type"].cast<std::string>() : "additive";
+      const std::string type_name = a.contains("type") ? Text(a["type"], "type") : "additive";
       AttackType type;
       if (type_name == "additive") {
         type = AttackType::kAdditive;
@@ -121,13 +188,13 @@ AttackSet AttacksFrom(const py::list& list) {
       if (a.contains("vehicles") && !a["vehicles"].is_none()) {
         const py::object v = a["vehicles"];
         if (py::isinstance<py::str>(v)) {
-          vehicles = SplitIds(v.cast<std::string>());
+          vehicles = SplitIds(Text(v, "vehicles"));
         } else {
-          vehicles = v.cast<std::vector<std::string>>();
+          for (const auto& item : v) vehicles.push_back(Text(item, "vehicles"));
         }
       }
       AttackTargets tg;
-      if (a.contains("vtype") && !a["vtype"].is_none()) tg.vtype = a["vtype"].cast<std::string>();
+      if (a.contains("vtype") && !a["vtype"].is_none()) tg.vtype = Text(a["vtype"], "vtype");
       tg.share = Number(a, "share", -1.0);
       tg.count = a.contains("count") && !a["count"].is_none() ? a["count"].cast<long>() : -1;
       tg.seed = a.contains("seed") && !a["seed"].is_none() ? a["seed"].cast<long>() : 0;
@@ -181,13 +248,45 @@ struct RunRequest {
 Experiment ExperimentOf(const RunRequest& r) {
   std::optional<std::filesystem::path> file;
   const bool list = !r.attacks.is_none() && py::isinstance<py::list>(r.attacks);
-  if (!r.attacks.is_none() && !list) file = py::str(r.attacks).cast<std::string>();
+  if (!r.attacks.is_none() && !list) file = Text(py::str(r.attacks), "attacks");
   Experiment exp = LoadExperiment(r.experiment, file);
   if (list) ReplaceAttacks(exp, AttacksFrom(r.attacks.cast<py::list>()));
-  const auto opt = [&](const char* k) { return r.options.contains(k) ? r.options[k] : py::none(); };
-  if (!opt("seed").is_none()) exp.seed = opt("seed").cast<long>();
-  if (!opt("noise_seed").is_none()) exp.noise.seed = opt("noise_seed").cast<long>();
+  const auto opt = [&](const char* k) -> py::object {
+    return r.options.contains(k) ? py::object(r.options[k]) : py::object(py::none());
+  };
+  for (const char* key : {"seed", "noise_seed"}) {
+    const py::object v = opt(key);
+    if (v.is_none()) continue;
+    if (!py::isinstance<py::int_>(v) || py::isinstance<py::bool_>(v)) {
+      throw InvalidInput(std::string(key) + "=" + py::repr(v).cast<std::string>() + ": expected an int");
+    }
+    (std::string(key) == "seed" ? exp.seed : exp.noise.seed) = v.cast<long>();
+  }
   return exp;
+}
+
+// One entry of **overrides (seed and noise_seed are the experiment's, see ExperimentOf).
+void ApplyOption(const std::string& key, const py::handle& v, EngineArgs& e, RunOptions& o) {
+  if (key == "force") {
+    o.force = v.cast<bool>();
+  } else if (key == "integrator") {
+    e.integrator = Text(v, "integrator");
+  } else if (key == "dt") {
+    e.dt = v.cast<double>();
+  } else if (key == "rtol") {
+    e.rtol = v.cast<double>();
+  } else if (key == "read") {
+    e.read = Text(v, "read");
+  } else if (key == "sumo_warnings") {
+    e.sumo_warnings = v.cast<bool>();
+  } else if (key == "trajectories") {
+    o.trajectories = ParseTrajectoryFilter(Text(v, "trajectories"));
+  } else if (key == "trajectory_period") {
+    o.trajectory_period = v.cast<double>();
+  } else {
+    throw InvalidInput("unknown option " + key + "= (expected seed, noise_seed, integrator, dt, rtol, read, "
+                       "sumo_warnings, trajectories, trajectory_period, force)");
+  }
 }
 
 std::pair<EngineArgs, RunOptions> OptionsOf(const RunRequest& r) {
@@ -198,25 +297,12 @@ std::pair<EngineArgs, RunOptions> OptionsOf(const RunRequest& r) {
   o.end_override = r.end;
   o.command_line = "python: accattack.run(" + r.experiment + ")";
   for (const auto& [k, v] : r.options) {
-    const std::string key = py::str(k).cast<std::string>();
+    const std::string key = Text(py::str(k), "option");
     if (key == "seed" || key == "noise_seed") continue;
-    if (key == "integrator") {
-      e.integrator = v.cast<std::string>();
-    } else if (key == "dt") {
-      e.dt = v.cast<double>();
-    } else if (key == "rtol") {
-      e.rtol = v.cast<double>();
-    } else if (key == "read") {
-      e.read = v.cast<std::string>();
-    } else if (key == "sumo_warnings") {
-      e.sumo_warnings = v.cast<bool>();
-    } else if (key == "trajectories") {
-      o.trajectories = ParseTrajectoryFilter(v.cast<std::string>());
-    } else if (key == "trajectory_period") {
-      o.trajectory_period = v.cast<double>();
-    } else {
-      throw InvalidInput("unknown option " + key + "= (expected seed, noise_seed, integrator, dt, rtol, read, "
-                         "sumo_warnings, trajectories, trajectory_period)");
+    try {
+      ApplyOption(key, v, e, o);
+    } catch (const py::cast_error&) {
+      throw InvalidInput(key + "=" + py::repr(v).cast<std::string>() + ": not of the type this option takes");
     }
   }
   if (e.engine != "sumo" && e.engine != "traci" && e.engine != "ode") {
@@ -229,16 +315,21 @@ std::pair<EngineArgs, RunOptions> OptionsOf(const RunRequest& r) {
 std::string Run(const RunRequest& r) {
   Experiment exp = ExperimentOf(r);
   auto [e, o] = OptionsOf(r);
+  std::optional<EmbeddedSumoClaim> claim;
+  if (e.engine == "sumo") claim.emplace("accattack.run('" + r.experiment + "')");
   SignalGuard guard;
   return RunExperiment(exp, e, o).dump();
 }
 
-// The stepping interface: the run session itself, stepped from Python (no thread). The
-// observations are those of the sensed step; set_attack's offsets apply to it at step().
+// The stepping interface: the run session itself, stepped from Python (no thread), on any
+// engine. The observations are those of the sensed step; set_attack's offsets apply to it at
+// the next step(). On engine "sumo" it holds the embedded SUMO (EmbeddedSumoClaim) until its
+// run has ended.
 class Simulation {
  public:
   explicit Simulation(RunRequest r) : exp_(ExperimentOf(r)) {
     auto [e, o] = OptionsOf(r);
+    if (e.engine == "sumo") claim_.emplace("accattack.Simulation('" + r.experiment + "')");
     engine_ = MakeEngine(exp_, e);
     session_ = std::make_unique<RunSession>(exp_, o, *engine_);
     session_->Start();
@@ -254,8 +345,9 @@ class Simulation {
   // Advances one step; returns the ACC vehicles' observations at the new step, or None once
   // the run has ended.
   py::object Step() {
+    Stopped();
     if (!session_ || session_->done()) return py::none();
-    const bool more = session_->Step();
+    const bool more = Guard([&] { return session_->Step(); });
     obs_ = more ? session_->Observations() : std::vector<StepObservation>{};
     return more ? Observations() : py::object(py::none());
   }
@@ -265,6 +357,7 @@ class Simulation {
   }
 
   void SetAttack(const std::string& vehicle, double ds, double ddv) {
+    Stopped();
     if (!session_ || session_->done()) throw InvalidInput("set_attack: the simulation has ended");
     bool known = false;
     for (const auto& o : obs_) known = known || o.vehicle == vehicle;
@@ -277,21 +370,41 @@ class Simulation {
 
   // Runs the remaining steps without falsification and returns summary.json (as text).
   std::string Finish() {
+    Stopped();
     if (!session_) return summary_;
-    std::unique_ptr<RunSession> session = std::move(session_);
     obs_.clear();
-    try {
-      session->AdvanceTo(session->end());
-      summary_ = session->Finish().dump();
-    } catch (...) {
-      signals_.Restore();
-      throw;
-    }
-    signals_.Restore();  // Ctrl-C is the interpreter's again once the run is over
+    Guard([&] {
+      session_->AdvanceTo(session_->end());
+      summary_ = session_->Finish().dump();
+      return true;
+    });
+    End();
     return summary_;
   }
 
  private:
+  // The session's error is the simulation's: the first time as it was thrown, afterwards
+  // (step() or close() again) as a SimulationError that says the simulation had stopped, and
+  // why. The run is over either way: libsumo is released, Ctrl-C is the interpreter's again.
+  template <class F>
+  bool Guard(F&& f) {
+    try {
+      return f();
+    } catch (const std::exception& e) {
+      stopped_ = e.what();
+      End();
+      throw;
+    }
+  }
+  void Stopped() const {
+    if (stopped_) throw SimulationError("the simulation had already stopped: " + *stopped_);
+  }
+  void End() {
+    session_.reset();
+    engine_.reset();
+    claim_.reset();  // libsumo is closed: another run may use it
+    signals_.Restore();
+  }
   py::object Observations() {
     py::list out;
     const double t = session_->time();
@@ -311,12 +424,14 @@ class Simulation {
     return out;
   }
 
-  SignalGuard signals_;  // the interpreter's handlers, put back when the simulation is gone
+  SignalGuard signals_;  // the interpreter's handlers, put back when the run is over
   Experiment exp_;
+  std::optional<EmbeddedSumoClaim> claim_;
   std::unique_ptr<Engine> engine_;
   std::unique_ptr<RunSession> session_;
   std::vector<StepObservation> obs_;
   std::string summary_;
+  std::optional<std::string> stopped_;
 };
 
 }  // namespace
@@ -356,7 +471,7 @@ PYBIND11_MODULE(_core, m) {
     CheckOptions opt;
     return CheckReportToJson(CheckAttacks(set, exp ? &*exp : nullptr, opt)).dump();
   });
-  m.def("sweep", [](const std::string& study_file, const std::string& out, int jobs, bool resume) {
+  m.def("sweep", [](const std::string& study_file, const std::string& out, int jobs, bool resume, bool force) {
     const Study study = LoadStudy(study_file);
     const EngineArgs e = EngineArgsOf(study.engine);
     ValidateEngineArgs(e);
@@ -364,6 +479,7 @@ PYBIND11_MODULE(_core, m) {
     opt.out_dir = out;
     opt.jobs = jobs;
     opt.resume = resume;
+    opt.force = force;
     opt.progress = false;
     opt.command_line = "python: accattack.sweep(" + study_file + ")";
     SignalGuard guard;
