@@ -356,9 +356,10 @@ void FillHuman(const VTypeReader& vt, const std::string& cf_model, const Lane& l
 
 }  // namespace
 
-OdeScenario LoadOdeScenario(const Experiment& exp) {
-  // Read once by the experiment loader (no additional files here: refused below).
-  const SumoScenario sc = exp.scenario ? *exp.scenario : LoadSumoScenario(exp.sumo_config);
+namespace {
+
+// The scenario's files and the experiment's attacks, as far as the ODE engine models them.
+RouteFileFacts CheckScenarioFiles(const Experiment& exp, const SumoScenario& sc) {
   CheckConfig(sc.config);
   if (!exp.sumo_additional.empty()) {
     throw InvalidInput(exp.file.string() + ": <sumo additional=...> loads SUMO additional files, "
@@ -382,8 +383,11 @@ OdeScenario LoadOdeScenario(const Experiment& exp) {
   if (sc.vehicles.empty()) {
     throw InvalidInput(sc.config.string() + ": the route files define no <vehicle>");
   }
+  return facts;
+}
 
-  // All vehicles on one edge.
+// All vehicles on one edge, each on a one-edge route.
+void CheckOneEdge(const SumoScenario& sc) {
   const SumoVehicle& first = sc.vehicles.front();
   for (const SumoVehicle& v : sc.vehicles) {
     if (v.route_edges.empty()) {
@@ -404,123 +408,131 @@ OdeScenario LoadOdeScenario(const Experiment& exp) {
                          "'; the ODE engine models one string on one edge");
     }
   }
-  const Lane lane = ReadLane(sc.net_file, first.route_edges[0], first.where);
+}
 
-  OdeScenario out;
-  out.edge_id = lane.edge;
-  out.lane_id = lane.id;
-  out.lane_length_m = lane.length;
-  out.lane_speed_mps = lane.speed;
+std::optional<std::string> Attribute(const SumoVehicle& v, const char* key) {
+  const auto it = v.attributes.find(key);
+  if (it == v.attributes.end()) return std::nullopt;
+  return it->second;
+}
 
+// The <vehicle> element itself: known attributes, departure at t = 0 on lane 0, a numeric
+// departPos on the lane and a numeric departSpeed.
+OdeVehicle ReadDeparture(const SumoVehicle& v, const Lane& lane) {
   static const std::set<std::string> kVehicleAttributes{
       "id",          "type",       "route", "depart", "departPos",
       "departSpeed", "departLane", "color", "from",   "to"};
   static const std::set<std::string> kLaneKeywords{"first", "best", "free", "random", "allowed"};
-  for (const SumoVehicle& v : sc.vehicles) {
-    for (const auto& [key, value] : v.attributes) {
-      if (!kVehicleAttributes.count(key)) {
-        FailVehicle(v, "attribute " + key + "=\"" + value + "\" is " + kOutside);
-      }
+  for (const auto& [key, value] : v.attributes) {
+    if (!kVehicleAttributes.count(key)) {
+      FailVehicle(v, "attribute " + key + "=\"" + value + "\" is " + kOutside);
     }
-    const auto attr = [&](const char* key) -> std::optional<std::string> {
-      const auto it = v.attributes.find(key);
-      if (it == v.attributes.end()) return std::nullopt;
-      return it->second;
-    };
-    const auto depart = attr("depart");
-    const auto depart_time = depart ? ParseNumber(*depart) : std::nullopt;
-    if (!depart_time || *depart_time != 0.0) {
-      FailVehicle(v, "departs at depart=\"" + depart.value_or("") +
-                         "\"; departures after t = 0 (or not numeric) are " + kOutside);
-    }
-    if (const auto dl = attr("departLane")) {
-      const auto n = ParseNumber(*dl);
-      if (!(kLaneKeywords.count(*dl) || (n && *n == 0.0))) {
-        FailVehicle(v,
-                    "has departLane=\"" + *dl + "\" on the single-lane edge '" + lane.edge + "'");
-      }
-    }
-    OdeVehicle veh;
-    veh.id = v.id;
-    veh.where = v.where;
-    const auto pos_text = attr("departPos");
-    const auto pos = pos_text ? ParseNumber(*pos_text) : std::nullopt;
-    if (!pos || *pos < 0.0 || *pos > lane.length) {
-      FailVehicle(v, "needs a numeric departPos in [0, " + Num(lane.length) + "] m (got \"" +
-                         pos_text.value_or("") +
-                         "\"); SUMO's keywords and negative positions are " + kOutside);
-    }
-    veh.depart_pos_m = *pos;
-    if (const auto sp = attr("departSpeed")) {
-      const auto speed = ParseNumber(*sp);
-      if (!speed || *speed < 0.0) {
-        FailVehicle(v, "needs a numeric departSpeed >= 0 (got \"" + *sp +
-                           "\"); SUMO's keywords are " + kOutside);
-      }
-      veh.depart_speed_mps = *speed;
-    }
-    // An <acc setType> switches the vehicle's vType at departure, as the SUMO engine does.
-    veh.type = v.type;
-    if (const AccAssignment* rule = exp.AccRuleFor(v.id, v.type); rule && !rule->set_type.empty()) {
-      veh.type = rule->set_type;
-    }
-    const SumoVType* vtype = nullptr;
-    if (veh.type != "DEFAULT_VEHTYPE" || sc.vtypes.count(veh.type)) {
-      const auto it = sc.vtypes.find(veh.type);
-      if (it == sc.vtypes.end()) {
-        FailVehicle(v, "has type \"" + veh.type + "\", which no <vType> defines");
-      }
-      vtype = &it->second;
-    }
-    if (vtype != nullptr && !facts.vtype_cf_model.count(veh.type)) {
-      throw InvalidInput(vtype->where + ": vType '" + veh.type +
-                         "' is not in a route file "
-                         "(vType distributions and additional files are " +
-                         kOutside + ")");
-    }
-    const VTypeReader vt(vtype, v.where);
-    const auto cf = facts.vtype_cf_model.find(veh.type);
-    const std::string cf_model = cf == facts.vtype_cf_model.end() ? "" : cf->second;
-
-    if (const AccAssignment* rule = exp.AccRuleFor(v.id, v.type)) {
-      veh.kind = DriverKind::kAcc;
-      const ControllerSpec& spec = exp.controllers.at(rule->controller);
-      if (spec.sumo_supervisor) {
-        throw InvalidInput(spec.where + ": controller '" + spec.id +
-                           "' has supervisor=\"sumo\" "
-                           "(SUMO's own safe speed caps the ACC), which is " +
-                           kOutside);
-      }
-      veh.controller = spec.controller;
-      veh.speed_max_mps = veh.controller->limits().speed_max;
-    } else if (const SpeedProfile* prof = exp.ProfileFor(v.id)) {
-      veh.kind = DriverKind::kProfile;
-      veh.profile = prof;
-      veh.speed_max_mps = std::numeric_limits<double>::infinity();
-    } else {
-      veh.kind = DriverKind::kHuman;
-      FillHuman(vt, cf_model, lane, exp.step_length, veh);
-    }
-    veh.decel_mps2 = vt.PassengerDefault("decel", kDefaultDecel);
-    if (veh.kind != DriverKind::kHuman) {
-      CheckActionStep(vt, exp.step_length);
-      veh.length_m = vt.PassengerDefault("length", kDefaultLength);
-      veh.min_gap_m = vt.PassengerDefault("minGap", kDefaultMinGap);
-    }
-    if (!(veh.length_m > 0.0) || !(veh.min_gap_m >= 0.0)) {
-      throw InvalidInput(vt.Where() + ": " + vt.Name() + " needs length > 0 and minGap >= 0");
-    }
-    // SUMO refuses a departure speed above the vehicle's or the lane's limit.
-    double limit = lane.speed;
-    if (vt.Has("maxSpeed")) limit = std::min(limit, vt.Number("maxSpeed"));
-    if (veh.depart_speed_mps > limit) {
-      FailVehicle(v, "departs at departSpeed=" + Num(veh.depart_speed_mps) + " m/s, above " +
-                         Num(limit) +
-                         " m/s (min of lane speed and vType maxSpeed), which SUMO refuses");
-    }
-    out.vehicles.push_back(std::move(veh));
   }
+  const auto depart = Attribute(v, "depart");
+  const auto depart_time = depart ? ParseNumber(*depart) : std::nullopt;
+  if (!depart_time || *depart_time != 0.0) {
+    FailVehicle(v, "departs at depart=\"" + depart.value_or("") +
+                       "\"; departures after t = 0 (or not numeric) are " + kOutside);
+  }
+  if (const auto dl = Attribute(v, "departLane")) {
+    const auto n = ParseNumber(*dl);
+    if (!(kLaneKeywords.count(*dl) || (n && *n == 0.0))) {
+      FailVehicle(v, "has departLane=\"" + *dl + "\" on the single-lane edge '" + lane.edge + "'");
+    }
+  }
+  OdeVehicle veh;
+  veh.id = v.id;
+  veh.where = v.where;
+  const auto pos_text = Attribute(v, "departPos");
+  const auto pos = pos_text ? ParseNumber(*pos_text) : std::nullopt;
+  if (!pos || *pos < 0.0 || *pos > lane.length) {
+    FailVehicle(v, "needs a numeric departPos in [0, " + Num(lane.length) + "] m (got \"" +
+                       pos_text.value_or("") +
+                       "\"); SUMO's keywords and negative positions are " + kOutside);
+  }
+  veh.depart_pos_m = *pos;
+  if (const auto sp = Attribute(v, "departSpeed")) {
+    const auto speed = ParseNumber(*sp);
+    if (!speed || *speed < 0.0) {
+      FailVehicle(v, "needs a numeric departSpeed >= 0 (got \"" + *sp +
+                         "\"); SUMO's keywords are " + kOutside);
+    }
+    veh.depart_speed_mps = *speed;
+  }
+  return veh;
+}
 
+// The vType the vehicle drives with (after an <acc setType>, as the SUMO engine switches it at
+// departure); null for SUMO's default vType.
+const SumoVType* VTypeOf(const Experiment& exp, const SumoScenario& sc, const RouteFileFacts& facts,
+                         const SumoVehicle& v, OdeVehicle& veh) {
+  veh.type = v.type;
+  if (const AccAssignment* rule = exp.AccRuleFor(v.id, v.type); rule && !rule->set_type.empty()) {
+    veh.type = rule->set_type;
+  }
+  const SumoVType* vtype = nullptr;
+  if (veh.type != "DEFAULT_VEHTYPE" || sc.vtypes.count(veh.type)) {
+    const auto it = sc.vtypes.find(veh.type);
+    if (it == sc.vtypes.end()) {
+      FailVehicle(v, "has type \"" + veh.type + "\", which no <vType> defines");
+    }
+    vtype = &it->second;
+  }
+  if (vtype != nullptr && !facts.vtype_cf_model.count(veh.type)) {
+    throw InvalidInput(vtype->where + ": vType '" + veh.type +
+                       "' is not in a route file "
+                       "(vType distributions and additional files are " +
+                       kOutside + ")");
+  }
+  return vtype;
+}
+
+// Who drives it (the experiment's <acc> controller, a <profile>, or SUMO's IDM) and its size.
+void FillDriver(const Experiment& exp, const RouteFileFacts& facts, const Lane& lane,
+                const SumoVehicle& v, const SumoVType* vtype, OdeVehicle& veh) {
+  const VTypeReader vt(vtype, v.where);
+  const auto cf = facts.vtype_cf_model.find(veh.type);
+  const std::string cf_model = cf == facts.vtype_cf_model.end() ? "" : cf->second;
+  if (const AccAssignment* rule = exp.AccRuleFor(v.id, v.type)) {
+    veh.kind = DriverKind::kAcc;
+    const ControllerSpec& spec = exp.controllers.at(rule->controller);
+    if (spec.sumo_supervisor) {
+      throw InvalidInput(spec.where + ": controller '" + spec.id +
+                         "' has supervisor=\"sumo\" "
+                         "(SUMO's own safe speed caps the ACC), which is " +
+                         kOutside);
+    }
+    veh.controller = spec.controller;
+    veh.speed_max_mps = veh.controller->limits().speed_max;
+  } else if (const SpeedProfile* prof = exp.ProfileFor(v.id)) {
+    veh.kind = DriverKind::kProfile;
+    veh.profile = prof;
+    veh.speed_max_mps = std::numeric_limits<double>::infinity();
+  } else {
+    veh.kind = DriverKind::kHuman;
+    FillHuman(vt, cf_model, lane, exp.step_length, veh);
+  }
+  veh.decel_mps2 = vt.PassengerDefault("decel", kDefaultDecel);
+  if (veh.kind != DriverKind::kHuman) {
+    CheckActionStep(vt, exp.step_length);
+    veh.length_m = vt.PassengerDefault("length", kDefaultLength);
+    veh.min_gap_m = vt.PassengerDefault("minGap", kDefaultMinGap);
+  }
+  if (!(veh.length_m > 0.0) || !(veh.min_gap_m >= 0.0)) {
+    throw InvalidInput(vt.Where() + ": " + vt.Name() + " needs length > 0 and minGap >= 0");
+  }
+  // SUMO refuses a departure speed above the vehicle's or the lane's limit.
+  double limit = lane.speed;
+  if (vt.Has("maxSpeed")) limit = std::min(limit, vt.Number("maxSpeed"));
+  if (veh.depart_speed_mps > limit) {
+    FailVehicle(v, "departs at departSpeed=" + Num(veh.depart_speed_mps) + " m/s, above " +
+                       Num(limit) +
+                       " m/s (min of lane speed and vType maxSpeed), which SUMO refuses");
+  }
+}
+
+// Front to back by departPos; successive vehicles may not overlap.
+void OrderFrontToBack(OdeScenario& out) {
   std::stable_sort(
       out.vehicles.begin(), out.vehicles.end(),
       [](const OdeVehicle& a, const OdeVehicle& b) { return a.depart_pos_m > b.depart_pos_m; });
@@ -534,6 +546,29 @@ OdeScenario LoadOdeScenario(const Experiment& exp) {
                          "' (they overlap); SUMO would delay its insertion, which is " + kOutside);
     }
   }
+}
+
+}  // namespace
+
+OdeScenario LoadOdeScenario(const Experiment& exp) {
+  // Read once by the experiment loader (no additional files here: refused below).
+  const SumoScenario sc = exp.scenario ? *exp.scenario : LoadSumoScenario(exp.sumo_config);
+  const RouteFileFacts facts = CheckScenarioFiles(exp, sc);
+  CheckOneEdge(sc);
+  const SumoVehicle& first = sc.vehicles.front();
+  const Lane lane = ReadLane(sc.net_file, first.route_edges[0], first.where);
+  OdeScenario out;
+  out.edge_id = lane.edge;
+  out.lane_id = lane.id;
+  out.lane_length_m = lane.length;
+  out.lane_speed_mps = lane.speed;
+  for (const SumoVehicle& v : sc.vehicles) {
+    OdeVehicle veh = ReadDeparture(v, lane);
+    const SumoVType* vtype = VTypeOf(exp, sc, facts, v, veh);
+    FillDriver(exp, facts, lane, v, vtype, veh);
+    out.vehicles.push_back(std::move(veh));
+  }
+  OrderFrontToBack(out);
   return out;
 }
 
