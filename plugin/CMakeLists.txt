@@ -4,6 +4,8 @@
 add_library(accattack_core SHARED
   util/error.cpp
   util/interrupt.cpp
+  util/text.cpp
+  util/csv.cpp
   model/validate.cpp
   model/ovrv.cpp
   model/idm.cpp

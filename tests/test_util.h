@@ -1,5 +1,6 @@
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -140,12 +141,22 @@ inline std::vector<std::string> SplitCsvLine(const std::string& l) {
   return cells;
 }
 
+// The next CSV record: a quoted cell may hold line breaks (RFC 4180), so a record continues
+// while its double quotes are unbalanced.
+inline bool GetCsvRecord(std::istream& in, std::string& record) {
+  if (!std::getline(in, record)) return false;
+  const auto quotes = [](const std::string& s) { return std::count(s.begin(), s.end(), '"'); };
+  std::string more;
+  while (quotes(record) % 2 == 1 && std::getline(in, more)) record += "\n" + more;
+  return true;
+}
+
 inline CsvTable ReadCsv(const std::filesystem::path& p) {
   CsvTable t;
   std::ifstream in(p);
-  std::string line;
-  if (std::getline(in, line)) t.header = SplitCsvLine(line);
-  while (std::getline(in, line)) t.rows.push_back(SplitCsvLine(line));
+  std::string record;
+  if (GetCsvRecord(in, record)) t.header = SplitCsvLine(record);
+  while (GetCsvRecord(in, record)) t.rows.push_back(SplitCsvLine(record));
   return t;
 }
 

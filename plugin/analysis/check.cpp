@@ -401,7 +401,7 @@ ControllerChoice ControllerOf(const Experiment& exp, const std::string& vehicle)
 
 void CheckOptions::Validate() const {
   stealth.Validate();
-  if (speed) RequireNonNegative("check", "--speed", *speed);
+  if (speed) RequireIn("check", "--speed", *speed, kSpeedRange);
 }
 
 CheckReport CheckAttacks(const AttackSet& attacks, const Experiment* exp, const CheckOptions& opt) {
@@ -420,7 +420,7 @@ CheckReport CheckAttacks(const AttackSet& attacks, const Experiment* exp, const 
     r.speed = kDefaultCheckSpeed;
     r.speed_source = "default";
   }
-  RequireNonNegative("check", "speed", r.speed);
+  RequireIn("check", "speed", r.speed, kSpeedRange);
 
   VehicleString vs;
   if (exp) {

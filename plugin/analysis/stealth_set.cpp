@@ -376,10 +376,15 @@ FunctionScan Scanner::Run() {
   return scan;
 }
 
-void RequireInterval(const char* what, const char* unit, double lo, double hi) {
+void RequireInterval(const char* what, const char* unit, double lo, double hi,
+                     const ValueRange& bounds) {
   if (!std::isfinite(lo) || !std::isfinite(hi)) {
     throw InvalidInput(std::string("domain: ") + what + " in [" + FormatNumber(lo) + ", " +
                        FormatNumber(hi) + "] " + unit + ", expected finite ends");
+  }
+  if (!bounds.Contains(lo) || !bounds.Contains(hi)) {
+    throw InvalidInput(std::string("domain: ") + what + " in [" + FormatNumber(lo) + ", " +
+                       FormatNumber(hi) + "] " + unit + ", expected ends " + bounds.Text());
   }
   if (!(lo < hi)) {
     throw InvalidInput(std::string("empty domain: ") + what + " in [" + FormatNumber(lo) + ", " +
@@ -390,8 +395,8 @@ void RequireInterval(const char* what, const char* unit, double lo, double hi) {
 }  // namespace
 
 void StealthDomain::Validate() const {
-  RequireInterval("s", "m", s_min, s_max);
-  RequireInterval("dv", "m/s", dv_min, dv_max);
+  RequireInterval("s", "m", s_min, s_max, kSpacingDomainRange);
+  RequireInterval("dv", "m/s", dv_min, dv_max, kRelativeSpeedDomainRange);
 }
 
 void StealthCheckOptions::Validate() const {
@@ -454,7 +459,8 @@ FunctionScan ScanAttackFunction(const Expression* g, AttackType type, const std:
                                 const std::string& variable, double lo, double hi,
                                 const StealthCheckOptions& opt) {
   opt.Validate();
-  RequireInterval(variable.c_str(), variable == "s" ? "m" : "m/s", lo, hi);
+  RequireInterval(variable.c_str(), variable == "s" ? "m" : "m/s", lo, hi,
+                  variable == "s" ? kSpacingDomainRange : kRelativeSpeedDomainRange);
   if (g == nullptr) {
     FunctionScan scan;
     scan.function = name;

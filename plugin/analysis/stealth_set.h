@@ -12,10 +12,10 @@ namespace accattack {
 
 // The operating domain over which set membership is decided (issue 3 defaults).
 struct StealthDomain {
-  double s_min = 0.5;     // lower end of the spacing domain [m], finite, < s_max
-  double s_max = 250.0;   // upper end of the spacing domain [m], finite
-  double dv_min = -20.0;  // lower end of the relative-speed domain [m/s], finite, < dv_max
-  double dv_max = 20.0;   // upper end of the relative-speed domain [m/s], finite
+  double s_min = 0.5;     // lower end of the spacing domain [m], in [0, 10000], < s_max
+  double s_max = 250.0;   // upper end of the spacing domain [m], in [0, 10000]
+  double dv_min = -20.0;  // lower end of the relative-speed domain [m/s], in [-100, 100], < dv_max
+  double dv_max = 20.0;   // upper end of the relative-speed domain [m/s], in [-100, 100]
 
   // Throws InvalidInput "empty domain: s in [250, 0.5] m, expected lo < hi" (or non-finite).
   void Validate() const;

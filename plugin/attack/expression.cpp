@@ -22,12 +22,32 @@ double* CollectUnknown(const char* name, void* user_data) {
   auto* unknown = static_cast<std::map<std::string, double>*>(user_data);
   return &(*unknown)[name];
 }
+// Position of an assignment '=' (muParser's s=5 assigns to the variable and yields 5), or npos.
+// '=' belongs to a comparison in ==, <=, >= and !=.
+size_t FindAssignment(const std::string& text) {
+  for (size_t i = 0; i < text.size(); ++i) {
+    if (text[i] != '=') continue;
+    const char before = i > 0 ? text[i - 1] : ' ';
+    const char after = i + 1 < text.size() ? text[i + 1] : ' ';
+    if (after == '=') {
+      ++i;  // "==": skip both
+      continue;
+    }
+    if (before != '<' && before != '>' && before != '!') return i;
+  }
+  return std::string::npos;
+}
 }  // namespace
 
 Expression Expression::Compile(const std::string& text, const std::string& variable,
                                const std::map<std::string, double>& constants) {
   if (text.find_first_not_of(" \t\r\n") == std::string::npos) {
     throw InvalidInput("empty expression");
+  }
+  if (const size_t at = FindAssignment(text); at != std::string::npos) {
+    throw InvalidInput("expression '" + text + "' assigns with '=' at position " +
+                       std::to_string(at) + ": an attack or speed function only computes a value "
+                       "(compare with ==)");
   }
   auto impl = std::make_unique<Impl>();
   impl->text = text;
@@ -47,6 +67,11 @@ Expression Expression::Compile(const std::string& text, const std::string& varia
     impl->parser.Eval();  // forces the parse; evaluation at x = 0 may be non-finite, that is fine
   } catch (const mu::Parser::exception_type& e) {
     throw InvalidInput("cannot parse expression '" + text + "': " + e.GetMsg());
+  }
+  if (const int n = impl->parser.GetNumResults(); n != 1) {
+    throw InvalidInput("expression '" + text + "' is a list of " + std::to_string(n) +
+                       " values separated by commas, expected one value (commas separate only "
+                       "the arguments of a function such as min(s, 5))");
   }
   if (!unknown.empty()) {
     std::string allowed = variable;

@@ -12,8 +12,9 @@ namespace accattack {
 // identifier is rejected. Movable, not copyable; not thread-safe (one per thread).
 class Expression {
  public:
-  // Throws InvalidInput: "cannot parse expression '<text>': <reason> at position N" or
-  // "unknown variable 'x' in expression '<text>' (allowed: s)".
+  // Throws InvalidInput: "cannot parse expression '<text>': <reason> at position N",
+  // "unknown variable 'x' in expression '<text>' (allowed: s)", and for what muParser accepts
+  // but is no function of one variable: an assignment (s=5) and a comma list (1,2).
   static Expression Compile(const std::string& text, const std::string& variable,
                             const std::map<std::string, double>& constants = {});
 

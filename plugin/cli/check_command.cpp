@@ -9,7 +9,9 @@
 #include "cli/commands.h"
 #include "io/attack_loader.h"
 #include "io/experiment.h"
+#include "model/validate.h"
 #include "util/error.h"
+#include "util/json_text.h"
 
 namespace accattack::cli {
 
@@ -26,7 +28,8 @@ struct CheckArgs {
 
 // One variable's domain: the command line beats the attack file, which beats the default.
 void ResolveRange(const char* variable, const char* unit, const char* option,
-                  const std::vector<double>& cli, const std::optional<double>& xml_lo,
+                  const ValueRange& bounds, const std::vector<double>& cli,
+                  const std::optional<double>& xml_lo,
                   const std::optional<double>& xml_hi, const std::string& xml_where, double& lo,
                   double& hi, std::string& source) {
   if (!cli.empty()) {
@@ -36,6 +39,10 @@ void ResolveRange(const char* variable, const char* unit, const char* option,
     if (!(std::isfinite(lo) && std::isfinite(hi) && lo < hi)) {
       throw InvalidInput(std::string(option) + " " + FormatNumber(lo) + " " + FormatNumber(hi) +
                          ": empty domain, expected finite LO < HI");
+    }
+    if (!bounds.Contains(lo) || !bounds.Contains(hi)) {
+      throw InvalidInput(std::string(option) + " " + FormatNumber(lo) + " " + FormatNumber(hi) +
+                         ": expected LO and HI " + bounds.Text());
     }
     return;
   }
@@ -84,18 +91,18 @@ Command AddCheckCommand(CLI::App& app, const std::string& /*command_line*/) {
 
             CheckOptions opt;
             StealthDomain& d = opt.stealth.domain;
-            ResolveRange("s", "m", "--s-range", args->s_range, attacks.domain.s_min,
-                         attacks.domain.s_max, attacks.domain.where, d.s_min, d.s_max,
-                         opt.s_range_source);
-            ResolveRange("dv", "m/s", "--dv-range", args->dv_range, attacks.domain.dv_min,
-                         attacks.domain.dv_max, attacks.domain.where, d.dv_min, d.dv_max,
-                         opt.dv_range_source);
+            ResolveRange("s", "m", "--s-range", kSpacingDomainRange, args->s_range,
+                         attacks.domain.s_min, attacks.domain.s_max, attacks.domain.where,
+                         d.s_min, d.s_max, opt.s_range_source);
+            ResolveRange("dv", "m/s", "--dv-range", kRelativeSpeedDomainRange, args->dv_range,
+                         attacks.domain.dv_min, attacks.domain.dv_max, attacks.domain.where,
+                         d.dv_min, d.dv_max, opt.dv_range_source);
             opt.stealth.samples = args->samples;
             opt.speed = args->speed;
 
             const CheckReport report = CheckAttacks(attacks, exp ? &*exp : nullptr, opt);
             if (args->json) {
-              std::cout << CheckReportToJson(report).dump(2) << "\n";
+              std::cout << DumpJson(CheckReportToJson(report), 2) << "\n";
             } else {
               std::cout << FormatCheckReport(report);
             }

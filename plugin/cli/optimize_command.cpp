@@ -16,7 +16,9 @@
 #include "study/optimizer.h"
 #include "study/study.h"
 #include "study/sweep.h"
+#include "util/csv.h"
 #include "util/error.h"
+#include "util/json_text.h"
 
 namespace accattack::cli {
 
@@ -237,7 +239,7 @@ Command AddOptimizeCommand(CLI::App& app, const std::string& command_line) {
                       << feasible << " feasible), global " << res.global_status << ", local "
                       << res.local_status << "\n";
             if (!res.found) {
-              WriteFileAtomically(out / "optimum.json", j.dump(2) + "\n");
+              WriteFileAtomically(out / "optimum.json", DumpJson(j, 2) + "\n");
               std::cout << "no feasible point (attack in the stealth set, no collision) was found; see "
                         << (out / "evaluations.csv").string() << "\n";
               return 1;
@@ -278,12 +280,12 @@ Command AddOptimizeCommand(CLI::App& app, const std::string& command_line) {
               } catch (const std::exception& ex) {
                 // The search's result is kept, but the command failed: exit 3.
                 j["sumo"] = {{"error", ex.what()}};
-                WriteFileAtomically(out / "optimum.json", j.dump(2) + "\n");
+                WriteFileAtomically(out / "optimum.json", DumpJson(j, 2) + "\n");
                 throw SimulationError("sumo confirmation of the optimum failed: " +
                                       std::string(ex.what()) + " (optimum.json keeps the ODE result)");
               }
             }
-            WriteFileAtomically(out / "optimum.json", j.dump(2) + "\n");
+            WriteFileAtomically(out / "optimum.json", DumpJson(j, 2) + "\n");
             std::cout << "wrote " << (out / "optimum.json").string() << " and " << (out / "evaluations.csv").string()
                       << "\n";
             return 0;

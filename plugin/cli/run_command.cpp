@@ -57,13 +57,7 @@ Command AddRunCommand(CLI::App& app, const std::string& command_line) {
             opt.end_override = args->end;
             opt.command_line = command_line;
             if (args->trajectories) opt.trajectories = ParseTrajectoryFilter(*args->trajectories);
-            if (args->trajectory_period) {
-              if (*args->trajectory_period < 0.0) {
-                throw InvalidInput("--trajectory-period " + FormatNumber(*args->trajectory_period) +
-                                   ": expected >= 0 (0: every step)");
-              }
-              opt.trajectory_period = args->trajectory_period;
-            }
+            opt.trajectory_period = args->trajectory_period;  // checked by the run
             opt.progress = !args->no_progress;
             const nlohmann::ordered_json summary = RunWithEngine(exp, args->engine, opt);
             std::cout << "wrote " << args->out_dir << ": asv_mps=" << summary["asv_mps"].dump()

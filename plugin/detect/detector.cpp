@@ -8,6 +8,7 @@
 #include "analysis/measured_stealth.h"
 #include "attack/sensor_attack.h"
 #include "detect/noise.h"
+#include "model/validate.h"
 #include "util/error.h"
 
 namespace accattack {
@@ -193,18 +194,20 @@ class CrosscheckDetector final : public Detector {
   std::deque<Sample> in_flight_;
 };
 
-void RequirePositiveParam(const DetectorSpec& d, const char* name, double x) {
-  if (!(std::isfinite(x) && x > 0.0)) {
+void RequireParamIn(const DetectorSpec& d, const char* name, double x, const ValueRange& range) {
+  if (!range.Contains(x)) {
     throw InvalidInput(d.where + ": detector '" + d.id + "' " + name + "=" + FormatNumber(x) +
-                       ", expected a finite number > 0");
+                       ", expected a finite number " + range.Text());
   }
 }
-void RequireNonNegativeParam(const DetectorSpec& d, const char* name, double x) {
-  if (!(std::isfinite(x) && x >= 0.0)) {
-    throw InvalidInput(d.where + ": detector '" + d.id + "' " + name + "=" + FormatNumber(x) +
-                       ", expected a finite number >= 0");
-  }
-}
+
+// The detectors' parameter ranges (docs/detection.md).
+constexpr ValueRange kWindowRange{0.0, 3600.0, true, false, "s"};
+constexpr ValueRange kSigmaRange{0.0, 100.0, true, false, "m/s"};
+constexpr ValueRange kDriftRange{0.0, 100.0, false, false, "sigma"};
+// A CUSUM or NIS-sum statistic is >= 0; 1e9 is beyond any statistic of a run of 1e9 steps
+// with a window of 3600 s.
+constexpr ValueRange kThresholdRange{0.0, 1e9, false, false, ""};
 
 }  // namespace
 
@@ -235,31 +238,33 @@ void DetectorSpec::Validate() const {
     throw InvalidInput(where + ": detector '" + id + "' threshold=" + FormatNumber(threshold) +
                        ", expected a finite number");
   }
+  if (type != DetectorType::kRdc) RequireParamIn(*this, "threshold", threshold, kThresholdRange);
   switch (type) {
     case DetectorType::kConsistency:
-      RequirePositiveParam(*this, "window", consistency.window_s);
-      RequirePositiveParam(*this, "sigma", consistency.sigma_mps);
-      RequireNonNegativeParam(*this, "drift", consistency.drift);
+      RequireParamIn(*this, "window", consistency.window_s, kWindowRange);
+      RequireParamIn(*this, "sigma", consistency.sigma_mps, kSigmaRange);
+      RequireParamIn(*this, "drift", consistency.drift, kDriftRange);
       break;
     case DetectorType::kKalman:
-      RequirePositiveParam(*this, "sigmaSpacing", kalman.sigma_s_m);
-      RequirePositiveParam(*this, "sigmaRelativeSpeed", kalman.sigma_dv_mps);
-      RequirePositiveParam(*this, "accelNoise", kalman.accel_noise_mps2);
-      RequirePositiveParam(*this, "window", kalman.window_s);
+      RequireParamIn(*this, "sigmaSpacing", kalman.sigma_s_m, {0.0, 100.0, true, false, "m"});
+      RequireParamIn(*this, "sigmaRelativeSpeed", kalman.sigma_dv_mps, kSigmaRange);
+      RequireParamIn(*this, "accelNoise", kalman.accel_noise_mps2, kAccelRange);
+      RequireParamIn(*this, "window", kalman.window_s, kWindowRange);
       break;
     case DetectorType::kRdc:
-      RequirePositiveParam(*this, "window", rdc.window_s);
+      RequireParamIn(*this, "window", rdc.window_s, kWindowRange);
       if (!(threshold >= 0.0 && threshold < 1.0)) {
         throw InvalidInput(where + ": detector '" + id + "' threshold=" + FormatNumber(threshold) +
                            ", expected a fraction of the window's steps in [0, 1)");
       }
       break;
     case DetectorType::kCrosscheck:
-      RequirePositiveParam(*this, "rate", crosscheck.rate_hz);
-      RequireNonNegativeParam(*this, "latency", crosscheck.latency_s);
-      RequireNonNegativeParam(*this, "beaconNoise", crosscheck.beacon_noise_mps);
-      RequirePositiveParam(*this, "sigma", crosscheck.sigma_mps);
-      RequireNonNegativeParam(*this, "drift", crosscheck.drift);
+      RequireParamIn(*this, "rate", crosscheck.rate_hz, {0.0, 100.0, true, false, "Hz"});
+      RequireParamIn(*this, "latency", crosscheck.latency_s, {0.0, 10.0, false, false, "s"});
+      RequireParamIn(*this, "beaconNoise", crosscheck.beacon_noise_mps,
+                     {0.0, 100.0, false, false, "m/s"});
+      RequireParamIn(*this, "sigma", crosscheck.sigma_mps, kSigmaRange);
+      RequireParamIn(*this, "drift", crosscheck.drift, kDriftRange);
       break;
   }
 }

@@ -53,9 +53,9 @@ DetectorType ParseDetectorType(const std::string& name);  // throws InvalidInput
 // `window_s` the residual r = (s_end - s_begin) / T - mean(dv) (trapezoid) is normalised by
 // `sigma_mps` and fed to a two-sided CUSUM with drift `drift`; statistic max(S+, S-).
 struct ConsistencyParams {
-  double window_s = 1.0;   // block length [s], >= dt
-  double sigma_mps = 0.2;  // standard deviation of r without attack [m/s], > 0
-  double drift = 0.5;      // CUSUM drift (allowance) in units of sigma, >= 0
+  double window_s = 1.0;   // block length [s], in (0, 3600] (at least one step)
+  double sigma_mps = 0.2;  // standard deviation of r without attack [m/s], in (0, 100]
+  double drift = 0.5;      // CUSUM drift (allowance) in units of sigma, in [0, 100]
 };
 
 // kalman: a Kalman filter of the leader (state: spacing and leader speed; the leader's
@@ -64,10 +64,10 @@ struct ConsistencyParams {
 // sum of the normalised innovation squared (NIS) over the last `window_s`, chi-square with
 // 2N degrees of freedom (N steps) when the model holds.
 struct KalmanParams {
-  double sigma_s_m = 0.1;         // [m], > 0
-  double sigma_dv_mps = 0.1;      // [m/s], > 0
-  double accel_noise_mps2 = 1.0;  // [m/s^2], > 0
-  double window_s = 1.0;          // [s], >= dt
+  double sigma_s_m = 0.1;         // [m], in (0, 100]
+  double sigma_dv_mps = 0.1;      // [m/s], in (0, 100]
+  double accel_noise_mps2 = 1.0;  // [m/s^2], in (0, 20]
+  double window_s = 1.0;          // [s], in (0, 3600] (at least one step)
 };
 
 // rdc: the rational-driving and collision-avoidance conditions of seed Section 3.3 (eq. 3.12,
@@ -77,7 +77,7 @@ struct KalmanParams {
 // a condition. A white-box reference: it knows the attack function and the truth, which no
 // vehicle does; it shows which alarms the stealth conditions themselves would raise.
 struct RdcParams {
-  double window_s = 1.0;  // [s], >= dt
+  double window_s = 1.0;  // [s], in (0, 3600] (at least one step)
 };
 
 // crosscheck: a second, unattacked source of the leader's speed: a V2X beacon carrying the
@@ -85,11 +85,11 @@ struct RdcParams {
 // `latency_s` later. Each received beacon (sent at t_b) is compared with own speed + perceived
 // relative speed at t_b; the difference normalised by `sigma_mps` feeds a two-sided CUSUM.
 struct CrosscheckParams {
-  double rate_hz = 10.0;           // beacons per second, > 0 (ETSI CAM: 1-10 Hz)
-  double latency_s = 0.1;          // [s], >= 0
-  double beacon_noise_mps = 0.1;   // [m/s], >= 0
-  double sigma_mps = 0.2;          // [m/s], > 0
-  double drift = 0.5;              // in units of sigma, >= 0
+  double rate_hz = 10.0;           // beacons per second, in (0, 100] (ETSI CAM: 1-10 Hz)
+  double latency_s = 0.1;          // [s], in [0, 10]
+  double beacon_noise_mps = 0.1;   // [m/s], in [0, 100]
+  double sigma_mps = 0.2;          // [m/s], in (0, 100]
+  double drift = 0.5;              // in units of sigma, in [0, 100]
   long seed = 0;                   // of the beacon noise
 };
 
@@ -97,7 +97,8 @@ struct CrosscheckParams {
 struct DetectorSpec {
   std::string id;
   DetectorType type = DetectorType::kConsistency;
-  double threshold = 0.0;  // alarm while statistic > threshold
+  // Alarm while statistic > threshold: in [0, 1e9] (rdc: a fraction in [0, 1)).
+  double threshold = 0.0;
   std::string where;       // file:line
   ConsistencyParams consistency;
   KalmanParams kalman;

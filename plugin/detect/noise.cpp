@@ -2,7 +2,9 @@
 
 #include <cmath>
 #include <numbers>
+#include <tuple>
 
+#include "model/validate.h"
 #include "util/error.h"
 
 namespace accattack {
@@ -36,12 +38,15 @@ double StandardNormal(std::uint64_t key, long k, unsigned channel) {
 }
 
 void SensorNoise::Validate() const {
-  if (!(std::isfinite(sigma_s_m) && sigma_s_m >= 0.0)) {
-    throw InvalidInput("spacing=" + FormatNumber(sigma_s_m) + ", expected a standard deviation >= 0 [m]");
-  }
-  if (!(std::isfinite(sigma_dv_mps) && sigma_dv_mps >= 0.0)) {
-    throw InvalidInput("relativeSpeed=" + FormatNumber(sigma_dv_mps) +
-                       ", expected a standard deviation >= 0 [m/s]");
+  // A radar whose noise has a standard deviation of metres is no longer a sensor: 10 m and
+  // 10 m/s are 25 to 100 times the accuracies of 3GPP TR 22.837 (docs/detection.md).
+  for (const auto& [name, sigma, range] :
+       {std::tuple{"spacing", sigma_s_m, ValueRange{0.0, 10.0, false, false, "m"}},
+        std::tuple{"relativeSpeed", sigma_dv_mps, ValueRange{0.0, 10.0, false, false, "m/s"}}}) {
+    if (!range.Contains(sigma)) {
+      throw InvalidInput(std::string(name) + "=" + FormatNumber(sigma) +
+                         ", expected a standard deviation " + range.Text());
+    }
   }
 }
 

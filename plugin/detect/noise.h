@@ -25,13 +25,13 @@ struct NoiseDraw {
 // Own speed (odometry) is not noisy. Independent per vehicle and step (seeded by seed and the
 // vehicle id), constant within a step.
 struct SensorNoise {
-  double sigma_s_m = 0.0;     // standard deviation of the spacing noise [m], >= 0
-  double sigma_dv_mps = 0.0;  // standard deviation of the relative-speed noise [m/s], >= 0
+  double sigma_s_m = 0.0;     // standard deviation of the spacing noise [m], in [0, 10]
+  double sigma_dv_mps = 0.0;  // standard deviation of the relative-speed noise [m/s], in [0, 10]
   long seed = 0;
   std::string where;  // file:line of <noise>
 
   bool enabled() const { return sigma_s_m > 0.0 || sigma_dv_mps > 0.0; }
-  // Throws InvalidInput for a negative or non-finite sigma.
+  // Throws InvalidInput for a sigma outside its range (or not finite).
   void Validate() const;
   // The draw of the vehicle with key NoiseKey(seed, id) at step k.
   NoiseDraw Draw(std::uint64_t key, long k) const;

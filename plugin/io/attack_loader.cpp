@@ -19,6 +19,13 @@ const SensorAttack* AttackSet::ForVehicle(const std::string& vehicle) const {
 }
 
 namespace {
+
+// AttackActivation draws every switch: means below SUMO's 1 ms time resolution switch unseen
+// many times per step, and meanOn="1e-300" would never finish
+// (tests/fuzz/regressions/attacks/random_tiny_mean.xml).
+constexpr ValueRange kMeanRange{1e-3, kMaxTime_s, false, false, "s"};
+constexpr long kMaxCount = 10000000;  // count= [vehicles]
+
 std::optional<Expression> CompileAttr(const ElementReader& r, const char* attr, const char* var,
                                       const std::map<std::string, double>& constants) {
   auto text = r.OptionalString(attr);
@@ -29,149 +36,188 @@ std::optional<Expression> CompileAttr(const ElementReader& r, const char* attr, 
     r.Fail("attribute " + std::string(attr) + ": " + e.what());
   }
 }
+
+// <attacks spacingMin spacingMax relativeSpeedMin relativeSpeedMax>: the check's domain.
+AttackDomain ReadDomain(const ElementReader& r) {
+  AttackDomain d;
+  d.where = r.Where();
+  d.s_min = r.OptionalDouble("spacingMin", kSpacingDomainRange);
+  d.s_max = r.OptionalDouble("spacingMax", kSpacingDomainRange);
+  d.dv_min = r.OptionalDouble("relativeSpeedMin", kRelativeSpeedDomainRange);
+  d.dv_max = r.OptionalDouble("relativeSpeedMax", kRelativeSpeedDomainRange);
+  const auto require_order = [&](const char* lo_name, const std::optional<double>& lo,
+                                 const char* hi_name, const std::optional<double>& hi) {
+    if (lo && hi && !(*lo < *hi)) {
+      r.Fail(std::string("empty domain: ") + lo_name + "=" + FormatNumber(*lo) +
+             " must be less than " + hi_name + "=" + FormatNumber(*hi));
+    }
+  };
+  require_order("spacingMin", d.s_min, "spacingMax", d.s_max);
+  require_order("relativeSpeedMin", d.dv_min, "relativeSpeedMax", d.dv_max);
+  return d;
+}
+
+AttackType ReadType(const ElementReader& r) {
+  const std::string type_text = r.String("type");
+  if (type_text == "additive") return AttackType::kAdditive;
+  if (type_text == "multiplicative") return AttackType::kMultiplicative;
+  r.Fail("attribute type=\"" + type_text + "\": expected additive or multiplicative");
+}
+
+// An attack that is NaN/inf at every plausible measurement would silently do nothing (the
+// controller falls back to the truth): refuse it up front.
+void RequireSomewhereFinite(const ElementReader& r, const std::optional<Expression>& g,
+                            const char* attr, double lo, double hi) {
+  if (!g) return;
+  for (int i = 0; i <= 1000; ++i) {
+    if (std::isfinite((*g)(lo + (hi - lo) * i / 1000.0))) return;
+  }
+  r.Fail("attribute " + std::string(attr) + "=\"" + g->text() + "\" is NaN or infinite at every " +
+         g->variable() + " in [" + FormatNumber(lo) + ", " + FormatNumber(hi) + "]");
+}
+
+// The schedule kinds an <attack> uses (at most one besides the window).
+struct ScheduleKinds {
+  bool periodic = false;
+  bool random = false;
+  bool triggered = false;
+};
+
+// Schedule: a window [begin, end) (end omitted: until the run ends) plus at most one of
+// periodic, random intermittent or triggered.
+AttackSchedule ReadSchedule(const ElementReader& r, ScheduleKinds& kinds) {
+  AttackSchedule sched;
+  sched.period = r.Double("period", 0.0, kDurationRange);
+  sched.duty = r.Double("duty", 1.0);
+  sched.mean_on = r.Double("meanOn", 0.0);
+  sched.mean_off = r.Double("meanOff", 0.0);
+  sched.trigger_edge = r.OptionalString("triggerEdge").value_or("");
+  sched.trigger_spacing_below = r.Double("triggerSpacingBelow", -1.0, kSpacingDomainRange);
+  sched.trigger_speed_below = r.Double("triggerSpeedBelow", -1.0, kSpeedRange);
+  sched.duration = r.Double("duration", 0.0, kDurationRange);
+  kinds.periodic = r.Has("period") || r.Has("duty");
+  kinds.random = r.Has("meanOn") || r.Has("meanOff");
+  kinds.triggered = r.Has("triggerEdge") || r.Has("triggerSpacingBelow") ||
+                    r.Has("triggerSpeedBelow") || r.Has("duration");
+  if (kinds.periodic + kinds.random + kinds.triggered > 1) {
+    r.Fail("mixes schedule kinds: use period/duty, or meanOn/meanOff, or trigger*/duration");
+  }
+  if (kinds.periodic && !(sched.period > 0.0 && sched.duty > 0.0 && sched.duty <= 1.0)) {
+    r.Fail("period=" + FormatNumber(sched.period) + " duty=" + FormatNumber(sched.duty) +
+           ": expected period > 0 and duty in (0, 1]");
+  }
+  if (kinds.random && !(kMeanRange.Contains(sched.mean_on) && kMeanRange.Contains(sched.mean_off))) {
+    r.Fail("meanOn=" + FormatNumber(sched.mean_on) + " meanOff=" + FormatNumber(sched.mean_off) +
+           ": expected both >= 0.001 [s] (SUMO's time resolution) and <= " +
+           FormatNumber(kMaxTime_s) + " [s]");
+  }
+  if (kinds.triggered) {
+    if (!(sched.duration > 0.0)) r.Fail("a triggered attack needs duration > 0 [s]");
+    if (sched.trigger_edge.empty() && sched.trigger_spacing_below < 0.0 &&
+        sched.trigger_speed_below < 0.0) {
+      r.Fail("a triggered attack needs triggerEdge, triggerSpacingBelow or triggerSpeedBelow");
+    }
+  }
+  return sched;
+}
+
+TimeWindow ReadWindow(const ElementReader& r, const ScheduleKinds& kinds) {
+  const bool needs_window = !kinds.triggered && !kinds.random;
+  TimeWindow w{needs_window ? r.Double("begin", kTimeRange) : r.Double("begin", 0.0, kTimeRange),
+               r.Has("end") ? r.Double("end", kTimeRange) : std::numeric_limits<double>::infinity()};
+  if (needs_window && !r.Has("end")) r.Fail("is missing the required attribute 'end'");
+  if (!(w.end > w.begin)) {
+    r.Fail("end=" + FormatNumber(w.end) + " must be greater than begin=" + FormatNumber(w.begin));
+  }
+  return w;
+}
+
+// Targets: exactly one selector (vehicles by id, vType, share or count).
+AttackTargets ReadTargets(const ElementReader& r, const ScheduleKinds& kinds,
+                          std::vector<std::string>& vehicles) {
+  AttackTargets tg;
+  const int selectors = r.Has("vehicles") + r.Has("vType") + r.Has("share") + r.Has("count");
+  if (selectors != 1) {
+    r.Fail("needs exactly one target: vehicles=\"ids\", vType, share or count (has " +
+           std::to_string(selectors) + ")");
+  }
+  if (r.Has("vehicles")) vehicles = r.IdList("vehicles");
+  tg.vtype = r.OptionalString("vType").value_or("");
+  tg.share = r.Double("share", -1.0);
+  if (r.Has("share") && !(tg.share >= 0.0 && tg.share <= 1.0)) {
+    r.Fail("share=" + FormatNumber(tg.share) + ", expected a fraction in [0, 1]");
+  }
+  tg.count = r.Integer("count", -1, 0, kMaxCount);
+  tg.seed = r.Integer("seed", 0);
+  if (r.Has("seed") && !r.Has("share") && !kinds.random) {
+    r.Fail("seed is only meaningful with share or meanOn/meanOff");
+  }
+  return tg;
+}
+
+// A vehicle is attacked by one attack at most, and listed once.
+void ClaimVehicles(const ElementReader& r, const AttackSet& set,
+                   const std::vector<std::string>& vehicles,
+                   std::map<std::string, size_t>& vehicle_owner) {
+  for (const auto& v : vehicles) {
+    auto [it, fresh] = vehicle_owner.emplace(v, set.attacks.size());
+    // Listed twice in this attack: it is not in set.attacks yet (tools/run-fuzz.sh finding).
+    if (!fresh && it->second == set.attacks.size()) {
+      r.Fail("vehicles lists vehicle '" + v + "' twice");
+    }
+    if (!fresh) {
+      r.Fail("vehicle '" + v + "' is already attacked by '" + set.attacks[it->second]->id() +
+             "' (" + set.where[it->second] + "); at most one attack per vehicle");
+    }
+  }
+}
+
+void ReadAttack(const XmlFile& xml, pugi::xml_node node,
+                const std::map<std::string, double>& constants, std::set<std::string>& ids,
+                std::map<std::string, size_t>& vehicle_owner, AttackSet& set) {
+  ElementReader r(xml, node,
+                  {"id", "type", "spacing", "relativeSpeed", "vehicles", "vType", "share",
+                   "count", "seed", "begin", "end", "period", "duty", "meanOn", "meanOff",
+                   "triggerEdge", "triggerSpacingBelow", "triggerSpeedBelow", "duration"});
+  RejectUnknownChildren(xml, node, {});
+  const std::string id = r.String("id");
+  if (!ids.insert(id).second) r.Fail("duplicate attack id '" + id + "'");
+  const AttackType type = ReadType(r);
+  auto g1 = CompileAttr(r, "spacing", "s", constants);
+  auto g2 = CompileAttr(r, "relativeSpeed", "dv", constants);
+  RequireSomewhereFinite(r, g1, "spacing", 0.0, 500.0);
+  RequireSomewhereFinite(r, g2, "relativeSpeed", -50.0, 50.0);
+  if (!g1 && !g2) r.Fail("falsifies nothing: give spacing=\"g1(s)\" and/or relativeSpeed=\"g2(dv)\"");
+  ScheduleKinds kinds;
+  AttackSchedule sched = ReadSchedule(r, kinds);
+  const TimeWindow w = ReadWindow(r, kinds);
+  std::vector<std::string> vehicles;
+  const AttackTargets tg = ReadTargets(r, kinds, vehicles);
+  sched.seed = tg.seed;
+  ClaimVehicles(r, set, vehicles, vehicle_owner);
+  set.attacks.push_back(std::make_unique<SensorAttack>(id, type, std::move(g1), std::move(g2),
+                                                       w, std::move(vehicles)));
+  set.attacks.back()->SetTargets(tg);
+  set.attacks.back()->SetSchedule(sched);
+  set.where.push_back(r.Where());
+}
+
 }  // namespace
 
 AttackSet LoadAttacks(const std::filesystem::path& file,
                       const std::map<std::string, double>& constants) {
-  const XmlFile xml = XmlFile::Load(file);
+  const XmlFile xml = XmlFile::LoadOwn(file);
   const pugi::xml_node root = xml.Root("attacks");
   const ElementReader root_reader(
       xml, root, {"spacingMin", "spacingMax", "relativeSpeedMin", "relativeSpeedMax"});
   RejectUnknownChildren(xml, root, {"attack"});
   AttackSet set;
   set.file = file;
-  set.domain.where = root_reader.Where();
-  set.domain.s_min = root_reader.OptionalDouble("spacingMin");
-  set.domain.s_max = root_reader.OptionalDouble("spacingMax");
-  set.domain.dv_min = root_reader.OptionalDouble("relativeSpeedMin");
-  set.domain.dv_max = root_reader.OptionalDouble("relativeSpeedMax");
-  const auto require_order = [&](const char* lo_name, const std::optional<double>& lo,
-                                 const char* hi_name, const std::optional<double>& hi) {
-    if (lo && hi && !(*lo < *hi)) {
-      root_reader.Fail(std::string("empty domain: ") + lo_name + "=" + FormatNumber(*lo) +
-                       " must be less than " + hi_name + "=" + FormatNumber(*hi));
-    }
-  };
-  require_order("spacingMin", set.domain.s_min, "spacingMax", set.domain.s_max);
-  require_order("relativeSpeedMin", set.domain.dv_min, "relativeSpeedMax", set.domain.dv_max);
+  set.domain = ReadDomain(root_reader);
   std::set<std::string> ids;
   std::map<std::string, size_t> vehicle_owner;
   for (const pugi::xml_node& node : root.children("attack")) {
-    ElementReader r(xml, node,
-                    {"id", "type", "spacing", "relativeSpeed", "vehicles", "vType", "share",
-                     "count", "seed", "begin", "end", "period", "duty", "meanOn", "meanOff",
-                     "triggerEdge", "triggerSpacingBelow", "triggerSpeedBelow", "duration"});
-    RejectUnknownChildren(xml, node, {});
-    const std::string id = r.String("id");
-    if (!ids.insert(id).second) r.Fail("duplicate attack id '" + id + "'");
-    const std::string type_text = r.String("type");
-    AttackType type;
-    if (type_text == "additive") {
-      type = AttackType::kAdditive;
-    } else if (type_text == "multiplicative") {
-      type = AttackType::kMultiplicative;
-    } else {
-      r.Fail("attribute type=\"" + type_text + "\": expected additive or multiplicative");
-    }
-    auto g1 = CompileAttr(r, "spacing", "s", constants);
-    auto g2 = CompileAttr(r, "relativeSpeed", "dv", constants);
-    // An attack that is NaN/inf at every plausible measurement would silently do nothing (the
-    // controller falls back to the truth): refuse it up front.
-    const auto require_somewhere_finite = [&](const std::optional<Expression>& g, const char* attr,
-                                              double lo, double hi) {
-      if (!g) return;
-      for (int i = 0; i <= 1000; ++i) {
-        if (std::isfinite((*g)(lo + (hi - lo) * i / 1000.0))) return;
-      }
-      r.Fail("attribute " + std::string(attr) + "=\"" + g->text() + "\" is NaN or infinite at every " +
-             g->variable() + " in [" + FormatNumber(lo) + ", " + FormatNumber(hi) + "]");
-    };
-    require_somewhere_finite(g1, "spacing", 0.0, 500.0);
-    require_somewhere_finite(g2, "relativeSpeed", -50.0, 50.0);
-    if (!g1 && !g2) r.Fail("falsifies nothing: give spacing=\"g1(s)\" and/or relativeSpeed=\"g2(dv)\"");
-
-    // Schedule: a window [begin, end) (end omitted: until the run ends) plus at most one of
-    // periodic, random intermittent or triggered.
-    AttackSchedule sched;
-    sched.period = r.Double("period", 0.0);
-    sched.duty = r.Double("duty", 1.0);
-    sched.mean_on = r.Double("meanOn", 0.0);
-    sched.mean_off = r.Double("meanOff", 0.0);
-    sched.trigger_edge = r.OptionalString("triggerEdge").value_or("");
-    sched.trigger_spacing_below = r.Double("triggerSpacingBelow", -1.0);
-    sched.trigger_speed_below = r.Double("triggerSpeedBelow", -1.0);
-    sched.duration = r.Double("duration", 0.0);
-    const bool periodic = r.Has("period") || r.Has("duty");
-    const bool random = r.Has("meanOn") || r.Has("meanOff");
-    const bool triggered = r.Has("triggerEdge") || r.Has("triggerSpacingBelow") ||
-                           r.Has("triggerSpeedBelow") || r.Has("duration");
-    if (periodic + random + triggered > 1) {
-      r.Fail("mixes schedule kinds: use period/duty, or meanOn/meanOff, or trigger*/duration");
-    }
-    if (periodic && !(sched.period > 0.0 && sched.duty > 0.0 && sched.duty <= 1.0)) {
-      r.Fail("period=" + FormatNumber(sched.period) + " duty=" + FormatNumber(sched.duty) +
-             ": expected period > 0 and duty in (0, 1]");
-    }
-    // AttackActivation draws every switch: means below SUMO's 1 ms time resolution switch
-    // unseen many times per step, and meanOn="1e-300" would never finish
-    // (tests/fuzz/regressions/attacks/random_tiny_mean.xml).
-    constexpr double kMinMean = 1e-3;  // [s]
-    if (random && !(sched.mean_on >= kMinMean && sched.mean_off >= kMinMean)) {
-      r.Fail("meanOn=" + FormatNumber(sched.mean_on) + " meanOff=" + FormatNumber(sched.mean_off) +
-             ": expected both >= 0.001 [s] (SUMO's time resolution)");
-    }
-    if (triggered) {
-      if (!(sched.duration > 0.0)) r.Fail("a triggered attack needs duration > 0 [s]");
-      if (sched.trigger_edge.empty() && sched.trigger_spacing_below < 0.0 &&
-          sched.trigger_speed_below < 0.0) {
-        r.Fail("a triggered attack needs triggerEdge, triggerSpacingBelow or triggerSpeedBelow");
-      }
-    }
-    const bool needs_window = !triggered && !random;
-    TimeWindow w{needs_window ? r.Double("begin") : r.Double("begin", 0.0),
-                 r.Has("end") ? r.Double("end") : std::numeric_limits<double>::infinity()};
-    if (needs_window && !r.Has("end")) r.Fail("is missing the required attribute 'end'");
-    if (!(w.end > w.begin)) {
-      r.Fail("end=" + FormatNumber(w.end) + " must be greater than begin=" + FormatNumber(w.begin));
-    }
-
-    // Targets: exactly one selector.
-    AttackTargets tg;
-    const int selectors = r.Has("vehicles") + r.Has("vType") + r.Has("share") + r.Has("count");
-    if (selectors != 1) {
-      r.Fail("needs exactly one target: vehicles=\"ids\", vType, share or count (has " +
-             std::to_string(selectors) + ")");
-    }
-    std::vector<std::string> vehicles;
-    if (r.Has("vehicles")) vehicles = r.IdList("vehicles");
-    tg.vtype = r.OptionalString("vType").value_or("");
-    tg.share = r.Double("share", -1.0);
-    if (r.Has("share") && !(tg.share >= 0.0 && tg.share <= 1.0)) {
-      r.Fail("share=" + FormatNumber(tg.share) + ", expected a fraction in [0, 1]");
-    }
-    tg.count = r.Integer("count", -1);
-    if (r.Has("count") && tg.count < 0) r.Fail("count=" + std::to_string(tg.count) + ", expected >= 0");
-    tg.seed = r.Integer("seed", 0);
-    sched.seed = tg.seed;
-    if (r.Has("seed") && !r.Has("share") && !random) {
-      r.Fail("seed is only meaningful with share or meanOn/meanOff");
-    }
-    for (const auto& v : vehicles) {
-      auto [it, fresh] = vehicle_owner.emplace(v, set.attacks.size());
-      // Listed twice in this attack: it is not in set.attacks yet (tools/run-fuzz.sh finding).
-      if (!fresh && it->second == set.attacks.size()) {
-        r.Fail("vehicles lists vehicle '" + v + "' twice");
-      }
-      if (!fresh) {
-        r.Fail("vehicle '" + v + "' is already attacked by '" + set.attacks[it->second]->id() +
-               "' (" + set.where[it->second] + "); at most one attack per vehicle");
-      }
-    }
-    set.attacks.push_back(std::make_unique<SensorAttack>(id, type, std::move(g1), std::move(g2),
-                                                         w, std::move(vehicles)));
-    set.attacks.back()->SetTargets(tg);
-    set.attacks.back()->SetSchedule(sched);
-    set.where.push_back(r.Where());
+    ReadAttack(xml, node, constants, ids, vehicle_owner, set);
   }
   return set;
 }

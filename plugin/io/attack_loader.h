@@ -14,10 +14,10 @@ namespace accattack {
 // <attacks spacingMin="0.5" spacingMax="250" relativeSpeedMin="-20" relativeSpeedMax="20">.
 // Unset bounds take the check's defaults; runs ignore the domain.
 struct AttackDomain {
-  std::optional<double> s_min;   // spacingMin [m], finite
-  std::optional<double> s_max;   // spacingMax [m], finite, > spacingMin when both are given
-  std::optional<double> dv_min;  // relativeSpeedMin [m/s], finite
-  std::optional<double> dv_max;  // relativeSpeedMax [m/s], finite, > relativeSpeedMin
+  std::optional<double> s_min;   // spacingMin [m], in [0, 10000]
+  std::optional<double> s_max;   // spacingMax [m], in [0, 10000], > spacingMin when both are given
+  std::optional<double> dv_min;  // relativeSpeedMin [m/s], in [-100, 100]
+  std::optional<double> dv_max;  // relativeSpeedMax [m/s], in [-100, 100], > relativeSpeedMin
   std::string where;             // "file:line" of <attacks>
 };
 

@@ -53,12 +53,11 @@ const SpeedProfile* Experiment::ProfileFor(const std::string& vehicle) const {
 
 namespace {
 
-ControllerSpec ReadController(const ElementReader& head, const XmlFile& xml, pugi::xml_node node) {
-  const std::string model = head.String("model");
-  ControllerSpec spec;
-  spec.id = head.String("id");
-  spec.model = model;
-  spec.where = head.Where();
+// One controller's law and actuator from the attributes its model allows; the parameter
+// structs' Validate() refuse values outside their documented ranges.
+std::shared_ptr<const AccController> MakeController(const XmlFile& xml, pugi::xml_node node,
+                                                    const ElementReader& head,
+                                                    const std::string& model) {
   std::shared_ptr<const CarFollowingLaw> law;
   ActuatorLimits lim;
   double range = 200.0;
@@ -66,39 +65,48 @@ ControllerSpec ReadController(const ElementReader& head, const XmlFile& xml, pug
     lim.accel_max = r.Double("accelMax", lim.accel_max);
     lim.decel_max = r.Double("decelMax", lim.decel_max);
     lim.speed_max = r.Double("speedMax", lim.speed_max);
-    range = r.Double("sensorRange", range);
+    range = r.Double("sensorRange", range, kSensorRangeRange);
   };
+  if (model == "OVRV") {
+    ElementReader r(xml, node,
+                    {"id", "model", "k1", "k2", "eta", "tau", "cruiseSpeed", "cruiseGain",
+                     "accelMax", "decelMax", "speedMax", "sensorRange", "supervisor"});
+    read_common(r);
+    OvrvParams p;
+    p.k1 = r.Double("k1", p.k1);
+    p.k2 = r.Double("k2", p.k2);
+    p.eta = r.Double("eta", p.eta);
+    p.tau = r.Double("tau", p.tau);
+    p.cruise_speed = r.Double("cruiseSpeed", lim.speed_max);
+    p.cruise_gain = r.Double("cruiseGain", p.cruise_gain);
+    law = std::make_shared<OvrvLaw>(p);
+  } else if (model == "IDM") {
+    ElementReader r(xml, node,
+                    {"id", "model", "v0", "T", "s0", "a", "b", "delta", "accelMax", "decelMax",
+                     "speedMax", "sensorRange", "supervisor"});
+    read_common(r);
+    IdmParams p;
+    p.v0 = r.Double("v0", p.v0);
+    p.T = r.Double("T", p.T);
+    p.s0 = r.Double("s0", p.s0);
+    p.a = r.Double("a", p.a);
+    p.b = r.Double("b", p.b);
+    p.delta = r.Double("delta", p.delta);
+    law = std::make_shared<IdmLaw>(p);
+  } else {
+    head.Fail("attribute model=\"" + model + "\": expected OVRV or IDM");
+  }
+  return std::make_shared<AccController>(law, lim, range);
+}
+
+ControllerSpec ReadController(const ElementReader& head, const XmlFile& xml, pugi::xml_node node) {
+  const std::string model = head.String("model");
+  ControllerSpec spec;
+  spec.id = head.String("id");
+  spec.model = model;
+  spec.where = head.Where();
   try {
-    if (model == "OVRV") {
-      ElementReader r(xml, node,
-                      {"id", "model", "k1", "k2", "eta", "tau", "cruiseSpeed", "cruiseGain",
-                       "accelMax", "decelMax", "speedMax", "sensorRange", "supervisor"});
-      read_common(r);
-      OvrvParams p;
-      p.k1 = r.Double("k1", p.k1);
-      p.k2 = r.Double("k2", p.k2);
-      p.eta = r.Double("eta", p.eta);
-      p.tau = r.Double("tau", p.tau);
-      p.cruise_speed = r.Double("cruiseSpeed", lim.speed_max);
-      p.cruise_gain = r.Double("cruiseGain", p.cruise_gain);
-      law = std::make_shared<OvrvLaw>(p);
-    } else if (model == "IDM") {
-      ElementReader r(xml, node,
-                      {"id", "model", "v0", "T", "s0", "a", "b", "delta", "accelMax", "decelMax",
-                       "speedMax", "sensorRange", "supervisor"});
-      read_common(r);
-      IdmParams p;
-      p.v0 = r.Double("v0", p.v0);
-      p.T = r.Double("T", p.T);
-      p.s0 = r.Double("s0", p.s0);
-      p.a = r.Double("a", p.a);
-      p.b = r.Double("b", p.b);
-      p.delta = r.Double("delta", p.delta);
-      law = std::make_shared<IdmLaw>(p);
-    } else {
-      head.Fail("attribute model=\"" + model + "\": expected OVRV or IDM");
-    }
-    spec.controller = std::make_shared<AccController>(law, lim, range);
+    spec.controller = MakeController(xml, node, head, model);
     const std::string supervisor = head.OptionalString("supervisor").value_or("none");
     if (supervisor != "none" && supervisor != "sumo") {
       head.Fail("supervisor=\"" + supervisor + "\": expected none or sumo");
@@ -146,19 +154,18 @@ void AddAttackMentions(Experiment& exp) {
 
 }  // namespace
 
-Experiment LoadExperiment(const std::filesystem::path& file,
-                          const std::optional<std::filesystem::path>& attacks_override,
-                          const std::map<std::string, double>& constants) {
-  const XmlFile xml = XmlFile::Load(file);
-  const pugi::xml_node root = xml.Root("experiment");
-  ElementReader(xml, root, {});
-  RejectUnknownChildren(xml, root,
-                        {"sumo", "controller", "acc", "profile", "attacks", "metrics", "output", "fuel",
-                         "noise", "detector"});
-  Experiment exp;
-  exp.file = file;
+namespace {
 
-  const auto single = [&](const char* name, bool required) -> pugi::xml_node {
+// What the element readers of one experiment file share.
+struct ExperimentFile {
+  const XmlFile& xml;
+  pugi::xml_node root;
+  const std::map<std::string, double>& constants;
+  Experiment& exp;
+  std::map<std::string, std::string> claimed;  // vehicle -> where it got its driver
+
+  // The only <name> element (null if absent and not required).
+  pugi::xml_node Single(const char* name, bool required) const {
     pugi::xml_node first = root.child(name);
     if (!first && required) {
       throw InvalidInput(xml.Where(root) + ": <experiment> needs a <" + name + "> element");
@@ -168,142 +175,160 @@ Experiment LoadExperiment(const std::filesystem::path& file,
                          "> element; only one is allowed");
     }
     return first;
-  };
-
-  {
-    const pugi::xml_node node = single("sumo", true);
-    ElementReader r(xml, node, {"config", "additional", "step-length", "end", "seed"});
-    RejectUnknownChildren(xml, node, {});
-    exp.sumo_config = xml.Resolve(r.String("config"));
-    if (!std::filesystem::is_regular_file(exp.sumo_config)) {
-      r.Fail("config=\"" + r.String("config") + "\": SUMO config " + exp.sumo_config.string() +
-             " does not exist");
-    }
-    if (r.Has("additional")) {
-      for (const auto& f : r.IdList("additional")) {
-        const auto path = xml.Resolve(f);
-        if (!std::filesystem::is_regular_file(path)) {
-          r.Fail("additional=\"" + f + "\": file " + path.string() + " does not exist");
-        }
-        exp.sumo_additional.push_back(path);
-      }
-    }
-    exp.step_length = r.Double("step-length", exp.step_length);
-    if (!(exp.step_length > 0.0)) {
-      r.Fail("step-length=" + FormatNumber(exp.step_length) + ", expected > 0");
-    }
-    exp.end = r.Double("end");
-    if (!(exp.end > 0.0)) r.Fail("end=" + FormatNumber(exp.end) + ", expected > 0");
-    exp.seed = r.Integer("seed", exp.seed);
   }
-
-  for (const pugi::xml_node& node : root.children("controller")) {
-    ElementReader head(xml, node,
-                       {"id", "model", "k1", "k2", "eta", "tau", "cruiseSpeed", "cruiseGain",
-                        "v0", "T", "s0", "a", "b", "delta", "accelMax", "decelMax", "speedMax",
-                        "sensorRange", "supervisor"});
-    RejectUnknownChildren(xml, node, {});
-    ControllerSpec spec = ReadController(head, xml, node);
-    if (exp.controllers.count(spec.id)) head.Fail("duplicate controller id '" + spec.id + "'");
-    exp.controllers.emplace(spec.id, std::move(spec));
-  }
-
-  std::map<std::string, std::string> claimed;  // vehicle -> where it got its driver
-  const auto claim = [&](const ElementReader& r, const std::string& v) {
+  // A vehicle gets its driver (controller or profile) from one element only.
+  void Claim(const ElementReader& r, const std::string& v) {
     auto [it, fresh] = claimed.emplace(v, r.Where());
     if (!fresh) r.Fail("vehicle '" + v + "' is already controlled (" + it->second + ")");
     exp.mentions.push_back({v, r.Where()});
-  };
+  }
+};
 
-  for (const pugi::xml_node& node : root.children("acc")) {
-    ElementReader r(xml, node, {"vehicles", "vType", "share", "seed", "setType", "controller"});
-    RejectUnknownChildren(xml, node, {});
-    AccAssignment a;
-    a.controller = r.String("controller");
-    a.where = r.Where();
-    const int selectors = r.Has("vehicles") + r.Has("vType") + r.Has("share");
-    if (selectors != 1) {
-      r.Fail("needs exactly one of vehicles=\"ids\", vType=\"type\", share=\"fraction\" (has " +
-             std::to_string(selectors) + ")");
-    }
-    if (r.Has("vehicles")) {
-      a.vehicles = r.IdList("vehicles");
-      for (const auto& v : a.vehicles) claim(r, v);
-    } else if (r.Has("vType")) {
-      a.vtype = r.String("vType");
-      if (a.vtype.empty()) r.Fail("vType=\"\" names no vehicle type");
-      exp.vtypes_named.push_back({a.vtype, a.where});
-    } else {
-      a.share = r.Double("share");
-      if (!(a.share >= 0.0 && a.share <= 1.0)) {
-        r.Fail("share=" + FormatNumber(a.share) + ", expected a fraction in [0, 1]");
+// <sumo config additional step-length end seed/>
+void ReadSumo(ExperimentFile& f) {
+  const XmlFile& xml = f.xml;
+  Experiment& exp = f.exp;
+  const pugi::xml_node node = f.Single("sumo", true);
+  ElementReader r(xml, node, {"config", "additional", "step-length", "end", "seed"});
+  RejectUnknownChildren(xml, node, {});
+  exp.sumo_config = xml.Resolve(r.String("config"));
+  if (!std::filesystem::is_regular_file(exp.sumo_config)) {
+    r.Fail("config=\"" + r.String("config") + "\": SUMO config " + exp.sumo_config.string() +
+           " does not exist");
+  }
+  if (r.Has("additional")) {
+    for (const auto& name : r.IdList("additional")) {
+      const auto path = xml.Resolve(name);
+      if (!std::filesystem::is_regular_file(path)) {
+        r.Fail("additional=\"" + name + "\": file " + path.string() + " does not exist");
       }
-    }
-    if (r.Has("seed") && a.share < 0.0) r.Fail("seed is only meaningful with share");
-    a.seed = r.Integer("seed", 0);
-    if (auto t = r.OptionalString("setType")) {
-      a.set_type = *t;
-      exp.vtypes_named.push_back({a.set_type, a.where});
-    }
-    if (!exp.controllers.count(a.controller)) {
-      r.Fail("controller=\"" + a.controller + "\" is not defined by a <controller> element");
-    }
-    exp.acc.push_back(std::move(a));
-  }
-
-  for (const pugi::xml_node& node : root.children("profile")) {
-    ElementReader r(xml, node, {"vehicles", "speed"});
-    RejectUnknownChildren(xml, node, {});
-    SpeedProfile p;
-    p.vehicles = r.IdList("vehicles");
-    try {
-      p.speed = std::make_shared<Expression>(Expression::Compile(r.String("speed"), "t", constants));
-    } catch (const InvalidInput& e) {
-      r.Fail(std::string("attribute speed: ") + e.what());
-    }
-    p.where = r.Where();
-    for (const auto& v : p.vehicles) claim(r, v);
-    exp.profiles.push_back(std::move(p));
-  }
-
-  if (const pugi::xml_node node = single("metrics", false)) {
-    ElementReader r(xml, node, {"asvVehicles", "asvBegin", "asvEnd", "referenceSpeed"});
-    RejectUnknownChildren(xml, node, {});
-    MetricsSpec m;
-    m.asv_vehicles = r.IdList("asvVehicles");
-    m.asv_begin = r.Double("asvBegin", 0.0);
-    m.asv_end = r.Double("asvEnd", exp.end);
-    m.reference_speed = r.Double("referenceSpeed");
-    m.where = r.Where();
-    if (!(m.asv_end > m.asv_begin)) {
-      r.Fail("asvEnd=" + FormatNumber(m.asv_end) + " must be greater than asvBegin=" +
-             FormatNumber(m.asv_begin));
-    }
-    if (m.asv_end > exp.end) {
-      r.Fail("asvEnd=" + FormatNumber(m.asv_end) + " is after the end of the run (" +
-             FormatNumber(exp.end) + ")");
-    }
-    for (const auto& v : m.asv_vehicles) exp.mentions.push_back({v, r.Where()});
-    exp.metrics = std::move(m);
-  }
-
-  if (const pugi::xml_node node = single("output", false)) {
-    ElementReader r(xml, node, {"trajectories", "period"});
-    RejectUnknownChildren(xml, node, {});
-    try {
-      exp.output.trajectories = ParseTrajectoryFilter(r.OptionalString("trajectories").value_or("all"));
-    } catch (const InvalidInput& e) {
-      r.Fail(e.what());
-    }
-    exp.output.period = r.Double("period", 0.0);
-    if (exp.output.period < 0.0) {
-      r.Fail("period=" + FormatNumber(exp.output.period) + ", expected >= 0 (0: every step)");
+      exp.sumo_additional.push_back(path);
     }
   }
+  exp.step_length = r.Double("step-length", exp.step_length, kStepLengthRange);
+  exp.end = r.Double("end", kEndRange);
+  if (exp.end / exp.step_length > static_cast<double>(kMaxRunSteps)) {
+    r.Fail("end=" + FormatNumber(exp.end) + " s at step-length=" + FormatNumber(exp.step_length) +
+           " s is " + FormatNumber(std::round(exp.end / exp.step_length)) +
+           " steps; more than 1e9 steps is refused");
+  }
+  exp.seed = r.Integer("seed", exp.seed, kSumoSeedMin, kSumoSeedMax);
+}
 
-  if (const pugi::xml_node node = single("fuel", false)) {
-    ElementReader r(xml, node, {"speedMax", "accelMin", "accelMax"});
-    RejectUnknownChildren(xml, node, {});
+void ReadControllers(ExperimentFile& f) {
+  for (const pugi::xml_node& node : f.root.children("controller")) {
+    ElementReader head(f.xml, node,
+                       {"id", "model", "k1", "k2", "eta", "tau", "cruiseSpeed", "cruiseGain",
+                        "v0", "T", "s0", "a", "b", "delta", "accelMax", "decelMax", "speedMax",
+                        "sensorRange", "supervisor"});
+    RejectUnknownChildren(f.xml, node, {});
+    ControllerSpec spec = ReadController(head, f.xml, node);
+    if (f.exp.controllers.count(spec.id)) head.Fail("duplicate controller id '" + spec.id + "'");
+    f.exp.controllers.emplace(spec.id, std::move(spec));
+  }
+}
+
+// <acc vehicles|vType|share [seed] [setType] controller/>
+void ReadAcc(ExperimentFile& f, pugi::xml_node node) {
+  Experiment& exp = f.exp;
+  ElementReader r(f.xml, node, {"vehicles", "vType", "share", "seed", "setType", "controller"});
+  RejectUnknownChildren(f.xml, node, {});
+  AccAssignment a;
+  a.controller = r.String("controller");
+  a.where = r.Where();
+  const int selectors = r.Has("vehicles") + r.Has("vType") + r.Has("share");
+  if (selectors != 1) {
+    r.Fail("needs exactly one of vehicles=\"ids\", vType=\"type\", share=\"fraction\" (has " +
+           std::to_string(selectors) + ")");
+  }
+  if (r.Has("vehicles")) {
+    a.vehicles = r.IdList("vehicles");
+    for (const auto& v : a.vehicles) f.Claim(r, v);
+  } else if (r.Has("vType")) {
+    a.vtype = r.String("vType");
+    if (a.vtype.empty()) r.Fail("vType=\"\" names no vehicle type");
+    exp.vtypes_named.push_back({a.vtype, a.where});
+  } else {
+    a.share = r.Double("share");
+    if (!(a.share >= 0.0 && a.share <= 1.0)) {
+      r.Fail("share=" + FormatNumber(a.share) + ", expected a fraction in [0, 1]");
+    }
+  }
+  if (r.Has("seed") && a.share < 0.0) r.Fail("seed is only meaningful with share");
+  a.seed = r.Integer("seed", 0);
+  if (auto t = r.OptionalString("setType")) {
+    a.set_type = *t;
+    exp.vtypes_named.push_back({a.set_type, a.where});
+  }
+  if (!exp.controllers.count(a.controller)) {
+    r.Fail("controller=\"" + a.controller + "\" is not defined by a <controller> element");
+  }
+  exp.acc.push_back(std::move(a));
+}
+
+// <profile vehicles speed/>
+void ReadProfile(ExperimentFile& f, pugi::xml_node node) {
+  ElementReader r(f.xml, node, {"vehicles", "speed"});
+  RejectUnknownChildren(f.xml, node, {});
+  SpeedProfile p;
+  p.vehicles = r.IdList("vehicles");
+  try {
+    p.speed = std::make_shared<Expression>(Expression::Compile(r.String("speed"), "t", f.constants));
+  } catch (const InvalidInput& e) {
+    r.Fail(std::string("attribute speed: ") + e.what());
+  }
+  p.where = r.Where();
+  for (const auto& v : p.vehicles) f.Claim(r, v);
+  f.exp.profiles.push_back(std::move(p));
+}
+
+// <metrics asvVehicles asvBegin asvEnd referenceSpeed/>: the ASV window lies within the run.
+void ReadMetrics(ExperimentFile& f) {
+  const pugi::xml_node node = f.Single("metrics", false);
+  if (!node) return;
+  Experiment& exp = f.exp;
+  ElementReader r(f.xml, node, {"asvVehicles", "asvBegin", "asvEnd", "referenceSpeed"});
+  RejectUnknownChildren(f.xml, node, {});
+  MetricsSpec m;
+  m.asv_vehicles = r.IdList("asvVehicles");
+  m.asv_begin = r.Double("asvBegin", 0.0, ValueRange{0.0, exp.end, false, true, "s"});
+  m.asv_end = r.Double("asvEnd", exp.end);
+  m.reference_speed = r.Double("referenceSpeed", kSpeedRange);
+  m.where = r.Where();
+  if (!(m.asv_end > m.asv_begin)) {
+    r.Fail("asvEnd=" + FormatNumber(m.asv_end) + " must be greater than asvBegin=" +
+           FormatNumber(m.asv_begin));
+  }
+  if (m.asv_end > exp.end) {
+    r.Fail("asvEnd=" + FormatNumber(m.asv_end) + " is after the end of the run (" +
+           FormatNumber(exp.end) + ")");
+  }
+  for (const auto& v : m.asv_vehicles) exp.mentions.push_back({v, r.Where()});
+  exp.metrics = std::move(m);
+}
+
+// <output trajectories period/>: a period within the run (0: every step).
+void ReadOutput(ExperimentFile& f) {
+  const pugi::xml_node node = f.Single("output", false);
+  if (!node) return;
+  ElementReader r(f.xml, node, {"trajectories", "period"});
+  RejectUnknownChildren(f.xml, node, {});
+  try {
+    f.exp.output.trajectories =
+        ParseTrajectoryFilter(r.OptionalString("trajectories").value_or("all"));
+  } catch (const InvalidInput& e) {
+    r.Fail(e.what());
+  }
+  f.exp.output.period = r.Double("period", 0.0, TrajectoryPeriodRange(f.exp.end));
+}
+
+// <fuel speedMax accelMin accelMax/> and <noise spacing relativeSpeed seed/>: their structs'
+// Validate() hold the ranges.
+void ReadFuelAndNoise(ExperimentFile& f) {
+  Experiment& exp = f.exp;
+  if (const pugi::xml_node node = f.Single("fuel", false)) {
+    ElementReader r(f.xml, node, {"speedMax", "accelMin", "accelMax"});
+    RejectUnknownChildren(f.xml, node, {});
     exp.fuel.speed_max_mps = r.Double("speedMax", exp.fuel.speed_max_mps);
     exp.fuel.accel_min_mps2 = r.Double("accelMin", exp.fuel.accel_min_mps2);
     exp.fuel.accel_max_mps2 = r.Double("accelMax", exp.fuel.accel_max_mps2);
@@ -313,10 +338,9 @@ Experiment LoadExperiment(const std::filesystem::path& file,
       r.Fail(e.what());
     }
   }
-
-  if (const pugi::xml_node node = single("noise", false)) {
-    ElementReader r(xml, node, {"spacing", "relativeSpeed", "seed"});
-    RejectUnknownChildren(xml, node, {});
+  if (const pugi::xml_node node = f.Single("noise", false)) {
+    ElementReader r(f.xml, node, {"spacing", "relativeSpeed", "seed"});
+    RejectUnknownChildren(f.xml, node, {});
     exp.noise.sigma_s_m = r.Double("spacing", 0.0);
     exp.noise.sigma_dv_mps = r.Double("relativeSpeed", 0.0);
     exp.noise.seed = r.Integer("seed", 0);
@@ -327,103 +351,141 @@ Experiment LoadExperiment(const std::filesystem::path& file,
       r.Fail(e.what());
     }
   }
+}
 
-  for (const pugi::xml_node& node : root.children("detector")) {
-    const std::string type_name = node.attribute("type").as_string();
-    DetectorType type{};
-    try {
-      type = ParseDetectorType(type_name);
-    } catch (const InvalidInput& e) {
-      ElementReader(xml, node, {"id", "type", "threshold", "window", "sigma", "drift",
-                                "sigmaSpacing", "sigmaRelativeSpeed", "accelNoise",
-                                "falseAlarm", "rate", "latency", "beaconNoise", "seed"})
-          .Fail(e.what());
-    }
-    const auto reader = [&]() {
-      switch (type) {
-        case DetectorType::kConsistency:
-          return ElementReader(xml, node, {"id", "type", "threshold", "window", "sigma", "drift"});
-        case DetectorType::kKalman:
-          return ElementReader(xml, node, {"id", "type", "threshold", "falseAlarm", "window",
-                                           "sigmaSpacing", "sigmaRelativeSpeed", "accelNoise"});
-        case DetectorType::kRdc:
-          return ElementReader(xml, node, {"id", "type", "threshold", "window"});
-        case DetectorType::kCrosscheck:
-          break;
-      }
-      return ElementReader(xml, node, {"id", "type", "threshold", "rate", "latency",
-                                       "beaconNoise", "sigma", "drift", "seed"});
-    };
-    const ElementReader r = reader();
-    RejectUnknownChildren(xml, node, {});
-    DetectorSpec d;
-    d.id = r.String("id");
-    d.type = type;
-    d.where = r.Where();
-    if (d.id.empty() || d.id.find_first_of(" \t,.\"") != std::string::npos) {
-      r.Fail("id=\"" + d.id + "\", expected a non-empty name without spaces, dots, commas or quotes "
-             "(it names the column alarm_<id>)");
-    }
-    for (const auto& other : exp.detectors) {
-      if (other.id == d.id) r.Fail("duplicate detector id '" + d.id + "' (first at " + other.where + ")");
-    }
-    switch (type) {
-      case DetectorType::kConsistency:
-        d.consistency.window_s = r.Double("window", d.consistency.window_s);
-        d.consistency.sigma_mps = r.Double("sigma", d.consistency.sigma_mps);
-        d.consistency.drift = r.Double("drift", d.consistency.drift);
-        d.threshold = r.Double("threshold");
-        break;
-      case DetectorType::kKalman: {
-        d.kalman.window_s = r.Double("window", d.kalman.window_s);
-        d.kalman.sigma_s_m = r.Double("sigmaSpacing", d.kalman.sigma_s_m);
-        d.kalman.sigma_dv_mps = r.Double("sigmaRelativeSpeed", d.kalman.sigma_dv_mps);
-        d.kalman.accel_noise_mps2 = r.Double("accelNoise", d.kalman.accel_noise_mps2);
-        if (r.Has("threshold") == r.Has("falseAlarm")) {
-          r.Fail("needs exactly one of threshold=\"NIS sum\" and falseAlarm=\"probability per window\"");
-        }
-        if (r.Has("falseAlarm")) {
-          const double p = r.Double("falseAlarm");
-          if (!(p > 0.0 && p < 1.0)) r.Fail("falseAlarm=" + FormatNumber(p) + ", expected a probability in (0, 1)");
-          if (!(d.kalman.window_s > 0.0)) r.Fail("window=" + FormatNumber(d.kalman.window_s) + ", expected > 0");
-          const long n = std::max<long>(1, std::lround(d.kalman.window_s / exp.step_length));
-          if (n > 100000) r.Fail("window=" + FormatNumber(d.kalman.window_s) + " s is more than 100000 steps");
-          d.threshold = Chi2QuantileEven(p, static_cast<int>(2 * n));
-        } else {
-          d.threshold = r.Double("threshold");
-        }
-        break;
-      }
-      case DetectorType::kRdc:
-        d.rdc.window_s = r.Double("window", d.rdc.window_s);
-        d.threshold = r.Double("threshold");
-        break;
-      case DetectorType::kCrosscheck:
-        d.crosscheck.rate_hz = r.Double("rate", d.crosscheck.rate_hz);
-        d.crosscheck.latency_s = r.Double("latency", d.crosscheck.latency_s);
-        d.crosscheck.beacon_noise_mps = r.Double("beaconNoise", d.crosscheck.beacon_noise_mps);
-        d.crosscheck.sigma_mps = r.Double("sigma", d.crosscheck.sigma_mps);
-        d.crosscheck.drift = r.Double("drift", d.crosscheck.drift);
-        d.crosscheck.seed = r.Integer("seed", 0);
-        d.threshold = r.Double("threshold");
-        break;
-    }
-    d.Validate();  // its messages start with file:line
-    exp.detectors.push_back(std::move(d));
+// The attributes a detector of this type allows (an unknown type fails with all of them).
+ElementReader DetectorReader(const XmlFile& xml, pugi::xml_node node, DetectorType& type) {
+  try {
+    type = ParseDetectorType(node.attribute("type").as_string());
+  } catch (const InvalidInput& e) {
+    ElementReader(xml, node, {"id", "type", "threshold", "window", "sigma", "drift",
+                              "sigmaSpacing", "sigmaRelativeSpeed", "accelNoise", "falseAlarm",
+                              "rate", "latency", "beaconNoise", "seed"})
+        .Fail(e.what());
   }
+  switch (type) {
+    case DetectorType::kConsistency:
+      return ElementReader(xml, node, {"id", "type", "threshold", "window", "sigma", "drift"});
+    case DetectorType::kKalman:
+      return ElementReader(xml, node, {"id", "type", "threshold", "falseAlarm", "window",
+                                       "sigmaSpacing", "sigmaRelativeSpeed", "accelNoise"});
+    case DetectorType::kRdc:
+      return ElementReader(xml, node, {"id", "type", "threshold", "window"});
+    case DetectorType::kCrosscheck:
+      break;
+  }
+  return ElementReader(xml, node, {"id", "type", "threshold", "rate", "latency", "beaconNoise",
+                                   "sigma", "drift", "seed"});
+}
 
-  const pugi::xml_node attacks_node = single("attacks", false);
+// kalman: threshold="NIS sum" or falseAlarm="probability per window" (the chi-square quantile
+// of 2N degrees of freedom, N the window's steps).
+double KalmanThreshold(const ElementReader& r, const KalmanParams& k, double step_length) {
+  if (r.Has("threshold") == r.Has("falseAlarm")) {
+    r.Fail("needs exactly one of threshold=\"NIS sum\" and falseAlarm=\"probability per window\"");
+  }
+  if (!r.Has("falseAlarm")) return r.Double("threshold");
+  const double p = r.Double("falseAlarm");
+  if (!(p > 0.0 && p < 1.0)) r.Fail("falseAlarm=" + FormatNumber(p) + ", expected a probability in (0, 1)");
+  if (!(k.window_s > 0.0)) r.Fail("window=" + FormatNumber(k.window_s) + ", expected > 0");
+  const double n = std::max(1.0, std::round(k.window_s / step_length));
+  if (n > 100000) r.Fail("window=" + FormatNumber(k.window_s) + " s is more than 100000 steps");
+  return Chi2QuantileEven(p, static_cast<int>(2 * n));
+}
+
+// The parameters of one detector; DetectorSpec::Validate() holds their ranges.
+void ReadDetectorParams(const ElementReader& r, DetectorSpec& d, double step_length) {
+  switch (d.type) {
+    case DetectorType::kConsistency:
+      d.consistency.window_s = r.Double("window", d.consistency.window_s);
+      d.consistency.sigma_mps = r.Double("sigma", d.consistency.sigma_mps);
+      d.consistency.drift = r.Double("drift", d.consistency.drift);
+      d.threshold = r.Double("threshold");
+      break;
+    case DetectorType::kKalman:
+      d.kalman.window_s = r.Double("window", d.kalman.window_s);
+      d.kalman.sigma_s_m = r.Double("sigmaSpacing", d.kalman.sigma_s_m);
+      d.kalman.sigma_dv_mps = r.Double("sigmaRelativeSpeed", d.kalman.sigma_dv_mps);
+      d.kalman.accel_noise_mps2 = r.Double("accelNoise", d.kalman.accel_noise_mps2);
+      d.threshold = KalmanThreshold(r, d.kalman, step_length);
+      break;
+    case DetectorType::kRdc:
+      d.rdc.window_s = r.Double("window", d.rdc.window_s);
+      d.threshold = r.Double("threshold");
+      break;
+    case DetectorType::kCrosscheck:
+      d.crosscheck.rate_hz = r.Double("rate", d.crosscheck.rate_hz);
+      d.crosscheck.latency_s = r.Double("latency", d.crosscheck.latency_s);
+      d.crosscheck.beacon_noise_mps = r.Double("beaconNoise", d.crosscheck.beacon_noise_mps);
+      d.crosscheck.sigma_mps = r.Double("sigma", d.crosscheck.sigma_mps);
+      d.crosscheck.drift = r.Double("drift", d.crosscheck.drift);
+      d.crosscheck.seed = r.Integer("seed", 0);
+      d.threshold = r.Double("threshold");
+      break;
+  }
+}
+
+void ReadDetector(ExperimentFile& f, pugi::xml_node node) {
+  Experiment& exp = f.exp;
+  DetectorSpec d;
+  const ElementReader r = DetectorReader(f.xml, node, d.type);
+  RejectUnknownChildren(f.xml, node, {});
+  d.id = r.String("id");
+  d.where = r.Where();
+  if (d.id.empty() || d.id.find_first_of(" \t,.\"") != std::string::npos) {
+    r.Fail("id=\"" + d.id + "\", expected a non-empty name without spaces, dots, commas or quotes "
+           "(it names the column alarm_<id>)");
+  }
+  for (const auto& other : exp.detectors) {
+    if (other.id == d.id) r.Fail("duplicate detector id '" + d.id + "' (first at " + other.where + ")");
+  }
+  ReadDetectorParams(r, d, exp.step_length);
+  d.Validate();  // its messages start with file:line
+  exp.detectors.push_back(std::move(d));
+}
+
+// <attacks file/> (or the override), loaded after everything else the experiment names.
+void ReadAttacks(ExperimentFile& f, const std::optional<std::filesystem::path>& attacks_override) {
+  Experiment& exp = f.exp;
+  const pugi::xml_node node = f.Single("attacks", false);
   std::optional<std::filesystem::path> attacks_file = attacks_override;
-  if (attacks_node) {
-    ElementReader r(xml, attacks_node, {"file"});
-    RejectUnknownChildren(xml, attacks_node, {});
-    if (!attacks_file) attacks_file = xml.Resolve(r.String("file"));
+  if (node) {
+    ElementReader r(f.xml, node, {"file"});
+    RejectUnknownChildren(f.xml, node, {});
+    if (!attacks_file) attacks_file = f.xml.Resolve(r.String("file"));
   }
   exp.mentions_without_attacks = exp.mentions.size();
   exp.vtypes_without_attacks = exp.vtypes_named.size();
   AttackSet attacks;
-  if (attacks_file) attacks = LoadAttacks(*attacks_file, constants);
+  if (attacks_file) attacks = LoadAttacks(*attacks_file, f.constants);
   ReplaceAttacks(exp, std::move(attacks));
+}
+
+}  // namespace
+
+ValueRange TrajectoryPeriodRange(double end_s) { return ValueRange{0.0, end_s, false, false, "s"}; }
+
+Experiment LoadExperiment(const std::filesystem::path& file,
+                          const std::optional<std::filesystem::path>& attacks_override,
+                          const std::map<std::string, double>& constants) {
+  const XmlFile xml = XmlFile::LoadOwn(file);
+  const pugi::xml_node root = xml.Root("experiment");
+  ElementReader(xml, root, {});
+  RejectUnknownChildren(xml, root,
+                        {"sumo", "controller", "acc", "profile", "attacks", "metrics", "output",
+                         "fuel", "noise", "detector"});
+  Experiment exp;
+  exp.file = file;
+  ExperimentFile f{xml, root, constants, exp, {}};
+  ReadSumo(f);
+  ReadControllers(f);
+  for (const pugi::xml_node& node : root.children("acc")) ReadAcc(f, node);
+  for (const pugi::xml_node& node : root.children("profile")) ReadProfile(f, node);
+  ReadMetrics(f);
+  ReadOutput(f);
+  ReadFuelAndNoise(f);
+  for (const pugi::xml_node& node : root.children("detector")) ReadDetector(f, node);
+  ReadAttacks(f, attacks_override);
   return exp;
 }
 

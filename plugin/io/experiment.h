@@ -13,8 +13,25 @@
 #include "io/attack_loader.h"
 #include "metrics/metrics.h"
 #include "model/acc_controller.h"
+#include "model/validate.h"
 
 namespace accattack {
+
+// Ranges of the experiment's run-level attributes (docs/experiments.md).
+// <sumo step-length>: SUMO counts time in milliseconds, and a car-following step of more than
+// 10 s is no longer a simulation of driving.
+inline constexpr ValueRange kStepLengthRange{0.001, 10.0, false, false, "s"};
+// <sumo end>, --end: at most kMaxTime_s (115 days), and at most kMaxRunSteps steps.
+inline constexpr ValueRange kEndRange = kDurationRange;
+inline constexpr long kMaxRunSteps = 1000000000;
+// <sumo seed>: SUMO's --seed is a 32-bit int.
+inline constexpr long kSumoSeedMin = -2147483648L;
+inline constexpr long kSumoSeedMax = 2147483647L;
+// <controller sensorRange> [m]: beyond any automotive radar's 250 m, with room for the paper's
+// "always sees its leader" setting (1000 m).
+inline constexpr ValueRange kSensorRangeRange{0.0, 10000.0, true, false, "m"};
+// <output period>, --trajectory-period [s]: 0 (every step) up to the run's end.
+ValueRange TrajectoryPeriodRange(double end_s);
 
 // <controller id model ... />: a named ACC controller (law + actuator limits + sensor range).
 struct ControllerSpec {

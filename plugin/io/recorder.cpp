@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "metrics/metrics.h"
+#include "util/csv.h"
 #include "util/error.h"
 
 namespace accattack {
@@ -26,7 +27,7 @@ RunRecorder::RunRecorder(const std::filesystem::path& csv_path, FuelEnvelope fue
   if (!csv_) throw SimulationError("cannot write " + csv_path.string());
   csv_ << "time,vehicle,lane,pos_m,speed_mps,accel_mps2,spacing_m,rel_speed_mps,"
           "perceived_spacing_m,perceived_rel_speed_mps,attack_active";
-  for (const auto& id : alarm_columns) csv_ << ",alarm_" << id;
+  for (const auto& id : alarm_columns) csv_ << ',' << CsvField("alarm_" + id);
   csv_ << '\n';
 }
 
@@ -92,9 +93,9 @@ void RunRecorder::Record(const TrajectoryRow& row, bool write_row,
   line_.clear();
   AppendNumber(line_, row.t);
   line_ += ',';
-  line_ += row.vehicle;
+  AppendCsvField(line_, row.vehicle);
   line_ += ',';
-  line_ += row.lane;
+  AppendCsvField(line_, row.lane);
   line_ += ',';
   AppendNumber(line_, row.pos);
   line_ += ',';

@@ -4,6 +4,7 @@
 
 #include "analysis/measured_stealth.h"
 #include "metrics/metrics.h"
+#include "util/csv.h"
 #include "util/error.h"
 #include "util/version.h"
 
@@ -183,7 +184,8 @@ std::string FormatVehiclesCsv(const RunRecorder& rec) {
     const auto st = rec.acc_stats().find(id);
     const bool acc = st != rec.acc_stats().end();
     const std::string attack = acc && st->second.attack ? st->second.attack->id() : "";
-    out += id + "," + v.type + "," + (acc ? "1" : "0") + "," + attack + "," + num(v.depart) +
+    out += CsvField(id) + "," + CsvField(v.type) + "," + (acc ? "1" : "0") + "," +
+           CsvField(attack) + "," + num(v.depart) +
            "," + num(v.arrive) + "," + num(std::isnan(v.arrive) ? NAN : v.arrive - v.depart) +
            "," + num(v.time_loss_s) + "," + num(v.fuel_l) + "," + num(v.distance_m) + "," +
            num(v.min_speed) + "," + std::to_string(v.hard_braking_steps) + "," +

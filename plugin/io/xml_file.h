@@ -9,13 +9,25 @@
 #include <string_view>
 #include <vector>
 
+#include "model/validate.h"
+
 namespace accattack {
+
+// Largest file of this project's own (experiment, attacks, study) that LoadOwn reads [bytes].
+inline constexpr size_t kMaxOwnFileBytes = size_t{64} << 20;  // 64 MiB
 
 // A parsed XML file that knows where each element came from ("file:line").
 class XmlFile {
  public:
+  // A SUMO file, read tolerantly (SUMO judges its own files): any size, .gz inflated.
   // Throws InvalidInput "<file>:<line>: malformed XML: <reason>" or "cannot read <file>".
   static XmlFile Load(const std::filesystem::path& path);
+  // A file of this project's own (experiment, attacks, study), read strictly: at most
+  // kMaxOwnFileBytes (also from /dev/zero or a FIFO), UTF-8 only, no control character but tab,
+  // line feed and carriage return, no character reference to a character XML forbids (&#0;,
+  // &#xD800;), no '&' that starts no reference, exactly one root element and no text outside
+  // it. Throws InvalidInput "<file>:<line>: ..." naming what was found.
+  static XmlFile LoadOwn(const std::filesystem::path& path);
 
   XmlFile(XmlFile&&) = default;
   XmlFile& operator=(XmlFile&&) = default;
@@ -32,6 +44,11 @@ class XmlFile {
 
  private:
   XmlFile() = default;
+  static XmlFile Parse(const std::filesystem::path& path, std::string text, bool own);
+  // Line (1-based) of a byte offset into text_.
+  size_t LineOf(size_t offset) const;
+  void CheckOwnText() const;
+  void CheckOwnStructure() const;
   std::filesystem::path path_;
   std::string text_;
   std::vector<size_t> line_starts_;
@@ -52,6 +69,13 @@ class ElementReader {
   double Double(const char* name, double fallback) const;
   std::optional<double> OptionalDouble(const char* name) const;
   long Integer(const char* name, long fallback) const;
+  // The same, refused outside `range` (or [lo, hi]): "<element> name=value, expected <range>".
+  // The one place where an attribute's range is checked; the ranges are documented in
+  // docs/experiments.md, docs/detection.md and docs/studies.md.
+  double Double(const char* name, const ValueRange& range) const;  // required
+  double Double(const char* name, double fallback, const ValueRange& range) const;
+  std::optional<double> OptionalDouble(const char* name, const ValueRange& range) const;
+  long Integer(const char* name, long fallback, long lo, long hi) const;
   // A whitespace-separated list of ids (required, non-empty).
   std::vector<std::string> IdList(const char* name) const;
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "model/validate.h"
 #include "util/error.h"
 
 namespace accattack {
@@ -26,18 +27,15 @@ constexpr double kMpsToKmh = 3.6;
 }  // namespace
 
 void FuelEnvelope::Validate() const {
-  if (!(speed_max_mps > 0.0) || !std::isfinite(speed_max_mps)) {
-    throw InvalidInput("fuel envelope speedMax=" + FormatNumber(speed_max_mps) +
-                       ", expected a finite speed > 0 m/s");
-  }
-  if (!(accel_min_mps2 < 0.0) || !std::isfinite(accel_min_mps2)) {
-    throw InvalidInput("fuel envelope accelMin=" + FormatNumber(accel_min_mps2) +
-                       ", expected a finite acceleration < 0 m/s^2");
-  }
-  if (!(accel_max_mps2 > 0.0) || !std::isfinite(accel_max_mps2)) {
-    throw InvalidInput("fuel envelope accelMax=" + FormatNumber(accel_max_mps2) +
-                       ", expected a finite acceleration > 0 m/s^2");
-  }
+  const auto require = [](const char* field, double x, const ValueRange& r, const char* what) {
+    if (!r.Contains(x)) {
+      throw InvalidInput(std::string("fuel envelope ") + field + "=" + FormatNumber(x) +
+                         ", expected a finite " + what + " " + r.Text());
+    }
+  };
+  require("speedMax", speed_max_mps, kPositiveSpeedRange, "speed");
+  require("accelMin", accel_min_mps2, {-20.0, 0.0, false, true, "m/s^2"}, "acceleration");
+  require("accelMax", accel_max_mps2, kAccelRange, "acceleration");
 }
 
 bool FuelEnvelope::Outside(double speed_mps, double accel_mps2) const {

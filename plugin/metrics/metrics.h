@@ -24,9 +24,9 @@ double AverageSpeedVariation(const Trajectory& traj, const std::vector<std::stri
 // explodes (10^6 mL/s at 20 m/s and -6 m/s^2); a real engine burns about idle fuel when braking
 // hard, so inputs outside are clamped to the boundary (and counted by the recorder).
 struct FuelEnvelope {
-  double speed_max_mps = 110.0 * 0.3048;  // [m/s] 33.53 (121 km/h); > 0
-  double accel_min_mps2 = -5.0 * 0.3048;  // [m/s^2] -1.524; < 0
-  double accel_max_mps2 = 12.0 * 0.3048;  // [m/s^2] 3.658; > 0
+  double speed_max_mps = 110.0 * 0.3048;  // [m/s] 33.53 (121 km/h); in (0, 100]
+  double accel_min_mps2 = -5.0 * 0.3048;  // [m/s^2] -1.524; in [-20, 0)
+  double accel_max_mps2 = 12.0 * 0.3048;  // [m/s^2] 3.658; in (0, 20]
   // Throws InvalidInput naming the field, value and bound.
   void Validate() const;
   // True if (v, a) lies outside the envelope (v < 0 included) and would be clamped.

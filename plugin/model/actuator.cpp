@@ -7,9 +7,9 @@
 namespace accattack {
 
 void ActuatorLimits::Validate() const {
-  RequirePositive("actuator", "accelMax", accel_max);
-  RequirePositive("actuator", "decelMax", decel_max);
-  RequirePositive("actuator", "speedMax", speed_max);
+  RequireIn("actuator", "accelMax", accel_max, kAccelRange);
+  RequireIn("actuator", "decelMax", decel_max, kAccelRange);
+  RequireIn("actuator", "speedMax", speed_max, kPositiveSpeedRange);
 }
 
 double SaturateAccel(double a, const ActuatorLimits& lim) {

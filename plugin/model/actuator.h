@@ -5,9 +5,9 @@ namespace accattack {
 // Actuator limits of a controlled vehicle: the saturation stage after the control law.
 // (Paper Section 4: accelerations in [-2.5, 1.4] m/s^2, speeds in [0, 30] m/s.)
 struct ActuatorLimits {
-  double accel_max = 1.4;  // largest acceleration [m/s^2], > 0
-  double decel_max = 2.5;  // largest deceleration, as a positive number [m/s^2], > 0
-  double speed_max = 30.0; // largest speed [m/s], > 0
+  double accel_max = 1.4;  // largest acceleration [m/s^2], in (0, 20]
+  double decel_max = 2.5;  // largest deceleration, as a positive number [m/s^2], in (0, 20]
+  double speed_max = 30.0; // largest speed [m/s], in (0, 100]
 
   void Validate() const;
 };

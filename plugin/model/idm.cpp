@@ -8,12 +8,12 @@
 namespace accattack {
 
 void IdmParams::Validate() const {
-  RequirePositive("IDM", "v0", v0);
-  RequireNonNegative("IDM", "T", T);
-  RequireNonNegative("IDM", "s0", s0);
-  RequirePositive("IDM", "a", a);
-  RequirePositive("IDM", "b", b);
-  RequirePositive("IDM", "delta", delta);
+  RequireIn("IDM", "v0", v0, kPositiveSpeedRange);
+  RequireIn("IDM", "T", T, {0.0, 100.0, false, false, "s"});
+  RequireIn("IDM", "s0", s0, {0.0, 1000.0, false, false, "m"});
+  RequireIn("IDM", "a", a, kAccelRange);
+  RequireIn("IDM", "b", b, kAccelRange);
+  RequireIn("IDM", "delta", delta, {0.0, 100.0, true, false, ""});
 }
 
 double IdmAccel(const Observation& obs, const IdmParams& p) {

@@ -6,12 +6,12 @@ namespace accattack {
 
 // Intelligent driver model, seed eq. 3.4-3.5 (defaults: seed Table 1).
 struct IdmParams {
-  double v0 = 30.0;    // desired speed [m/s], > 0
-  double T = 1.5;      // desired time gap [s], >= 0
-  double s0 = 2.0;     // minimum spacing [m], >= 0
-  double a = 1.4;      // maximum acceleration [m/s^2], > 0
-  double b = 2.0;      // comfortable deceleration [m/s^2], > 0
-  double delta = 4.0;  // acceleration exponent [-], > 0
+  double v0 = 30.0;    // desired speed [m/s], in (0, 100]
+  double T = 1.5;      // desired time gap [s], in [0, 100]
+  double s0 = 2.0;     // minimum spacing [m], in [0, 1000]
+  double a = 1.4;      // maximum acceleration [m/s^2], in (0, 20]
+  double b = 2.0;      // comfortable deceleration [m/s^2], in (0, 20]
+  double delta = 4.0;  // acceleration exponent [-], in (0, 100]
 
   void Validate() const;
 };

@@ -5,12 +5,12 @@
 namespace accattack {
 
 void OvrvParams::Validate() const {
-  RequirePositive("OVRV", "k1", k1);
-  RequirePositive("OVRV", "k2", k2);
-  RequireNonNegative("OVRV", "eta", eta);
-  RequirePositive("OVRV", "tau", tau);
-  RequirePositive("OVRV", "cruiseSpeed", cruise_speed);
-  RequirePositive("OVRV", "cruiseGain", cruise_gain);
+  RequireIn("OVRV", "k1", k1, {0.0, 10.0, true, false, "1/s^2"});
+  RequireIn("OVRV", "k2", k2, {0.0, 10.0, true, false, "1/s"});
+  RequireIn("OVRV", "eta", eta, {0.0, 1000.0, false, false, "m"});
+  RequireIn("OVRV", "tau", tau, {0.0, 100.0, true, false, "s"});
+  RequireIn("OVRV", "cruiseSpeed", cruise_speed, kPositiveSpeedRange);
+  RequireIn("OVRV", "cruiseGain", cruise_gain, {0.0, 10.0, true, false, "1/s"});
 }
 
 double OvrvAccel(const Observation& obs, const OvrvParams& p) {

@@ -14,6 +14,21 @@ namespace {
 }
 }  // namespace
 
+bool ValueRange::Contains(double x) const {
+  return std::isfinite(x) && (lo_open ? x > lo : x >= lo) && (hi_open ? x < hi : x <= hi);
+}
+
+std::string ValueRange::Text() const {
+  std::string t = std::string(lo_open ? "> " : ">= ") + FormatNumber(lo) + " and " +
+                  (hi_open ? "< " : "<= ") + FormatNumber(hi);
+  if (!unit.empty()) t += " [" + std::string(unit) + "]";
+  return t;
+}
+
+void RequireIn(std::string_view what, std::string_view field, double value, const ValueRange& range) {
+  if (!range.Contains(value)) Fail(what, field, value, "a finite number " + range.Text());
+}
+
 void RequireFinite(std::string_view what, std::string_view field, double value) {
   if (!std::isfinite(value)) Fail(what, field, value, "a finite number");
 }

@@ -9,6 +9,7 @@
 
 #include "io/run_dir.h"
 #include "report/figures.h"
+#include "util/csv.h"
 #include "util/error.h"
 
 namespace accattack {
@@ -18,31 +19,6 @@ namespace fs = std::filesystem;
 namespace {
 
 double Score(double x) { return std::isnan(x) ? -INFINITY : x; }
-
-std::vector<std::string> SplitCsv(const std::string& line) {
-  std::vector<std::string> out(1);
-  bool quoted = false;
-  for (size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-        out.back() += '"';
-        ++i;
-      } else if (c == '"') {
-        quoted = false;
-      } else {
-        out.back() += c;
-      }
-    } else if (c == '"') {
-      quoted = true;
-    } else if (c == ',') {
-      out.emplace_back();
-    } else if (c != '\r') {
-      out.back() += c;
-    }
-  }
-  return out;
-}
 
 double Cell(const std::string& s) {
   if (s.empty()) return NAN;
@@ -98,9 +74,9 @@ std::vector<RocResult> RocOfSweep(const fs::path& sweep_dir) {
   const fs::path csv = sweep_dir / "results.csv";
   std::ifstream in(csv);
   if (!in) throw InvalidInput(csv.string() + ": cannot read (expected a folder written by 'acc-attack sweep')");
-  std::string line;
-  std::getline(in, line);
-  const std::vector<std::string> header = SplitCsv(line);
+  CsvReader reader(in, csv);
+  std::vector<std::string> header;
+  reader.Next(header);
   std::map<std::string, size_t> col;
   for (size_t i = 0; i < header.size(); ++i) col[header[i]] = i;
   std::vector<std::string> detectors;
@@ -116,13 +92,11 @@ std::vector<RocResult> RocOfSweep(const fs::path& sweep_dir) {
                        "study's experiment has no <detector>");
   }
   std::vector<std::vector<std::string>> rows;
-  long line_no = 1;
-  while (std::getline(in, line)) {
-    ++line_no;
-    if (line.empty()) continue;
-    auto cells = SplitCsv(line);
+  std::vector<std::string> cells;
+  while (reader.Next(cells)) {
+    if (cells.size() == 1 && cells[0].empty()) continue;  // an empty line
     if (cells.size() != header.size()) {
-      throw InvalidInput(csv.string() + ":" + std::to_string(line_no) + ": " + std::to_string(cells.size()) +
+      throw InvalidInput(csv.string() + ":" + std::to_string(reader.line()) + ": " + std::to_string(cells.size()) +
                          " cells, expected " + std::to_string(header.size()) + " as in the header");
     }
     if (cells[col.at("status")] == "ok") rows.push_back(std::move(cells));
@@ -179,7 +153,7 @@ std::vector<fs::path> WriteRoc(const std::vector<RocResult>& roc, const fs::path
         "|---|---|---|---|---|---|---|\n";
   for (const auto& r : roc) {
     for (const auto& p : r.curve) {
-      csv << r.detector << "," << r.attacks << "," << (std::isfinite(p.threshold) ? Num(p.threshold) : (p.threshold > 0 ? "inf" : "-inf"))
+      csv << CsvField(r.detector) << "," << CsvField(r.attacks) << "," << (std::isfinite(p.threshold) ? Num(p.threshold) : (p.threshold > 0 ? "inf" : "-inf"))
           << "," << Num(p.fpr) << "," << Num(p.tpr) << "\n";
     }
     md << "| " << r.detector << " | " << r.attacks << " | " << r.positives << " | " << r.negatives << " | "

@@ -6,23 +6,12 @@
 #include <sstream>
 
 #include "report/run_table.h"
+#include "util/csv.h"
 #include "util/error.h"
 
 namespace accattack {
 
 namespace {
-std::vector<std::string_view> SplitCsv(std::string_view line) {
-  std::vector<std::string_view> cells;
-  size_t start = 0;
-  while (true) {
-    const size_t comma = line.find(',', start);
-    cells.push_back(line.substr(start, comma == std::string_view::npos ? line.npos : comma - start));
-    if (comma == std::string_view::npos) break;
-    start = comma + 1;
-  }
-  return cells;
-}
-
 double ParseDouble(std::string_view cell, const std::filesystem::path& file, long line) {
   double x = 0.0;
   const auto [p, ec] = std::from_chars(cell.data(), cell.data() + cell.size(), x);
@@ -44,9 +33,9 @@ RunData ReadRunData(const std::filesystem::path& dir) {
   const auto csv_path = dir / "trajectories.csv";
   std::ifstream in(csv_path);
   if (!in) throw InvalidInput(dir.string() + ": no trajectories.csv");
-  std::string line;
-  std::getline(in, line);
-  const auto header = SplitCsv(line);
+  CsvReader reader(in, csv_path);
+  std::vector<std::string> header;
+  reader.Next(header);
   auto col = [&](std::string_view name) -> size_t {
     const auto it = std::find(header.begin(), header.end(), name);
     if (it == header.end()) {
@@ -58,12 +47,11 @@ RunData ReadRunData(const std::filesystem::path& dir) {
                cs = col("speed_mps"), ca = col("attack_active");
   std::map<std::string, std::string> last_lane;
   std::map<std::string, double> last_pos, start_pos;
-  long n = 1;
   double first_attack = 0.0, last_attack = 0.0;
   bool any_attack = false;
-  while (std::getline(in, line)) {
-    ++n;
-    const auto cells = SplitCsv(line);
+  std::vector<std::string> cells;
+  while (reader.Next(cells)) {
+    const long n = reader.line();
     if (cells.size() != header.size()) {
       throw InvalidInput(csv_path.string() + ":" + std::to_string(n) + ": " +
                          std::to_string(cells.size()) + " cells, expected " +

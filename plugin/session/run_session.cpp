@@ -5,20 +5,20 @@
 
 #include "util/error.h"
 #include "util/interrupt.h"
+#include "util/json_text.h"
 
 namespace accattack {
 
 namespace {
 std::string Num(double x) { return FormatNumber(x); }
-constexpr long kMaxSteps = 1000000000;
 }  // namespace
 
 RunSession::RunSession(const Experiment& exp, const RunOptions& opt, double step_s,
                        std::string engine)
     : exp_(exp), opt_(opt), engine_(std::move(engine)), step_(step_s) {
   end_ = opt.end_override.value_or(exp.end);
-  if (!(end_ > 0.0) || !std::isfinite(end_)) {
-    throw InvalidInput("--end " + Num(end_) + ": expected > 0");
+  if (!kEndRange.Contains(end_)) {
+    throw InvalidInput("--end " + Num(end_) + ": expected " + kEndRange.Text());
   }
   if (exp.metrics && exp.metrics->asv_end > end_ + 1e-9) {
     throw InvalidInput(exp.metrics->where + ": asvEnd=" + Num(exp.metrics->asv_end) +
@@ -26,12 +26,16 @@ RunSession::RunSession(const Experiment& exp, const RunOptions& opt, double step
   }
   steps_ = std::lround(end_ / step_);
   // Up-front checks, so that no hour of work is lost to a value found late.
-  if (steps_ > kMaxSteps) {
+  if (steps_ > kMaxRunSteps) {
     throw InvalidInput("end " + Num(end_) + " s at step-length " + Num(step_) + " s is " +
                        Num(static_cast<double>(steps_)) + " steps; more than 1e9 steps is refused");
   }
   filter_ = opt.trajectories.value_or(exp.output.trajectories);
   const double period = opt.trajectory_period.value_or(exp.output.period);
+  if (opt.trajectory_period && !TrajectoryPeriodRange(end_).Contains(period)) {
+    throw InvalidInput("--trajectory-period " + Num(period) + ": expected " +
+                       TrajectoryPeriodRange(end_).Text() + " (0: every step)");
+  }
   period_steps_ = period > 0.0 ? std::max(1L, std::lround(period / step_)) : 1;
 }
 
@@ -125,7 +129,7 @@ nlohmann::ordered_json RunSession::Finish(const RunInfo& info) {
   }
   if (detection_) summary["detection"] = detection_->ToJson();
   if (engine_ == "ode") summary["step_length_s"] = step_;  // the sampling step
-  WriteFileAtomically(dir_->staging() / "summary.json", summary.dump(2) + "\n");
+  WriteFileAtomically(dir_->staging() / "summary.json", DumpJson(summary, 2) + "\n");
   WriteFileAtomically(dir_->staging() / "vehicles.csv", FormatVehiclesCsv(*rec_));
   dir_->Commit(/*complete=*/true);
   return summary;
@@ -154,7 +158,7 @@ void RunSession::Fail(const std::exception& e, double t, const RunInfo& info) {
   partial["experiment"] = exp_.file.string();
   partial["trajectory_rows"] = rec_->rows();
   partial["command"] = opt_.command_line;
-  WriteFileAtomically(dir_->staging() / "summary.json", partial.dump(2) + "\n");
+  WriteFileAtomically(dir_->staging() / "summary.json", DumpJson(partial, 2) + "\n");
   const bool beside = std::filesystem::exists(opt_.out_dir) && IsCompleteRun(opt_.out_dir);
   const std::filesystem::path kept = dir_->Commit(/*complete=*/false);
   std::string where = "partial run kept in " + kept.string() + ", summary.json says \"complete\": false";

@@ -10,7 +10,9 @@
 
 #include "analysis/stealth_set.h"
 #include "io/run_dir.h"
+#include "util/csv.h"
 #include "util/error.h"
+#include "util/json_text.h"
 #include "util/seeded_hash.h"
 
 namespace accattack {
@@ -19,18 +21,6 @@ namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
 
 namespace {
-
-std::vector<std::string> Split(const std::string& line) {
-  std::vector<std::string> out(1);
-  for (char c : line) {
-    if (c == ',') {
-      out.emplace_back();
-    } else if (c != '\r') {
-      out.back() += c;
-    }
-  }
-  return out;
-}
 
 // Plain or gzip output, written to a temporary name and renamed into place.
 class SampleSink {
@@ -130,7 +120,7 @@ DatasetReport WriteDataset(const Study& study, const fs::path& dir, const Datase
   SampleSink sink(rep.samples_file, opt.gzip);
   std::string header = "run,vehicle,t,spacing_m,rel_speed_mps,perceived_spacing_m,perceived_rel_speed_mps,"
                        "speed_mps,accel_mps2,label,attack_id,attack_type,attack_in_set";
-  for (const auto& d : study.detector_ids) header += ",alarm_" + d;
+  for (const auto& d : study.detector_ids) header += "," + CsvField("alarm_" + d);
   sink.Write(header + "\n");
 
   Json runs = Json::array();
@@ -174,9 +164,9 @@ DatasetReport WriteDataset(const Study& study, const fs::path& dir, const Datase
         if (v.contains("attack") && v["attack"].is_string()) vehicle_attack[id] = v["attack"].get<std::string>();
       }
     }
-    std::string line;
-    std::getline(in, line);
-    const std::vector<std::string> cols = Split(line);
+    CsvReader reader(in, traj);
+    std::vector<std::string> cols;
+    reader.Next(cols);
     std::map<std::string, size_t> col;
     for (size_t i = 0; i < cols.size(); ++i) col[cols[i]] = i;
     for (const char* need : {"time", "vehicle", "speed_mps", "accel_mps2", "spacing_m", "rel_speed_mps",
@@ -190,8 +180,8 @@ DatasetReport WriteDataset(const Study& study, const fs::path& dir, const Datase
     }
     long run_samples = 0, run_attacked = 0;
     std::string out;
-    while (std::getline(in, line)) {
-      const std::vector<std::string> c = Split(line);
+    std::vector<std::string> c;
+    while (reader.Next(c)) {
       if (c.size() != cols.size()) continue;
       const std::string& active = c[col["attack_active"]];
       if (active.empty()) continue;  // not an ACC vehicle
@@ -200,10 +190,10 @@ DatasetReport WriteDataset(const Study& study, const fs::path& dir, const Datase
       const std::string attack_id = va == vehicle_attack.end() ? "" : va->second;
       const auto ao = attack_of.find(attack_id);
       out.clear();
-      out += std::to_string(p.index) + "," + vehicle + "," + c[col["time"]] + "," + c[col["spacing_m"]] + "," +
+      out += std::to_string(p.index) + "," + CsvField(vehicle) + "," + c[col["time"]] + "," + c[col["spacing_m"]] + "," +
              c[col["rel_speed_mps"]] + "," + c[col["perceived_spacing_m"]] + "," +
              c[col["perceived_rel_speed_mps"]] + "," + c[col["speed_mps"]] + "," + c[col["accel_mps2"]] + "," +
-             active + "," + attack_id + "," + (ao == attack_of.end() ? "" : ao->second.first) + "," +
+             active + "," + CsvField(attack_id) + "," + (ao == attack_of.end() ? "" : ao->second.first) + "," +
              (ao == attack_of.end() ? "" : std::to_string(ao->second.second));
       for (size_t a : alarm_cols) out += "," + c[a];
       out += "\n";
@@ -244,7 +234,7 @@ DatasetReport WriteDataset(const Study& study, const fs::path& dir, const Datase
   m["split"] = {{"by", "run"}, {"test_fraction", opt.test_fraction}, {"seed", opt.split_seed},
                 {"test_runs", n_test}, {"train_runs", static_cast<long>(points.size()) - n_test}};
   m["runs"] = runs;
-  WriteFileAtomically(rep.manifest_file, m.dump(2) + "\n");
+  WriteFileAtomically(rep.manifest_file, DumpJson(m, 2) + "\n");
   rep.test_runs = n_test;
   return rep;
 }

@@ -4,8 +4,11 @@
 #include <cctype>
 #include <cmath>
 #include <set>
+#include <limits>
 #include <sstream>
+#include <tuple>
 
+#include "engine/ode/ode_engine.h"
 #include "io/xml_file.h"
 #include "util/error.h"
 
@@ -74,32 +77,49 @@ void CheckFractions(const ElementReader& r, const std::vector<double>& v) {
   }
 }
 
-}  // namespace
+// What the element readers of one study file share.
+struct StudyFile {
+  const XmlFile& xml;
+  pugi::xml_node root;
+  Study& st;
+  std::string penetration_where, share_where, noise_where;
 
-Study LoadStudy(const std::filesystem::path& file) {
-  const XmlFile xml = XmlFile::Load(file);
-  const pugi::xml_node root = xml.Root("study");
-  ElementReader head(xml, root, {"experiment", "attacks"});
-  RejectUnknownChildren(xml, root, {"parameter", "penetration", "attackedShare", "seeds", "engine",
-                                    "attackFiles", "noiseSeeds"});
-  Study st;
-  st.file = file;
-  st.experiment = xml.Resolve(head.String("experiment"));
+  // The only <name> element, or null.
+  pugi::xml_node Single(const char* name) const {
+    pugi::xml_node first = root.child(name);
+    if (first && first.next_sibling(name)) {
+      throw InvalidInput(xml.Where(first.next_sibling(name)) + ": second <" + name +
+                         "> element; only one is allowed");
+    }
+    return first;
+  }
+};
+
+// <study experiment="..." [attacks="..."]>
+void ReadHead(StudyFile& f) {
+  Study& st = f.st;
+  ElementReader head(f.xml, f.root, {"experiment", "attacks"});
+  RejectUnknownChildren(f.xml, f.root, {"parameter", "penetration", "attackedShare", "seeds",
+                                        "engine", "attackFiles", "noiseSeeds"});
+  st.experiment = f.xml.Resolve(head.String("experiment"));
   if (!std::filesystem::is_regular_file(st.experiment)) {
     head.Fail("experiment=\"" + head.String("experiment") + "\": " + st.experiment.string() +
               " does not exist");
   }
   if (auto a = head.OptionalString("attacks")) {
-    st.attacks = xml.Resolve(*a);
+    st.attacks = f.xml.Resolve(*a);
     if (!std::filesystem::is_regular_file(*st.attacks)) {
       head.Fail("attacks=\"" + *a + "\": " + st.attacks->string() + " does not exist");
     }
   }
+}
 
+// <parameter name values|from to count/>...
+void ReadParameters(StudyFile& f) {
   std::set<std::string> names;
-  for (const pugi::xml_node& node : root.children("parameter")) {
-    ElementReader r(xml, node, {"name", "values", "from", "to", "count"});
-    RejectUnknownChildren(xml, node, {});
+  for (const pugi::xml_node& node : f.root.children("parameter")) {
+    ElementReader r(f.xml, node, {"name", "values", "from", "to", "count"});
+    RejectUnknownChildren(f.xml, node, {});
     StudyParameter p;
     p.name = r.String("name");
     p.where = r.Where();
@@ -115,153 +135,202 @@ Study LoadStudy(const std::filesystem::path& file) {
       p.lo = *std::min_element(p.values.begin(), p.values.end());
       p.hi = *std::max_element(p.values.begin(), p.values.end());
     }
-    st.parameters.push_back(std::move(p));
+    f.st.parameters.push_back(std::move(p));
   }
+}
 
-  const auto single = [&](const char* name) -> pugi::xml_node {
-    pugi::xml_node first = root.child(name);
-    if (first && first.next_sibling(name)) {
-      throw InvalidInput(xml.Where(first.next_sibling(name)) + ": second <" + name +
-                         "> element; only one is allowed");
-    }
-    return first;
-  };
-  std::string penetration_where, share_where;
-  if (const auto node = single("penetration")) {
-    ElementReader r(xml, node, {"values", "from", "to", "count"});
-    RejectUnknownChildren(xml, node, {});
-    st.penetration = ReadValues(r);
-    CheckFractions(r, st.penetration);
-    penetration_where = r.Where();
+// <penetration .../> and <attackedShare .../>: fractions in [0, 1].
+void ReadShares(StudyFile& f) {
+  for (const auto& [name, values, where] :
+       {std::tuple{"penetration", &f.st.penetration, &f.penetration_where},
+        std::tuple{"attackedShare", &f.st.attacked_share, &f.share_where}}) {
+    const auto node = f.Single(name);
+    if (!node) continue;
+    ElementReader r(f.xml, node, {"values", "from", "to", "count"});
+    RejectUnknownChildren(f.xml, node, {});
+    *values = ReadValues(r);
+    CheckFractions(r, *values);
+    *where = r.Where();
   }
-  if (const auto node = single("attackedShare")) {
-    ElementReader r(xml, node, {"values", "from", "to", "count"});
-    RejectUnknownChildren(xml, node, {});
-    st.attacked_share = ReadValues(r);
-    CheckFractions(r, st.attacked_share);
-    share_where = r.Where();
-  }
-  const auto read_seeds = [&](pugi::xml_node node, std::vector<long>& seeds) {
-    ElementReader r(xml, node, {"values", "from", "count"});
-    RejectUnknownChildren(xml, node, {});
-    if (r.Has("values") == r.Has("from")) r.Fail("needs either values=\"1 2 3\" or from=\"1\" count=\"n\"");
-    if (r.Has("values")) {
-      for (const auto& w : r.IdList("values")) {
-        size_t used = 0;
-        long x = 0;
-        try {
-          x = std::stol(w, &used);
-        } catch (const std::exception&) {
-          used = 0;
-        }
-        if (used != w.size() || used == 0) r.Fail("values: '" + w + "' is not an integer");
-        seeds.push_back(x);
-      }
-    } else {
-      const long from = r.Integer("from", 0);
-      const long count = r.Integer("count", -1);
-      if (count < 1 || count > kMaxRuns) r.Fail("count=\"n\" is required with from, 1 <= n <= 10^7");
-      for (long i = 0; i < count; ++i) seeds.push_back(from + i);
-    }
-  };
-  if (const auto node = single("seeds")) read_seeds(node, st.seeds);
-  std::string noise_where;
-  if (const auto node = single("noiseSeeds")) {
-    read_seeds(node, st.noise_seeds);
-    noise_where = xml.Where(node);
-  }
-  if (const auto node = single("attackFiles")) {
-    ElementReader r(xml, node, {"values"});
-    RejectUnknownChildren(xml, node, {});
-    if (st.attacks) r.Fail("<attackFiles> and <study attacks=...> both replace the attacks: use one");
-    for (const auto& f : r.IdList("values")) {
-      const auto path = xml.Resolve(f);
-      if (!std::filesystem::is_regular_file(path)) r.Fail("values: " + f + ": " + path.string() + " does not exist");
-      st.attack_files.push_back(path);
-    }
-    for (const auto& path : st.attack_files) {
+}
+
+// <seeds|noiseSeeds values="1 2 3"/> or from="1" count="n": integers in [lo, hi].
+void ReadSeeds(const XmlFile& xml, pugi::xml_node node, long lo, long hi, std::vector<long>& seeds) {
+  ElementReader r(xml, node, {"values", "from", "count"});
+  RejectUnknownChildren(xml, node, {});
+  if (r.Has("values") == r.Has("from")) r.Fail("needs either values=\"1 2 3\" or from=\"1\" count=\"n\"");
+  const std::string range = "expected an integer >= " + std::to_string(lo) + " and <= " + std::to_string(hi);
+  if (r.Has("values")) {
+    for (const auto& w : r.IdList("values")) {
+      size_t used = 0;
+      long x = 0;
       try {
-        (void)LoadAttacks(path, {});
-      } catch (const InvalidInput& e) {
-        // Attack files may use the study's parameters: loaded per run with their values.
-        if (st.parameters.empty()) r.Fail(e.what());
+        x = std::stol(w, &used);
+      } catch (const std::exception&) {
+        used = 0;
       }
+      if (used != w.size() || used == 0) r.Fail("values: '" + w + "' is not an integer");
+      if (x < lo || x > hi) r.Fail("values: " + w + ", " + range);
+      seeds.push_back(x);
     }
+    return;
   }
-  if (const auto node = single("engine")) {
-    ElementReader r(xml, node, {"name", "integrator", "dt", "rtol"});
-    RejectUnknownChildren(xml, node, {});
-    st.engine.name = r.String("name");
-    st.engine.where = r.Where();
-    if (st.engine.name != "sumo" && st.engine.name != "traci" && st.engine.name != "ode") {
-      r.Fail("name=\"" + st.engine.name + "\": expected sumo, traci or ode");
-    }
-    st.engine.integrator = r.OptionalString("integrator");
-    st.engine.dt = r.OptionalDouble("dt");
-    st.engine.rtol = r.OptionalDouble("rtol");
-    if (st.engine.name != "ode" && (st.engine.integrator || st.engine.dt || st.engine.rtol)) {
-      r.Fail("integrator, dt and rtol apply to name=\"ode\" only");
-    }
-    if (st.engine.integrator && *st.engine.integrator != "euler" && *st.engine.integrator != "rk4" &&
-        *st.engine.integrator != "dopri5") {
-      r.Fail("integrator=\"" + *st.engine.integrator + "\": expected euler, rk4 or dopri5");
-    }
-    if (st.engine.dt && !(*st.engine.dt > 0.0)) r.Fail("dt=" + FormatNumber(*st.engine.dt) + ", expected > 0");
+  const long from = r.Integer("from", 0, lo, hi);
+  const long count = r.Integer("count", -1);
+  if (count < 1 || count > kMaxRuns) r.Fail("count=\"n\" is required with from, 1 <= n <= 10^7");
+  if (from > hi - (count - 1)) {
+    r.Fail("from=" + std::to_string(from) + " count=" + std::to_string(count) +
+           ": the last seed is beyond " + std::to_string(hi) + " (" + range + ")");
   }
-  {
-    // Guard the product against overflow and absurd grids.
-    double n = 1.0;
-    for (const auto& p : st.parameters) n *= static_cast<double>(p.values.size());
-    for (size_t k : {st.penetration.size(), st.attacked_share.size(), st.seeds.size(),
-                     st.attack_files.size(), st.noise_seeds.size()}) {
-      if (k) n *= static_cast<double>(k);
-    }
-    if (n > static_cast<double>(kMaxRuns)) {
-      throw InvalidInput(xml.Where(root) + ": the grid has " + FormatNumber(n) +
-                         " runs, more than 10^7");
-    }
-  }
+  for (long i = 0; i < count; ++i) seeds.push_back(from + i);
+}
 
-  // The grid must fit the experiment: load it once with the first point.
-  const std::vector<StudyPoint> first = [&] {
-    StudyPoint p;
-    for (const auto& q : st.parameters) p.parameters.push_back(q.values.front());
-    return std::vector<StudyPoint>{p};
-  }();
-  Experiment exp = [&] {
-    try {
-      return LoadExperiment(st.experiment,
-                            st.attack_files.empty() ? st.attacks
-                                                    : std::optional<std::filesystem::path>(st.attack_files.front()),
-                            ConstantsOf(st, first[0].parameters));
-    } catch (const InvalidInput& e) {
-      throw InvalidInput(xml.Where(root) + ": the study's experiment with the first grid point (" +
-                         [&] {
-                           std::string s;
-                           for (size_t i = 0; i < st.parameters.size(); ++i) {
-                             s += (i ? " " : "") + st.parameters[i].name + "=" +
-                                  FormatNumber(st.parameters[i].values.front());
-                           }
-                           return s.empty() ? std::string("no parameters") : s;
-                         }() + "): " + e.what());
+// <attackFiles values="a.xml b.xml"/>: each must load (unless it uses the study's parameters).
+void ReadAttackFiles(StudyFile& f) {
+  Study& st = f.st;
+  const auto node = f.Single("attackFiles");
+  if (!node) return;
+  ElementReader r(f.xml, node, {"values"});
+  RejectUnknownChildren(f.xml, node, {});
+  if (st.attacks) r.Fail("<attackFiles> and <study attacks=...> both replace the attacks: use one");
+  for (const auto& name : r.IdList("values")) {
+    const auto path = f.xml.Resolve(name);
+    if (!std::filesystem::is_regular_file(path)) {
+      r.Fail("values: " + name + ": " + path.string() + " does not exist");
     }
-  }();
+    st.attack_files.push_back(path);
+  }
+  for (const auto& path : st.attack_files) {
+    try {
+      (void)LoadAttacks(path, {});
+    } catch (const InvalidInput& e) {
+      // Attack files may use the study's parameters: loaded per run with their values.
+      if (st.parameters.empty()) r.Fail(e.what());
+    }
+  }
+}
+
+// <engine name integrator dt rtol/>: checked as the engine checks them (OdeOptions).
+void ReadEngine(StudyFile& f) {
+  StudyEngine& e = f.st.engine;
+  const auto node = f.Single("engine");
+  if (!node) return;
+  ElementReader r(f.xml, node, {"name", "integrator", "dt", "rtol"});
+  RejectUnknownChildren(f.xml, node, {});
+  e.name = r.String("name");
+  e.where = r.Where();
+  if (e.name != "sumo" && e.name != "traci" && e.name != "ode") {
+    r.Fail("name=\"" + e.name + "\": expected sumo, traci or ode");
+  }
+  e.integrator = r.OptionalString("integrator");
+  e.dt = r.OptionalDouble("dt");
+  e.rtol = r.OptionalDouble("rtol");
+  if (e.name != "ode" && (e.integrator || e.dt || e.rtol)) {
+    r.Fail("integrator, dt and rtol apply to name=\"ode\" only");
+  }
+  if (e.integrator && *e.integrator != "euler" && *e.integrator != "rk4" &&
+      *e.integrator != "dopri5") {
+    r.Fail("integrator=\"" + *e.integrator + "\": expected euler, rk4 or dopri5");
+  }
+  if (e.dt && !(*e.dt > 0.0)) r.Fail("dt=" + FormatNumber(*e.dt) + ", expected > 0");
+  OdeOptions ode;
+  if (e.integrator) ode.integrator = ParseIntegrator(*e.integrator);
+  ode.dt = e.dt;
+  ode.rtol = e.rtol;
+  try {
+    ode.Validate();
+  } catch (const InvalidInput& ex) {
+    r.Fail(ex.what());
+  }
+}
+
+// Guards the product against overflow and absurd grids.
+void CheckGridSize(const StudyFile& f) {
+  const Study& st = f.st;
+  double n = 1.0;
+  for (const auto& p : st.parameters) n *= static_cast<double>(p.values.size());
+  for (size_t k : {st.penetration.size(), st.attacked_share.size(), st.seeds.size(),
+                   st.attack_files.size(), st.noise_seeds.size()}) {
+    if (k) n *= static_cast<double>(k);
+  }
+  if (n > static_cast<double>(kMaxRuns)) {
+    throw InvalidInput(f.xml.Where(f.root) + ": the grid has " + FormatNumber(n) +
+                       " runs, more than 10^7");
+  }
+}
+
+// The study's experiment loaded with the first grid point.
+Experiment LoadFirstPoint(const StudyFile& f) {
+  const Study& st = f.st;
+  std::vector<double> first;
+  std::string point;
+  for (const auto& q : st.parameters) {
+    first.push_back(q.values.front());
+    point += (point.empty() ? "" : " ") + q.name + "=" + FormatNumber(q.values.front());
+  }
+  try {
+    return LoadExperiment(st.experiment,
+                          st.attack_files.empty()
+                              ? st.attacks
+                              : std::optional<std::filesystem::path>(st.attack_files.front()),
+                          ConstantsOf(st, first));
+  } catch (const InvalidInput& e) {
+    throw InvalidInput(f.xml.Where(f.root) + ": the study's experiment with the first grid point (" +
+                       (point.empty() ? std::string("no parameters") : point) + "): " + e.what());
+  }
+}
+
+// The grid must fit the experiment: its rewrites need something to rewrite.
+void CheckAgainstExperiment(StudyFile& f) {
+  Study& st = f.st;
+  const Experiment exp = LoadFirstPoint(f);
   if (!st.noise_seeds.empty() && !exp.noise.enabled()) {
-    throw InvalidInput(noise_where + ": <noiseSeeds> rewrites the <noise> seed, but the experiment " +
+    throw InvalidInput(f.noise_where + ": <noiseSeeds> rewrites the <noise> seed, but the experiment " +
                        st.experiment.string() + " has no <noise> with a standard deviation > 0");
   }
   for (const auto& d : exp.detectors) st.detector_ids.push_back(d.id);
   if (!st.penetration.empty() &&
       std::none_of(exp.acc.begin(), exp.acc.end(), [](const AccAssignment& a) { return a.share >= 0.0; })) {
-    throw InvalidInput(penetration_where + ": <penetration> rewrites <acc share>, but the experiment " +
+    throw InvalidInput(f.penetration_where + ": <penetration> rewrites <acc share>, but the experiment " +
                        st.experiment.string() + " has no <acc share=...> rule");
   }
   if (!st.attacked_share.empty() &&
       std::none_of(exp.attacks.attacks.begin(), exp.attacks.attacks.end(),
                    [](const auto& a) { return a->targets().share >= 0.0; })) {
-    throw InvalidInput(share_where + ": <attackedShare> rewrites an attack's share=, but no attack of " +
+    throw InvalidInput(f.share_where + ": <attackedShare> rewrites an attack's share=, but no attack of " +
                        exp.attacks.file.string() + " targets a share of the ACC fleet");
   }
+  // The ODE engine samples every dt up to the run's end: at most kMaxRunSteps samples.
+  const ValueRange dt_range{std::max(1e-6, exp.end / static_cast<double>(kMaxRunSteps)), exp.end,
+                       false, false, "s"};
+  if (st.engine.dt && !dt_range.Contains(*st.engine.dt)) {
+    throw InvalidInput(st.engine.where + ": <engine> dt=" + FormatNumber(*st.engine.dt) +
+                       ", expected " + dt_range.Text() + " (the run's end is " +
+                       FormatNumber(exp.end) + " s, at most 1e9 samples)");
+  }
+}
+
+}  // namespace
+
+Study LoadStudy(const std::filesystem::path& file) {
+  const XmlFile xml = XmlFile::LoadOwn(file);
+  const pugi::xml_node root = xml.Root("study");
+  Study st;
+  st.file = file;
+  StudyFile f{xml, root, st, "", "", ""};
+  ReadHead(f);
+  ReadParameters(f);
+  ReadShares(f);
+  if (const auto node = f.Single("seeds")) ReadSeeds(xml, node, kSumoSeedMin, kSumoSeedMax, st.seeds);
+  if (const auto node = f.Single("noiseSeeds")) {
+    ReadSeeds(xml, node, std::numeric_limits<long>::min(), std::numeric_limits<long>::max(),
+              st.noise_seeds);
+    f.noise_where = xml.Where(node);
+  }
+  ReadAttackFiles(f);
+  ReadEngine(f);
+  CheckGridSize(f);
+  CheckAgainstExperiment(f);
   return st;
 }
 

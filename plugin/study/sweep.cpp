@@ -24,8 +24,10 @@
 #endif
 
 #include "io/run_dir.h"
+#include "util/csv.h"
 #include "util/error.h"
 #include "util/interrupt.h"
+#include "util/json_text.h"
 
 namespace accattack {
 
@@ -129,16 +131,6 @@ bool SweepUnderMpi() {
   return false;
 }
 
-std::string CsvField(const std::string& text) {
-  if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
-  std::string out = "\"";
-  for (char c : text) {
-    if (c == '"') out += '"';
-    out += (c == '\r' || c == '\n') ? ' ' : c;
-  }
-  return out + "\"";
-}
-
 namespace {
 
 constexpr const char* kGridFile = "study-grid.txt";
@@ -154,7 +146,7 @@ std::string Cell(const Json& v) {
   if (v.is_number_integer() || v.is_number_unsigned()) return v.dump();
   if (v.is_number()) return FormatNumber(v.get<double>());
   if (v.is_string()) return CsvField(v.get<std::string>());
-  return CsvField(v.dump());
+  return CsvField(DumpJson(v));
 }
 
 std::string FirstLine(const std::string& text) {
@@ -203,7 +195,7 @@ Json RunPoint(const Study& st, const StudyPoint& p, const SweepOptions& opt, con
 }
 
 void WriteRecord(const fs::path& out, const Json& rec) {
-  WriteFileAtomically(RecordPath(out, rec["run"].get<long>()), rec.dump() + "\n");
+  WriteFileAtomically(RecordPath(out, rec["run"].get<long>()), DumpJson(rec) + "\n");
 }
 
 // The finished runs recorded in out/runs.d, by index.
@@ -247,7 +239,7 @@ long WriteResults(const Study& st, const std::vector<StudyPoint>& points, const 
   for (const auto& id : st.detector_ids) {
     for (const char* k : DetectionColumnKeys()) columns.push_back("detection." + id + "." + k);
   }
-  for (const auto& m : columns) csv << "," << m;
+  for (const auto& m : columns) csv << "," << CsvField(m);
   csv << "\n";
   long failed = 0;
   for (const auto& [index, rec] : recs) {

@@ -62,7 +62,4 @@ SweepReport RunSweep(const Study& study, const SweepOptions& opt, const RunFunct
 bool SweepUnderMpi();
 bool BuiltWithMpi();
 
-// RFC 4180 CSV field: quoted when it holds a comma, quote or line break.
-std::string CsvField(const std::string& text);
-
 }  // namespace accattack

@@ -20,6 +20,7 @@
 #include "study/study.h"
 #include "study/sweep.h"
 #include "util/error.h"
+#include "util/json_text.h"
 #include "util/interrupt.h"
 
 namespace py = pybind11;
@@ -226,7 +227,7 @@ std::string Run(const RunRequest& r) {
   Experiment exp = ExperimentOf(r);
   auto [e, o] = OptionsOf(r);
   SignalGuard guard;
-  return cli::RunWithEngine(exp, e, o).dump();
+  return DumpJson(cli::RunWithEngine(exp, e, o));
 }
 
 // The stepping interface: the run goes on in a thread of its own; step() lets it advance one
@@ -242,7 +243,7 @@ class Simulation {
                             std::map<std::string, NoiseDraw>& falsify) { Hook(t, obs, falsify); };
     thread_ = std::thread([this] {
       try {
-        summary_ = cli::RunWithEngine(exp_, args_, opt_).dump();
+        summary_ = DumpJson(cli::RunWithEngine(exp_, args_, opt_));
       } catch (...) {
         error_ = std::current_exception();
       }
@@ -406,7 +407,7 @@ PYBIND11_MODULE(_core, m) {
       set = LoadAttacks(py::str(attacks).cast<std::string>(), {});
     }
     CheckOptions opt;
-    return CheckReportToJson(CheckAttacks(set, exp ? &*exp : nullptr, opt)).dump();
+    return DumpJson(CheckReportToJson(CheckAttacks(set, exp ? &*exp : nullptr, opt)));
   });
   m.def("sweep", [](const std::string& study_file, const std::string& out, int jobs, bool resume) {
     const Study study = LoadStudy(study_file);
