@@ -29,6 +29,7 @@ accattack_add_gtest(unit_tests
     unit/junction_test.cpp
     unit/detector_test.cpp
     unit/xml_loader_test.cpp
+    unit/csv_test.cpp
     unit/sumo_scenario_test.cpp
   LIBS ZLIB::ZLIB
   LABELS unit)
@@ -45,6 +46,7 @@ if(ACC_ATTACK_WITH_SUMO)
       integration/network_test.cpp
       integration/game_scenarios_test.cpp
       integration/detection_test.cpp
+      integration/input_test.cpp
     LIBS accattack::sumo
     LABELS integration)
   # Checks inside a run through libsumo itself (a decorator around the adapter).

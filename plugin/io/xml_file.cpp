@@ -147,8 +147,14 @@ void XmlFile::CheckOwnStructure() const {
   raw.load_buffer(text_.data(), text_.size(),
                   (pugi::parse_default | pugi::parse_fragment) & ~pugi::parse_escapes,
                   pugi::encoding_utf8);
+  // "file:line" of a node, or of the first non-blank character of a text node.
   const auto where = [&](const pugi::xml_node& n) {
-    return path_.string() + ":" + std::to_string(LineOf(static_cast<size_t>(std::max<ptrdiff_t>(0, n.offset_debug()))));
+    size_t offset = static_cast<size_t>(std::max<ptrdiff_t>(0, n.offset_debug()));
+    if (n.type() == pugi::node_pcdata) {
+      offset += std::min(std::string_view(n.value()).find_first_not_of(" \t\r\n"),
+                         std::string_view(n.value()).size());
+    }
+    return path_.string() + ":" + std::to_string(LineOf(offset));
   };
   pugi::xml_node root;
   for (const pugi::xml_node& top : raw.children()) {

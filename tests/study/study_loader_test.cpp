@@ -122,5 +122,40 @@ TEST(StudyLoader, RejectsBadGrids) {
             std::string::npos);
 }
 
+// Issue 19: a study file is read as strictly as the experiment and attack files, and its
+// numbers have ranges: SUMO seeds are 32-bit, the ODE step lies within the run.
+TEST(StudyLoader, RefusesWhatIsNotUtf8OrNotXmlOrOutOfRange) {
+  const std::string params = "  <parameter name=\"r1\" values=\"0\"/>\n  <parameter name=\"r2\" values=\"0\"/>\n";
+  const auto error = [&](const std::string& name, const std::string& body) {
+    const std::string e = LoadError(WriteStudy(name, body));
+    const size_t colon = e.find(name + ":");
+    return colon == std::string::npos ? e : e.substr(colon);
+  };
+  EXPECT_EQ(error("u.xml", std::string(kHead) + "  <parameter name=\"r\xe9\" values=\"0\"/>\n</study>\n"),
+            "u.xml:2: byte 0xE9 is not UTF-8 (acc-attack reads its own files as UTF-8 only: save "
+                "the file as UTF-8)");
+  EXPECT_EQ(error("r.xml", std::string(kHead) + params + "</study>\n<study/>\n"),
+            "r.xml:5: second root element <study> after <study> (an XML file has one root element)");
+  EXPECT_EQ(error("s.xml", std::string(kHead) + params + "  <seeds values=\"1 4294967296\"/>\n</study>\n"),
+            "s.xml:4: <seeds> values: 4294967296, expected an integer >= -2147483648 and <= 2147483647");
+  EXPECT_EQ(error("t.xml", std::string(kHead) + params + "  <seeds from=\"2147483647\" count=\"2\"/>\n</study>\n"),
+            "t.xml:4: <seeds> from=2147483647 count=2: the last seed is beyond 2147483647 "
+                "(expected an integer >= -2147483648 and <= 2147483647)");
+  EXPECT_NE(error("v.xml", std::string(kHead) + params +
+                               "  <noiseSeeds from=\"9223372036854775807\" count=\"2\"/>\n</study>\n")
+                .find("v.xml:4: <noiseSeeds> from=9223372036854775807 count=2: the last seed is beyond"),
+            std::string::npos);
+  EXPECT_EQ(error("w.xml", std::string(kHead) + params + "  <engine name=\"ode\" dt=\"1e308\"/>\n</study>\n"),
+            "w.xml:4: <engine> dt=1e+308, expected >= 1e-06 and <= 200 [s] (the run's end is 200 s, "
+                "at most 1e9 samples)");
+  EXPECT_NE(error("x.xml", std::string(kHead) + params + "  <engine name=\"ode\" dt=\"1e-320\"/>\n</study>\n")
+                .find("x.xml:4: <engine> dt=1e-320, expected >= 1e-06"),
+            std::string::npos);
+  EXPECT_EQ(error("y.xml", std::string(kHead) + params + "  <engine name=\"ode\" rtol=\"1e-6\"/>\n</study>\n"),
+            "y.xml:4: <engine> --rtol 1e-06: only --integrator dopri5 has a tolerance (euler has a "
+                "fixed step)");
+  EXPECT_EQ(error("z.xml", std::string(kHead) + params + "  <engine name=\"ode\" dt=\"0.05\"/>\n</study>\n"), "");
+}
+
 }  // namespace
 }  // namespace accattack::test

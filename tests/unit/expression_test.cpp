@@ -57,5 +57,24 @@ TEST(Expression, SyntaxErrorsAreReported) {
   EXPECT_FALSE(ErrorOf("sinn(s)", "s").empty());
 }
 
+// Issue 19: muParser evaluates an assignment and a comma list; neither is a function of s.
+TEST(Expression, AssignmentAndCommaListsAreRefused) {
+  EXPECT_EQ(ErrorOf("s=5", "s"),
+            "expression 's=5' assigns with '=' at position 1: an attack or speed function only "
+            "computes a value (compare with ==)");
+  EXPECT_NE(ErrorOf("(s=3)*2", "s").find("assigns with '=' at position 2"), std::string::npos);
+  EXPECT_NE(ErrorOf("dv = -dv", "dv").find("assigns with '='"), std::string::npos);
+  EXPECT_EQ(ErrorOf("1,2", "s"),
+            "expression '1,2' is a list of 2 values separated by commas, expected one value (commas "
+            "separate only the arguments of a function such as min(s, 5))");
+  EXPECT_NE(ErrorOf("s, -s, 0", "s").find("is a list of 3 values"), std::string::npos);
+  // Comparisons and function arguments are fine.
+  for (const char* ok : {"s==5", "s<=5", "s>=5", "s!=5", "min(s, 2)", "sum(1,2,3)*s",
+                         "s>0 ? -s : 0"}) {
+    EXPECT_EQ(ErrorOf(ok, "s"), "") << ok;
+  }
+  EXPECT_DOUBLE_EQ(Expression::Compile("s>=5", "s")(5.0), 1.0);
+}
+
 }  // namespace
 }  // namespace accattack

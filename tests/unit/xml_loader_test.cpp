@@ -1,7 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <tuple>
+#include <vector>
+
 #include "io/attack_loader.h"
 #include "io/experiment.h"
+#include "io/xml_file.h"
 #include "test_util.h"
 #include "util/error.h"
 
@@ -208,6 +212,208 @@ TEST(ExperimentLoader, MissingSumoConfig) {
       ExperimentError(std::string(g).replace(g.find("@CFG@"), 5, "nowhere.sumocfg"));
   EXPECT_NE(e.find("e.xml:2: <sumo> config=\"nowhere.sumocfg\""), std::string::npos) << e;
   EXPECT_NE(e.find("does not exist"), std::string::npos) << e;
+}
+
+// Issue 19: the loaders of acc-attack's own files refuse text that is not UTF-8 and XML that
+// pugixml would accept but is not XML (or silently rewrites), with file:line.
+const char* kAttackLine =
+    "<attack id='a' type='additive' spacing='-0.9*s' vehicles='v2' begin='50' end='80'/>";
+
+std::string AttackWith(const std::string& attack_line, const std::string& after_root = "") {
+  return "<attacks>\n" + attack_line + "\n</attacks>\n" + after_root;
+}
+
+TEST(OwnFiles, RefuseTextThatIsNotUtf8) {
+  std::string a = kAttackLine;
+  EXPECT_EQ(AttackError(AttackWith(std::string(a).replace(a.find("id='a'"), 6, "id='caf\xe9'"))),
+            "2: byte 0xE9 is not UTF-8 (acc-attack reads its own files as UTF-8 only: save the "
+            "file as UTF-8)");
+  EXPECT_EQ(AttackError(AttackWith(std::string(a).replace(a.find("-0.9*s"), 6, "-0.9*s\xff"))),
+            "2: byte 0xFF is not UTF-8 (acc-attack reads its own files as UTF-8 only: save the "
+            "file as UTF-8)");
+  // Overlong forms and encoded surrogates are not UTF-8 either; U+00E9 written as UTF-8 is fine.
+  EXPECT_NE(AttackError(AttackWith(std::string(a).replace(a.find("id='a'"), 6, "id='\xc0\xaf'")))
+                .find("byte 0xC0 is not UTF-8"), std::string::npos);
+  EXPECT_NE(AttackError(AttackWith(std::string(a).replace(a.find("id='a'"), 6, "id='\xed\xa0\x80'")))
+                .find("byte 0xED is not UTF-8"), std::string::npos);
+  EXPECT_EQ(AttackError(AttackWith(std::string(a).replace(a.find("id='a'"), 6, "id='caf\xc3\xa9'"))),
+            "");
+  // A character reference to a surrogate would write invalid UTF-8 into the id.
+  EXPECT_EQ(AttackError(AttackWith(std::string(a).replace(a.find("id='a'"), 6, "id='a&#xD800;'"))),
+            "2: <attack> attribute id: character reference &#xD800; names a character XML forbids");
+  // The same in an experiment: a Latin-1 controller id.
+  std::string g = kGood;
+  const std::string e =
+      ExperimentError(std::string(g).replace(g.find("id=\"ovrv\""), 9, "id=\"\xf6vrv\""));
+  EXPECT_EQ(e.rfind("e.xml:3: byte 0xF6 is not UTF-8", 0), 0u) << e;
+}
+
+TEST(OwnFiles, RefuseMalformedXmlThatPugixmlAccepts) {
+  const std::string a = kAttackLine;
+  EXPECT_EQ(AttackError(AttackWith(a, "<attacks/>\n")),
+            "4: second root element <attacks> after <attacks> (an XML file has one root element)");
+  EXPECT_EQ(AttackError(AttackWith(a, "trailing\n")), "4: text outside the root element");
+  EXPECT_EQ(AttackError("stray <attacks>\n" + a + "\n</attacks>\n"),
+            "1: text outside the root element");
+  // &#0; would cut the id short ("ab" instead of "ab&#0;cd"), silently.
+  EXPECT_EQ(AttackError(AttackWith(std::string(a).replace(a.find("id='a'"), 6, "id='ab&#0;cd'"))),
+            "2: <attack> attribute id: character reference &#0; names a character XML forbids");
+  EXPECT_NE(AttackError(AttackWith(std::string(a).replace(a.find("id='a'"), 6, "id='a&#x110000;'")))
+                .find("&#x110000; names a character XML forbids"), std::string::npos);
+  EXPECT_NE(AttackError(AttackWith(std::string(a).replace(a.find("id='a'"), 6, "id='a&#1;'")))
+                .find("&#1; names a character XML forbids"), std::string::npos);
+  EXPECT_EQ(AttackError(AttackWith(std::string(a).replace(a.find("-0.9*s"), 6, "s>1 && s<2"))),
+            "2: <attack> attribute spacing: '&& s<2' is neither a character reference nor one "
+            "of &amp; &lt; &gt; &quot; &apos; (write & as &amp;)");
+  EXPECT_EQ(AttackError(AttackWith(std::string(a).replace(a.find("id='a'"), 6, "id='a&unknown;'"))),
+            "2: <attack> attribute id: '&unknown;' is neither a character reference nor one of "
+            "&amp; &lt; &gt; &quot; &apos; (write & as &amp;)");
+  // Raw control characters (a NUL byte ends pugixml's strings).
+  EXPECT_EQ(AttackError(AttackWith(std::string(a).replace(a.find("id='a'"), 6, std::string("id='a\0b'", 8)))),
+            "2: control character 0x00 (XML allows only tab, line feed and carriage return)");
+  EXPECT_EQ(AttackError("<attacks>\n\x01" + a + "\n</attacks>\n"),
+            "2: control character 0x01 (XML allows only tab, line feed and carriage return)");
+  // What XML allows still loads: predefined entities, references to characters, a comment
+  // holding '&' after the root.
+  const std::string ok = std::string(a).replace(a.find("-0.9*s"), 6, "s&gt;1 &amp;&amp; s&lt;2 ? -s : 0");
+  EXPECT_EQ(AttackError(AttackWith(std::string(ok).replace(ok.find("id='a'"), 6, "id='&#x41;&#66;&quot;&apos;'"),
+                                   "<!-- a & b -->\n")),
+            "");
+  TempDir dir("ok");
+  WriteText(dir / "a.xml", AttackWith(std::string(a).replace(a.find("id='a'"), 6, "id='&#x41;&#66;'")));
+  EXPECT_EQ(LoadAttacks(dir / "a.xml").attacks[0]->id(), "AB");
+}
+
+TEST(OwnFiles, SumoFilesStayTolerant) {
+  // SUMO judges its own files: XmlFile::Load keeps reading what SUMO's parser would.
+  TempDir dir("sumo");
+  WriteText(dir / "r.xml", "<routes/>\n<routes/>\ntrailing &#0; text");
+  EXPECT_NO_THROW(XmlFile::Load(dir / "r.xml"));
+  EXPECT_THROW(XmlFile::LoadOwn(dir / "r.xml"), InvalidInput);
+}
+
+TEST(OwnFiles, ReadsAtMost64MiB) {
+  // /dev/zero never ends: the read stops at the cap (it used to run into std::bad_alloc).
+  try {
+    LoadAttacks("/dev/zero");
+    ADD_FAILURE() << "/dev/zero loaded";
+  } catch (const InvalidInput& e) {
+    EXPECT_STREQ(e.what(), "cannot read /dev/zero: larger than 64 MiB, more than an acc-attack "
+                           "file ever holds (is it the right file?)");
+  }
+  TempDir dir("big");
+  std::string big = "<attacks>\n" + std::string(kMaxOwnFileBytes, ' ') + "</attacks>\n";
+  WriteText(dir / "a.xml", big);
+  EXPECT_THROW(LoadAttacks(dir / "a.xml"), InvalidInput);
+  big.erase(10, 100);  // 64 MiB minus 90 bytes: read
+  WriteText(dir / "a.xml", big);
+  EXPECT_EQ(LoadAttacks(dir / "a.xml").attacks.size(), 0u);
+}
+
+// Issue 19: every numeric attribute has a documented range; outside it the loader refuses
+// with file:line, the value and the range instead of running something else.
+TEST(ExperimentLoader, RefusesValuesOutsideTheirRanges) {
+  const std::string g = kGood;
+  const auto replaced = [&](const std::string& from, const std::string& to) {
+    return ExperimentError(std::string(g).replace(g.find(from), from.size(), to));
+  };
+  const std::vector<std::tuple<std::string, std::string, std::string>> replacements = {
+      {"step-length=\"0.1\"", "step-length=\"1e308\"",
+       "e.xml:2: <sumo> step-length=1e+308, expected >= 0.001 and <= 10 [s]"},
+      {"step-length=\"0.1\"", "step-length=\"1e-320\"",
+       "e.xml:2: <sumo> step-length=1e-320, expected >= 0.001 and <= 10 [s]"},
+      {"end=\"200\"", "end=\"1e20\"", "e.xml:2: <sumo> end=1e+20, expected > 0 and <= 1e+07 [s]"},
+      {"step-length=\"0.1\" end=\"200\"", "step-length=\"0.001\" end=\"2e6\"",
+       "e.xml:2: <sumo> end=2e+06 s at step-length=0.001 s is 2e+09 steps; more than 1e9 "
+       "steps is refused"},
+      {"end=\"200\"", "end=\"200\" seed=\"4294967296\"",
+       "e.xml:2: <sumo> seed=4294967296, expected an integer >= -2147483648 and <= 2147483647"},
+      {"k1=\"0.02\"", "k1=\"1e308\"",
+       "e.xml:3: <controller> OVRV: k1 = 1e+308, expected a finite number > 0 and <= 10 [1/s^2]"},
+      {"tau=\"1.71\"", "tau=\"1e308\"",
+       "e.xml:3: <controller> OVRV: tau = 1e+308, expected a finite number > 0 and <= 100 [s]"},
+      {"model=\"OVRV\"", "model=\"OVRV\" decelMax=\"1e308\"",
+       "e.xml:3: <controller> actuator: decelMax = 1e+308, expected a finite number > 0 and <= "
+       "20 [m/s^2]"},
+      {"model=\"OVRV\"", "model=\"OVRV\" sensorRange=\"1e308\"",
+       "e.xml:3: <controller> sensorRange=1e+308, expected > 0 and <= 10000 [m]"},
+      {"asvBegin=\"50\"", "asvBegin=\"-1\"",
+       "e.xml:6: <metrics> asvBegin=-1, expected >= 0 and < 200 [s]"},
+      {"referenceSpeed=\"21\"", "referenceSpeed=\"1e308\"",
+       "e.xml:6: <metrics> referenceSpeed=1e+308, expected >= 0 and <= 100 [m/s]"},
+      {"referenceSpeed=\"21\"", "referenceSpeed=\"-1\"",
+       "e.xml:6: <metrics> referenceSpeed=-1, expected >= 0 and <= 100 [m/s]"},
+  };
+  for (const auto& [from, to, expected] : replacements) EXPECT_EQ(replaced(from, to), expected);
+  const std::vector<std::pair<std::string, std::string>> lines = {
+      {R"(<output period="1e19"/>)", "e.xml:7: <output> period=1e+19, expected >= 0 and <= 200 [s]"},
+      {R"(<fuel speedMax="1e308"/>)",
+       "e.xml:7: <fuel> fuel envelope speedMax=1e+308, expected a finite speed > 0 and <= 100 [m/s]"},
+      {R"(<noise spacing="1e308"/>)",
+       "e.xml:7: <noise> spacing=1e+308, expected a standard deviation >= 0 and <= 10 [m]"},
+      {R"(<noise relativeSpeed="11"/>)",
+       "e.xml:7: <noise> relativeSpeed=11, expected a standard deviation >= 0 and <= 10 [m/s]"},
+      {R"(<detector id="c" type="consistency" threshold="8" window="1e308"/>)",
+       "e.xml:7: detector 'c' window=1e+308, expected a finite number > 0 and <= 3600 [s]"},
+      {R"(<detector id="r" type="rdc" threshold="0.5" window="1e308"/>)",
+       "e.xml:7: detector 'r' window=1e+308, expected a finite number > 0 and <= 3600 [s]"},
+      {R"(<detector id="k" type="kalman" threshold="50" window="1e308"/>)",
+       "e.xml:7: detector 'k' window=1e+308, expected a finite number > 0 and <= 3600 [s]"},
+      {R"(<detector id="k" type="kalman" falseAlarm="1e-9" window="1e308"/>)",
+       "e.xml:7: <detector> window=1e+308 s is more than 100000 steps"},
+      {R"(<detector id="c" type="consistency" threshold="-1"/>)",
+       "e.xml:7: detector 'c' threshold=-1, expected a finite number >= 0 and <= 1e+09"},
+      {R"(<detector id="c" type="consistency" threshold="8" sigma="1e308"/>)",
+       "e.xml:7: detector 'c' sigma=1e+308, expected a finite number > 0 and <= 100 [m/s]"},
+      {R"(<detector id="c" type="consistency" threshold="8" drift="1e308"/>)",
+       "e.xml:7: detector 'c' drift=1e+308, expected a finite number >= 0 and <= 100 [sigma]"},
+      {R"(<detector id="k" type="kalman" threshold="50" accelNoise="1e308"/>)",
+       "e.xml:7: detector 'k' accelNoise=1e+308, expected a finite number > 0 and <= 20 [m/s^2]"},
+      {R"(<detector id="k" type="kalman" threshold="50" sigmaSpacing="1e308"/>)",
+       "e.xml:7: detector 'k' sigmaSpacing=1e+308, expected a finite number > 0 and <= 100 [m]"},
+      {R"(<detector id="x" type="crosscheck" threshold="10" beaconNoise="1e308"/>)",
+       "e.xml:7: detector 'x' beaconNoise=1e+308, expected a finite number >= 0 and <= 100 [m/s]"},
+      {R"(<detector id="x" type="crosscheck" threshold="10" latency="1e308"/>)",
+       "e.xml:7: detector 'x' latency=1e+308, expected a finite number >= 0 and <= 10 [s]"},
+      {R"(<detector id="x" type="crosscheck" threshold="10" rate="1e308"/>)",
+       "e.xml:7: detector 'x' rate=1e+308, expected a finite number > 0 and <= 100 [Hz]"},
+  };
+  for (const auto& [line, expected] : lines) EXPECT_EQ(ExperimentError(WithLine(line)), expected);
+  // The ends of the ranges load.
+  EXPECT_EQ(replaced("asvBegin=\"50\"", "asvBegin=\"0\""), "");
+  EXPECT_EQ(replaced("referenceSpeed=\"21\"", "referenceSpeed=\"0\""), "");
+  EXPECT_EQ(replaced("step-length=\"0.1\"", "step-length=\"0.001\""), "");
+  EXPECT_EQ(ExperimentError(WithLine(R"(<output period="200"/>)")), "");
+  EXPECT_EQ(ExperimentError(WithLine(R"(<noise spacing="10" relativeSpeed="10"/>)")), "");
+  EXPECT_EQ(ExperimentError(WithLine(R"(<detector id="c" type="consistency" threshold="0" window="3600"/>)")), "");
+  EXPECT_EQ(ExperimentError(WithLine(R"(<detector id="x" type="crosscheck" threshold="1e9" latency="10" rate="100"/>)")), "");
+}
+
+TEST(AttackLoader, RefusesValuesOutsideTheirRanges) {
+  const std::string a = kAttackLine;
+  const auto with = [&](const std::string& from, const std::string& to) {
+    return AttackError(AttackWith(std::string(a).replace(a.find(from), from.size(), to)));
+  };
+  EXPECT_EQ(with("begin='50'", "begin='-1'"), "2: <attack> begin=-1, expected >= 0 and <= 1e+07 [s]");
+  EXPECT_EQ(with("end='80'", "end='1e308'"), "2: <attack> end=1e+308, expected >= 0 and <= 1e+07 [s]");
+  EXPECT_EQ(with("end='80'", "end='80' period='1e308'"),
+            "2: <attack> period=1e+308, expected > 0 and <= 1e+07 [s]");
+  EXPECT_EQ(with("begin='50' end='80'", "meanOn='1e308' meanOff='1'"),
+            "2: <attack> meanOn=1e+308 meanOff=1: expected both >= 0.001 [s] (SUMO's time "
+            "resolution) and <= 1e+07 [s]");
+  EXPECT_EQ(with("begin='50' end='80'", "triggerSpacingBelow='1e308' duration='5'"),
+            "2: <attack> triggerSpacingBelow=1e+308, expected >= 0 and <= 10000 [m]");
+  EXPECT_EQ(with("begin='50' end='80'", "triggerSpeedBelow='1e308' duration='5'"),
+            "2: <attack> triggerSpeedBelow=1e+308, expected >= 0 and <= 100 [m/s]");
+  EXPECT_EQ(with("begin='50' end='80'", "triggerSpeedBelow='5' duration='1e308'"),
+            "2: <attack> duration=1e+308, expected > 0 and <= 1e+07 [s]");
+  EXPECT_EQ(with("vehicles='v2'", "count='1000000000000'"),
+            "2: <attack> count=1000000000000, expected an integer >= 0 and <= 10000000");
+  EXPECT_EQ(AttackError("<attacks spacingMin='-1'>\n" + a + "\n</attacks>"),
+            "1: <attacks> spacingMin=-1, expected >= 0 and <= 10000 [m]");
+  EXPECT_EQ(AttackError("<attacks relativeSpeedMax='1e308'>\n" + a + "\n</attacks>"),
+            "1: <attacks> relativeSpeedMax=1e+308, expected >= -100 and <= 100 [m/s]");
+  EXPECT_EQ(with("begin='50' end='80'", "begin='0' end='1e7'"), "");
 }
 
 }  // namespace
