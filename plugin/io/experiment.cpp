@@ -432,9 +432,11 @@ void ReadDetector(ExperimentFile& f, pugi::xml_node node) {
   RejectUnknownChildren(f.xml, node, {});
   d.id = r.String("id");
   d.where = r.Where();
-  if (d.id.empty() || d.id.find_first_of(" \t,.\"") != std::string::npos) {
-    r.Fail("id=\"" + d.id + "\", expected a non-empty name without spaces, dots, commas or quotes "
-           "(it names the column alarm_<id>)");
+  // It names the column alarm_<id> and the files roc_<id>.*: no blank, line break, dot, comma,
+  // quote or slash.
+  if (d.id.empty() || d.id.find_first_of(" \t\r\n,.\"/") != std::string::npos) {
+    r.Fail("id=\"" + d.id + "\", expected a non-empty name without spaces, line breaks, dots, "
+           "commas, quotes or slashes (it names the column alarm_<id> and the files roc_<id>.*)");
   }
   for (const auto& other : exp.detectors) {
     if (other.id == d.id) r.Fail("duplicate detector id '" + d.id + "' (first at " + other.where + ")");

@@ -168,7 +168,7 @@ TEST(Input, SystemTextThatIsNotUtf8CannotAbortARun) {
 
 // A copy of the paper scenario whose ids need quoting in CSV: vehicle v3 is 'v,3"x' (the ODE
 // engine reads the route file itself; SUMO refuses such vehicle ids), the attack id holds a
-// comma, a quote and a line break, the detector id a line break.
+// comma, a quote and a line break.
 fs::path OddIdScenario(const TempDir& dir) {
   const fs::path sc = dir / "sc";
   fs::create_directories(sc);
@@ -180,8 +180,6 @@ fs::path OddIdScenario(const TempDir& dir) {
   std::string exp = ReadText(PaperDir() / "experiment.xml");
   exp.replace(exp.find("attacks/baseline.xml"), 20, "a.xml");
   exp.replace(exp.find("asvVehicles=\"v2 v3"), 18, "asvVehicles=\"v2 v,3&quot;x");
-  exp.replace(exp.find("</experiment>"), 13,
-              "<detector id=\"d&#10;x\" type=\"rdc\" threshold=\"0.5\"/>\n</experiment>");
   WriteText(sc / "experiment.xml", exp);
   return sc;
 }
@@ -194,7 +192,6 @@ TEST(Input, CsvFieldsWithCommasQuotesAndLineBreaksReadBack) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto summary = nlohmann::json::parse(ReadText(dir / "out" / "summary.json"));
   const CsvTable t = ReadCsv(dir / "out" / "trajectories.csv");
-  EXPECT_EQ(t.header.back(), "alarm_d\nx");
   EXPECT_EQ(static_cast<long>(t.rows.size()), summary["trajectory_rows"].get<long>());
   std::set<std::string> ids;
   for (const auto& row : t.rows) {

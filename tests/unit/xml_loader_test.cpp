@@ -379,6 +379,11 @@ TEST(ExperimentLoader, RefusesValuesOutsideTheirRanges) {
        "e.xml:7: detector 'x' rate=1e+308, expected a finite number > 0 and <= 100 [Hz]"},
   };
   for (const auto& [line, expected] : lines) EXPECT_EQ(ExperimentError(WithLine(line)), expected);
+  // A detector id names a column and files: a line break in it is refused like a blank.
+  EXPECT_EQ(ExperimentError(WithLine(R"(<detector id="d&#10;x" type="rdc" threshold="0.5"/>)")),
+            "e.xml:7: <detector> id=\"d\nx\", expected a non-empty name without spaces, line "
+            "breaks, dots, commas, quotes or slashes (it names the column alarm_<id> and the files "
+            "roc_<id>.*)");
   // The ends of the ranges load.
   EXPECT_EQ(replaced("asvBegin=\"50\"", "asvBegin=\"0\""), "");
   EXPECT_EQ(replaced("referenceSpeed=\"21\"", "referenceSpeed=\"0\""), "");
