@@ -39,7 +39,7 @@ double StandardNormal(std::uint64_t key, long k, unsigned channel) {
 
 void SensorNoise::Validate() const {
   // A radar whose noise has a standard deviation of metres is no longer a sensor: 10 m and
-  // 10 m/s are 25 to 100 times the accuracies of 3GPP TR 22.837 (docs/detection.md).
+  // 10 m/s are at least 25 times the accuracies of 3GPP TR 22.837 (docs/detection.md).
   for (const auto& [name, sigma, range] :
        {std::tuple{"spacing", sigma_s_m, ValueRange{0.0, 10.0, false, false, "m"}},
         std::tuple{"relativeSpeed", sigma_dv_mps, ValueRange{0.0, 10.0, false, false, "m/s"}}}) {

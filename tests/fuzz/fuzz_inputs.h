@@ -6,6 +6,8 @@
 // Each Run*Input returns normally when the input is accepted or cleanly rejected
 // (accattack::InvalidInput, SimulationError). Anything else escapes: a crash, a sanitizer
 // report, std::bad_alloc, another exception type, or a hang (libFuzzer's -timeout) is a finding.
+// What a loader accepted is also written as JSON, as summary.json and check --json write it:
+// text that is not UTF-8 escapes there as nlohmann's type_error.316 (issue 19).
 //
 // Inputs may name the paper scenario through the placeholder @PAPER@ (the absolute path of
 // scenarios/paper), so saved inputs do not depend on where the repository is checked out.
@@ -21,6 +23,8 @@
 #include <map>
 #include <string>
 #include <string_view>
+
+#include <nlohmann/json.hpp>
 
 #include "attack/activation.h"
 #include "attack/expression.h"
@@ -79,10 +83,39 @@ inline void ExerciseAttacks(const AttackSet& set) {
   }
 }
 
+// The texts of the loaded attacks as JSON (throws nlohmann::json::type_error for non-UTF-8).
+inline void DumpAttackTexts(const AttackSet& set) {
+  nlohmann::json j = nlohmann::json::array();
+  for (const auto& a : set.attacks) {
+    j.push_back({{"id", a->id()},
+                 {"g1", a->g1() ? a->g1()->text() : ""},
+                 {"g2", a->g2() ? a->g2()->text() : ""},
+                 {"vehicles", a->vehicles()},
+                 {"vtype", a->targets().vtype},
+                 {"trigger_edge", a->schedule().trigger_edge}});
+  }
+  (void)j.dump();
+}
+
+// The texts of a loaded experiment as JSON: ids of controllers, detectors, named vehicles and
+// vTypes, profile expressions, and its attacks.
+inline void DumpExperimentTexts(const Experiment& exp) {
+  nlohmann::json j = nlohmann::json::array();
+  for (const auto& [id, c] : exp.controllers) j.push_back(id);
+  for (const auto& d : exp.detectors) j.push_back(d.id);
+  for (const auto& m : exp.mentions) j.push_back(m.vehicle);
+  for (const auto& m : exp.vtypes_named) j.push_back(m.vehicle);
+  for (const auto& p : exp.profiles) j.push_back(p.speed->text());
+  (void)j.dump();
+  DumpAttackTexts(exp.attacks);
+}
+
 inline void RunAttacksInput(const uint8_t* data, size_t size) {
   const auto file = WriteInput("attacks.xml", data, size);
   try {
-    ExerciseAttacks(LoadAttacks(file, Constants()));
+    const AttackSet set = LoadAttacks(file, Constants());
+    DumpAttackTexts(set);
+    ExerciseAttacks(set);
   } catch (const InvalidInput&) {
   } catch (const SimulationError&) {
   }
@@ -92,6 +125,7 @@ inline void RunExperimentInput(const uint8_t* data, size_t size) {
   const auto file = WriteInput("experiment.xml", data, size);
   try {
     const Experiment exp = LoadExperiment(file, std::nullopt, Constants());
+    DumpExperimentTexts(exp);
     for (const auto& profile : exp.profiles) {
       for (double t : {0.0, 50.0, 200.0}) (void)(*profile.speed)(t);
     }
