@@ -19,8 +19,8 @@ const char* ToString(AttackType type);
 
 // Half-open activity window [begin, end) in simulation time [s].
 struct TimeWindow {
-  double begin = 0.0;  // [s], finite; in an attack file in [0, 1e7]
-  double end = 0.0;    // [s], > begin; in an attack file <= 1e7, or absent (infinity)
+  double begin = 0.0;  // [s], finite; in an attack file in [0, 1e9]
+  double end = 0.0;    // [s], > begin; in an attack file <= 1e9, or absent (infinity)
   bool Contains(double t) const { return t >= begin && t < end; }
 };
 
@@ -42,15 +42,15 @@ struct AttackTargets {
 //              its true spacing falls below triggerSpacingBelow, or its speed below
 //              triggerSpeedBelow.
 struct AttackSchedule {
-  double period = 0.0;  // [s], in (0, 1e7] for periodic
+  double period = 0.0;  // [s], in (0, 1e9] for periodic
   double duty = 1.0;    // (0, 1]
-  double mean_on = 0.0;   // [s], in [0.001, 1e7] for random
-  double mean_off = 0.0;  // [s], in [0.001, 1e7] for random
+  double mean_on = 0.0;   // [s], in [0.001, 1e9] for random
+  double mean_off = 0.0;  // [s], in [0.001, 1e9] for random
   long seed = 0;
   std::string trigger_edge;
   double trigger_spacing_below = -1.0;  // [m], in [0, 10000] when used
   double trigger_speed_below = -1.0;    // [m/s], in [0, 100] when used
-  double duration = 0.0;                // [s], in (0, 1e7] for triggered
+  double duration = 0.0;                // [s], in (0, 1e9] for triggered
 
   enum class Kind { kFixed, kPeriodic, kRandom, kTriggered };
   Kind kind() const {

@@ -106,7 +106,8 @@ AttackSchedule ReadSchedule(const ElementReader& r, ScheduleKinds& kinds) {
     r.Fail("period=" + FormatNumber(sched.period) + " duty=" + FormatNumber(sched.duty) +
            ": expected period > 0 and duty in (0, 1]");
   }
-  if (kinds.random && !(kMeanRange.Contains(sched.mean_on) && kMeanRange.Contains(sched.mean_off))) {
+  if (kinds.random &&
+      !(kMeanRange.Contains(sched.mean_on) && kMeanRange.Contains(sched.mean_off))) {
     r.Fail("meanOn=" + FormatNumber(sched.mean_on) + " meanOff=" + FormatNumber(sched.mean_off) +
            ": expected both >= 0.001 [s] (SUMO's time resolution) and <= " +
            FormatNumber(kMaxTime_s) + " [s]");
@@ -124,7 +125,8 @@ AttackSchedule ReadSchedule(const ElementReader& r, ScheduleKinds& kinds) {
 TimeWindow ReadWindow(const ElementReader& r, const ScheduleKinds& kinds) {
   const bool needs_window = !kinds.triggered && !kinds.random;
   TimeWindow w{needs_window ? r.Double("begin", kTimeRange) : r.Double("begin", 0.0, kTimeRange),
-               r.Has("end") ? r.Double("end", kTimeRange) : std::numeric_limits<double>::infinity()};
+               r.Has("end") ? r.Double("end", kTimeRange)
+                            : std::numeric_limits<double>::infinity()};
   if (needs_window && !r.Has("end")) r.Fail("is missing the required attribute 'end'");
   if (!(w.end > w.begin)) {
     r.Fail("end=" + FormatNumber(w.end) + " must be greater than begin=" + FormatNumber(w.begin));

@@ -21,7 +21,7 @@ namespace accattack {
 // <sumo step-length>: SUMO counts time in milliseconds, and a car-following step of more than
 // 10 s is no longer a simulation of driving.
 inline constexpr ValueRange kStepLengthRange{0.001, 10.0, false, false, "s"};
-// <sumo end>, --end: at most kMaxTime_s (115 days), and at most kMaxRunSteps steps.
+// <sumo end>, --end: at most kMaxTime_s (31.7 years), and at most kMaxRunSteps steps.
 inline constexpr ValueRange kEndRange = kDurationRange;
 inline constexpr long kMaxRunSteps = 1000000000;
 // <sumo seed>: SUMO's --seed is a 32-bit int.

@@ -106,8 +106,8 @@ XmlFile XmlFile::Parse(const std::filesystem::path& path, std::string text, bool
   const pugi::xml_parse_result r =
       f.doc_->load_buffer(f.text_.data(), f.text_.size(), pugi::parse_default, pugi::encoding_utf8);
   if (!r) {
-    throw InvalidInput(path.string() + ":" +
-                       std::to_string(f.LineOf(static_cast<size_t>(std::max<ptrdiff_t>(0, r.offset)))) +
+    const size_t offset = static_cast<size_t>(std::max<ptrdiff_t>(0, r.offset));
+    throw InvalidInput(path.string() + ":" + std::to_string(f.LineOf(offset)) +
                        ": malformed XML: " + r.description());
   }
   if (own) f.CheckOwnStructure();
@@ -128,8 +128,9 @@ void XmlFile::CheckOwnText() const {
     ++control;
   }
   if (control < text_.size() && control < bad) {
+    const auto byte = static_cast<unsigned char>(text_[control]);
     throw InvalidInput(path_.string() + ":" + std::to_string(LineOf(control)) +
-                       ": control character " + HexByte(static_cast<unsigned char>(text_[control])) +
+                       ": control character " + HexByte(byte) +
                        " (XML allows only tab, line feed and carriage return)");
   }
   if (bad != std::string::npos) {
@@ -284,7 +285,8 @@ long ElementReader::Integer(const char* name, long fallback) const {
   return value;
 }
 
-std::optional<double> ElementReader::OptionalDouble(const char* name, const ValueRange& range) const {
+std::optional<double> ElementReader::OptionalDouble(const char* name,
+                                                    const ValueRange& range) const {
   const std::optional<double> v = OptionalDouble(name);
   if (v && !range.Contains(*v)) {
     Fail(std::string(name) + "=" + FormatNumber(*v) + ", expected " + range.Text());

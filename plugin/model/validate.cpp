@@ -25,7 +25,8 @@ std::string ValueRange::Text() const {
   return t;
 }
 
-void RequireIn(std::string_view what, std::string_view field, double value, const ValueRange& range) {
+void RequireIn(std::string_view what, std::string_view field, double value,
+               const ValueRange& range) {
   if (!range.Contains(value)) Fail(what, field, value, "a finite number " + range.Text());
 }
 

@@ -23,8 +23,9 @@ struct ValueRange {
 };
 
 // Ranges used by several files and options.
-// Times [s]: attack windows and schedules, the run's end. 1e7 s is 115 days.
-inline constexpr double kMaxTime_s = 1e7;
+// Times [s]: attack windows and schedules, the run's end. 1e9 s is 31.7 years; a run is at
+// most 1e9 steps of 0.001 to 10 s besides (kMaxRunSteps), so a time never overflows a step count.
+inline constexpr double kMaxTime_s = 1e9;
 inline constexpr ValueRange kTimeRange{0.0, kMaxTime_s, false, false, "s"};      // >= 0
 inline constexpr ValueRange kDurationRange{0.0, kMaxTime_s, true, false, "s"};   // > 0
 inline constexpr ValueRange kSpeedRange{0.0, 100.0, false, false, "m/s"};  // 360 km/h
@@ -42,6 +43,7 @@ void RequireFinite(std::string_view what, std::string_view field, double value);
 void RequireInRange(std::string_view what, std::string_view field, double value, double lo,
                     double hi, bool upper_open = false);
 // "<what>: <field> = <value>, expected a finite number <range.Text()>".
-void RequireIn(std::string_view what, std::string_view field, double value, const ValueRange& range);
+void RequireIn(std::string_view what, std::string_view field, double value,
+               const ValueRange& range);
 
 }  // namespace accattack

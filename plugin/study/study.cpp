@@ -155,11 +155,15 @@ void ReadShares(StudyFile& f) {
 }
 
 // <seeds|noiseSeeds values="1 2 3"/> or from="1" count="n": integers in [lo, hi].
-void ReadSeeds(const XmlFile& xml, pugi::xml_node node, long lo, long hi, std::vector<long>& seeds) {
+void ReadSeeds(const XmlFile& xml, pugi::xml_node node, long lo, long hi,
+               std::vector<long>& seeds) {
   ElementReader r(xml, node, {"values", "from", "count"});
   RejectUnknownChildren(xml, node, {});
-  if (r.Has("values") == r.Has("from")) r.Fail("needs either values=\"1 2 3\" or from=\"1\" count=\"n\"");
-  const std::string range = "expected an integer >= " + std::to_string(lo) + " and <= " + std::to_string(hi);
+  if (r.Has("values") == r.Has("from")) {
+    r.Fail("needs either values=\"1 2 3\" or from=\"1\" count=\"n\"");
+  }
+  const std::string range =
+      "expected an integer >= " + std::to_string(lo) + " and <= " + std::to_string(hi);
   if (r.Has("values")) {
     for (const auto& w : r.IdList("values")) {
       size_t used = 0;
@@ -321,7 +325,9 @@ Study LoadStudy(const std::filesystem::path& file) {
   ReadHead(f);
   ReadParameters(f);
   ReadShares(f);
-  if (const auto node = f.Single("seeds")) ReadSeeds(xml, node, kSumoSeedMin, kSumoSeedMax, st.seeds);
+  if (const auto node = f.Single("seeds")) {
+    ReadSeeds(xml, node, kSumoSeedMin, kSumoSeedMax, st.seeds);
+  }
   if (const auto node = f.Single("noiseSeeds")) {
     ReadSeeds(xml, node, std::numeric_limits<long>::min(), std::numeric_limits<long>::max(),
               st.noise_seeds);

@@ -118,7 +118,7 @@ TEST(Input, ValuesOutsideTheirRangesAreRefusedBeforeAnyFolder) {
                 "--trajectory-period 1e+308: expected >= 0 and <= 200 [s] (0: every step)");
   ExpectRefused(dir, exp + " --trajectory-period nan",
                 "--trajectory-period nan: expected >= 0 and <= 200 [s]");
-  ExpectRefused(dir, exp + " --end 1e20", "--end 1e+20: expected > 0 and <= 1e+07 [s]");
+  ExpectRefused(dir, exp + " --end 1e20", "--end 1e+20: expected > 0 and <= 1e+09 [s]");
   ExpectRefused(dir, "check " + Q(PaperDir() / "attacks" / "case3.xml") + " --s-range 0.5 1e308",
                 "--s-range 0.5 1e+308: expected LO and HI >= 0 and <= 10000 [m]");
   ExpectRefused(dir, "check " + Q(PaperDir() / "attacks" / "case3.xml") + " --dv-range -1e308 1",
@@ -133,7 +133,7 @@ TEST(Input, ValuesOutsideTheirRangesAreRefusedBeforeAnyFolder) {
             "<sumo> step-length=1e+308, expected >= 0.001 and <= 10 [s]"},
            {"step-length=\"0.1\"", "step-length=\"1e-320\"",
             "<sumo> step-length=1e-320, expected >= 0.001 and <= 10 [s]"},
-           {"end=\"200\"", "end=\"1e20\"", "<sumo> end=1e+20, expected > 0 and <= 1e+07 [s]"},
+           {"end=\"200\"", "end=\"1e20\"", "<sumo> end=1e+20, expected > 0 and <= 1e+09 [s]"},
            {"referenceSpeed=\"21\"", "referenceSpeed=\"-1\"",
             "<metrics> referenceSpeed=-1, expected >= 0 and <= 100 [m/s]"}}) {
     WriteText(dir / "e.xml", PaperExperiment(from, to));

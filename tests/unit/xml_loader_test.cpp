@@ -322,7 +322,7 @@ TEST(ExperimentLoader, RefusesValuesOutsideTheirRanges) {
        "e.xml:2: <sumo> step-length=1e+308, expected >= 0.001 and <= 10 [s]"},
       {"step-length=\"0.1\"", "step-length=\"1e-320\"",
        "e.xml:2: <sumo> step-length=1e-320, expected >= 0.001 and <= 10 [s]"},
-      {"end=\"200\"", "end=\"1e20\"", "e.xml:2: <sumo> end=1e+20, expected > 0 and <= 1e+07 [s]"},
+      {"end=\"200\"", "end=\"1e20\"", "e.xml:2: <sumo> end=1e+20, expected > 0 and <= 1e+09 [s]"},
       {"step-length=\"0.1\" end=\"200\"", "step-length=\"0.001\" end=\"2e6\"",
        "e.xml:2: <sumo> end=2e+06 s at step-length=0.001 s is 2e+09 steps; more than 1e9 "
        "steps is refused"},
@@ -399,26 +399,26 @@ TEST(AttackLoader, RefusesValuesOutsideTheirRanges) {
   const auto with = [&](const std::string& from, const std::string& to) {
     return AttackError(AttackWith(std::string(a).replace(a.find(from), from.size(), to)));
   };
-  EXPECT_EQ(with("begin='50'", "begin='-1'"), "2: <attack> begin=-1, expected >= 0 and <= 1e+07 [s]");
-  EXPECT_EQ(with("end='80'", "end='1e308'"), "2: <attack> end=1e+308, expected >= 0 and <= 1e+07 [s]");
+  EXPECT_EQ(with("begin='50'", "begin='-1'"), "2: <attack> begin=-1, expected >= 0 and <= 1e+09 [s]");
+  EXPECT_EQ(with("end='80'", "end='1e308'"), "2: <attack> end=1e+308, expected >= 0 and <= 1e+09 [s]");
   EXPECT_EQ(with("end='80'", "end='80' period='1e308'"),
-            "2: <attack> period=1e+308, expected > 0 and <= 1e+07 [s]");
+            "2: <attack> period=1e+308, expected > 0 and <= 1e+09 [s]");
   EXPECT_EQ(with("begin='50' end='80'", "meanOn='1e308' meanOff='1'"),
             "2: <attack> meanOn=1e+308 meanOff=1: expected both >= 0.001 [s] (SUMO's time "
-            "resolution) and <= 1e+07 [s]");
+            "resolution) and <= 1e+09 [s]");
   EXPECT_EQ(with("begin='50' end='80'", "triggerSpacingBelow='1e308' duration='5'"),
             "2: <attack> triggerSpacingBelow=1e+308, expected >= 0 and <= 10000 [m]");
   EXPECT_EQ(with("begin='50' end='80'", "triggerSpeedBelow='1e308' duration='5'"),
             "2: <attack> triggerSpeedBelow=1e+308, expected >= 0 and <= 100 [m/s]");
   EXPECT_EQ(with("begin='50' end='80'", "triggerSpeedBelow='5' duration='1e308'"),
-            "2: <attack> duration=1e+308, expected > 0 and <= 1e+07 [s]");
+            "2: <attack> duration=1e+308, expected > 0 and <= 1e+09 [s]");
   EXPECT_EQ(with("vehicles='v2'", "count='1000000000000'"),
             "2: <attack> count=1000000000000, expected an integer >= 0 and <= 10000000");
   EXPECT_EQ(AttackError("<attacks spacingMin='-1'>\n" + a + "\n</attacks>"),
             "1: <attacks> spacingMin=-1, expected >= 0 and <= 10000 [m]");
   EXPECT_EQ(AttackError("<attacks relativeSpeedMax='1e308'>\n" + a + "\n</attacks>"),
             "1: <attacks> relativeSpeedMax=1e+308, expected >= -100 and <= 100 [m/s]");
-  EXPECT_EQ(with("begin='50' end='80'", "begin='0' end='1e7'"), "");
+  EXPECT_EQ(with("begin='50' end='80'", "begin='0' end='1e9'"), "");
 }
 
 }  // namespace
