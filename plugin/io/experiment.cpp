@@ -322,34 +322,38 @@ void ReadOutput(ExperimentFile& f) {
   f.exp.output.period = r.Double("period", 0.0, TrajectoryPeriodRange(f.exp.end));
 }
 
-// <fuel speedMax accelMin accelMax/> and <noise spacing relativeSpeed seed/>: their structs'
-// Validate() hold the ranges.
-void ReadFuelAndNoise(ExperimentFile& f) {
-  Experiment& exp = f.exp;
-  if (const pugi::xml_node node = f.Single("fuel", false)) {
-    ElementReader r(f.xml, node, {"speedMax", "accelMin", "accelMax"});
-    RejectUnknownChildren(f.xml, node, {});
-    exp.fuel.speed_max_mps = r.Double("speedMax", exp.fuel.speed_max_mps);
-    exp.fuel.accel_min_mps2 = r.Double("accelMin", exp.fuel.accel_min_mps2);
-    exp.fuel.accel_max_mps2 = r.Double("accelMax", exp.fuel.accel_max_mps2);
-    try {
-      exp.fuel.Validate();
-    } catch (const InvalidInput& e) {
-      r.Fail(e.what());
-    }
+// <fuel speedMax accelMin accelMax/>: FuelEnvelope::Validate() holds the ranges.
+void ReadFuel(ExperimentFile& f) {
+  const pugi::xml_node node = f.Single("fuel", false);
+  if (!node) return;
+  FuelEnvelope& fuel = f.exp.fuel;
+  ElementReader r(f.xml, node, {"speedMax", "accelMin", "accelMax"});
+  RejectUnknownChildren(f.xml, node, {});
+  fuel.speed_max_mps = r.Double("speedMax", fuel.speed_max_mps);
+  fuel.accel_min_mps2 = r.Double("accelMin", fuel.accel_min_mps2);
+  fuel.accel_max_mps2 = r.Double("accelMax", fuel.accel_max_mps2);
+  try {
+    fuel.Validate();
+  } catch (const InvalidInput& e) {
+    r.Fail(e.what());
   }
-  if (const pugi::xml_node node = f.Single("noise", false)) {
-    ElementReader r(f.xml, node, {"spacing", "relativeSpeed", "seed"});
-    RejectUnknownChildren(f.xml, node, {});
-    exp.noise.sigma_s_m = r.Double("spacing", 0.0);
-    exp.noise.sigma_dv_mps = r.Double("relativeSpeed", 0.0);
-    exp.noise.seed = r.Integer("seed", 0);
-    exp.noise.where = r.Where();
-    try {
-      exp.noise.Validate();
-    } catch (const InvalidInput& e) {
-      r.Fail(e.what());
-    }
+}
+
+// <noise spacing relativeSpeed seed/>: SensorNoise::Validate() holds the ranges.
+void ReadNoise(ExperimentFile& f) {
+  const pugi::xml_node node = f.Single("noise", false);
+  if (!node) return;
+  SensorNoise& noise = f.exp.noise;
+  ElementReader r(f.xml, node, {"spacing", "relativeSpeed", "seed"});
+  RejectUnknownChildren(f.xml, node, {});
+  noise.sigma_s_m = r.Double("spacing", 0.0);
+  noise.sigma_dv_mps = r.Double("relativeSpeed", 0.0);
+  noise.seed = r.Integer("seed", 0);
+  noise.where = r.Where();
+  try {
+    noise.Validate();
+  } catch (const InvalidInput& e) {
+    r.Fail(e.what());
   }
 }
 
@@ -485,7 +489,8 @@ Experiment LoadExperiment(const std::filesystem::path& file,
   for (const pugi::xml_node& node : root.children("profile")) ReadProfile(f, node);
   ReadMetrics(f);
   ReadOutput(f);
-  ReadFuelAndNoise(f);
+  ReadFuel(f);
+  ReadNoise(f);
   for (const pugi::xml_node& node : root.children("detector")) ReadDetector(f, node);
   ReadAttacks(f, attacks_override);
   return exp;

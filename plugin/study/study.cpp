@@ -6,7 +6,6 @@
 #include <set>
 #include <limits>
 #include <sstream>
-#include <tuple>
 
 #include "engine/ode/ode_engine.h"
 #include "io/xml_file.h"
@@ -139,19 +138,14 @@ void ReadParameters(StudyFile& f) {
   }
 }
 
-// <penetration .../> and <attackedShare .../>: fractions in [0, 1].
-void ReadShares(StudyFile& f) {
-  for (const auto& [name, values, where] :
-       {std::tuple{"penetration", &f.st.penetration, &f.penetration_where},
-        std::tuple{"attackedShare", &f.st.attacked_share, &f.share_where}}) {
-    const auto node = f.Single(name);
-    if (!node) continue;
-    ElementReader r(f.xml, node, {"values", "from", "to", "count"});
-    RejectUnknownChildren(f.xml, node, {});
-    *values = ReadValues(r);
-    CheckFractions(r, *values);
-    *where = r.Where();
-  }
+// <penetration .../> or <attackedShare .../>: fractions in [0, 1].
+void ReadShares(const XmlFile& xml, pugi::xml_node node, std::vector<double>& values,
+                std::string& where) {
+  ElementReader r(xml, node, {"values", "from", "to", "count"});
+  RejectUnknownChildren(xml, node, {});
+  values = ReadValues(r);
+  CheckFractions(r, values);
+  where = r.Where();
 }
 
 // <seeds|noiseSeeds values="1 2 3"/> or from="1" count="n": integers in [lo, hi].
@@ -324,7 +318,12 @@ Study LoadStudy(const std::filesystem::path& file) {
   StudyFile f{xml, root, st, "", "", ""};
   ReadHead(f);
   ReadParameters(f);
-  ReadShares(f);
+  if (const auto node = f.Single("penetration")) {
+    ReadShares(xml, node, st.penetration, f.penetration_where);
+  }
+  if (const auto node = f.Single("attackedShare")) {
+    ReadShares(xml, node, st.attacked_share, f.share_where);
+  }
   if (const auto node = f.Single("seeds")) {
     ReadSeeds(xml, node, kSumoSeedMin, kSumoSeedMax, st.seeds);
   }
