@@ -29,6 +29,7 @@ accattack_add_gtest(unit_tests
     unit/junction_test.cpp
     unit/detector_test.cpp
     unit/xml_loader_test.cpp
+    unit/csv_test.cpp
     unit/sumo_scenario_test.cpp
   LIBS ZLIB::ZLIB
   LABELS unit)
@@ -46,6 +47,7 @@ if(ACC_ATTACK_WITH_SUMO)
       integration/network_test.cpp
       integration/game_scenarios_test.cpp
       integration/detection_test.cpp
+      integration/input_test.cpp
     LIBS accattack::sumo
     LABELS integration)
   # Checks inside a run through libsumo itself (a decorator around the adapter).
@@ -68,6 +70,6 @@ if(ACC_ATTACK_PYTHON_BUILT)
            COMMAND ${ACC_ATTACK_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
   set_tests_properties(python.pytest PROPERTIES
     LABELS integration
-    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;ACC_ATTACK_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;ACC_ATTACK_SOURCE_DIR=${PROJECT_SOURCE_DIR};ACC_ATTACK_BINARY=$<TARGET_FILE:acc-attack>")
 endif()
 

@@ -11,13 +11,13 @@
 #include "io/out_dir.h"
 #include "util/error.h"
 #include "util/interrupt.h"
+#include "util/json_text.h"
 #include "util/seeded_hash.h"
 
 namespace accattack {
 
 namespace {
 std::string Num(double x) { return FormatNumber(x); }
-constexpr long kMaxSteps = 1000000000;
 bool IsTerminal() { return ::isatty(STDERR_FILENO) == 1; }
 
 // SUMO's own outputs of a run kept in memory go to a temporary folder, removed at the end.
@@ -35,8 +35,8 @@ RunSession::RunSession(const Experiment& exp, const RunOptions& opt, Engine& eng
     opt_.out_dir = CheckOutDir(opt.out_dir, OutKind::kRun, {ExperimentInputs(exp), opt.force});
   }
   end_ = opt.end_override.value_or(exp.end);
-  if (!(end_ > 0.0) || !std::isfinite(end_)) {
-    throw InvalidInput("--end " + Num(end_) + ": expected > 0");
+  if (!kEndRange.Contains(end_)) {
+    throw InvalidInput("--end " + Num(end_) + ": expected " + kEndRange.Text());
   }
   if (exp.metrics && exp.metrics->asv_end > end_ + 1e-9) {
     throw InvalidInput(exp.metrics->where + ": asvEnd=" + Num(exp.metrics->asv_end) +
@@ -44,12 +44,16 @@ RunSession::RunSession(const Experiment& exp, const RunOptions& opt, Engine& eng
   }
   steps_ = std::lround(end_ / step_);
   // Up-front checks, so that no hour of work is lost to a value found late.
-  if (steps_ > kMaxSteps) {
+  if (steps_ > kMaxRunSteps) {
     throw InvalidInput("end " + Num(end_) + " s at step-length " + Num(step_) + " s is " +
                        Num(static_cast<double>(steps_)) + " steps; more than 1e9 steps is refused");
   }
   filter_ = opt.trajectories.value_or(exp.output.trajectories);
   const double period = opt.trajectory_period.value_or(exp.output.period);
+  if (opt.trajectory_period && !TrajectoryPeriodRange(end_).Contains(period)) {
+    throw InvalidInput("--trajectory-period " + Num(period) + ": expected " +
+                       TrajectoryPeriodRange(end_).Text() + " (0: every step)");
+  }
   period_steps_ = period > 0.0 ? std::max(1L, std::lround(period / step_)) : 1;
   engine_.CheckRun(end_);
   CheckOutputFits(engine_.VehicleEstimate());
@@ -492,7 +496,7 @@ nlohmann::ordered_json RunSession::Finish() {
   if (!dir_) return summary;
   std::error_code ec;
   if (std::filesystem::is_empty(sumo_out_, ec)) std::filesystem::remove(sumo_out_, ec);
-  WriteFileAtomically(dir_->staging() / "summary.json", summary.dump(2) + "\n");
+  WriteFileAtomically(dir_->staging() / "summary.json", DumpJson(summary, 2) + "\n");
   WriteFileAtomically(dir_->staging() / "vehicles.csv", FormatVehiclesCsv(*rec_));
   dir_->Commit(/*complete=*/true);
   return summary;
@@ -526,7 +530,7 @@ void RunSession::Fail(const std::exception& e) {
     partial["experiment"] = exp_.file.string();
     partial["trajectory_rows"] = rec_->rows();
     partial["command"] = opt_.command_line;
-    WriteFileAtomically(dir_->staging() / "summary.json", partial.dump(2) + "\n");
+    WriteFileAtomically(dir_->staging() / "summary.json", DumpJson(partial, 2) + "\n");
     const bool beside = std::filesystem::exists(opt_.out_dir) && IsCompleteRun(opt_.out_dir);
     const std::filesystem::path kept = dir_->Commit(/*complete=*/false);
     where = "partial run kept in " + kept.string() + ", summary.json says \"complete\": false";

@@ -5,6 +5,7 @@
 #include "analysis/measured_stealth.h"
 #include "attack/sensor_attack.h"
 #include "metrics/metrics.h"
+#include "util/csv.h"
 #include "util/error.h"
 #include "util/version.h"
 
@@ -199,7 +200,8 @@ std::string FormatVehiclesCsv(const RunRecorder& rec) {
     const VehicleAggregate& v = r.agg;
     const bool acc = r.acc.has_value();
     const std::string attack = acc && r.acc->attack ? r.acc->attack->id() : "";
-    out += id + "," + v.type + "," + (acc ? "1" : "0") + "," + attack + "," + num(v.depart) +
+    out += CsvField(id) + "," + CsvField(v.type) + "," + (acc ? "1" : "0") + "," +
+           CsvField(attack) + "," + num(v.depart) +
            "," + num(v.arrive) + "," + num(std::isnan(v.arrive) ? NAN : v.arrive - v.depart) +
            "," + num(v.time_loss_s) + "," + num(v.fuel_l) + "," + num(v.distance_m) + "," +
            num(v.min_speed) + "," + std::to_string(v.hard_braking_steps) + "," +

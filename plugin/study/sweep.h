@@ -70,7 +70,4 @@ std::vector<std::filesystem::path> StudyInputs(const Study& study);
 bool SweepUnderMpi();
 bool BuiltWithMpi();
 
-// RFC 4180 CSV field: quoted when it holds a comma, quote or line break.
-std::string CsvField(const std::string& text);
-
 }  // namespace accattack

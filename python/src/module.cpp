@@ -20,6 +20,7 @@
 #include "study/sweep.h"
 #include "util/error.h"
 #include "util/interrupt.h"
+#include "util/json_text.h"
 
 #include "embedded_sumo_claim.h"
 
@@ -318,7 +319,7 @@ std::string Run(const RunRequest& r) {
   std::optional<EmbeddedSumoClaim> claim;
   if (e.engine == "sumo") claim.emplace("accattack.run('" + r.experiment + "')");
   SignalGuard guard;
-  return RunExperiment(exp, e, o).dump();
+  return DumpJson(RunExperiment(exp, e, o));
 }
 
 // The stepping interface: the run session itself, stepped from Python (no thread), on any
@@ -375,7 +376,7 @@ class Simulation {
     obs_.clear();
     Guard([&] {
       session_->AdvanceTo(session_->end());
-      summary_ = session_->Finish().dump();
+      summary_ = DumpJson(session_->Finish());
       return true;
     });
     End();
@@ -469,7 +470,7 @@ PYBIND11_MODULE(_core, m) {
       set = LoadAttacks(py::str(attacks).cast<std::string>(), {});
     }
     CheckOptions opt;
-    return CheckReportToJson(CheckAttacks(set, exp ? &*exp : nullptr, opt)).dump();
+    return DumpJson(CheckReportToJson(CheckAttacks(set, exp ? &*exp : nullptr, opt)));
   });
   m.def("sweep", [](const std::string& study_file, const std::string& out, int jobs, bool resume, bool force) {
     const Study study = LoadStudy(study_file);
