@@ -299,8 +299,7 @@ void CheckAgainstExperiment(StudyFile& f) {
                        exp.attacks.file.string() + " targets a share of the ACC fleet");
   }
   // The ODE engine samples every dt up to the run's end: at most kMaxRunSteps samples.
-  const ValueRange dt_range{std::max(1e-6, exp.end / static_cast<double>(kMaxRunSteps)), exp.end,
-                       false, false, "s"};
+  const ValueRange dt_range = OdeSamplingStepRange(exp.end);
   if (st.engine.dt && !dt_range.Contains(*st.engine.dt)) {
     throw InvalidInput(st.engine.where + ": <engine> dt=" + FormatNumber(*st.engine.dt) +
                        ", expected " + dt_range.Text() + " (the run's end is " +

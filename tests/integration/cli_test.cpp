@@ -57,6 +57,13 @@ TEST(Cli, OdeStepThatDoesNotFitTheRunLeavesNoFolder) {
     EXPECT_FALSE(std::filesystem::exists(dir / "o")) << dt;
   }
   EXPECT_TRUE(std::filesystem::is_empty(dir.path()));
+  // A step so small that end/dt overflows a step count is refused for what it is.
+  const auto tiny = RunCli("run " + Q(PaperDir() / "experiment.xml") +
+                           " --engine ode --dt 1e-320 --out " + Q(dir / "o"));
+  EXPECT_EQ(tiny.exit_code, 2) << tiny.output;
+  EXPECT_NE(tiny.output.find("--dt 1e-320: expected >= 1e-06 and <= 200 [s]"), std::string::npos)
+      << tiny.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "o"));
 }
 
 // table on a summary.json that is not this project's: file, key, value, what was expected.

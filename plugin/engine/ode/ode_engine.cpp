@@ -151,9 +151,17 @@ OdeEngine::OdeEngine(const Experiment& exp, OdeOptions opt)
 
 OdeEngine::~OdeEngine() = default;
 
+ValueRange OdeSamplingStepRange(double end_s) {
+  return {std::max(1e-6, end_s / static_cast<double>(kMaxRunSteps)), end_s, false, false, "s"};
+}
+
 void OdeEngine::CheckRun(double end) const {
-  if (std::lround(end / dt_) < 1) {
+  if (dt_ > end) {
     throw InvalidInput("--dt " + Num(dt_) + " s is longer than the run (" + Num(end) + " s)");
+  }
+  if (!OdeSamplingStepRange(end).Contains(dt_)) {
+    throw InvalidInput("--dt " + Num(dt_) + ": expected " + OdeSamplingStepRange(end).Text() +
+                       " (at most 1e9 samples of the run's " + Num(end) + " s)");
   }
   if (opt_.integrator != Integrator::kEuler) {
     Breakpoints(AttacksOf(exp_, sc_), static_cast<double>(std::lround(end / dt_)) * dt_);

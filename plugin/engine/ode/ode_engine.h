@@ -9,6 +9,7 @@
 #include "engine/ode/integrators.h"
 #include "engine/ode/string_dynamics.h"
 #include "io/experiment.h"
+#include "model/validate.h"
 #include "metrics/trajectory.h"
 
 namespace accattack {
@@ -42,6 +43,10 @@ struct OdeOptions {
   // Throws InvalidInput naming the option, value and violated constraint.
   void Validate() const;
 };
+
+// The sampling steps a run of `end_s` seconds takes [s]: [max(1e-6, end / 1e9), end], at most
+// kMaxRunSteps samples.
+ValueRange OdeSamplingStepRange(double end_s);
 
 // What an ODE run did, beyond its samples.
 struct OdeRunStats {
