@@ -28,17 +28,13 @@ double Falsified(AttackType type, const std::optional<Expression>& g, double x) 
 
 bool SensorAttack::ActiveAt(double t) const {
   if (!window_.Contains(t)) return false;
-  switch (schedule_.kind()) {
-    case AttackSchedule::Kind::kFixed:
-      return true;
-    case AttackSchedule::Kind::kPeriodic: {
-      const double phase = std::fmod(t - window_.begin, schedule_.period);
-      // A tolerance of a nanosecond keeps samples on the period grid on the right side.
-      return phase < schedule_.duty * schedule_.period - 1e-9;
-    }
-    default:
-      return false;  // decided per vehicle (AttackActivation)
+  if (std::holds_alternative<FixedSchedule>(schedule_)) return true;
+  if (const auto* p = std::get_if<PeriodicSchedule>(&schedule_)) {
+    const double phase = std::fmod(t - window_.begin, p->period);
+    // A tolerance of a nanosecond keeps samples on the period grid on the right side.
+    return phase < p->duty * p->period - 1e-9;
   }
+  return false;  // decided per vehicle (AttackActivation)
 }
 
 Observation SensorAttack::Falsify(double t, const Observation& truth) const {

@@ -2,6 +2,7 @@
 
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "attack/expression.h"
@@ -24,44 +25,43 @@ struct TimeWindow {
   bool Contains(double t) const { return t >= begin && t < end; }
 };
 
-// Which ACC vehicles an attack takes, beyond a fixed list of ids (network campaigns).
-// At most one selector is set; with none, `vehicles` of the attack are the targets.
-struct AttackTargets {
-  std::string vtype;   // every ACC vehicle of this vType (at departure)
-  double share = -1.0; // in [0, 1]: a seeded share of the ACC fleet (draw from seed and id)
-  long count = -1;     // in [0, 1e7]: the first `count` ACC vehicles to depart
+// Which ACC vehicles an attack takes: exactly one selector, each its own type.
+struct ListedTargets {};  // the attack's vehicles(), by id
+struct VTypeTargets {     // every ACC vehicle of this vType (at departure)
+  std::string vtype;
+};
+struct ShareTargets {     // a seeded share of the ACC fleet (the draw depends on seed and id)
+  double share = 0.0;     // [0, 1]
   long seed = 0;
 };
+struct CountTargets {     // the first `count` ACC vehicles to depart
+  long count = 0;         // >= 0
+};
+using AttackTargets = std::variant<ListedTargets, VTypeTargets, ShareTargets, CountTargets>;
 
-// When an attack is on inside its window [begin, end). Kinds (exclusive):
-//  fixed:      always on in the window;
-//  periodic:   on for the first duty*period seconds of every period, counted from begin;
-//  random:     alternating off/on periods with exponential durations of mean meanOff/meanOn,
-//              seeded per vehicle (seed and vehicle id), starting off at max(begin, departure);
-//  triggered:  on for `duration` seconds from the first time the target is on triggerEdge, or
-//              its true spacing falls below triggerSpacingBelow, or its speed below
-//              triggerSpeedBelow.
-struct AttackSchedule {
-  double period = 0.0;  // [s], in (0, 1e9] for periodic
+// When an attack is on inside its window [begin, end). Kinds (exclusive), each its own type:
+struct FixedSchedule {};  // always on in the window
+struct PeriodicSchedule {  // on for the first duty*period seconds of every period, from begin
+  double period = 1.0;  // [s], > 0
   double duty = 1.0;    // (0, 1]
-  double mean_on = 0.0;   // [s], in [0.001, 1e9] for random
-  double mean_off = 0.0;  // [s], in [0.001, 1e9] for random
-  long seed = 0;
-  std::string trigger_edge;
-  double trigger_spacing_below = -1.0;  // [m], in [0, 10000] when used
-  double trigger_speed_below = -1.0;    // [m/s], in [0, 100] when used
-  double duration = 0.0;                // [s], in (0, 1e9] for triggered
-
-  enum class Kind { kFixed, kPeriodic, kRandom, kTriggered };
-  Kind kind() const {
-    if (period > 0.0) return Kind::kPeriodic;
-    if (mean_on > 0.0) return Kind::kRandom;
-    if (!trigger_edge.empty() || trigger_spacing_below >= 0.0 || trigger_speed_below >= 0.0) {
-      return Kind::kTriggered;
-    }
-    return Kind::kFixed;
-  }
 };
+// Alternating off/on periods with exponential durations of mean meanOff/meanOn, seeded per
+// vehicle (seed and vehicle id), starting off at max(begin, departure).
+struct RandomSchedule {
+  double mean_on = 1.0;   // [s], > 0
+  double mean_off = 1.0;  // [s], > 0
+  long seed = 0;
+};
+// On for `duration` seconds from the first time the target is on triggerEdge, or its true
+// spacing falls below triggerSpacingBelow, or its speed below triggerSpeedBelow (at least one).
+struct TriggeredSchedule {
+  std::optional<std::string> edge;
+  std::optional<double> spacing_below_m;  // [m], >= 0
+  std::optional<double> speed_below_mps;  // [m/s], >= 0
+  double duration_s = 1.0;                // [s], > 0
+};
+using AttackSchedule =
+    std::variant<FixedSchedule, PeriodicSchedule, RandomSchedule, TriggeredSchedule>;
 
 // One false-data-injection attack: a decorator on the observation of the vehicles it targets.
 class SensorAttack {
@@ -74,8 +74,8 @@ class SensorAttack {
   // triggered schedules need per-vehicle state: see AttackActivation.
   bool ActiveAt(double t) const;
   bool DependsOnTimeOnly() const {
-    const auto k = schedule_.kind();
-    return k == AttackSchedule::Kind::kFixed || k == AttackSchedule::Kind::kPeriodic;
+    return std::holds_alternative<FixedSchedule>(schedule_) ||
+           std::holds_alternative<PeriodicSchedule>(schedule_);
   }
 
   // The falsified observation, unconditionally (without a leader the truth passes through).
@@ -104,8 +104,8 @@ class SensorAttack {
   std::optional<Expression> g2_;
   TimeWindow window_;
   std::vector<std::string> vehicles_;
-  AttackTargets targets_;
-  AttackSchedule schedule_;
+  AttackTargets targets_ = ListedTargets{};
+  AttackSchedule schedule_ = FixedSchedule{};
 };
 
 }  // namespace accattack

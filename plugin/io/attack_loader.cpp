@@ -25,14 +25,14 @@ const SensorAttack* AttackAssigner::Assign(const std::string& id, const std::str
     const SensorAttack& a = *set_->attacks[i];
     const AttackTargets& tg = a.targets();
     bool hit = false;
-    if (!a.vehicles().empty()) {
+    if (std::holds_alternative<ListedTargets>(tg)) {
       hit = std::find(a.vehicles().begin(), a.vehicles().end(), id) != a.vehicles().end();
-    } else if (!tg.vtype.empty()) {
-      hit = tg.vtype == vtype;
-    } else if (tg.share >= 0.0) {
-      hit = UniformFromId(static_cast<std::uint64_t>(tg.seed) ^ 0x5bd1e995ull, id) < tg.share;
-    } else if (tg.count >= 0) {
-      hit = taken_[i] < tg.count;
+    } else if (const auto* v = std::get_if<VTypeTargets>(&tg)) {
+      hit = v->vtype == vtype;
+    } else if (const auto* sh = std::get_if<ShareTargets>(&tg)) {
+      hit = UniformFromId(static_cast<std::uint64_t>(sh->seed) ^ 0x5bd1e995ull, id) < sh->share;
+    } else if (const auto* c = std::get_if<CountTargets>(&tg)) {
+      hit = taken_[i] < c->count;
     }
     if (hit) {
       ++taken_[i];
@@ -110,15 +110,6 @@ struct ScheduleKinds {
 // Schedule: a window [begin, end) (end omitted: until the run ends) plus at most one of
 // periodic, random intermittent or triggered.
 AttackSchedule ReadSchedule(const ElementReader& r, ScheduleKinds& kinds) {
-  AttackSchedule sched;
-  sched.period = r.Double("period", 0.0, kDurationRange);
-  sched.duty = r.Double("duty", 1.0);
-  sched.mean_on = r.Double("meanOn", 0.0);
-  sched.mean_off = r.Double("meanOff", 0.0);
-  sched.trigger_edge = r.OptionalString("triggerEdge").value_or("");
-  sched.trigger_spacing_below = r.Double("triggerSpacingBelow", -1.0, kSpacingDomainRange);
-  sched.trigger_speed_below = r.Double("triggerSpeedBelow", -1.0, kSpeedRange);
-  sched.duration = r.Double("duration", 0.0, kDurationRange);
   kinds.periodic = r.Has("period") || r.Has("duty");
   kinds.random = r.Has("meanOn") || r.Has("meanOff");
   kinds.triggered = r.Has("triggerEdge") || r.Has("triggerSpacingBelow") ||
@@ -126,24 +117,38 @@ AttackSchedule ReadSchedule(const ElementReader& r, ScheduleKinds& kinds) {
   if (kinds.periodic + kinds.random + kinds.triggered > 1) {
     r.Fail("mixes schedule kinds: use period/duty, or meanOn/meanOff, or trigger*/duration");
   }
-  if (kinds.periodic && !(sched.period > 0.0 && sched.duty > 0.0 && sched.duty <= 1.0)) {
-    r.Fail("period=" + FormatNumber(sched.period) + " duty=" + FormatNumber(sched.duty) +
-           ": expected period > 0 and duty in (0, 1]");
+  if (kinds.periodic) {
+    PeriodicSchedule p{r.Double("period", 0.0, kDurationRange), r.Double("duty", 1.0)};
+    if (!(p.period > 0.0 && p.duty > 0.0 && p.duty <= 1.0)) {
+      r.Fail("period=" + FormatNumber(p.period) + " duty=" + FormatNumber(p.duty) +
+             ": expected period > 0 and duty in (0, 1]");
+    }
+    return p;
   }
-  if (kinds.random &&
-      !(kMeanRange.Contains(sched.mean_on) && kMeanRange.Contains(sched.mean_off))) {
-    r.Fail("meanOn=" + FormatNumber(sched.mean_on) + " meanOff=" + FormatNumber(sched.mean_off) +
-           ": expected both >= 0.001 [s] (SUMO's time resolution) and <= " +
-           FormatNumber(kMaxTime_s) + " [s]");
+  if (kinds.random) {
+    RandomSchedule rs{r.Double("meanOn", 0.0), r.Double("meanOff", 0.0), r.Integer("seed", 0)};
+    if (!(kMeanRange.Contains(rs.mean_on) && kMeanRange.Contains(rs.mean_off))) {
+      r.Fail("meanOn=" + FormatNumber(rs.mean_on) + " meanOff=" + FormatNumber(rs.mean_off) +
+             ": expected both >= 0.001 [s] (SUMO's time resolution) and <= " +
+             FormatNumber(kMaxTime_s) + " [s]");
+    }
+    return rs;
   }
   if (kinds.triggered) {
-    if (!(sched.duration > 0.0)) r.Fail("a triggered attack needs duration > 0 [s]");
-    if (sched.trigger_edge.empty() && sched.trigger_spacing_below < 0.0 &&
-        sched.trigger_speed_below < 0.0) {
+    TriggeredSchedule tr;
+    tr.edge = r.OptionalString("triggerEdge");
+    if (r.Has("triggerSpacingBelow")) {
+      tr.spacing_below_m = r.Double("triggerSpacingBelow", kSpacingDomainRange);
+    }
+    if (r.Has("triggerSpeedBelow")) tr.speed_below_mps = r.Double("triggerSpeedBelow", kSpeedRange);
+    tr.duration_s = r.Double("duration", 0.0, kDurationRange);
+    if (!(tr.duration_s > 0.0)) r.Fail("a triggered attack needs duration > 0 [s]");
+    if (!tr.edge && !tr.spacing_below_m && !tr.speed_below_mps) {
       r.Fail("a triggered attack needs triggerEdge, triggerSpacingBelow or triggerSpeedBelow");
     }
+    return tr;
   }
-  return sched;
+  return FixedSchedule{};
 }
 
 TimeWindow ReadWindow(const ElementReader& r, const ScheduleKinds& kinds) {
@@ -161,24 +166,27 @@ TimeWindow ReadWindow(const ElementReader& r, const ScheduleKinds& kinds) {
 // Targets: exactly one selector (vehicles by id, vType, share or count).
 AttackTargets ReadTargets(const ElementReader& r, const ScheduleKinds& kinds,
                           std::vector<std::string>& vehicles) {
-  AttackTargets tg;
   const int selectors = r.Has("vehicles") + r.Has("vType") + r.Has("share") + r.Has("count");
   if (selectors != 1) {
     r.Fail("needs exactly one target: vehicles=\"ids\", vType, share or count (has " +
            std::to_string(selectors) + ")");
   }
-  if (r.Has("vehicles")) vehicles = r.IdList("vehicles");
-  tg.vtype = r.OptionalString("vType").value_or("");
-  tg.share = r.Double("share", -1.0);
-  if (r.Has("share") && !(tg.share >= 0.0 && tg.share <= 1.0)) {
-    r.Fail("share=" + FormatNumber(tg.share) + ", expected a fraction in [0, 1]");
-  }
-  tg.count = r.Integer("count", -1, 0, kMaxCount);
-  tg.seed = r.Integer("seed", 0);
   if (r.Has("seed") && !r.Has("share") && !kinds.random) {
     r.Fail("seed is only meaningful with share or meanOn/meanOff");
   }
-  return tg;
+  if (r.Has("vehicles")) {
+    vehicles = r.IdList("vehicles");
+    return ListedTargets{};
+  }
+  if (r.Has("vType")) return VTypeTargets{r.String("vType")};
+  if (r.Has("share")) {
+    ShareTargets sh{r.Double("share", 0.0), r.Integer("seed", 0)};
+    if (!(sh.share >= 0.0 && sh.share <= 1.0)) {
+      r.Fail("share=" + FormatNumber(sh.share) + ", expected a fraction in [0, 1]");
+    }
+    return sh;
+  }
+  return CountTargets{r.Integer("count", 0, 0, kMaxCount)};
 }
 
 // A vehicle is attacked by one attack at most, and listed once.
@@ -219,7 +227,6 @@ void ReadAttack(const XmlFile& xml, pugi::xml_node node,
   const TimeWindow w = ReadWindow(r, kinds);
   std::vector<std::string> vehicles;
   const AttackTargets tg = ReadTargets(r, kinds, vehicles);
-  sched.seed = tg.seed;
   ClaimVehicles(r, set, vehicles, vehicle_owner);
   set.attacks.push_back(std::make_unique<SensorAttack>(id, type, std::move(g1), std::move(g2),
                                                        w, std::move(vehicles)));

@@ -32,7 +32,7 @@ const AccController* Experiment::ControllerFor(const std::string& vehicle) const
 bool AccAssignment::Selects(const std::string& id, const std::string& type) const {
   if (!vehicles.empty()) return std::find(vehicles.begin(), vehicles.end(), id) != vehicles.end();
   if (!vtype.empty()) return vtype == type;
-  return share >= 0.0 && UniformFromId(static_cast<std::uint64_t>(seed), id) < share;
+  return share && UniformFromId(static_cast<std::uint64_t>(seed), id) < *share;
 }
 
 const AccAssignment* Experiment::AccRuleFor(const std::string& vehicle,
@@ -160,8 +160,9 @@ void AddAttackMentions(Experiment& exp) {
     for (const auto& v : exp.attacks.attacks[i]->vehicles()) {
       exp.mentions.push_back({v, exp.attacks.where[i]});
     }
-    const std::string& vtype = exp.attacks.attacks[i]->targets().vtype;
-    if (!vtype.empty()) exp.vtypes_named.push_back({vtype, exp.attacks.where[i]});
+    if (const auto* t = std::get_if<VTypeTargets>(&exp.attacks.attacks[i]->targets())) {
+      exp.vtypes_named.push_back({t->vtype, exp.attacks.where[i]});
+    }
   }
 }
 
@@ -263,11 +264,11 @@ void ReadAcc(ExperimentFile& f, pugi::xml_node node) {
     exp.vtypes_named.push_back({a.vtype, a.where});
   } else {
     a.share = r.Double("share");
-    if (!(a.share >= 0.0 && a.share <= 1.0)) {
-      r.Fail("share=" + FormatNumber(a.share) + ", expected a fraction in [0, 1]");
+    if (!(*a.share >= 0.0 && *a.share <= 1.0)) {
+      r.Fail("share=" + FormatNumber(*a.share) + ", expected a fraction in [0, 1]");
     }
   }
-  if (r.Has("seed") && a.share < 0.0) r.Fail("seed is only meaningful with share");
+  if (r.Has("seed") && !a.share) r.Fail("seed is only meaningful with share");
   a.seed = r.Integer("seed", 0);
   if (auto t = r.OptionalString("setType")) {
     a.set_type = *t;

@@ -53,7 +53,7 @@ struct ControllerSpec {
 struct AccAssignment {
   std::vector<std::string> vehicles;
   std::string vtype;
-  double share = -1.0;  // [0, 1] when the share selector is used
+  std::optional<double> share;  // [0, 1]: the share selector
   long seed = 0;
   std::string set_type;
   std::string controller;

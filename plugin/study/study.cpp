@@ -288,13 +288,13 @@ void CheckAgainstExperiment(StudyFile& f) {
   }
   for (const auto& d : exp.detectors) st.detector_ids.push_back(d.id);
   if (!st.penetration.empty() &&
-      std::none_of(exp.acc.begin(), exp.acc.end(), [](const AccAssignment& a) { return a.share >= 0.0; })) {
+      std::none_of(exp.acc.begin(), exp.acc.end(), [](const AccAssignment& a) { return a.share.has_value(); })) {
     throw InvalidInput(f.penetration_where + ": <penetration> rewrites <acc share>, but the experiment " +
                        st.experiment.string() + " has no <acc share=...> rule");
   }
   if (!st.attacked_share.empty() &&
       std::none_of(exp.attacks.attacks.begin(), exp.attacks.attacks.end(),
-                   [](const auto& a) { return a->targets().share >= 0.0; })) {
+                   [](const auto& a) { return std::holds_alternative<ShareTargets>(a->targets()); })) {
     throw InvalidInput(f.share_where + ": <attackedShare> rewrites an attack's share=, but no attack of " +
                        exp.attacks.file.string() + " targets a share of the ACC fleet");
   }
@@ -385,15 +385,13 @@ Experiment BuildExperiment(const Study& st, const StudyPoint& point) {
       ConstantsOf(st, point.parameters));
   if (point.penetration) {
     for (auto& a : exp.acc) {
-      if (a.share >= 0.0) a.share = *point.penetration;
+      if (a.share) a.share = *point.penetration;
     }
   }
   if (point.attacked_share) {
     for (auto& a : exp.attacks.attacks) {
-      AttackTargets t = a->targets();
-      if (t.share >= 0.0) {
-        t.share = *point.attacked_share;
-        a->SetTargets(t);
+      if (const auto* sh = std::get_if<ShareTargets>(&a->targets())) {
+        a->SetTargets(ShareTargets{*point.attacked_share, sh->seed});
       }
     }
   }

@@ -153,6 +153,40 @@ double Number(const py::dict& a, const char* key, double fallback) {
   return a[key].cast<double>();
 }
 
+// An accattack.Attack's selector: exactly one of vehicles=, vtype=, share=, count=.
+AttackTargets TargetsOf(const py::dict& a, const std::vector<std::string>& vehicles, long seed) {
+  const bool vtype = a.contains("vtype") && !a["vtype"].is_none();
+  const bool share = a.contains("share") && !a["share"].is_none();
+  const bool count = a.contains("count") && !a["count"].is_none();
+  const int selectors = !vehicles.empty() + vtype + share + count;
+  if (selectors != 1) {
+    throw InvalidInput("needs exactly one of vehicles=, vtype=, share=, count= (has " +
+                       std::to_string(selectors) + ")");
+  }
+  if (vtype) return VTypeTargets{Text(a["vtype"], "vtype")};
+  if (share) {
+    const double x = a["share"].cast<double>();
+    if (!(x >= 0.0 && x <= 1.0)) throw InvalidInput("share=" + FormatNumber(x) + ", expected [0, 1]");
+    return ShareTargets{x, seed};
+  }
+  if (count) {
+    const long n = a["count"].cast<long>();
+    if (n < 0) throw InvalidInput("count=" + std::to_string(n) + ", expected >= 0");
+    return CountTargets{n};
+  }
+  return ListedTargets{};
+}
+
+// An accattack.Attack's schedule: periodic (period=, duty=), random (mean_on=, mean_off=),
+// else fixed.
+AttackSchedule ScheduleOf(const py::dict& a, long seed) {
+  const double period = Number(a, "period", 0.0);
+  const double mean_on = Number(a, "mean_on", 0.0);
+  if (period > 0.0) return PeriodicSchedule{period, Number(a, "duty", 1.0)};
+  if (mean_on > 0.0) return RandomSchedule{mean_on, Number(a, "mean_off", 0.0), seed};
+  return FixedSchedule{};
+}
+
 // accattack.Attack objects (as dicts) into an AttackSet, checked as the attack file loader
 // checks a file.
 AttackSet AttacksFrom(const py::list& list) {
@@ -194,25 +228,11 @@ AttackSet AttacksFrom(const py::list& list) {
           for (const auto& item : v) vehicles.push_back(Text(item, "vehicles"));
         }
       }
-      AttackTargets tg;
-      if (a.contains("vtype") && !a["vtype"].is_none()) tg.vtype = Text(a["vtype"], "vtype");
-      tg.share = Number(a, "share", -1.0);
-      tg.count = a.contains("count") && !a["count"].is_none() ? a["count"].cast<long>() : -1;
-      tg.seed = a.contains("seed") && !a["seed"].is_none() ? a["seed"].cast<long>() : 0;
-      const int selectors = !vehicles.empty() + !tg.vtype.empty() + (tg.share >= 0.0) + (tg.count >= 0);
-      if (selectors != 1) {
-        throw InvalidInput("needs exactly one of vehicles=, vtype=, share=, count= (has " +
-                           std::to_string(selectors) + ")");
-      }
-      if (tg.share >= 0.0 && tg.share > 1.0) throw InvalidInput("share=" + FormatNumber(tg.share) + ", expected [0, 1]");
-      AttackSchedule sched;
-      sched.period = Number(a, "period", 0.0);
-      sched.duty = Number(a, "duty", 1.0);
-      sched.mean_on = Number(a, "mean_on", 0.0);
-      sched.mean_off = Number(a, "mean_off", 0.0);
-      sched.seed = tg.seed;
+      const long seed = a.contains("seed") && !a["seed"].is_none() ? a["seed"].cast<long>() : 0;
+      const AttackTargets tg = TargetsOf(a, vehicles, seed);
+      const AttackSchedule sched = ScheduleOf(a, seed);
       if (!(std::isfinite(w.begin))) throw InvalidInput("begin=" + FormatNumber(w.begin) + ", expected a finite time");
-      if (sched.kind() == AttackSchedule::Kind::kFixed || sched.kind() == AttackSchedule::Kind::kPeriodic) {
+      if (std::holds_alternative<FixedSchedule>(sched) || std::holds_alternative<PeriodicSchedule>(sched)) {
         if (!std::isfinite(w.end)) throw InvalidInput("end: required (a finite time) for a fixed or periodic attack");
       }
       if (!(w.end > w.begin)) {

@@ -91,8 +91,12 @@ inline void DumpAttackTexts(const AttackSet& set) {
                  {"g1", a->g1() ? a->g1()->text() : ""},
                  {"g2", a->g2() ? a->g2()->text() : ""},
                  {"vehicles", a->vehicles()},
-                 {"vtype", a->targets().vtype},
-                 {"trigger_edge", a->schedule().trigger_edge}});
+                 {"vtype", std::holds_alternative<VTypeTargets>(a->targets())
+                               ? std::get<VTypeTargets>(a->targets()).vtype
+                               : std::string()},
+                 {"trigger_edge", std::holds_alternative<TriggeredSchedule>(a->schedule())
+                                      ? std::get<TriggeredSchedule>(a->schedule()).edge.value_or("")
+                                      : std::string()}});
   }
   (void)j.dump();
 }

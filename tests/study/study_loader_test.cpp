@@ -69,14 +69,14 @@ TEST(StudyLoader, RewritesPenetrationAttackedShareAndSeedInMemory) {
   EXPECT_EQ(exp.seed, 2);
   bool share_rule = false;
   for (const auto& a : exp.acc) {
-    if (a.share >= 0.0) {
-      EXPECT_EQ(a.share, 0.6);
+    if (a.share) {
+      EXPECT_EQ(*a.share, 0.6);
       share_rule = true;
     }
   }
   EXPECT_TRUE(share_rule);
   ASSERT_EQ(exp.attacks.attacks.size(), 1u);
-  EXPECT_EQ(exp.attacks.attacks[0]->targets().share, 1.0);
+  EXPECT_EQ(std::get<ShareTargets>(exp.attacks.attacks[0]->targets()).share, 1.0);
   // r1 = -0.5 reached the expression: g1(10) = -5.
   EXPECT_DOUBLE_EQ((*exp.attacks.attacks[0]->g1())(10.0), -5.0);
   EXPECT_EQ(before, ReadText(fs::path(ACC_ATTACK_SOURCE_DIR) / "scenarios/paper/study_sumo_experiment.xml"));

@@ -70,16 +70,15 @@ std::vector<double> Breakpoints(const std::vector<const SensorAttack*>& attacks,
   for (const SensorAttack* attack : attacks) {
     if (attack == nullptr) continue;
     const TimeWindow& w = attack->window();
-    const AttackSchedule& s = attack->schedule();
     add(w.begin);
     add(w.end);
-    if (s.kind() == AttackSchedule::Kind::kPeriodic) {
+    if (const auto* p = std::get_if<PeriodicSchedule>(&attack->schedule())) {
       const double stop = std::min(w.end, end);
       for (long m = 0;; ++m) {
-        const double on = w.begin + static_cast<double>(m) * s.period;
+        const double on = w.begin + static_cast<double>(m) * p->period;
         if (on >= stop) break;
         add(on);
-        add(on + s.duty * s.period);
+        add(on + p->duty * p->period);
       }
     }
   }
