@@ -131,6 +131,19 @@ TEST(Detection, SameResultsOnEmbeddedTraciAndOde) {
   EXPECT_EQ(a["detection"], b["detection"]);
   EXPECT_EQ(a["detection"], c["detection"]);
   EXPECT_EQ(ReadText(dir / "embedded" / "trajectories.csv"), ReadText(dir / "traci" / "trajectories.csv"));
+  // The radar noise is the ACC vehicle's alone: every vehicle of the ODE run drives as in SUMO,
+  // the humans too (they once got the noise in the ODE engine: 0.06 m/s off).
+  const auto sumo_rows = testing::ReadCsv(dir / "embedded" / "trajectories.csv");
+  const auto ode_rows = testing::ReadCsv(dir / "ode" / "trajectories.csv");
+  ASSERT_EQ(sumo_rows.rows.size(), ode_rows.rows.size());
+  const size_t speed = sumo_rows.Column("speed_mps"), vehicle = sumo_rows.Column("vehicle");
+  double worst = 0.0;
+  for (size_t i = 0; i < sumo_rows.rows.size(); ++i) {
+    ASSERT_EQ(sumo_rows.rows[i][vehicle], ode_rows.rows[i][vehicle]) << "row " << i;
+    worst = std::max(worst, std::abs(std::stod(sumo_rows.rows[i][speed]) -
+                                     std::stod(ode_rows.rows[i][speed])));
+  }
+  EXPECT_LT(worst, 1e-9) << "largest speed difference, SUMO vs ODE euler, over every vehicle";
   // rk4 and dopri5 integrate a smooth right-hand side: noise drawn per step is refused.
   const auto r = RunCli("run " + Q(DetectExperiment()) + " --engine ode --integrator rk4 --out " +
                         Q(dir / "rk4") + " --no-progress");
