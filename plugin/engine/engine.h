@@ -25,7 +25,8 @@ enum ReadBits : unsigned {
   kReadMotion = 1,   // speed, acceleration, time loss: every vehicle, every step
   kReadPlace = 2,    // lane and position (a trajectories.csv row, the supervisor stage)
   kReadLeader = 4,   // leader, spacing, leader speed (ACC vehicles, trajectories.csv rows)
-  kReadControl = 8,  // edge, distance to the lane's end, next signal (ACC vehicles)
+  kReadControl = 8,  // distance to the lane's end, next signal (ACC vehicles)
+  kReadEdge = 16,    // the edge (an attack triggered on an edge)
 };
 
 struct SlotRead {
@@ -47,8 +48,8 @@ struct VehicleState {
   std::string leader;
   double spacing = 0.0;       // [m]
   double leader_speed = 0.0;  // [m/s]
+  std::string edge;  // kReadEdge
   // kReadControl
-  std::string edge;
   double to_lane_end = 0.0;  // [m] from the front bumper to the end of its lane
   bool internal_lane = false;  // inside an intersection
   NextSignal signal;

@@ -214,7 +214,7 @@ void RunSession::Depart(const std::string& id) {
   unsigned what = kReadMotion;
   if (const AccAssignment* rule = exp_.AccRuleFor(id, type)) {
     AssignAcc(s, slot, *rule, type);
-    what |= kReadPlace | kReadLeader | kReadControl;
+    what |= AccReads(s);
   } else if ((s.profile = exp_.ProfileFor(id)) != nullptr) {
     s.driver = Driver::kProfile;
   }
@@ -265,6 +265,15 @@ void RunSession::Leave(const std::string& id, bool arrived) {
   free_.push_back(slot);
 }
 
+// What an ACC vehicle's pipeline needs read: its place and leader, the junction context, and
+// its edge if its attack is triggered on one.
+unsigned RunSession::AccReads(const Slot& s) {
+  unsigned what = kReadPlace | kReadLeader | kReadControl;
+  const auto* tr = s.acc.attack ? std::get_if<TriggeredSchedule>(&s.acc.attack->schedule()) : nullptr;
+  if (tr != nullptr && tr->edge) what |= kReadEdge;
+  return what;
+}
+
 // What is read of each vehicle this step: motion always; lane, position and leader for the ACC
 // vehicles (their pipeline) and for rows that will be written.
 void RunSession::BuildReads() {
@@ -274,7 +283,7 @@ void RunSession::BuildReads() {
     const Slot& s = slots_[static_cast<size_t>(slot)];
     unsigned what = kReadMotion;
     if (s.acc.controller != nullptr) {
-      what |= kReadPlace | kReadLeader | kReadControl;
+      what |= AccReads(s);
     } else if (rows) {
       what |= kReadPlace | kReadLeader;
     }

@@ -76,9 +76,12 @@ class JunctionWatch final : public SumoAdapter {
   void ReadSubscribed(const std::string& id, unsigned what, VehicleState& s) override {
     inner_->ReadSubscribed(id, what, s);
   }
-  void ReadGetters(const std::string& id, unsigned what, double r, VehicleState& s) override {
-    inner_->ReadGetters(id, what, r, s);
+  void ReadGetters(const std::string& id, unsigned what, double r, double g,
+                   VehicleState& s) override {
+    inner_->ReadGetters(id, what, r, g, s);
   }
+  double MinGap(const std::string& id) override { return inner_->MinGap(id); }
+  bool HasTrafficLights() override { return inner_->HasTrafficLights(); }
   double Speed(const std::string& id) override { return inner_->Speed(id); }
   std::string TypeOf(const std::string& id) override { return inner_->TypeOf(id); }
   void SetType(const std::string& id, const std::string& t) override { inner_->SetType(id, t); }

@@ -52,8 +52,12 @@ class SumoAdapter {
   virtual void ReadSubscribed(const std::string& id, unsigned what, VehicleState& s) = 0;
   // Fills `s` with one getter call per value; the leader is looked up to `leader_range` [m]
   // and its speed is left to the caller (NaN).
+  // `min_gap` is the vehicle's minGap [m] (a vType value, read once by the caller).
   virtual void ReadGetters(const std::string& id, unsigned what, double leader_range,
-                           VehicleState& s) = 0;
+                           double min_gap, VehicleState& s) = 0;
+  virtual double MinGap(const std::string& id) = 0;  // [m]
+  // The network has traffic lights (else no vehicle has a next signal).
+  virtual bool HasTrafficLights() = 0;
   virtual double Speed(const std::string& id) = 0;  // [m/s]
   virtual std::string TypeOf(const std::string& id) = 0;
   virtual void SetType(const std::string& id, const std::string& type) = 0;

@@ -87,7 +87,7 @@ class ApiAdapter final : public SumoAdapter {
   void Watch(const std::string& id, unsigned what, double leader_range) override {
     std::vector<int> vars{libsumo::VAR_SPEED, libsumo::VAR_ACCELERATION, libsumo::VAR_TIMELOSS};
     if (what & kReadPlace) vars.insert(vars.end(), {libsumo::VAR_LANE_ID, libsumo::VAR_LANEPOSITION});
-    if (what & kReadControl) vars.push_back(libsumo::VAR_ROAD_ID);
+    if (what & kReadEdge) vars.push_back(libsumo::VAR_ROAD_ID);
     libsumo::TraCIResults params;
     if (what & kReadLeader) {
       vars.insert(vars.end(), {libsumo::VAR_MINGAP, libsumo::VAR_LEADER});
@@ -115,7 +115,7 @@ class ApiAdapter final : public SumoAdapter {
       s.lane = res.at(libsumo::VAR_LANE_ID)->getString();
       s.pos = Double(res, libsumo::VAR_LANEPOSITION);
     }
-    if (what & kReadControl) s.edge = res.at(libsumo::VAR_ROAD_ID)->getString();
+    if (what & kReadEdge) s.edge = res.at(libsumo::VAR_ROAD_ID)->getString();
     s.has_leader = false;
     if (what & kReadLeader) {
       const auto* leader =
@@ -130,12 +130,12 @@ class ApiAdapter final : public SumoAdapter {
     }
     s.valid = ValidState(s, what);
   }
-  void ReadGetters(const std::string& id, unsigned what, double leader_range,
+  void ReadGetters(const std::string& id, unsigned what, double leader_range, double min_gap,
                    VehicleState& s) override {
     Guard("read", id, [&] {
       s.present = true;
       if (what & kReadPlace) s.lane = api::Vehicle::getLaneID(id);
-      if (what & kReadControl) s.edge = api::Vehicle::getRoadID(id);
+      if (what & kReadEdge) s.edge = api::Vehicle::getRoadID(id);
       if (what & kReadPlace) s.pos = api::Vehicle::getLanePosition(id);
       s.speed = api::Vehicle::getSpeed(id);
       s.accel = api::Vehicle::getAcceleration(id);
@@ -146,12 +146,18 @@ class ApiAdapter final : public SumoAdapter {
         if (!leader.first.empty()) {
           s.has_leader = true;
           s.leader = leader.first;
-          s.spacing = leader.second + api::Vehicle::getMinGap(id);
+          s.spacing = leader.second + min_gap;
           s.leader_speed = NAN;
         }
       }
       s.valid = ValidState(s, what);
     });
+  }
+  double MinGap(const std::string& id) override {
+    return Guard("getMinGap", id, [&] { return api::Vehicle::getMinGap(id); });
+  }
+  bool HasTrafficLights() override {
+    return Guard("TrafficLight.getIDCount", "", [] { return api::TrafficLight::getIDCount() > 0; });
   }
   double Speed(const std::string& id) override {
     return Guard("getSpeed", id, [&] { return api::Vehicle::getSpeed(id); });

@@ -101,6 +101,7 @@ void SumoEngine::Start(const std::filesystem::path& sumo_outputs, double end) {
   }
   started_ = true;
   CheckVehicleTypes();
+  traffic_lights_ = sumo_->HasTrafficLights();
   loops_ = sumo_->InductionLoops();
   loop_vehicles_.assign(loops_.size(), {});
 }
@@ -154,7 +155,11 @@ void SumoEngine::Admit(int slot, const std::string& id) {
 }
 
 void SumoEngine::Watch(int slot, unsigned what) {
-  if (!opt_.getters) sumo_->Watch(Id(slot), what, leader_range_);
+  if (!opt_.getters) {
+    sumo_->Watch(Id(slot), what, leader_range_);
+  } else if (what & kReadLeader) {
+    slots_[static_cast<size_t>(slot)].min_gap = sumo_->MinGap(Id(slot));
+  }
 }
 
 VehicleLimits SumoEngine::Limits(int slot) {
@@ -182,7 +187,7 @@ void SumoEngine::Read(const std::vector<SlotRead>& requests, std::vector<Vehicle
     const Vehicle& v = slots_[static_cast<size_t>(r.slot)];
     if (opt_.getters) {
       s.present = v.visible;
-      if (s.present) sumo_->ReadGetters(v.id, r.what, leader_range_, s);
+      if (s.present) sumo_->ReadGetters(v.id, r.what, leader_range_, v.min_gap, s);
     } else {
       sumo_->ReadSubscribed(v.id, r.what, s);  // requests come in ascending id order
     }
@@ -219,7 +224,7 @@ void SumoEngine::ReadControl(int slot, VehicleState& s) {
     v.lane_length = sumo_->LaneLength(s.lane);
   }
   s.to_lane_end = v.lane_length - s.pos;
-  s.signal = sumo_->NextSignalOf(v.id);
+  s.signal = traffic_lights_ ? sumo_->NextSignalOf(v.id) : NextSignal{};
 }
 
 void SumoEngine::Command(int slot, const SpeedCommand& command) {

@@ -67,6 +67,7 @@ class SumoEngine final : public Engine {
     std::string lane;        // the lane whose length is cached
     double lane_length = 0.0;
     int leader_hint = -1;    // the slot its leader had at the last look-up
+    double min_gap = 0.0;    // its vType's minGap [m] (getters: read once, after any setType)
   };
   const std::string& Id(int slot) const { return slots_[static_cast<size_t>(slot)].id; }
   int SlotOf(const std::string& id) const;
@@ -84,6 +85,7 @@ class SumoEngine final : public Engine {
   std::vector<std::filesystem::path> additional_files_;
   double leader_range_ = 0.0;
   bool started_ = false;
+  bool traffic_lights_ = true;  // the network has some (else no next signal is asked for)
   std::vector<Vehicle> slots_;
   std::unordered_map<std::string, int> slot_of_;  // events only, never per step
   EngineEvents events_;
