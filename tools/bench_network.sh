@@ -4,10 +4,16 @@
 #   plain            sumo alone, the ACC share driven by SUMO's own ACC car-following model
 #   minimal-libsumo  tools/bench/minimal_loop.cpp over libsumo (in-process): a hand-written OVRV
 #                    controller that does nothing else (the floor of an external controller)
-#   minimal-libtraci the same source over libtraci (against a sumo process)
-#   acc-attack       acc-attack run (libsumo in-process, state read by subscriptions)
-#   acc-attack-getters  the same with --read getters (one call per value; the default in-process)
-#   acc-attack-traci acc-attack run --engine traci (libtraci against a sumo process)
+#   minimal-libsumo-all  the same loop that also reads every vehicle's speed and acceleration
+#                    each step by getters (--read-all getters, the cheapest way measured in
+#                    process): the equal-work floor, since acc-attack reads them for its network
+#                    metrics
+#   minimal-libsumo-all-subs  the same by subscribing every vehicle (--read-all subscriptions)
+#   minimal-libtraci the ACC-only loop over libtraci (against a sumo process)
+#   minimal-libtraci-all  the equal-work loop over libtraci, by subscriptions
+#   acc-attack       acc-attack run (libsumo in-process, the default --read auto: getters)
+#   acc-attack-subs  the same with --read subscriptions
+#   acc-attack-traci acc-attack run --engine traci (libtraci against a sumo process, subscriptions)
 # No attack (attacks/baseline.xml), no trajectory log (--trajectories none), step 0.1 s, the
 # same SUMO seed, ACC share, ACC seed and vType as scenarios/freeway/experiment.xml (which must
 # use supervisor="sumo", as the minimal loop's speed mode 25 does). The minimal loop selects the
@@ -107,7 +113,8 @@ print(" ".join(r.find("vType[@id=\"%s\"]" % v).get("probability", "1") for v in 
   sumo_args=(--end "$end" --seed "$seed" "${common[@]}")
   plain_cmd=("$sumo_bin" -c "$tmp/plain.sumocfg" "${sumo_args[@]}")
   ml_sumo_args=(-c "$src/freeway.sumocfg" "${sumo_args[@]}")
-  variants=(plain minimal-libsumo minimal-libtraci acc-attack acc-attack-getters acc-attack-traci)
+  variants=(plain minimal-libsumo minimal-libsumo-all minimal-libsumo-all-subs minimal-libtraci
+            minimal-libtraci-all acc-attack acc-attack-subs acc-attack-traci)
 else
   # Plain SUMO: the installed config; each vType of its route files becomes a distribution of
   # itself (probability 1 - share) and an ACC-model vType (share; the vTypes' own probability
@@ -133,7 +140,7 @@ else
              --output-prefix "$climb${tmp#/}/sumo-out/plain/")
   ml_sumo_args=(-c "$cfg" --additional-files "$adds,$tmp/a10kw/acc.add.xml" "${sumo_args[@]}"
                 --output-prefix "$climb${tmp#/}/sumo-out/minimal-libsumo/")
-  variants=(plain minimal-libsumo acc-attack)
+  variants=(plain minimal-libsumo minimal-libsumo-all acc-attack)
 fi
 run_args=(run "$exp" --attacks "$attacks" --trajectories none --end "$end" --no-progress)
 
@@ -141,9 +148,12 @@ set_cmd() {  # set_cmd VARIANT: the command line in cmd
   case "$1" in
     plain)              cmd=("${plain_cmd[@]}") ;;
     minimal-libsumo)    cmd=("${ml}_libsumo" "${ml_opts[@]}" "${ml_sumo_args[@]}") ;;
+    minimal-libsumo-all) cmd=("${ml}_libsumo" --read-all getters "${ml_opts[@]}" "${ml_sumo_args[@]}") ;;
+    minimal-libsumo-all-subs) cmd=("${ml}_libsumo" --read-all subscriptions "${ml_opts[@]}" "${ml_sumo_args[@]}") ;;
     minimal-libtraci)   cmd=("${ml}_libtraci" "${ml_opts[@]}" "${ml_sumo_args[@]}") ;;
-    acc-attack)         cmd=("$bin" "${run_args[@]}" --read subscriptions --out "$tmp/out/$1") ;;
-    acc-attack-getters) cmd=("$bin" "${run_args[@]}" --read getters --out "$tmp/out/$1") ;;
+    minimal-libtraci-all) cmd=("${ml}_libtraci" --read-all subscriptions "${ml_opts[@]}" "${ml_sumo_args[@]}") ;;
+    acc-attack)         cmd=("$bin" "${run_args[@]}" --out "$tmp/out/$1") ;;
+    acc-attack-subs)    cmd=("$bin" "${run_args[@]}" --read subscriptions --out "$tmp/out/$1") ;;
     acc-attack-traci)   cmd=("$bin" "${run_args[@]}" --engine traci --out "$tmp/out/$1") ;;
   esac
 }
@@ -197,13 +207,14 @@ ratio() {  # ratio NAME A B: A / B of the medians, if both were run
   awk -v n="$1" -v a="${med[$2]}" -v b="${med[$3]}" 'BEGIN { printf "%-42s %6.2f\n", n, a / b }'
 }
 echo "ratios of medians:"
-ratio "acc-attack / minimal loop (libsumo)" acc-attack minimal-libsumo
+ratio "acc-attack / equal-work minimal loop" acc-attack minimal-libsumo-all
+ratio "acc-attack / ACC-only minimal loop" acc-attack minimal-libsumo
+ratio "equal-work loop: subscriptions / getters" minimal-libsumo-all-subs minimal-libsumo-all
+ratio "acc-attack subscriptions / getters" acc-attack-subs acc-attack
+ratio "acc-attack traci / equal-work libtraci loop" acc-attack-traci minimal-libtraci-all
+ratio "acc-attack traci / ACC-only libtraci loop" acc-attack-traci minimal-libtraci
 ratio "minimal loop (libsumo) / plain" minimal-libsumo plain
 ratio "acc-attack / plain" acc-attack plain
-ratio "acc-attack traci / minimal loop (libtraci)" acc-attack-traci minimal-libtraci
-ratio "minimal loop libtraci / libsumo" minimal-libtraci minimal-libsumo
-ratio "acc-attack getters / plain" acc-attack-getters plain
-ratio "acc-attack traci / plain" acc-attack-traci plain
 ratio "acc-attack traci / acc-attack" acc-attack-traci acc-attack
 
 # What each controller drove (repetition 1): the minimal loop's own count, acc-attack's summary.

@@ -52,7 +52,7 @@ Command AddRunCommand(CLI::App& app, const std::string& command_line) {
   AddForceFlag(run, args->force);
 
   return {run, [args, command_line]() {
-            ValidateEngineArgs(args->engine);
+            // The engine arguments are checked once, by MakeEngine (before anything is written).
             std::optional<std::filesystem::path> attacks;
             if (!args->attacks.empty()) attacks = args->attacks;
             const Experiment exp = LoadExperiment(args->experiment, attacks);

@@ -329,8 +329,7 @@ std::pair<EngineArgs, RunOptions> OptionsOf(const RunRequest& r) {
   if (e.engine != "sumo" && e.engine != "traci" && e.engine != "ode") {
     throw InvalidInput("engine=\"" + e.engine + "\", expected sumo, traci or ode");
   }
-  ValidateEngineArgs(e);
-  return {e, o};
+  return {e, o};  // the engine arguments are checked once, by MakeEngine
 }
 
 std::string Run(const RunRequest& r) {
