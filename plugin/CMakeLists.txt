@@ -5,9 +5,15 @@ add_library(accattack_core SHARED
   util/error.cpp
   util/interrupt.cpp
   util/seeded_hash.cpp
+  util/formula.cpp
   model/validate.cpp
   model/ovrv.cpp
   model/idm.cpp
+  model/sumo_acc.cpp
+  model/sumo_cacc.cpp
+  model/sumo_safe_speed.cpp
+  model/linear.cpp
+  model/expression_law.cpp
   model/actuator.cpp
   model/acc_controller.cpp
   model/junction.cpp

@@ -1,59 +1,26 @@
 #include "attack/expression.h"
 
-#include <muParser.h>
-
-#include <set>
+#include <optional>
 
 #include "util/error.h"
+#include "util/formula.h"
 
 namespace accattack {
 
+// A one-variable view of util/formula.h (the project's single muParser wrapper).
 struct Expression::Impl {
   std::string text;
   std::string variable;
-  mutable double x = 0.0;  // the variable's storage; muParser holds its address
-  mu::Parser parser;
-  std::function<double(double)> fn;  // FromFunction: evaluated instead of the parser
+  std::optional<Formula> formula;    // Compile
+  std::function<double(double)> fn;  // FromFunction: evaluated instead of a formula
 };
-
-namespace {
-// Collects every identifier muParser did not know, so unknown names can be reported by name.
-double* CollectUnknown(const char* name, void* user_data) {
-  auto* unknown = static_cast<std::map<std::string, double>*>(user_data);
-  return &(*unknown)[name];
-}
-}  // namespace
 
 Expression Expression::Compile(const std::string& text, const std::string& variable,
                                const std::map<std::string, double>& constants) {
-  if (text.find_first_not_of(" \t\r\n") == std::string::npos) {
-    throw InvalidInput("empty expression");
-  }
   auto impl = std::make_unique<Impl>();
+  impl->formula.emplace(Formula::Compile(text, {variable}, constants));
   impl->text = text;
   impl->variable = variable;
-  std::map<std::string, double> unknown;
-  try {
-    impl->parser.DefineVar(variable, &impl->x);
-    for (const auto& [name, value] : constants) {
-      if (name == variable) {
-        throw InvalidInput("parameter '" + name + "' has the name of the variable of '" + text +
-                           "'");
-      }
-      impl->parser.DefineConst(name, value);
-    }
-    impl->parser.SetVarFactory(CollectUnknown, &unknown);
-    impl->parser.SetExpr(text);
-    impl->parser.Eval();  // forces the parse; evaluation at x = 0 may be non-finite, that is fine
-  } catch (const mu::Parser::exception_type& e) {
-    throw InvalidInput("cannot parse expression '" + text + "': " + e.GetMsg());
-  }
-  if (!unknown.empty()) {
-    std::string allowed = variable;
-    for (const auto& [name, value] : constants) allowed += ", " + name;
-    throw InvalidInput("unknown variable '" + unknown.begin()->first + "' in expression '" + text +
-                       "' (allowed: " + allowed + ")");
-  }
   return Expression(std::move(impl));
 }
 
@@ -74,8 +41,8 @@ Expression::~Expression() = default;
 
 double Expression::operator()(double x) const {
   if (impl_->fn) return impl_->fn(x);
-  impl_->x = x;
-  return impl_->parser.Eval();
+  const double values[1] = {x};
+  return (*impl_->formula)(values);
 }
 
 const std::string& Expression::text() const { return impl_->text; }

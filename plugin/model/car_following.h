@@ -6,15 +6,40 @@
 #include "model/idm.h"
 #include "model/observation.h"
 #include "model/ovrv.h"
+#include "model/v2v.h"
 
 namespace accattack {
 
-// A car-following law bound to its parameters. The maths lives in the pure functions
-// OvrvAccel / IdmAccel; this only lets a controller hold either.
+// Everything a law may read in one control step besides its parameters and its memory.
+struct LawInput {
+  Observation obs;         // radar (true or falsified)
+  double own_accel = 0.0;  // own realised acceleration over the last step [m/s^2]
+  V2vInput v2v;            // the leader's beacon (cooperative laws)
+};
+
+// What a law with modes remembers from one step to the next, owned by the vehicle (one per
+// controlled vehicle, default-constructed at insertion). SUMO's ACC/CACC keep which law they
+// used last (ACC_ControlMode / CACC_ControlMode) for their hysteresis; other laws keep nothing.
+struct LawMemory {
+  bool gap_control = false;  // false: speed control (SUMO's initial mode), true: gap control
+};
+
+// A car-following law bound to its parameters. The maths lives in pure functions (OvrvAccel,
+// IdmAccel, SumoAccStep, ...); this only lets a controller hold any of them. A law object is
+// immutable and may be shared by many vehicles: per-vehicle state lives in LawMemory.
 class CarFollowingLaw {
  public:
   virtual ~CarFollowingLaw() = default;
+  // Memoryless, radar-only evaluation (analysis, equilibria, laws without modes).
   virtual double Accel(const Observation& obs) const = 0;
+  // One control step: reads `in` and `memory`, updates `memory`, returns the acceleration.
+  // Laws without memory or V2V inputs use in.obs only.
+  virtual double Step(const LawInput& in, LawMemory& memory) const {
+    (void)memory;
+    return Accel(in.obs);
+  }
+  // True for laws that read in.v2v (CACC-like): the pipeline must then feed beacons.
+  virtual bool UsesV2v() const { return false; }
   // Equilibrium spacing at speed v [m].
   virtual double EquilibriumSpacing(double v) const = 0;
   virtual std::string Name() const = 0;

@@ -26,6 +26,10 @@ void RequireNonNegative(std::string_view what, std::string_view field, double va
   if (!(std::isfinite(value) && value >= 0.0)) Fail(what, field, value, "a finite number >= 0");
 }
 
+void RequireNegative(std::string_view what, std::string_view field, double value) {
+  if (!(std::isfinite(value) && value < 0.0)) Fail(what, field, value, "a finite number < 0");
+}
+
 void RequireInRange(std::string_view what, std::string_view field, double value, double lo,
                     double hi, bool upper_open) {
   const bool ok = std::isfinite(value) && value >= lo && (upper_open ? value < hi : value <= hi);

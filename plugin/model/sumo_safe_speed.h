@@ -1,0 +1,38 @@
+#pragma once
+
+namespace accattack {
+
+// SUMO 1.15's safety net around its ACC and CACC laws, as pure functions of plain numbers:
+// followSpeed replaces the law's next speed by v_safe + override when that is lower, with
+// v_safe the Krauss-type safe speed MSCFModel::maximumSafeFollowSpeed (semi-implicit Euler
+// update). This is a supervisor, not part of the Milanes-Shladover law; it binds only when
+// closing in fast (docs/laws.md "How SUMO 1.15 computes ACC/CACC per step").
+struct SumoSafeSpeedParams {
+  double decel = 4.5;            // own vType decel b [m/s^2], > 0
+  double emergency_decel = 9.0;  // own vType emergencyDecel [m/s^2], >= decel
+  double leader_decel = 4.5;     // leader's apparentDecel (default: its decel) [m/s^2], > 0
+  double headway_s = 1.0;        // own vType tau [s], >= 0
+  double step_s = 0.1;           // simulation step [s], > 0
+  // collisionAvoidanceOverride [m/s], >= 0 (SUMO 1.15 #11383; 2 before).
+  double override_threshold = 2.0;
+
+  // Throws InvalidInput naming the field, value and violated constraint.
+  void Validate() const;
+};
+
+// MSCFModel::maximumSafeFollowSpeed(gap2pred, v, v_leader, leader_decel, on_insertion) for the
+// Euler update. on_insertion = true skips the emergency-deceleration correction (the CACC
+// model calls it so); false applies it (the ACC model, amplifier 1.2).
+double SumoMaximumSafeFollowSpeed(double gap2pred, double v, double v_leader,
+                                  const SumoSafeSpeedParams& p, bool on_insertion);
+
+// MSCFModel_ACC::followSpeed: min(v_acc, v_safe + threshold), on_insertion = false.
+double SumoAccFollowSpeed(double v_acc_next, double gap2pred, double v, double v_leader,
+                          const SumoSafeSpeedParams& p);
+
+// MSCFModel_CACC::followSpeed: if v_safe + min(threshold, gap2pred) < v_cacc then
+// max(0, v_safe + min(threshold, gap2pred)), on_insertion = true.
+double SumoCaccFollowSpeed(double v_cacc_next, double gap2pred, double v, double v_leader,
+                           const SumoSafeSpeedParams& p);
+
+}  // namespace accattack
