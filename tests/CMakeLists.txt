@@ -21,6 +21,10 @@ accattack_add_gtest(unit_tests
   SOURCES
     unit/ovrv_test.cpp
     unit/idm_test.cpp
+    unit/sumo_acc_test.cpp
+    unit/sumo_cacc_test.cpp
+    unit/linear_test.cpp
+    unit/expression_law_test.cpp
     unit/actuator_test.cpp
     unit/expression_test.cpp
     unit/sensor_attack_test.cpp

@@ -136,6 +136,10 @@ CfPartials SumoCaccPartials(const Observation& obs, double own_accel, const V2vI
     return d;
   }
   if (!v2v.received) {
+    if (p.step_s * AccFallback(obs, p).accel < -obs.v) {  // the ACC's max(0, v') binds
+      d.f_v = -1.0 / period;
+      return d;
+    }
     const CfPartials acc = SumoAccPartials(obs, SumoAccState{}, FallbackParams(p));
     const double scale = p.step_s / period;
     d.f_s = scale * acc.f_s;
