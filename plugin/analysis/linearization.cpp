@@ -4,6 +4,8 @@
 #include <cmath>
 
 #include "analysis/stealth_set.h"
+#include "model/expression_law.h"
+#include "model/laws.h"
 #include "util/error.h"
 
 namespace accattack {
@@ -55,6 +57,18 @@ RdcPartials LawPartials(const CarFollowingLaw& law, const Observation& obs) {
     return OvrvPartials(ovrv->params());
   }
   if (const auto* idm = dynamic_cast<const IdmLaw*>(&law)) return IdmPartials(obs, idm->params());
+  auto rdc = [](const CfPartials& d) { return RdcPartials{d.f_s, d.f_dv, d.f_v}; };
+  // Modal laws at an observation: the mode of a following vehicle (gap-law memory), radar only.
+  if (const auto* acc = dynamic_cast<const SumoAccLaw*>(&law)) {
+    return rdc(SumoAccPartials(obs, SumoAccState{true}, acc->params()));
+  }
+  if (const auto* cacc = dynamic_cast<const SumoCaccLaw*>(&law)) {
+    return rdc(SumoCaccPartials(obs, 0.0, V2vInput{}, SumoCaccState{true}, cacc->params()));
+  }
+  if (const auto* lin = dynamic_cast<const LinearLaw*>(&law)) {
+    return rdc(LinearPartials(obs, lin->params()));
+  }
+  if (const auto* ex = dynamic_cast<const ExpressionLaw*>(&law)) return rdc(ex->Partials(obs).value);
   throw InvalidInput("no RDC partials for the car-following law " + law.Name());
 }
 

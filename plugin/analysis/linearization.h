@@ -31,8 +31,10 @@ RdcPartials OvrvPartials(const OvrvParams& p);
 // switches branch the branch active at `obs` is used.
 RdcPartials IdmPartials(const Observation& obs, const IdmParams& p);
 
-// Partials of one of the project's laws (OVRV or IDM) at an observation with a leader.
-// Throws InvalidInput for a law it does not know.
+// Partials of one of the project's laws at an observation with a leader: closed forms for OVRV,
+// IDM, ACC, CACC (radar only: its ACC fallback) and linear, in the mode active at `obs` with the
+// gap-law memory; central differences for an expression law. Throws InvalidInput for a law it
+// does not know.
 RdcPartials LawPartials(const CarFollowingLaw& law, const Observation& obs);
 
 // d(perceived x)/d(true x) of one falsified measurement: 1 + g'(x) for additive attacks (seed

@@ -9,6 +9,8 @@
 #include "analysis/linearization.h"
 #include "attack/sensor_attack.h"
 #include "model/car_following.h"
+#include "model/expression_law.h"
+#include "model/laws.h"
 #include "util/error.h"
 
 namespace accattack {
@@ -140,6 +142,40 @@ TEST(Equilibrium, SeveralRootsAreAllReportedAndTheNearestIsChosen) {
   EXPECT_GT(eq.roots.size(), 1u);
   for (double r : eq.roots) EXPECT_NEAR(r + 40.0 * std::sin(r / 5.0), 57.42, 1e-8) << r;
   for (double r : eq.roots) EXPECT_LE(std::abs(eq.spacing - 57.42), std::abs(r - 57.42) + 1e-12);
+}
+
+// The issue-23 laws: LawPartials is each law's closed form in the active mode, and the attacked
+// partials of eq. 3.9-3.10 match finite differences of the falsified law inside one mode.
+TEST(RdcPartials, Issue23LawsUseTheirClosedFormsAndMatchFiniteDifferencesUnderAttack) {
+  const SumoAccLaw acc{SumoAccParams{}};
+  const SumoCaccLaw cacc{SumoCaccParams{}};
+  const LinearLaw linear{LinearParams{}};
+  ExpressionLawParams ep;
+  ep.accel = "0.1*(s - 4 - 1.2*v) + 0.5*dv";
+  const ExpressionLaw expression(ep);
+  // Gap closing of the ACC (and the CACC's ACC fallback): e = 57.5 - 20 - 5 = 32.5 > 0.
+  const Observation obs{60.0, -1.0, 20.0, true};
+  const RdcPartials pa = LawPartials(acc, obs);
+  EXPECT_DOUBLE_EQ(pa.f_s, 0.04);
+  EXPECT_DOUBLE_EQ(pa.f_dv, 0.8);
+  EXPECT_DOUBLE_EQ(pa.f_v, -0.04);
+  // CACC without a beacon: speed control at this 2.9 s time gap, its ACC fallback at 1.4 s.
+  EXPECT_EQ(LawPartials(cacc, obs).f_dv, 0.0);
+  EXPECT_DOUBLE_EQ(LawPartials(cacc, obs).f_v, -0.4);
+  EXPECT_DOUBLE_EQ(LawPartials(cacc, {30.0, -1.0, 20.0, true}).f_dv, 0.8);
+  EXPECT_DOUBLE_EQ(LawPartials(linear, obs).f_v, -0.02 * 1.71);
+  EXPECT_NEAR(LawPartials(expression, obs).f_v, -0.12, 1e-10);
+  const SensorAttack attack = MakeAttack(AttackType::kAdditive, "-0.2*s", "-0.3*dv");
+  for (const CarFollowingLaw* law : {static_cast<const CarFollowingLaw*>(&acc),
+                                     static_cast<const CarFollowingLaw*>(&linear),
+                                     static_cast<const CarFollowingLaw*>(&expression)}) {
+    const AttackedPartials ap = AttackedLawPartials(*law, &attack, obs);
+    const RdcPartials fd = FiniteDifferences(*law, attack, obs.s, obs.dv, obs.v);
+    EXPECT_NEAR(ap.partials.f_s, fd.f_s, 1e-8) << law->Name();
+    EXPECT_NEAR(ap.partials.f_dv, fd.f_dv, 1e-8) << law->Name();
+    EXPECT_NEAR(ap.partials.f_v, fd.f_v, 1e-8) << law->Name();
+  }
+  EXPECT_NEAR(AttackedLawPartials(acc, &attack, obs).partials.f_s, 0.04 * 0.8, 1e-12);
 }
 
 }  // namespace
