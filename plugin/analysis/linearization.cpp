@@ -63,7 +63,7 @@ RdcPartials LawPartials(const CarFollowingLaw& law, const Observation& obs) {
     return rdc(SumoAccPartials(obs, SumoAccState{true}, acc->params()));
   }
   if (const auto* cacc = dynamic_cast<const SumoCaccLaw*>(&law)) {
-    return rdc(SumoCaccPartials(obs, 0.0, V2vInput{}, SumoCaccState{true}, cacc->params()));
+    return rdc(SumoCaccPartials(obs, V2vInput{}, SumoCaccState{true}, cacc->params()));
   }
   if (const auto* lin = dynamic_cast<const LinearLaw*>(&law)) {
     return rdc(LinearPartials(obs, lin->params()));

@@ -125,9 +125,8 @@ SumoCaccResult SumoCaccStep(const Observation& obs, double own_accel, const V2vI
   return r;
 }
 
-CfPartials SumoCaccPartials(const Observation& obs, double own_accel, const V2vInput& v2v,
+CfPartials SumoCaccPartials(const Observation& obs, const V2vInput& v2v,
                             const SumoCaccState& state, const SumoCaccParams& p) {
-  (void)own_accel;
   CfPartials d;
   SumoCaccState unused;
   const double period = ChangePeriod(p);

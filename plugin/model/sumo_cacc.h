@@ -78,9 +78,10 @@ SumoCaccResult SumoCaccStep(const Observation& obs, double own_accel, const V2vI
 
 // Closed-form partials of the mode SumoCaccStep uses. Cooperative modes read the spacing from
 // the radar and the leader speed from V2V: f_s = k_gap / T, f_vl = k_gapdot / T,
-// f_v = -(k_gap h + k_gapdot) / T, f_dv = 0, with T = max(step_s, 0.1). The dependence on
-// own_accel (sign * k_gapdot * h / T) is not a partial of f(s, dv, v); docs/laws.md.
-CfPartials SumoCaccPartials(const Observation& obs, double own_accel, const V2vInput& v2v,
+// f_v = -(k_gap h + k_gapdot) / T, f_dv = 0, with T = max(step_s, 0.1). The mode does not
+// depend on the own acceleration, and its term (sign * k_gapdot * h / T * own_accel) is a
+// memory term, not a partial of f(s, dv, v): docs/laws.md.
+CfPartials SumoCaccPartials(const Observation& obs, const V2vInput& v2v,
                             const SumoCaccState& state, const SumoCaccParams& p);
 
 // Spacing at which cooperative gap control is at rest (e = 0, edot = 0): min_gap + h v [m].

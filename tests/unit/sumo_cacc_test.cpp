@@ -161,7 +161,7 @@ TEST(SumoCacc, PartialsMatchCentralDifferences) {
               const double fd_vl = (f(0, 0, 0, h) - f(0, 0, 0, -h)) / (2 * h);
               if (std::isnan(fd_s + fd_dv + fd_v + fd_vl)) continue;
               if (std::fabs(v - 10.8) < 3 * h || std::fabs(v - 15.0) < 3 * h) continue;
-              const CfPartials d = SumoCaccPartials(obs, 0.3, beacon, {memory}, p);
+              const CfPartials d = SumoCaccPartials(obs, beacon, {memory}, p);
               EXPECT_NEAR(d.f_s, fd_s, 1e-6) << s << " " << v << " " << vl << " " << received;
               EXPECT_NEAR(d.f_dv, fd_dv, 1e-6) << s << " " << v << " " << vl << " " << received;
               EXPECT_NEAR(d.f_v, fd_v, 1e-6) << s << " " << v << " " << vl << " " << received;
@@ -175,12 +175,12 @@ TEST(SumoCacc, PartialsMatchCentralDifferences) {
   }
   EXPECT_GT(checked, 2000);
   // Pinned: gap closing at 0.1 s: (0.05, 0, -0.55, 0.5); collision avoidance (4.5, 0, -5, 0.5).
-  const CfPartials gcc = SumoCaccPartials({30.0, -1.0, 20.0, true}, 0.0, Beacon(19.0), {true}, {});
+  const CfPartials gcc = SumoCaccPartials({30.0, -1.0, 20.0, true}, Beacon(19.0), {true}, {});
   EXPECT_NEAR(gcc.f_s, 0.05, 1e-15);
   EXPECT_EQ(gcc.f_dv, 0.0);
   EXPECT_NEAR(gcc.f_v, -0.55, 1e-15);
   EXPECT_NEAR(gcc.f_vl, 0.5, 1e-15);
-  const CfPartials ca = SumoCaccPartials({20.0, 0.0, 20.0, true}, 0.0, Beacon(20.0), {true}, {});
+  const CfPartials ca = SumoCaccPartials({20.0, 0.0, 20.0, true}, Beacon(20.0), {true}, {});
   EXPECT_NEAR(ca.f_s, 4.5, 1e-14);
   EXPECT_NEAR(ca.f_v, -5.0, 1e-14);
   EXPECT_NEAR(ca.f_vl, 0.5, 1e-15);
