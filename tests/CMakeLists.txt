@@ -57,6 +57,11 @@ if(ACC_ATTACK_WITH_SUMO)
     SOURCES integration/junction_rules_test.cpp
     LIBS accattack::sumo SUMO::libsumocpp
     LABELS integration)
+  # SUMO's own ACC/CACC against the pure laws of model/laws.h, through libsumo (issue 23).
+  accattack_add_gtest(sumo_law_tests
+    SOURCES integration/sumo_laws_test.cpp
+    LIBS SUMO::libsumocpp
+    LABELS integration)
 endif()
 
 # Optional components' tests, each owning its folder.
