@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "model/laws.h"
+#include "model/sumo_safe_speed.h"
 #include "test_util.h"
 
 namespace accattack {
@@ -38,6 +39,16 @@ double Profile(double t) {
   return 25.0;
 }
 
+// Hard braking (8 m/s^2 down to 3 m/s): SUMO's safe-speed override binds for CACC here.
+double HardProfile(double t) {
+  if (t < 10) return 25.0;
+  if (t < 30) return std::max(3.0, 25.0 - 8.0 * (t - 10));
+  return std::min(25.0, 3.0 + 2.0 * (t - 30));
+}
+
+// followSpeed's override (model/sumo_safe_speed.h) as the supervisor stage, or none.
+enum class Override { kNone, kAcc, kCacc };
+
 std::string Routes(const std::string& sumo_model) {
   const std::string common =
       "length=\"5\" minGap=\"2.5\" maxSpeed=\"30\" accel=\"3\" decel=\"5\" emergencyDecel=\"9\" "
@@ -59,7 +70,14 @@ std::string Routes(const std::string& sumo_model) {
 }
 
 // Runs both strings for 120 s; returns the largest |v_A - v_B| over followers and steps.
-double MaxSpeedDifference(const std::string& sumo_model, const CarFollowingLaw& law) {
+double MaxSpeedDifference(const std::string& sumo_model, const CarFollowingLaw& law,
+                          double (*profile)(double) = Profile, Override supervisor = Override::kNone) {
+  SumoSafeSpeedParams safe;
+  safe.decel = kDecel;
+  safe.leader_decel = kDecel;
+  safe.emergency_decel = kEmergencyDecel;
+  safe.headway_s = kTau;
+  safe.step_s = kDt;
   TempDir dir("sumo-laws");
   WriteText(dir / "r.rou.xml", Routes(sumo_model));
   libsumo::Simulation::start({"sumo", "-n", (SourceDir() / "scenarios/paper/paper.net.xml").string(),
@@ -72,7 +90,7 @@ double MaxSpeedDifference(const std::string& sumo_model, const CarFollowingLaw& 
   std::vector<LawMemory> memory(kFollowers + 1);
   double worst = 0.0;
   for (double t = kDt; t < 120.0; t += kDt) {
-    for (const char* leader : {"a0", "b0"}) libsumo::Vehicle::setSpeed(leader, Profile(t));
+    for (const char* leader : {"a0", "b0"}) libsumo::Vehicle::setSpeed(leader, profile(t));
     for (int i = 1; i <= kFollowers; ++i) {
       const std::string id = "b" + std::to_string(i);
       const double v = libsumo::Vehicle::getSpeed(id);
@@ -82,8 +100,11 @@ double MaxSpeedDifference(const std::string& sumo_model, const CarFollowingLaw& 
       const LawInput in{{gap + kMinGap, vl - v, v, true},
                         libsumo::Vehicle::getAcceleration(id), {true, vl, 0.0}};
       const double a = law.Step(in, memory[static_cast<size_t>(i)]);
+      double planned = std::max(0.0, v + kDt * a);
+      if (supervisor == Override::kAcc) planned = SumoAccFollowSpeed(planned, gap, v, vl, safe);
+      if (supervisor == Override::kCacc) planned = SumoCaccFollowSpeed(planned, gap, v, vl, safe);
       // SUMO's finalizeSpeed limits (docs/laws.md): accel, maxSpeed, emergencyDecel, >= 0.
-      double next = std::min({v + kDt * a, v + kDt * kAccel, kMaxSpeed});
+      double next = std::min({planned, v + kDt * kAccel, kMaxSpeed});
       next = std::max({next, v - kDt * kEmergencyDecel, 0.0});
       libsumo::Vehicle::setSpeed(id, next);
     }
@@ -117,6 +138,19 @@ TEST(SumoLaws, AccLawDrivesLikeSumosOwnAccModel) {
   const double drift = MaxSpeedDifference("ACC", SumoAccLaw(no_length));
   std::printf("ACC without L in the margin: max |dv| = %.3f m/s\n", drift);
   EXPECT_GT(drift, 0.2);
+}
+
+TEST(SumoLaws, WithSumosSafeSpeedOverrideTheLawsMatchUnderHardBrakingToo) {
+  SumoCaccParams p;
+  p.min_gap = kMinGap;
+  p.acc = AccParams();
+  const SumoCaccLaw cacc(p);
+  EXPECT_LT(MaxSpeedDifference("CACC", cacc, HardProfile, Override::kCacc), 1e-9);
+  // Negative control: the override binds in this profile, so the law alone differs.
+  const double drift = MaxSpeedDifference("CACC", cacc, HardProfile, Override::kNone);
+  std::printf("CACC without the safe-speed override: max |dv| = %.3f m/s\n", drift);
+  EXPECT_GT(drift, 0.2);
+  EXPECT_LT(MaxSpeedDifference("ACC", SumoAccLaw(AccParams()), HardProfile, Override::kAcc), 1e-9);
 }
 
 TEST(SumoLaws, CaccLawDrivesLikeSumosOwnCaccModel) {
