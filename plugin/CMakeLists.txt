@@ -7,9 +7,15 @@ add_library(accattack_core SHARED
   util/seeded_hash.cpp
   util/text.cpp
   util/csv.cpp
+  util/formula.cpp
   model/validate.cpp
   model/ovrv.cpp
   model/idm.cpp
+  model/sumo_acc.cpp
+  model/sumo_cacc.cpp
+  model/sumo_safe_speed.cpp
+  model/linear.cpp
+  model/expression_law.cpp
   model/actuator.cpp
   model/acc_controller.cpp
   model/junction.cpp

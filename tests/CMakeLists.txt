@@ -21,6 +21,10 @@ accattack_add_gtest(unit_tests
   SOURCES
     unit/ovrv_test.cpp
     unit/idm_test.cpp
+    unit/sumo_acc_test.cpp
+    unit/sumo_cacc_test.cpp
+    unit/linear_test.cpp
+    unit/expression_law_test.cpp
     unit/actuator_test.cpp
     unit/expression_test.cpp
     unit/sensor_attack_test.cpp
@@ -54,6 +58,11 @@ if(ACC_ATTACK_WITH_SUMO)
   accattack_add_gtest(sumo_junction_tests
     SOURCES integration/junction_rules_test.cpp
     LIBS accattack::sumo SUMO::libsumocpp
+    LABELS integration)
+  # SUMO's own ACC/CACC against the pure laws of model/laws.h, through libsumo (issue 23).
+  accattack_add_gtest(sumo_law_tests
+    SOURCES integration/sumo_laws_test.cpp
+    LIBS SUMO::libsumocpp
     LABELS integration)
 endif()
 

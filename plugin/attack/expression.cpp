@@ -1,84 +1,26 @@
 #include "attack/expression.h"
 
-#include <muParser.h>
-
-#include <set>
+#include <optional>
 
 #include "util/error.h"
+#include "util/formula.h"
 
 namespace accattack {
 
+// A one-variable view of util/formula.h (the project's single muParser wrapper).
 struct Expression::Impl {
   std::string text;
   std::string variable;
-  mutable double x = 0.0;  // the variable's storage; muParser holds its address
-  mu::Parser parser;
-  std::function<double(double)> fn;  // FromFunction: evaluated instead of the parser
+  std::optional<Formula> formula;    // Compile
+  std::function<double(double)> fn;  // FromFunction: evaluated instead of a formula
 };
-
-namespace {
-// Collects every identifier muParser did not know, so unknown names can be reported by name.
-double* CollectUnknown(const char* name, void* user_data) {
-  auto* unknown = static_cast<std::map<std::string, double>*>(user_data);
-  return &(*unknown)[name];
-}
-// Position of an assignment '=' (muParser's s=5 assigns to the variable and yields 5), or npos.
-// '=' belongs to a comparison in ==, <=, >= and !=.
-size_t FindAssignment(const std::string& text) {
-  for (size_t i = 0; i < text.size(); ++i) {
-    if (text[i] != '=') continue;
-    const char before = i > 0 ? text[i - 1] : ' ';
-    const char after = i + 1 < text.size() ? text[i + 1] : ' ';
-    if (after == '=') {
-      ++i;  // "==": skip both
-      continue;
-    }
-    if (before != '<' && before != '>' && before != '!') return i;
-  }
-  return std::string::npos;
-}
-}  // namespace
 
 Expression Expression::Compile(const std::string& text, const std::string& variable,
                                const std::map<std::string, double>& constants) {
-  if (text.find_first_not_of(" \t\r\n") == std::string::npos) {
-    throw InvalidInput("empty expression");
-  }
-  if (const size_t at = FindAssignment(text); at != std::string::npos) {
-    throw InvalidInput("expression '" + text + "' assigns with '=' at position " +
-                       std::to_string(at) + ": an attack or speed function only computes a value "
-                       "(compare with ==)");
-  }
   auto impl = std::make_unique<Impl>();
+  impl->formula.emplace(Formula::Compile(text, {variable}, constants));
   impl->text = text;
   impl->variable = variable;
-  std::map<std::string, double> unknown;
-  try {
-    impl->parser.DefineVar(variable, &impl->x);
-    for (const auto& [name, value] : constants) {
-      if (name == variable) {
-        throw InvalidInput("parameter '" + name + "' has the name of the variable of '" + text +
-                           "'");
-      }
-      impl->parser.DefineConst(name, value);
-    }
-    impl->parser.SetVarFactory(CollectUnknown, &unknown);
-    impl->parser.SetExpr(text);
-    impl->parser.Eval();  // forces the parse; evaluation at x = 0 may be non-finite, that is fine
-  } catch (const mu::Parser::exception_type& e) {
-    throw InvalidInput("cannot parse expression '" + text + "': " + e.GetMsg());
-  }
-  if (const int n = impl->parser.GetNumResults(); n != 1) {
-    throw InvalidInput("expression '" + text + "' is a list of " + std::to_string(n) +
-                       " values separated by commas, expected one value (commas separate only "
-                       "the arguments of a function such as min(s, 5))");
-  }
-  if (!unknown.empty()) {
-    std::string allowed = variable;
-    for (const auto& [name, value] : constants) allowed += ", " + name;
-    throw InvalidInput("unknown variable '" + unknown.begin()->first + "' in expression '" + text +
-                       "' (allowed: " + allowed + ")");
-  }
   return Expression(std::move(impl));
 }
 
@@ -99,8 +41,8 @@ Expression::~Expression() = default;
 
 double Expression::operator()(double x) const {
   if (impl_->fn) return impl_->fn(x);
-  impl_->x = x;
-  return impl_->parser.Eval();
+  const double values[1] = {x};
+  return (*impl_->formula)(values);
 }
 
 const std::string& Expression::text() const { return impl_->text; }
