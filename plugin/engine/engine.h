@@ -25,7 +25,7 @@ enum ReadBits : unsigned {
   kReadMotion = 1,   // speed, acceleration, time loss: every vehicle, every step
   kReadPlace = 2,    // lane and position (a trajectories.csv row, the supervisor stage)
   kReadLeader = 4,   // leader, spacing, leader speed (ACC vehicles, trajectories.csv rows)
-  kReadControl = 8,  // distance to the lane's end, next signal (ACC vehicles)
+  kReadControl = 8,  // next signal; with kReadPlace the distance to the lane's end (ACC vehicles)
   kReadEdge = 16,    // the edge (an attack triggered on an edge)
 };
 

@@ -218,7 +218,10 @@ void RunSession::Depart(const std::string& id) {
   } else if ((s.profile = exp_.ProfileFor(id)) != nullptr) {
     s.driver = Driver::kProfile;
   }
-  if (s.driver != Driver::kAcc && filter_ == TrajectoryFilter::kAll) what |= kReadPlace | kReadLeader;
+  // Rows of trajectories.csv need place and leader.
+  if (filter_ != TrajectoryFilter::kNone) {
+    if (s.driver == Driver::kAcc || filter_ == TrajectoryFilter::kAll) what |= kReadPlace | kReadLeader;
+  }
   engine_.Watch(slot, what);
   if (std::optional<VehicleRecord> before = rec_->Reopen(id)) {
     s.record = std::move(*before);  // the same id departs again
@@ -265,28 +268,28 @@ void RunSession::Leave(const std::string& id, bool arrived) {
   free_.push_back(slot);
 }
 
-// What an ACC vehicle's pipeline needs read: its place and leader, the junction context, and
-// its edge if its attack is triggered on one.
-unsigned RunSession::AccReads(const Slot& s) {
-  unsigned what = kReadPlace | kReadLeader | kReadControl;
+// What an ACC vehicle's pipeline needs read: its leader always; on roads with junctions its
+// place and the distance to its lane's end if it is unsupervised (the junction area) and the
+// next signal (the junction stage); its edge if its attack is triggered on one.
+unsigned RunSession::AccReads(const Slot& s) const {
+  unsigned what = kReadLeader;
+  if (engine_.HasJunctions()) what |= kReadControl | (s.acc.supervised ? 0u : kReadPlace);
   const auto* tr = s.acc.attack ? std::get_if<TriggeredSchedule>(&s.acc.attack->schedule()) : nullptr;
   if (tr != nullptr && tr->edge) what |= kReadEdge;
   return what;
 }
 
-// What is read of each vehicle this step: motion always; lane, position and leader for the ACC
-// vehicles (their pipeline) and for rows that will be written.
+// What is read of each vehicle this step: motion always; what the ACC vehicles' pipeline needs;
+// lane, position and leader of the rows that will be written.
 void RunSession::BuildReads() {
   reads_.clear();
-  const bool rows = filter_ == TrajectoryFilter::kAll && k_ % period_steps_ == 0;
+  const bool rows = filter_ != TrajectoryFilter::kNone && k_ % period_steps_ == 0;
   for (const int slot : order_) {
     const Slot& s = slots_[static_cast<size_t>(slot)];
     unsigned what = kReadMotion;
-    if (s.acc.controller != nullptr) {
-      what |= AccReads(s);
-    } else if (rows) {
-      what |= kReadPlace | kReadLeader;
-    }
+    const bool acc = s.acc.controller != nullptr;
+    if (acc) what |= AccReads(s);
+    if (rows && (acc || filter_ == TrajectoryFilter::kAll)) what |= kReadPlace | kReadLeader;
     reads_.push_back({slot, what});
   }
 }

@@ -116,7 +116,7 @@ class RunSession final : private StageLaw {
   void AssignAcc(Slot& s, int slot, const AccAssignment& rule, std::string& type);
   void Leave(const std::string& id, bool arrived);
   void BuildReads();
-  static unsigned AccReads(const Slot& s);
+  unsigned AccReads(const Slot& s) const;
   void ActOn(int slot, bool apply, bool write_step);
   void DriveAcc(int slot, TrajectoryRow& row, const VehicleState& st, bool apply,
                 const std::vector<std::uint8_t>*& alarms);

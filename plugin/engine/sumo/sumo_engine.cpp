@@ -191,7 +191,7 @@ void SumoEngine::Read(const std::vector<SlotRead>& requests, std::vector<Vehicle
     } else {
       sumo_->ReadSubscribed(v.id, r.what, s);  // requests come in ascending id order
     }
-    if (s.present && s.valid && (r.what & kReadControl)) ReadControl(r.slot, s);
+    if (s.present && s.valid && (r.what & kReadControl)) ReadControl(r.slot, r.what, s);
   }
   ResolveLeaders(requests, states);
 }
@@ -216,14 +216,16 @@ void SumoEngine::ResolveLeaders(const std::vector<SlotRead>& requests,
   }
 }
 
-void SumoEngine::ReadControl(int slot, VehicleState& s) {
+void SumoEngine::ReadControl(int slot, unsigned what, VehicleState& s) {
   Vehicle& v = slots_[static_cast<size_t>(slot)];
-  s.internal_lane = !s.lane.empty() && s.lane[0] == ':';
-  if (s.lane != v.lane) {  // lane lengths: asked once per lane change, not per step
-    v.lane = s.lane;
-    v.lane_length = sumo_->LaneLength(s.lane);
+  if (what & kReadPlace) {  // the junction area: where on its lane the vehicle is
+    s.internal_lane = !s.lane.empty() && s.lane[0] == ':';
+    if (s.lane != v.lane) {  // lane lengths: asked once per lane change, not per step
+      v.lane = s.lane;
+      v.lane_length = sumo_->LaneLength(s.lane);
+    }
+    s.to_lane_end = v.lane_length - s.pos;
   }
-  s.to_lane_end = v.lane_length - s.pos;
   s.signal = traffic_lights_ ? sumo_->NextSignalOf(v.id) : NextSignal{};
 }
 

@@ -72,7 +72,7 @@ class SumoEngine final : public Engine {
   const std::string& Id(int slot) const { return slots_[static_cast<size_t>(slot)].id; }
   int SlotOf(const std::string& id) const;
   void ResolveLeaders(const std::vector<SlotRead>& requests, std::vector<VehicleState>& states);
-  void ReadControl(int slot, VehicleState& s);
+  void ReadControl(int slot, unsigned what, VehicleState& s);
   std::vector<std::string> StartArguments(const std::filesystem::path& sumo_outputs, double end) const;
   void CheckVehicleTypes();
 
