@@ -153,33 +153,27 @@ class RdcDetector final : public Detector {
 
 class CrosscheckDetector final : public Detector {
  public:
-  explicit CrosscheckDetector(const CrosscheckParams& p) : p_(p) { cusum_.drift = p.drift; }
+  explicit CrosscheckDetector(const CrosscheckParams& p)
+      : p_(p), link_(p.rate_hz, p.latency_s, p.beacon_noise_mps) {
+    cusum_.drift = p.drift;
+  }
   double Update(const DetectorInput& in) override {
     // Own estimate of the leader's speed, kept for as long as a beacon can be late.
     const double horizon = p_.latency_s + 2.0 * in.dt;
     estimates_.push_back({in.t, in.has_leader, in.v + in.dv});
     while (!estimates_.empty() && estimates_.front().t < in.t - horizon - 1e-9) estimates_.pop_front();
-    // The leader sends a beacon every 1/rate s (at the first step at or after its time).
-    if (in.leader_speed_known && in.t + 1e-9 >= next_send_) {
-      const double noise = p_.beacon_noise_mps > 0.0
-                               ? p_.beacon_noise_mps * StandardNormal(in.key, in.k, 7)
-                               : 0.0;
-      in_flight_.push_back({in.t, true, in.leader_speed_true + noise});
-      const double period = 1.0 / p_.rate_hz;
-      next_send_ = std::max(next_send_ + period, in.t + period - 0.5 * in.dt);
-    }
-    while (!in_flight_.empty() && in_flight_.front().t + p_.latency_s <= in.t + 1e-9) {
-      const Sample beacon = in_flight_.front();
-      in_flight_.pop_front();
+    for (const Beacon& beacon :
+         link_.Update(in.k, in.t, in.dt, in.leader_speed_known, in.leader_speed_true, in.key)) {
       for (const Sample& e : estimates_) {
-        if (std::abs(e.t - beacon.t) < 0.5 * in.dt) {
-          if (e.valid) cusum_.Add((e.value - beacon.value) / p_.sigma_mps);
+        if (std::abs(e.t - beacon.sent_s) < 0.5 * in.dt) {
+          if (e.valid) cusum_.Add((e.value - beacon.leader_speed_mps) / p_.sigma_mps);
           break;
         }
       }
     }
     return cusum_.Value();
   }
+  const std::vector<Beacon>* ReceivedBeacons() const override { return &link_.received(); }
 
  private:
   struct Sample {
@@ -188,10 +182,9 @@ class CrosscheckDetector final : public Detector {
     double value;
   };
   CrosscheckParams p_;
+  BeaconLink link_;
   Cusum cusum_;
-  double next_send_ = -1e300;
   std::deque<Sample> estimates_;
-  std::deque<Sample> in_flight_;
 };
 
 void RequireParamIn(const DetectorSpec& d, const char* name, double x, const ValueRange& range) {

@@ -3,7 +3,9 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
+#include "detect/beacon.h"
 #include "model/observation.h"
 
 namespace accattack {
@@ -43,6 +45,10 @@ class Detector {
  public:
   virtual ~Detector() = default;
   virtual double Update(const DetectorInput& in) = 0;
+  // The V2X beacons this detector received at its last Update (the crosscheck detector's
+  // link, detect/beacon.h), or null for a detector without one. The fusion fallback reads
+  // them (pipeline/fallback.h).
+  virtual const std::vector<Beacon>* ReceivedBeacons() const { return nullptr; }
 };
 
 enum class DetectorType { kConsistency, kKalman, kRdc, kCrosscheck };
@@ -84,6 +90,7 @@ struct RdcParams {
 // leader's true speed plus Gaussian noise `beacon_noise_mps`, sent at `rate_hz` and received
 // `latency_s` later. Each received beacon (sent at t_b) is compared with own speed + perceived
 // relative speed at t_b; the difference normalised by `sigma_mps` feeds a two-sided CUSUM.
+// The beacons are BeaconLink's (detect/beacon.h), which the fusion fallback also reads.
 struct CrosscheckParams {
   double rate_hz = 10.0;           // beacons per second, in (0, 100] (ETSI CAM: 1-10 Hz)
   double latency_s = 0.1;          // [s], in [0, 10]

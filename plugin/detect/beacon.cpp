@@ -1,0 +1,26 @@
+#include "detect/beacon.h"
+
+#include <algorithm>
+
+#include "util/seeded_hash.h"
+
+namespace accattack {
+
+const std::vector<Beacon>& BeaconLink::Update(long k, double t, double dt, bool leader_known,
+                                              double leader_speed_true, std::uint64_t key) {
+  received_.clear();
+  // The leader sends a beacon every 1/rate s (at the first step at or after its time).
+  if (leader_known && t + 1e-9 >= next_send_) {
+    const double noise = noise_mps_ > 0.0 ? noise_mps_ * StandardNormal(key, k, 7) : 0.0;
+    in_flight_.push_back({k, t, leader_speed_true + noise});
+    const double period = 1.0 / rate_hz_;
+    next_send_ = std::max(next_send_ + period, t + period - 0.5 * dt);
+  }
+  while (!in_flight_.empty() && in_flight_.front().sent_s + latency_s_ <= t + 1e-9) {
+    received_.push_back(in_flight_.front());
+    in_flight_.pop_front();
+  }
+  return received_;
+}
+
+}  // namespace accattack
