@@ -19,6 +19,7 @@ add_library(accattack_core SHARED
   model/actuator.cpp
   model/acc_controller.cpp
   model/junction.cpp
+  detect/beacon.cpp
   detect/detector.cpp
   detect/detection.cpp
   attack/expression.cpp
@@ -26,6 +27,9 @@ add_library(accattack_core SHARED
   attack/activation.cpp
   pipeline/sensor.cpp
   pipeline/vehicle_pipeline.cpp
+  pipeline/fallback.cpp
+  pipeline/dead_reckoning.cpp
+  pipeline/mitigation.cpp
   metrics/metrics.cpp
   io/xml_file.cpp
   io/attack_loader.cpp
@@ -38,6 +42,7 @@ add_library(accattack_core SHARED
   session/recorder.cpp
   session/summary.cpp
   session/run_session.cpp
+  session/mitigation_stage.cpp
   session/run.cpp
   report/run_table.cpp
   report/run_data.cpp

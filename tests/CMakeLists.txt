@@ -32,6 +32,7 @@ accattack_add_gtest(unit_tests
     unit/metrics_test.cpp
     unit/junction_test.cpp
     unit/detector_test.cpp
+    unit/mitigation_test.cpp
     unit/xml_loader_test.cpp
     unit/csv_test.cpp
     unit/sumo_scenario_test.cpp

@@ -464,6 +464,88 @@ void ReadDetector(ExperimentFile& f, pugi::xml_node node) {
   exp.detectors.push_back(std::move(d));
 }
 
+// The only <name> child of a <mitigation>, or null.
+pugi::xml_node SingleChild(const XmlFile& xml, pugi::xml_node parent, const char* name) {
+  pugi::xml_node first = parent.child(name);
+  if (first && first.next_sibling(name)) {
+    throw InvalidInput(xml.Where(first.next_sibling(name)) + ": second <" + name +
+                       "> in <mitigation>; only one is allowed");
+  }
+  return first;
+}
+
+// The children of <mitigation>: each action's parameters (the structs' Validate holds ranges).
+void ReadFallbackParams(const XmlFile& xml, pugi::xml_node node, MitigationSpec& m) {
+  if (const auto c = SingleChild(xml, node, "takeover")) {
+    ElementReader r(xml, c, {"reactionTime", "v0", "T", "s0", "a", "b", "delta", "decelMax"});
+    RejectUnknownChildren(xml, c, {});
+    TakeoverParams& t = m.takeover;
+    t.reaction_s = r.Double("reactionTime", t.reaction_s);
+    t.idm.v0 = r.Double("v0", t.idm.v0);
+    t.idm.T = r.Double("T", t.idm.T);
+    t.idm.s0 = r.Double("s0", t.idm.s0);
+    t.idm.a = r.Double("a", t.idm.a);
+    t.idm.b = r.Double("b", t.idm.b);
+    t.idm.delta = r.Double("delta", t.idm.delta);
+    t.decel_max_mps2 = r.Double("decelMax", t.decel_max_mps2);
+  }
+  if (const auto c = SingleChild(xml, node, "conservative")) {
+    ElementReader r(xml, c, {"extraGap", "extraTimeGap"});
+    RejectUnknownChildren(xml, c, {});
+    m.conservative.extra_gap_m = r.Double("extraGap", m.conservative.extra_gap_m);
+    m.conservative.extra_time_gap_s = r.Double("extraTimeGap", m.conservative.extra_time_gap_s);
+  }
+  if (const auto c = SingleChild(xml, node, "fusion")) {
+    ElementReader r(xml, c, {"beacon", "lookback", "leaderAccel", "sigmas"});
+    RejectUnknownChildren(xml, c, {});
+    FusionParams& u = m.fusion;
+    u.beacon_detector = r.OptionalString("beacon").value_or("");
+    if (r.Has("beacon") && u.beacon_detector.empty()) r.Fail("beacon=\"\" names no detector");
+    u.lookback_s = r.Double("lookback", u.lookback_s);
+    u.leader_accel_mps2 = r.Double("leaderAccel", u.leader_accel_mps2);
+    u.sigmas = r.Double("sigmas", u.sigmas);
+  }
+  if (const auto c = SingleChild(xml, node, "brake")) {
+    ElementReader r(xml, c, {"decel", "speed"});
+    RejectUnknownChildren(xml, c, {});
+    m.brake.decel_mps2 = r.Double("decel", m.brake.decel_mps2);
+    m.brake.speed_mps = r.Double("speed", m.brake.speed_mps);
+  }
+}
+
+// <mitigation detector="ID[,ID]" action hold clean>: after the detectors it names.
+void ReadMitigation(ExperimentFile& f) {
+  const pugi::xml_node node = f.Single("mitigation", false);
+  if (!node) return;
+  ElementReader r(f.xml, node, {"detector", "action", "hold", "clean"});
+  RejectUnknownChildren(f.xml, node, {"takeover", "conservative", "fusion", "brake"});
+  MitigationSpec m;
+  m.where = r.Where();
+  try {
+    m.action = ParseFallbackKind(r.String("action"));
+  } catch (const InvalidInput& e) {
+    r.Fail(e.what());
+  }
+  m.detectors = SplitIds(r.String("detector"), ", \t\r\n");
+  if (m.detectors.empty()) r.Fail("detector=\"\" names no detector, expected ID[,ID]");
+  for (const std::string& id : m.detectors) {
+    const auto& ds = f.exp.detectors;
+    const auto it = std::find_if(ds.begin(), ds.end(), [&](const DetectorSpec& d) { return d.id == id; });
+    if (it == ds.end()) r.Fail("detector '" + id + "' is not declared by a <detector> element");
+    const size_t index = static_cast<size_t>(it - ds.begin());
+    if (std::find(m.detector_index.begin(), m.detector_index.end(), index) != m.detector_index.end()) {
+      r.Fail("detector '" + id + "' is named twice");
+    }
+    m.detector_index.push_back(index);
+  }
+  m.hold_s = r.Double("hold", m.hold_s, kTimeRange);
+  m.clean_s = r.Double("clean", m.clean_s, kTimeRange);
+  ReadFallbackParams(f.xml, node, m);
+  m.Validate();  // its messages start with file:line
+  f.exp.mitigation = std::move(m);
+  CheckMitigation(f.exp);
+}
+
 // <attacks file/> (or the override), loaded after everything else the experiment names.
 void ReadAttacks(ExperimentFile& f, const std::optional<std::filesystem::path>& attacks_override) {
   Experiment& exp = f.exp;
@@ -483,6 +565,58 @@ void ReadAttacks(ExperimentFile& f, const std::optional<std::filesystem::path>& 
 
 }  // namespace
 
+namespace {
+// The fusion's crosscheck detector: named by <fusion beacon>, or the experiment's only one.
+size_t FusionBeaconIndex(const Experiment& exp, const MitigationSpec& m) {
+  const std::string& id = m.fusion.beacon_detector;
+  std::vector<size_t> crosschecks;
+  for (size_t i = 0; i < exp.detectors.size(); ++i) {
+    const DetectorSpec& d = exp.detectors[i];
+    if (!id.empty() && d.id == id) {
+      if (d.type != DetectorType::kCrosscheck) {
+        throw InvalidInput(m.where + ": <fusion beacon=\"" + id + "\">: detector '" + id +
+                           "' is a " + ToString(d.type) +
+                           " detector; the beacons are a crosscheck detector's");
+      }
+      return i;
+    }
+    if (d.type == DetectorType::kCrosscheck) crosschecks.push_back(i);
+  }
+  if (!id.empty()) {
+    throw InvalidInput(m.where + ": <fusion beacon=\"" + id + "\">: no detector '" + id + "'");
+  }
+  if (crosschecks.size() != 1) {
+    throw InvalidInput(m.where + ": the fusion action reads the V2X beacons of a crosscheck "
+                       "detector: the experiment has " + std::to_string(crosschecks.size()) +
+                       " (name one with <fusion beacon=\"ID\"/>)");
+  }
+  return crosschecks.front();
+}
+}  // namespace
+
+void CheckMitigation(Experiment& exp) {
+  if (!exp.mitigation) return;
+  MitigationSpec& m = *exp.mitigation;
+  if (m.action == FallbackKind::kFusion || !m.fusion.beacon_detector.empty()) {
+    m.fusion.beacon_index = FusionBeaconIndex(exp, m);
+    m.fusion.beacon_detector = exp.detectors[m.fusion.beacon_index].id;
+  }
+  for (const auto& [id, spec] : exp.controllers) {
+    try {
+      (void)MakeFallbackControllers(m, *spec.controller);
+    } catch (const InvalidInput& e) {
+      throw InvalidInput(m.where + ": action=\"" + ToString(m.action) + "\" for controller '" +
+                         id + "' (" + spec.where + "): " + e.what());
+    }
+  }
+}
+
+void SetMitigationAction(Experiment& exp, FallbackKind action) {
+  if (!exp.mitigation) throw InvalidInput(exp.file.string() + " has no <mitigation>");
+  exp.mitigation->action = action;
+  CheckMitigation(exp);
+}
+
 ValueRange TrajectoryPeriodRange(double end_s) { return ValueRange{0.0, end_s, false, false, "s"}; }
 
 Experiment LoadExperiment(const std::filesystem::path& file,
@@ -493,7 +627,7 @@ Experiment LoadExperiment(const std::filesystem::path& file,
   ElementReader(xml, root, {});
   RejectUnknownChildren(xml, root,
                         {"sumo", "controller", "acc", "profile", "attacks", "metrics", "output",
-                         "fuel", "noise", "detector"});
+                         "fuel", "noise", "detector", "mitigation"});
   Experiment exp;
   exp.file = file;
   ExperimentFile f{xml, root, constants, exp, {}};
@@ -506,6 +640,7 @@ Experiment LoadExperiment(const std::filesystem::path& file,
   ReadFuel(f);
   ReadNoise(f);
   for (const pugi::xml_node& node : root.children("detector")) ReadDetector(f, node);
+  ReadMitigation(f);
   ReadAttacks(f, attacks_override);
   return exp;
 }

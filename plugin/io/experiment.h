@@ -9,6 +9,7 @@
 
 #include "attack/expression.h"
 #include "detect/detector.h"
+#include "pipeline/mitigation.h"
 #include "pipeline/sensor.h"
 #include "io/attack_loader.h"
 #include "io/sumo_scenario.h"
@@ -120,6 +121,9 @@ struct Experiment {
   SensorNoise noise;
   // <detector>s: run on every ACC vehicle in every engine (summary.json "detection").
   std::vector<DetectorSpec> detectors;
+  // <mitigation>: what an alarm of the named detectors switches an ACC vehicle to
+  // (pipeline/mitigation.h, docs/mitigation.md). Absent: no decision but the own law.
+  std::optional<MitigationSpec> mitigation;
   std::vector<VehicleMention> mentions;  // every vehicle id named, for the scenario check
   std::vector<VehicleMention> vtypes_named;  // every vType named (<acc vType/setType>)
   // Vehicle ids named that the scenario reader could not confirm because a SUMO file could not
@@ -144,6 +148,14 @@ struct Experiment {
 Experiment LoadExperiment(const std::filesystem::path& file,
                           const std::optional<std::filesystem::path>& attacks_override = {},
                           const std::map<std::string, double>& constants = {});
+
+// Checks the experiment's <mitigation> against its detectors and controllers: the fusion's
+// crosscheck detector exists (and its index is set), the action can be made from every
+// controller (the conservative action maps the law's gaps). Throws InvalidInput with the
+// element's file:line. LoadExperiment calls it; so does whoever changes the action.
+void CheckMitigation(Experiment& exp);
+// Sets the <mitigation>'s action (a study's <mitigationActions>, reproduce) and checks it.
+void SetMitigationAction(Experiment& exp, FallbackKind action);
 
 // Replaces the experiment's attacks (e.g. attacks built in code, the Python API) and checks
 // them as LoadExperiment checks an attack file: named vehicles exist in the scenario and are

@@ -37,13 +37,13 @@ Perception Perceive(const AccController& controller, const Observation& measured
   return out;
 }
 
-Decision Decide(const AccController& own, const Perception& p) { return {&own, p.perceived}; }
+Decision Decide(const AccController& own, const Perception& p) { return {&own, p.perceived, {}}; }
 
 ControlStep Control(const Perception& p, const Decision& d, double dt) {
   ControlStep out;
   static_cast<Perception&>(out) = p;
   const ActuatorLimits& lim = d.controller->limits();
-  out.accel_law = d.controller->law().Accel(d.input);
+  out.accel_law = d.accel ? *d.accel : d.controller->law().Accel(d.input);
   out.accel_applied = SaturateAccel(out.accel_law, lim);
   out.next_speed = NextSpeed(p.truth.v, out.accel_law, dt, lim);
   return out;

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <optional>
+
 #include "model/acc_controller.h"
 #include "model/junction.h"
 #include "model/observation.h"
@@ -31,11 +33,15 @@ Perception Perceive(const AccController& controller, const Observation& measured
                     const SensorAttack* attack, bool attack_on, const NoiseDraw* offsets = nullptr);
 
 // The decision stage: which controller drives the vehicle this step and what it is fed.
-// Today it is always the vehicle's own controller on what it perceives (the mitigation issue
-// adds fallbacks that act on the detectors' alarms).
+// Without mitigation it is always the vehicle's own controller on what it perceives; with a
+// <mitigation>, Decide(own, p, in, state) of pipeline/mitigation.h switches to a fallback on
+// the detectors' alarms.
 struct Decision {
   const AccController* controller = nullptr;
   Observation input;
+  // Set by a fallback that commands an acceleration itself (the brake manoeuvre) instead of
+  // the law [m/s^2]; the controller's actuator stage still applies.
+  std::optional<double> accel;
 };
 Decision Decide(const AccController& own, const Perception& p);
 

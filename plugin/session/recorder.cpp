@@ -19,14 +19,18 @@ void AppendNumber(std::string& line, double x) {
 }  // namespace
 
 RunRecorder::RunRecorder(const std::filesystem::path& csv_path, FuelEnvelope fuel_envelope,
-                         const std::vector<std::string>& alarm_columns)
-    : csv_path_(csv_path), fuel_envelope_(fuel_envelope), alarm_columns_(alarm_columns.size()) {
+                         const std::vector<std::string>& alarm_columns, bool fallback_column)
+    : csv_path_(csv_path),
+      fuel_envelope_(fuel_envelope),
+      alarm_columns_(alarm_columns.size()),
+      fallback_column_(fallback_column) {
   if (csv_path_.empty()) return;
   csv_.open(csv_path, std::ios::binary | std::ios::trunc);
   if (!csv_) throw SimulationError("cannot write " + csv_path.string());
   csv_ << "time,vehicle,lane,pos_m,speed_mps,accel_mps2,spacing_m,rel_speed_mps,"
           "perceived_spacing_m,perceived_rel_speed_mps,attack_active";
   for (const auto& id : alarm_columns) csv_ << ',' << CsvField("alarm_" + id);
+  if (fallback_column_) csv_ << ",fallback";
   csv_ << '\n';
 }
 
@@ -93,6 +97,10 @@ void RunRecorder::Aggregate(const TrajectoryRow& row, VehicleRecord& r) {
   if (row.sumo_override) ++st.sumo_overrides;
   if (row.junction_braking) ++st.junction_braking_steps;
   if (row.junction_supervised) ++st.junction_supervised_steps;
+  if (row.mitigation != nullptr) {
+    if (!st.mitigation) st.mitigation.emplace();
+    st.mitigation->Add(*row.mitigation, row.t, row.control->attack_active, row.control->truth);
+  }
   st.supervised = st.supervised || row.supervised;
 }
 
@@ -146,6 +154,10 @@ void RunRecorder::WriteRow(const TrajectoryRow& row, const std::vector<std::uint
   for (size_t j = 0; j < alarm_columns_; ++j) {
     line_ += ',';
     if (alarms != nullptr && j < alarms->size()) line_ += (*alarms)[j] ? '1' : '0';
+  }
+  if (fallback_column_) {
+    line_ += ',';
+    if (row.mitigation != nullptr) line_ += row.mitigation->fallback ? '1' : '0';
   }
   line_ += '\n';
   csv_ << line_;

@@ -16,6 +16,7 @@
 #include "metrics/trajectory.h"
 #include "model/acc_controller.h"
 #include "model/observation.h"
+#include "pipeline/mitigation.h"
 #include "pipeline/vehicle_pipeline.h"
 
 namespace accattack {
@@ -46,6 +47,8 @@ struct TrajectoryRow {
   bool junction_supervised = false;  // unsupervised, but near a junction: SUMO's safe speed on
   bool supervised = false;  // the vehicle's controller has supervisor="sumo"
   bool leader_changed = false;  // another leader than at the last step (a new radar track)
+  // <mitigation>: the ACC vehicle's decision stage at this step (null: no mitigation).
+  const MitigationOutcome* mitigation = nullptr;
 };
 
 // Per ACC vehicle counters over the run.
@@ -59,6 +62,7 @@ struct AccStats {
   bool supervised = false;
   const AccController* controller = nullptr;  // as assigned at departure
   const SensorAttack* attack = nullptr;
+  std::optional<MitigationStats> mitigation;  // <mitigation>: switches, time in fallback
 };
 
 // Per vehicle aggregates over its whole life, kept for every vehicle (also those whose rows
@@ -98,10 +102,12 @@ struct VehicleRecord {
 class RunRecorder {
  public:
   // Fuel is integrated with speeds and accelerations clamped into `fuel_envelope`.
-  // `alarm_columns`: detector ids, one column alarm_<id> each (1/0 on ACC rows). An empty
-  // `csv_path` writes no file (the run is kept in memory).
+  // `alarm_columns`: detector ids, one column alarm_<id> each (1/0 on ACC rows).
+  // `fallback_column`: a column `fallback` (1/0 on ACC rows: in a mitigation's fallback). An
+  // empty `csv_path` writes no file (the run is kept in memory).
   explicit RunRecorder(const std::filesystem::path& csv_path, FuelEnvelope fuel_envelope = {},
-                       const std::vector<std::string>& alarm_columns = {});
+                       const std::vector<std::string>& alarm_columns = {},
+                       bool fallback_column = false);
 
   // Keep full in-memory series (for ASV) only for these vehicles (none: an empty list);
   // default: every vehicle.
@@ -154,6 +160,7 @@ class RunRecorder {
   std::map<std::string, VehicleRecord, std::less<>> by_id_;  // Record(row) without slots
   long rows_ = 0;
   size_t alarm_columns_ = 0;
+  bool fallback_column_ = false;
   std::string line_;
   bool keep_all_series_ = true;
   std::vector<std::string> keep_series_;

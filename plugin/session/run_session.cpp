@@ -58,6 +58,7 @@ RunSession::RunSession(const Experiment& exp, const RunOptions& opt, Engine& eng
   engine_.CheckRun(end_);
   CheckOutputFits(engine_.VehicleEstimate());
   CheckProfiles();
+  CheckMitigation();
 }
 
 RunSession::~RunSession() {
@@ -119,7 +120,7 @@ void RunSession::Start() {
   }
   std::vector<std::string> alarm_columns;
   for (const auto& d : exp_.detectors) alarm_columns.push_back(d.id);
-  rec_ = std::make_unique<RunRecorder>(csv, exp_.fuel, alarm_columns);
+  rec_ = std::make_unique<RunRecorder>(csv, exp_.fuel, alarm_columns, exp_.mitigation.has_value());
   if (!exp_.detectors.empty()) {
     detection_ = std::make_unique<DetectionMonitor>(exp_.detectors, exp_.noise.seed);
   }
@@ -187,6 +188,7 @@ void RunSession::ApplyEvents(const EngineEvents& ev) {
     s.acc = AccState{};
     s.profile = nullptr;
     s.record.agg.teleported = true;
+    if (s.record.acc && s.record.acc->mitigation) s.record.acc->mitigation->Close(t_);
     s.record.agg.restart = true;  // the next sample starts a new segment
   }
   for (const std::string& id : ev.arrived) Leave(id, /*arrived=*/true);
@@ -249,6 +251,10 @@ void RunSession::AssignAcc(Slot& s, int slot, const AccAssignment& rule, std::st
   a.noise_key = NoiseKey(static_cast<std::uint64_t>(exp_.noise.seed), s.id);
   if (a.attack) a.activation.emplace(*a.attack, s.id, t_);
   if (detection_) a.detectors.emplace(detection_->NewBank(s.id));
+  if (exp_.mitigation) {
+    a.mitigation = std::make_unique<VehicleMitigation>(*exp_.mitigation, fallback_.at(a.controller),
+                                                       fusion_sigmas_, step_);
+  }
 }
 
 void RunSession::Leave(const std::string& id, bool arrived) {
@@ -354,7 +360,8 @@ void RunSession::DriveAcc(int slot, TrajectoryRow& row, const VehicleState& st, 
     if (row.leader_changed) a.leader = st.leader;
     alarms = Detect(s, row, p, st);
   }
-  const ControlStep c = Control(p, Decide(*a.controller, p), step_);
+  const Decision d = a.mitigation ? Mitigate(s, p, row, alarms) : Decide(*a.controller, p);
+  const ControlStep c = Control(p, d, step_);
   row.control = c;
   row.controller = a.controller;
   row.attack = a.attack;
@@ -504,6 +511,7 @@ nlohmann::ordered_json RunSession::Finish() {
                         {"seed", exp_.noise.seed}};
   }
   if (detection_) summary["detection"] = detection_->ToJson();
+  if (exp_.mitigation) summary["mitigation"] = MitigationSummary(exp_, *rec_);
   if (std::string(engine_.Name()) == "ode") summary["step_length_s"] = step_;  // the sampling step
   if (!dir_) return summary;
   std::error_code ec;

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <exception>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -18,6 +19,7 @@
 #include "io/attack_loader.h"
 #include "io/experiment.h"
 #include "io/run_dir.h"
+#include "pipeline/mitigation.h"
 #include "pipeline/vehicle_pipeline.h"
 #include "session/recorder.h"
 #include "session/run_options.h"
@@ -92,6 +94,9 @@ class RunSession final : private StageLaw {
     std::optional<Observation> last_perceived;
     std::optional<DetectorBank> detectors;
     std::optional<NoiseDraw> offsets;  // Falsify() for the next step
+    // <mitigation>: its decision stage (held by pointer: a slot moves without throwing).
+    std::unique_ptr<VehicleMitigation> mitigation;
+    MitigationOutcome decided;                    // this step's (the row points at it)
   };
   struct Slot {
     std::string id;
@@ -122,6 +127,10 @@ class RunSession final : private StageLaw {
                 const std::vector<std::uint8_t>*& alarms);
   const std::vector<std::uint8_t>* Detect(Slot& s, const TrajectoryRow& row,
                                           const Perception& p, const VehicleState& st);
+  // The decision stage with <mitigation> (session/mitigation_stage.cpp).
+  void CheckMitigation();
+  Decision Mitigate(Slot& s, const Perception& p, TrajectoryRow& row,
+                    const std::vector<std::uint8_t>* alarms);
   void DriveProfile(int slot, bool apply);
   void Progress();
   EngineReport CloseEngine();
@@ -138,6 +147,8 @@ class RunSession final : private StageLaw {
   std::unique_ptr<StagedDir> dir_;
   std::unique_ptr<RunRecorder> rec_;
   std::unique_ptr<DetectionMonitor> detection_;
+  std::map<const AccController*, FallbackControllers> fallback_;  // <mitigation>, per controller
+  FusionSigmas fusion_sigmas_;
   AttackAssigner assign_;
   std::filesystem::path sumo_out_;
 

@@ -191,6 +191,90 @@ nlohmann::ordered_json BuildSummary(const Experiment& exp, const RunRecorder& re
   return j;
 }
 
+namespace {
+// Times are t0 + k dt in floating point: reported to 1e-9 s.
+Json Time(double t) { return std::isfinite(t) ? Json(std::round(t * 1e9) / 1e9) : Json(nullptr); }
+
+Json FallbackParameters(const MitigationSpec& m) {
+  switch (m.action) {
+    case FallbackKind::kTakeover: {
+      const TakeoverParams& t = m.takeover;
+      return {{"reaction_time_s", t.reaction_s}, {"v0_mps", t.idm.v0}, {"T_s", t.idm.T},
+              {"s0_m", t.idm.s0}, {"a_mps2", t.idm.a}, {"b_mps2", t.idm.b},
+              {"delta", t.idm.delta}, {"decel_max_mps2", t.decel_max_mps2}};
+    }
+    case FallbackKind::kConservative:
+      return {{"extra_gap_m", m.conservative.extra_gap_m},
+              {"extra_time_gap_s", m.conservative.extra_time_gap_s}};
+    case FallbackKind::kFusion:
+      return {{"beacon_detector", m.fusion.beacon_detector}, {"lookback_s", m.fusion.lookback_s},
+              {"leader_accel_mps2", m.fusion.leader_accel_mps2}, {"sigmas", m.fusion.sigmas}};
+    case FallbackKind::kBrake:
+      return {{"decel_mps2", m.brake.decel_mps2}, {"speed_mps", m.brake.speed_mps}};
+  }
+  return Json::object();
+}
+
+Json FusionDrift(const RunRecorder& rec) {
+  long steps = 0, beyond = 0, untrusted = 0, reanchors = 0;
+  double max_bound = NAN, max_error = NAN;
+  for (const auto& [id, r] : rec.vehicles()) {
+    if (!r.acc || !r.acc->mitigation) continue;
+    const MitigationStats& m = *r.acc->mitigation;
+    steps += m.fusion_steps;
+    beyond += m.beyond_bound_steps;
+    untrusted += m.untrusted_anchors;
+    reanchors += m.reanchors;
+    if (std::isfinite(m.max_bound_m) && !(max_bound >= m.max_bound_m)) max_bound = m.max_bound_m;
+    if (std::isfinite(m.max_error_m) && !(max_error >= m.max_error_m)) max_error = m.max_error_m;
+  }
+  return {{"steps", steps},
+          {"max_bound_m", NumberOrNull(std::isfinite(max_bound), max_bound)},
+          {"max_error_m", NumberOrNull(std::isfinite(max_error), max_error)},
+          {"steps_beyond_bound", beyond},
+          {"untrusted_anchors", untrusted},
+          {"reanchors", reanchors}};
+}
+}  // namespace
+
+nlohmann::ordered_json MitigationSummary(const Experiment& exp, const RunRecorder& rec) {
+  const MitigationSpec& m = *exp.mitigation;
+  Json j;
+  j["detectors"] = m.detectors;
+  j["action"] = ToString(m.action);
+  j["hold_s"] = m.hold_s;
+  j["clean_s"] = m.clean_s;
+  j["parameters"] = FallbackParameters(m);
+  long switched = 0, switches = 0, false_switches = 0, back = 0;
+  double first = NAN, fallback_s = 0.0;
+  Json vehicles = Json::object();
+  for (const auto& [id, r] : rec.vehicles()) {
+    if (!r.acc || !r.acc->mitigation || r.acc->mitigation->switches == 0) continue;
+    const MitigationStats& v = *r.acc->mitigation;
+    ++switched;
+    switches += v.switches;
+    false_switches += v.false_switches;
+    back += v.switches_back;
+    if (!(first <= v.first_switch_s)) first = v.first_switch_s;
+    const double in_fallback = v.TimeInFallback(r.agg.last_t);
+    fallback_s += in_fallback;
+    vehicles[id] = {{"switches", v.switches},
+                    {"false_switches", v.false_switches},
+                    {"switches_back", v.switches_back},
+                    {"first_switch_s", Time(v.first_switch_s)},
+                    {"time_in_fallback_s", Time(in_fallback)}};
+  }
+  j["vehicles_switched"] = switched;
+  j["switches"] = switches;
+  j["first_switch_s"] = Time(first);
+  j["time_in_fallback_s"] = Time(fallback_s);
+  j["false_switches"] = false_switches;
+  j["switches_back"] = back;
+  if (m.action == FallbackKind::kFusion) j["fusion"] = FusionDrift(rec);
+  j["vehicles"] = vehicles;
+  return j;
+}
+
 std::string FormatVehiclesCsv(const RunRecorder& rec) {
   std::string out =
       "vehicle,type,acc,attack,depart_s,arrive_s,travel_time_s,time_loss_s,fuel_l,distance_m,"

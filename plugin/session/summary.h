@@ -29,6 +29,12 @@ struct RunInfo {
 nlohmann::ordered_json BuildSummary(const Experiment& exp, const RunRecorder& rec,
                                     const RunInfo& info);
 
+// summary.json "mitigation" of a run with <mitigation> (docs/mitigation.md): the declaration,
+// and over the ACC vehicles the switches, false switches (at a step the vehicle's attack was
+// off), switches back, first switch and time in fallback; each switched vehicle's own; the
+// fusion action's dead-reckoning drift against the truth.
+nlohmann::ordered_json MitigationSummary(const Experiment& exp, const RunRecorder& rec);
+
 // vehicles.csv: one row per vehicle (type, ACC/attacked, depart, arrival, travel time, fuel,
 // distance, time loss).
 std::string FormatVehiclesCsv(const RunRecorder& rec);

@@ -1,0 +1,83 @@
+#include "pipeline/fallback.h"
+
+#include <algorithm>
+
+#include "model/laws.h"
+#include "model/validate.h"
+#include "util/error.h"
+
+namespace accattack {
+
+void TakeoverParams::Validate() const {
+  RequireIn("takeover", "reactionTime", reaction_s, {0.0, 60.0, false, false, "s"});
+  RequireIn("takeover", "decelMax", decel_max_mps2, kAccelRange);
+  idm.Validate();
+}
+
+void ConservativeParams::Validate() const {
+  RequireIn("conservative", "extraGap", extra_gap_m, {0.0, 1000.0, false, false, "m"});
+  RequireIn("conservative", "extraTimeGap", extra_time_gap_s, {0.0, 100.0, false, false, "s"});
+}
+
+void FusionParams::Validate() const {
+  RequireIn("fusion", "lookback", lookback_s, {0.0, 60.0, false, false, "s"});
+  RequireIn("fusion", "leaderAccel", leader_accel_mps2, {0.0, 20.0, false, false, "m/s^2"});
+  RequireIn("fusion", "sigmas", sigmas, {0.0, 10.0, true, false, ""});
+}
+
+void BrakeParams::Validate() const {
+  RequireIn("brake", "decel", decel_mps2, kAccelRange);
+  RequireIn("brake", "speed", speed_mps, kSpeedRange);
+}
+
+double BrakeAccel(double v, double dt, const BrakeParams& p) {
+  if (v <= p.speed_mps) return 0.0;
+  return std::max(-p.decel_mps2, (p.speed_mps - v) / dt);
+}
+
+std::shared_ptr<const CarFollowingLaw> WithLargerGaps(const CarFollowingLaw& law,
+                                                      const ConservativeParams& p) {
+  if (const auto* o = dynamic_cast<const OvrvLaw*>(&law)) {
+    OvrvParams q = o->params();
+    q.eta += p.extra_gap_m;
+    q.tau += p.extra_time_gap_s;
+    return std::make_shared<OvrvLaw>(q);
+  }
+  if (const auto* i = dynamic_cast<const IdmLaw*>(&law)) {
+    IdmParams q = i->params();
+    q.s0 += p.extra_gap_m;
+    q.T += p.extra_time_gap_s;
+    return std::make_shared<IdmLaw>(q);
+  }
+  if (const auto* l = dynamic_cast<const LinearLaw*>(&law)) {
+    LinearParams q = l->params();
+    q.s0 += p.extra_gap_m;
+    q.h += p.extra_time_gap_s;
+    return std::make_shared<LinearLaw>(q);
+  }
+  if (const auto* a = dynamic_cast<const SumoAccLaw*>(&law)) {
+    SumoAccParams q = a->params();
+    q.min_gap += p.extra_gap_m;
+    q.headway_s += p.extra_time_gap_s;
+    return std::make_shared<SumoAccLaw>(q);
+  }
+  throw InvalidInput("the conservative fallback cannot widen the gaps of the " + law.Name() +
+                     " law (it maps OVRV eta/tau, IDM s0/T, linear s0/h and SUMO's ACC "
+                     "minGap/tau)");
+}
+
+std::shared_ptr<const AccController> TakeoverController(const AccController& own,
+                                                        const TakeoverParams& p) {
+  ActuatorLimits lim = own.limits();
+  lim.decel_max = p.decel_max_mps2;
+  return std::make_shared<AccController>(std::make_shared<IdmLaw>(p.idm), lim,
+                                         own.sensor_range_m());
+}
+
+std::shared_ptr<const AccController> ConservativeController(const AccController& own,
+                                                            const ConservativeParams& p) {
+  return std::make_shared<AccController>(WithLargerGaps(own.law(), p), own.limits(),
+                                         own.sensor_range_m());
+}
+
+}  // namespace accattack
