@@ -21,6 +21,7 @@ long Study::RunCount() const {
   if (!seeds.empty()) n *= static_cast<long>(seeds.size());
   if (!attack_files.empty()) n *= static_cast<long>(attack_files.size());
   if (!noise_seeds.empty()) n *= static_cast<long>(noise_seeds.size());
+  if (!mitigation_actions.empty()) n *= static_cast<long>(mitigation_actions.size());
   return n;
 }
 
@@ -81,7 +82,7 @@ struct StudyFile {
   const XmlFile& xml;
   pugi::xml_node root;
   Study& st;
-  std::string penetration_where, share_where, noise_where;
+  std::string penetration_where, share_where, noise_where, mitigation_where;
 
   // The only <name> element, or null.
   pugi::xml_node Single(const char* name) const {
@@ -99,7 +100,8 @@ void ReadHead(StudyFile& f) {
   Study& st = f.st;
   ElementReader head(f.xml, f.root, {"experiment", "attacks"});
   RejectUnknownChildren(f.xml, f.root, {"parameter", "penetration", "attackedShare", "seeds",
-                                        "engine", "attackFiles", "noiseSeeds"});
+                                        "engine", "attackFiles", "noiseSeeds",
+                                        "mitigationActions"});
   st.experiment = f.xml.Resolve(head.String("experiment"));
   if (!std::filesystem::is_regular_file(st.experiment)) {
     head.Fail("experiment=\"" + head.String("experiment") + "\": " + st.experiment.string() +
@@ -208,6 +210,30 @@ void ReadAttackFiles(StudyFile& f) {
   }
 }
 
+// <mitigationActions values="none takeover ..."/>: distinct actions.
+void ReadMitigationActions(StudyFile& f) {
+  const auto node = f.Single("mitigationActions");
+  if (!node) return;
+  ElementReader r(f.xml, node, {"values"});
+  RejectUnknownChildren(f.xml, node, {});
+  f.mitigation_where = r.Where();
+  for (const auto& name : r.IdList("values")) {
+    std::optional<FallbackKind> action;
+    if (name != "none") {
+      try {
+        action = ParseFallbackKind(name);
+      } catch (const InvalidInput& e) {
+        r.Fail(std::string("values: ") + e.what() + " or none");
+      }
+    }
+    if (std::find(f.st.mitigation_actions.begin(), f.st.mitigation_actions.end(), action) !=
+        f.st.mitigation_actions.end()) {
+      r.Fail("values: '" + name + "' is listed twice");
+    }
+    f.st.mitigation_actions.push_back(action);
+  }
+}
+
 // <engine name integrator dt rtol/>: checked as the engine checks them (OdeOptions).
 void ReadEngine(StudyFile& f) {
   StudyEngine& e = f.st.engine;
@@ -248,7 +274,7 @@ void CheckGridSize(const StudyFile& f) {
   double n = 1.0;
   for (const auto& p : st.parameters) n *= static_cast<double>(p.values.size());
   for (size_t k : {st.penetration.size(), st.attacked_share.size(), st.seeds.size(),
-                   st.attack_files.size(), st.noise_seeds.size()}) {
+                   st.attack_files.size(), st.noise_seeds.size(), st.mitigation_actions.size()}) {
     if (k) n *= static_cast<double>(k);
   }
   if (n > static_cast<double>(kMaxRuns)) {
@@ -281,12 +307,27 @@ Experiment LoadFirstPoint(const StudyFile& f) {
 // The grid must fit the experiment: its rewrites need something to rewrite.
 void CheckAgainstExperiment(StudyFile& f) {
   Study& st = f.st;
-  const Experiment exp = LoadFirstPoint(f);
+  Experiment exp = LoadFirstPoint(f);
   if (!st.noise_seeds.empty() && !exp.noise.enabled()) {
     throw InvalidInput(f.noise_where + ": <noiseSeeds> rewrites the <noise> seed, but the experiment " +
                        st.experiment.string() + " has no <noise> with a standard deviation > 0");
   }
   for (const auto& d : exp.detectors) st.detector_ids.push_back(d.id);
+  st.mitigation = exp.mitigation.has_value();
+  if (!st.mitigation_actions.empty() && !exp.mitigation) {
+    throw InvalidInput(f.mitigation_where + ": <mitigationActions> rewrites the <mitigation> action, "
+                       "but the experiment " + st.experiment.string() + " has no <mitigation>");
+  }
+  for (const auto& action : st.mitigation_actions) {  // each must fit the experiment
+    if (!action) continue;
+    const MitigationSpec declared = *exp.mitigation;
+    try {
+      SetMitigationAction(exp, *action);
+    } catch (const InvalidInput& ex) {
+      throw InvalidInput(f.mitigation_where + ": action " + ToString(*action) + ": " + ex.what());
+    }
+    exp.mitigation = declared;
+  }
   if (!st.penetration.empty() &&
       std::none_of(exp.acc.begin(), exp.acc.end(), [](const AccAssignment& a) { return a.share.has_value(); })) {
     throw InvalidInput(f.penetration_where + ": <penetration> rewrites <acc share>, but the experiment " +
@@ -314,7 +355,7 @@ Study LoadStudy(const std::filesystem::path& file) {
   const pugi::xml_node root = xml.Root("study");
   Study st;
   st.file = file;
-  StudyFile f{xml, root, st, "", "", ""};
+  StudyFile f{xml, root, st, "", "", "", ""};
   ReadHead(f);
   ReadParameters(f);
   if (const auto node = f.Single("penetration")) {
@@ -332,6 +373,7 @@ Study LoadStudy(const std::filesystem::path& file) {
     f.noise_where = xml.Where(node);
   }
   ReadAttackFiles(f);
+  ReadMitigationActions(f);
   ReadEngine(f);
   CheckGridSize(f);
   CheckAgainstExperiment(f);
@@ -343,6 +385,7 @@ std::vector<StudyPoint> ExpandStudy(const Study& st) {
   for (const auto& p : st.parameters) sizes.push_back(p.values.size());
   const size_t np = sizes.size();
   sizes.push_back(std::max<size_t>(st.attack_files.size(), 1));
+  sizes.push_back(std::max<size_t>(st.mitigation_actions.size(), 1));
   sizes.push_back(std::max<size_t>(st.penetration.size(), 1));
   sizes.push_back(std::max<size_t>(st.attacked_share.size(), 1));
   sizes.push_back(std::max<size_t>(st.noise_seeds.size(), 1));
@@ -356,10 +399,11 @@ std::vector<StudyPoint> ExpandStudy(const Study& st) {
     p.index = i;
     for (size_t k = 0; k < np; ++k) p.parameters.push_back(st.parameters[k].values[digit[k]]);
     if (!st.attack_files.empty()) p.attack_file = digit[np];
-    if (!st.penetration.empty()) p.penetration = st.penetration[digit[np + 1]];
-    if (!st.attacked_share.empty()) p.attacked_share = st.attacked_share[digit[np + 2]];
-    if (!st.noise_seeds.empty()) p.noise_seed = st.noise_seeds[digit[np + 3]];
-    if (!st.seeds.empty()) p.seed = st.seeds[digit[np + 4]];
+    if (!st.mitigation_actions.empty()) p.mitigation_action = digit[np + 1];
+    if (!st.penetration.empty()) p.penetration = st.penetration[digit[np + 2]];
+    if (!st.attacked_share.empty()) p.attacked_share = st.attacked_share[digit[np + 3]];
+    if (!st.noise_seeds.empty()) p.noise_seed = st.noise_seeds[digit[np + 4]];
+    if (!st.seeds.empty()) p.seed = st.seeds[digit[np + 5]];
     out.push_back(std::move(p));
     for (size_t k = sizes.size(); k-- > 0;) {  // odometer: the last dimension fastest
       if (++digit[k] < sizes[k]) break;
@@ -397,7 +441,19 @@ Experiment BuildExperiment(const Study& st, const StudyPoint& point) {
   }
   if (point.seed) exp.seed = *point.seed;
   if (point.noise_seed) exp.noise.seed = *point.noise_seed;
+  if (point.mitigation_action) {
+    const auto& action = st.mitigation_actions.at(*point.mitigation_action);
+    if (action) {
+      SetMitigationAction(exp, *action);
+    } else {
+      exp.mitigation.reset();
+    }
+  }
   return exp;
+}
+
+std::string MitigationActionName(const std::optional<FallbackKind>& action) {
+  return action ? ToString(*action) : "none";
 }
 
 std::string DescribeGrid(const Study& st) {
@@ -413,6 +469,9 @@ std::string DescribeGrid(const Study& st) {
       s << " " << st.parameters[i].name << "=" << FormatNumber(p.parameters[i]);
     }
     if (p.attack_file) s << " attacks=" << st.attack_files[*p.attack_file].string();
+    if (p.mitigation_action) {
+      s << " mitigation=" << MitigationActionName(st.mitigation_actions[*p.mitigation_action]);
+    }
     if (p.penetration) s << " penetration=" << FormatNumber(*p.penetration);
     if (p.attacked_share) s << " attacked_share=" << FormatNumber(*p.attacked_share);
     if (p.noise_seed) s << " noise_seed=" << *p.noise_seed;

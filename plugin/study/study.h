@@ -61,9 +61,15 @@ struct Study {
   std::vector<std::filesystem::path> attack_files;
   // <noiseSeeds values="1 2"/> or <noiseSeeds from="1" count="10"/>: the <noise> seed.
   std::vector<long> noise_seeds;
+  // <mitigationActions values="none takeover conservative fusion brake"/>: the <mitigation>
+  // action of each run (none: the experiment without its <mitigation>); results.csv's column
+  // "mitigation_action" names it. Needs a <mitigation> in the experiment.
+  std::vector<std::optional<FallbackKind>> mitigation_actions;
   StudyEngine engine;
   // The experiment's detector ids (results.csv gets their detection.<id>.* columns).
   std::vector<std::string> detector_ids;
+  // The experiment has a <mitigation> (results.csv gets its mitigation.* columns).
+  bool mitigation = false;
 
   // Number of runs: the product of the sizes of the non-empty dimensions.
   long RunCount() const;
@@ -78,6 +84,7 @@ struct StudyPoint {
   std::optional<long> seed;
   std::optional<size_t> attack_file;  // index into Study::attack_files
   std::optional<long> noise_seed;
+  std::optional<size_t> mitigation_action;  // index into Study::mitigation_actions
 };
 
 // Loads a study strictly: unknown elements and attributes, bad values, missing files and a
@@ -87,7 +94,7 @@ struct StudyPoint {
 Study LoadStudy(const std::filesystem::path& file);
 
 // Every run in a fixed order: the first parameter varies slowest, then attack files,
-// penetration, attacked share, noise seeds, and the seed fastest.
+// mitigation actions, penetration, attacked share, noise seeds, and the seed fastest.
 std::vector<StudyPoint> ExpandStudy(const Study& study);
 
 // The named constants of a point (parameter name -> value).
@@ -96,6 +103,9 @@ std::map<std::string, double> ConstantsOf(const Study& study, const std::vector<
 // The experiment of one run: loaded with the point's constants, then penetration, attacked
 // share and seed rewritten in memory (the user's files are never touched). Throws InvalidInput.
 Experiment BuildExperiment(const Study& study, const StudyPoint& point);
+
+// "none" or the name of a <mitigationActions> value.
+std::string MitigationActionName(const std::optional<FallbackKind>& action);
 
 // A canonical description of the grid (one line per run), stored with a sweep so that
 // --resume refuses a folder made by a different study.

@@ -62,6 +62,14 @@ const std::vector<std::string>& SweepMetricColumns() {
   return kColumns;
 }
 
+// <mitigation> (issue 22): mitigation.<key> of summary.json.
+const std::vector<const char*>& MitigationColumnKeys() {
+  static const std::vector<const char*> kKeys = {"vehicles_switched", "switches", "first_switch_s",
+                                                 "time_in_fallback_s", "false_switches",
+                                                 "switches_back"};
+  return kKeys;
+}
+
 const std::vector<const char*>& DetectionColumnKeys() {
   static const std::vector<const char*> kKeys = {"threshold", "alarms", "first_alarm_s", "delay_s", "false_alarms",
                                                  "max_statistic", "max_statistic_attacked"};
@@ -110,6 +118,11 @@ Json MetricsOfSummary(const Json& summary) {
   if (summary.contains("detection") && summary["detection"].is_object()) {
     for (const auto& [id, d] : summary["detection"].items()) {
       for (const char* k : DetectionColumnKeys()) m["detection." + id + "." + k] = d.value(k, Json(nullptr));
+    }
+  }
+  if (summary.contains("mitigation") && summary["mitigation"].is_object()) {
+    for (const char* k : MitigationColumnKeys()) {
+      m[std::string("mitigation.") + k] = summary["mitigation"].value(k, Json(nullptr));
     }
   }
   return m;
@@ -240,12 +253,16 @@ long WriteResults(const Study& st, const std::vector<StudyPoint>& points, const 
   if (!st.penetration.empty()) csv << ",penetration";
   if (!st.attacked_share.empty()) csv << ",attacked_share";
   if (!st.attack_files.empty()) csv << ",attacks";
+  if (!st.mitigation_actions.empty()) csv << ",mitigation_action";
   if (!st.noise_seeds.empty()) csv << ",noise_seed";
   if (!st.seeds.empty()) csv << ",seed";
   csv << ",engine,status,message";
   std::vector<std::string> columns = SweepMetricColumns();
   for (const auto& id : st.detector_ids) {
     for (const char* k : DetectionColumnKeys()) columns.push_back("detection." + id + "." + k);
+  }
+  if (st.mitigation) {
+    for (const char* k : MitigationColumnKeys()) columns.push_back(std::string("mitigation.") + k);
   }
   for (const auto& m : columns) csv << "," << CsvField(m);
   csv << "\n";
@@ -255,6 +272,9 @@ long WriteResults(const Study& st, const std::vector<StudyPoint>& points, const 
     csv << index;
     for (double v : p.parameters) csv << "," << FormatNumber(v);
     if (p.attack_file) csv << "," << CsvField(st.attack_files[*p.attack_file].stem().string());
+    if (p.mitigation_action) {
+      csv << "," << MitigationActionName(st.mitigation_actions[*p.mitigation_action]);
+    }
     if (p.penetration) csv << "," << FormatNumber(*p.penetration);
     if (p.attacked_share) csv << "," << FormatNumber(*p.attacked_share);
     if (p.noise_seed) csv << "," << *p.noise_seed;

@@ -47,6 +47,8 @@ const std::vector<std::string>& SweepMetricColumns();
 
 // Per detector, the summary.json "detection" keys results.csv has as detection.<id>.<key>.
 const std::vector<const char*>& DetectionColumnKeys();
+// With a <mitigation>, the summary.json "mitigation" keys results.csv has as mitigation.<key>.
+const std::vector<const char*>& MitigationColumnKeys();
 
 // One row's metrics taken from a run's summary.json (null where absent).
 nlohmann::ordered_json MetricsOfSummary(const nlohmann::ordered_json& summary);
