@@ -15,6 +15,7 @@
 #include "io/run_dir.h"
 #include "report/figures.h"
 #include "report/report.h"
+#include "cli/reproduce_mitigation.h"
 #include "util/error.h"
 
 namespace accattack::cli {
@@ -85,7 +86,9 @@ Command AddReproduceCommand(CLI::App& app, const std::string& command_line) {
             // Load everything first: bad input stops the command before any run.
             std::vector<Experiment> exps;
             for (const auto& c : cases) exps.push_back(LoadExperiment(experiment, c));
-            OutDirRules rules{{experiment, scenario / "experiment_detect.xml"}, args->force};
+            OutDirRules rules{{experiment, scenario / "experiment_detect.xml",
+                               scenario / "experiment_mitigate.xml"},
+                              args->force};
             for (const auto& e : exps) {
               for (const auto& f : ExperimentInputs(e)) rules.inputs.push_back(f);
             }
@@ -146,6 +149,14 @@ Command AddReproduceCommand(CLI::App& app, const std::string& command_line) {
                           << opt.out_dir.string() << "\n";
               }
               detection = FormatDetectionSection(dcases, "experiment_detect.xml");
+            }
+            // Mitigation (issue 22): with an experiment_mitigate.xml, each case without and
+            // with each fallback action (kept in memory).
+            const fs::path mitigate_experiment = scenario / "experiment_mitigate.xml";
+            if (fs::is_regular_file(mitigate_experiment)) {
+              detection += FormatMitigationSection(
+                  RunMitigationCases(mitigate_experiment, cases, command_line),
+                  "experiment_mitigate.xml");
             }
             const FigureFiles figs =
                 DrawFigures(runs, stealthy_runs, MakeOutDir(out / "figures", OutKind::kFigures, rules));

@@ -159,4 +159,92 @@ std::string FormatDetectionSection(const std::vector<DetectionCase>& cases,
   return md.str();
 }
 
+namespace {
+// The run of `name` with action `action`, or null.
+const MitigationCase* FindRun(const std::vector<MitigationCase>& runs, const std::string& name,
+                              const std::string& action) {
+  for (const auto& r : runs) {
+    if (r.name == name && r.action == action) return &r;
+  }
+  return nullptr;
+}
+
+double Metric(const MitigationCase* r, const char* key) {
+  return r == nullptr ? NAN : Get(r->summary.value(key, nlohmann::json()));
+}
+// Fuel per distance over every vehicle of the run [L/100 km]: a stopped string burns little
+// fuel in a fixed time, but much per kilometre.
+double FuelPerDistance(const MitigationCase* r) {
+  if (r == nullptr || !r->summary.contains("network")) return NAN;
+  return Get(r->summary["network"].value("fuel_l_per_100km", nlohmann::json()));
+}
+
+// 1 - (with - base) / (without - base), "-" when the attack did no damage in M.
+std::string Recovered(double with, double without, double base) {
+  const double damage = without - base;
+  if (!std::isfinite(damage) || !std::isfinite(with) || std::abs(damage) < 1e-9) return "-";
+  return Fmt("%+.1f%%", 100.0 * (1.0 - (with - base) / damage));
+}
+
+std::string Collisions(const nlohmann::ordered_json& s) {
+  std::string col;
+  if (!s.contains("collisions")) return "none";
+  for (const auto& c : s["collisions"]) {
+    col += (col.empty() ? "" : ", ") + c["collider"].get<std::string>() + "->" +
+           c["victim"].get<std::string>() + " @" + Fmt("%.1f", c["time"].get<double>()) + " s";
+  }
+  return col.empty() ? "none" : col;
+}
+}  // namespace
+
+std::string FormatMitigationSection(const std::vector<MitigationCase>& runs,
+                                    const std::string& experiment) {
+  std::ostringstream md;
+  std::string detectors, hold, clean;
+  for (const auto& r : runs) {
+    if (!r.summary.contains("mitigation")) continue;
+    const auto& m = r.summary["mitigation"];
+    for (const auto& d : m["detectors"]) detectors += (detectors.empty() ? "" : ", ") + d.get<std::string>();
+    hold = Fmt("%g", Get(m["hold_s"]));
+    clean = Fmt("%g", Get(m["clean_s"]));
+    break;
+  }
+  md << "\n## Mitigation\n\nThe same cases with " << experiment << ": when " << detectors
+     << " alarms, the attacked vehicle switches to a fallback (at least " << hold
+     << " s; back after " << clean
+     << " s without an alarm); the attack keeps running on its sensors. `none` is the same "
+        "experiment without the mitigation. Recovered: the share of the attack's damage the "
+        "action undid, 1 - (M - M_baseline) / (M_none - M_baseline), for M = ASV and M = fuel "
+        "per distance (all vehicles, L/100 km), against the attack-free baseline without "
+        "mitigation (negative: worse than no mitigation; above 100 %: better than the "
+        "attack-free run). Mean fuel is the paper's (ASV vehicles, whole run): a string that "
+        "stops burns less of it.\n\n";
+  md << "| case | action | ASV [m/s] | mean fuel [L] | fuel [L/100 km] | collisions | "
+        "first switch [s] | time in fallback [s] | switches back | ASV recovered | "
+        "fuel/km recovered |\n";
+  md << "|---|---|---:|---:|---:|---|---:|---:|---:|---:|---:|\n";
+  const MitigationCase* base = FindRun(runs, "baseline", "none");
+  for (const auto& r : runs) {
+    const MitigationCase* none = FindRun(runs, r.name, "none");
+    const double asv = Metric(&r, "asv_mps"), fuel = Metric(&r, "fuel_mean_l");
+    const double per_km = FuelPerDistance(&r);
+    std::string first = "-", in_fallback = "-", back = "-";
+    if (r.summary.contains("mitigation")) {
+      const auto& m = r.summary["mitigation"];
+      first = m["first_switch_s"].is_number() ? Fmt("%g", Get(m["first_switch_s"])) : "none";
+      in_fallback = Fmt("%.1f", Get(m["time_in_fallback_s"]));
+      back = std::to_string(m["switches_back"].get<long>());
+    }
+    const bool with = r.action != "none";
+    md << "| " << r.name << " | " << r.action << " | " << Fmt("%.4f", asv) << " | "
+       << Fmt("%.4f", fuel) << " | " << Fmt("%.3f", per_km) << " | " << Collisions(r.summary)
+       << " | " << first << " | "
+       << in_fallback << " | " << back << " | "
+       << (with ? Recovered(asv, Metric(none, "asv_mps"), Metric(base, "asv_mps")) : "-") << " | "
+       << (with ? Recovered(per_km, FuelPerDistance(none), FuelPerDistance(base)) : "-")
+       << " |\n";
+  }
+  return md.str();
+}
+
 }  // namespace accattack

@@ -48,4 +48,20 @@ struct DetectionCase {
 std::string FormatDetectionSection(const std::vector<DetectionCase>& cases,
                                    const std::string& experiment);
 
+// One run of the mitigation table (issue 22): the case, the <mitigation> action ("none": the
+// same experiment without it) and its summary.json.
+struct MitigationCase {
+  std::string name;
+  std::string action;
+  nlohmann::ordered_json summary;
+};
+
+// The mitigation section of report.md: per case and action, ASV, mean fuel, fuel per distance,
+// collisions, the first switch, the time in fallback and the share of the attack's damage
+// recovered, 1 - (M_action - M_baseline) / (M_none - M_baseline) for M = ASV and M = fuel per
+// distance (network.fuel_l_per_100km), against the attack-free case "baseline" without
+// mitigation ("-" where the attack did no damage).
+std::string FormatMitigationSection(const std::vector<MitigationCase>& runs,
+                                    const std::string& experiment);
+
 }  // namespace accattack
