@@ -52,6 +52,7 @@ if(ACC_ATTACK_WITH_SUMO)
       integration/network_test.cpp
       integration/game_scenarios_test.cpp
       integration/detection_test.cpp
+      integration/mitigation_test.cpp
       integration/input_test.cpp
     LIBS accattack::sumo
     LABELS integration)

@@ -122,6 +122,20 @@ def test_run_writes_a_folder_when_asked(tmp_path):
     assert set(run.trajectories["vehicle"]) == {"v2"}
 
 
+def test_an_experiment_with_mitigation_runs_unchanged():
+    # Mitigation (issue 22) comes from the experiment file: summary["mitigation"] and the
+    # trajectories' fallback column, as the CLI writes them.
+    run = accattack.run(os.path.join(PAPER, "experiment_mitigate.xml"),
+                        attacks=os.path.join(PAPER, "attacks", "case5.xml"))
+    m = run.summary["mitigation"]
+    assert m["action"] == "fusion" and m["vehicles_switched"] == 1 and m["false_switches"] == 0
+    assert m["first_switch_s"] == pytest.approx(50.3)
+    assert run.summary["collisions"] == []
+    v2 = run.trajectories[run.trajectories["vehicle"] == "v2"]
+    assert v2["fallback"].max() == 1
+    assert v2.loc[v2["time"] < 50.25, "fallback"].max() == 0
+
+
 def test_ode_engine_and_overrides():
     run = accattack.run(EXPERIMENT, attacks=CASE3, engine="ode", integrator="euler")
     assert run.summary["engine"] == "ode"

@@ -122,6 +122,41 @@ TEST(StudyLoader, RejectsBadGrids) {
             std::string::npos);
 }
 
+// <mitigationActions> (issue 22): one run per action, after the attack files in the order;
+// "none" drops the experiment's <mitigation>; it needs one.
+TEST(StudyLoader, MitigationActionsRewriteTheActionInMemory) {
+  const std::string head = "<study experiment=\"../../../scenarios/paper/experiment_mitigate.xml\">\n";
+  const fs::path file = WriteStudy("m.xml", head +
+                                   "  <attackFiles values=\"../../../scenarios/paper/attacks/baseline.xml "
+                                   "../../../scenarios/paper/attacks/case5.xml\"/>\n"
+                                   "  <mitigationActions values=\"none takeover brake\"/>\n"
+                                   "  <noiseSeeds values=\"1 2\"/>\n</study>\n");
+  const Study st = LoadStudy(file);
+  fs::remove(file);
+  EXPECT_TRUE(st.mitigation);
+  ASSERT_EQ(st.RunCount(), 12);
+  const auto points = ExpandStudy(st);
+  EXPECT_EQ(*points[0].mitigation_action, 0u);
+  EXPECT_EQ(*points[1].noise_seed, 2);
+  EXPECT_EQ(*points[2].mitigation_action, 1u);
+  EXPECT_EQ(*points[6].attack_file, 1u);
+  EXPECT_FALSE(BuildExperiment(st, points[0]).mitigation.has_value());
+  EXPECT_EQ(BuildExperiment(st, points[2]).mitigation->action, FallbackKind::kTakeover);
+  EXPECT_EQ(BuildExperiment(st, points[4]).mitigation->action, FallbackKind::kBrake);
+  EXPECT_NE(DescribeGrid(st).find("mitigation=brake"), std::string::npos);
+  EXPECT_NE(LoadError(WriteStudy("m2.xml", head + "  <mitigationActions values=\"none stop\"/>\n</study>\n"))
+                .find("expected takeover, conservative, fusion or brake or none"),
+            std::string::npos);
+  EXPECT_NE(LoadError(WriteStudy("m3.xml", head + "  <mitigationActions values=\"brake brake\"/>\n</study>\n"))
+                .find("'brake' is listed twice"),
+            std::string::npos);
+  EXPECT_NE(LoadError(WriteStudy("m4.xml", std::string(kHead) + "  <parameter name=\"r1\" values=\"0\"/>\n"
+                                               "  <parameter name=\"r2\" values=\"0\"/>\n"
+                                               "  <mitigationActions values=\"brake\"/>\n</study>\n"))
+                .find("has no <mitigation>"),
+            std::string::npos);
+}
+
 // Issue 19: a study file is read as strictly as the experiment and attack files, and its
 // numbers have ranges: SUMO seeds are 32-bit, the ODE step lies within the run.
 TEST(StudyLoader, RefusesWhatIsNotUtf8OrNotXmlOrOutOfRange) {

@@ -183,6 +183,63 @@ TEST(ExperimentLoader, NoiseAndDetectors) {
   EXPECT_NE(e.find("e.xml:8: <detector> duplicate detector id 'c'"), std::string::npos) << e;
 }
 
+// <mitigation> (issue 22): its detectors must be declared, the fusion needs a crosscheck
+// detector, every attribute has a range, unknown attributes and children are refused.
+TEST(ExperimentLoader, Mitigation) {
+  const Experiment exp = LoadExperiment(PaperDir() / "experiment_mitigate.xml");
+  ASSERT_TRUE(exp.mitigation.has_value());
+  const MitigationSpec& m = *exp.mitigation;
+  EXPECT_EQ(m.action, FallbackKind::kFusion);
+  EXPECT_EQ(m.detectors, std::vector<std::string>{"crosscheck"});
+  EXPECT_EQ(m.detector_index, std::vector<size_t>{3});
+  EXPECT_EQ(m.fusion.beacon_index, 3u);
+  EXPECT_DOUBLE_EQ(m.hold_s, 10.0);
+  EXPECT_DOUBLE_EQ(m.takeover.decel_max_mps2, 9.0);
+  EXPECT_FALSE(LoadExperiment(PaperDir() / "experiment_detect.xml").mitigation.has_value());
+
+  const std::string det =
+      "<detector id=\"rdc\" type=\"rdc\" window=\"1\" threshold=\"0.5\"/>\n"
+      "<detector id=\"cc\" type=\"crosscheck\" threshold=\"10\"/>\n";  // lines 7 and 8
+  const auto err = [&](const std::string& mitigation) { return ExperimentError(WithLine(det + mitigation)); };
+  EXPECT_EQ(err(R"(<mitigation detector="rdc, cc" action="fusion"/>)"), "");
+  EXPECT_EQ(err(R"(<mitigation detector="rdc" action="brake"><brake decel="3" speed="10"/></mitigation>)"), "");
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {R"(<mitigation detector="kalman" action="takeover"/>)",
+       "e.xml:9: <mitigation> detector 'kalman' is not declared by a <detector> element"},
+      {R"(<mitigation detector="rdc,rdc" action="takeover"/>)", "e.xml:9: <mitigation> detector 'rdc' is named twice"},
+      {R"(<mitigation detector="" action="takeover"/>)", "names no detector"},
+      {R"(<mitigation detector="rdc" action="stop"/>)",
+       "action=\"stop\", expected takeover, conservative, fusion or brake"},
+      {R"(<mitigation detector="rdc" action="brake" delay="1"/>)", "e.xml:9: <mitigation> unknown attribute 'delay'"},
+      {R"(<mitigation detector="rdc" action="brake" hold="-1"/>)", "e.xml:9: <mitigation> hold=-1, expected >= 0"},
+      {R"(<mitigation detector="rdc" action="brake"><stop/></mitigation>)", "unknown element <stop> in <mitigation>"},
+      {R"(<mitigation detector="rdc" action="brake"><brake/><brake/></mitigation>)",
+       "second <brake> in <mitigation>; only one is allowed"},
+      {R"(<mitigation detector="rdc" action="brake"><brake decel="0"/></mitigation>)",
+       "e.xml:9: brake: decel = 0, expected a finite number > 0 and <= 20 [m/s^2]"},
+      {R"(<mitigation detector="rdc" action="takeover"><takeover reactionTime="100"/></mitigation>)",
+       "takeover: reactionTime = 100, expected a finite number >= 0 and <= 60 [s]"},
+      {R"(<mitigation detector="rdc" action="takeover"><takeover T="-1"/></mitigation>)", "IDM: T = -1"},
+      {R"(<mitigation detector="rdc" action="conservative"><conservative extraGap="-5"/></mitigation>)",
+       "conservative: extraGap = -5"},
+      {R"(<mitigation detector="rdc" action="fusion"><fusion sigmas="0"/></mitigation>)", "fusion: sigmas = 0"},
+      {R"(<mitigation detector="rdc" action="fusion"><fusion beacon="rdc"/></mitigation>)",
+       "e.xml:9: <fusion beacon=\"rdc\">: detector 'rdc' is a rdc detector; the beacons are a crosscheck detector's"},
+      {R"(<mitigation detector="rdc" action="fusion"><fusion beacon="x"/></mitigation>)", "no detector 'x'"},
+  };
+  for (const auto& [xml, expected] : cases) {
+    const std::string e = err(xml);
+    EXPECT_NE(e.find(expected), std::string::npos) << xml << "\n  gave: " << e;
+  }
+  // The fusion reads a crosscheck detector's beacons: without one it is refused.
+  std::string e = ExperimentError(WithLine(
+      "<detector id=\"rdc\" type=\"rdc\" window=\"1\" threshold=\"0.5\"/>\n"
+      "<mitigation detector=\"rdc\" action=\"fusion\"/>"));
+  EXPECT_NE(e.find("e.xml:8: the fusion action reads the V2X beacons of a crosscheck detector: the "
+                   "experiment has 0"),
+            std::string::npos) << e;
+}
+
 TEST(ExperimentLoader, UnknownVehiclesAreCaughtBeforeTheRun) {
   std::string g = kGood;
   std::string e = ExperimentError(std::string(g).replace(g.find("vehicles=\"v2\""), 13,

@@ -1,0 +1,27 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- experiment_mitigate.xml with a more sensitive trigger: the cross-check detector's threshold 3
+     instead of 10. Over the attack-free runs of noise seeds 1-20 the cross-check's largest
+     statistic was 4.6 to 6.4 (docs/mitigation.md), so this operating point alarms falsely: what
+     a false switch costs each action is measured with study_mitigate_price_sensitive.xml. -->
+<experiment>
+    <sumo config="freeway.sumocfg" step-length="0.1" end="600" seed="1"/>
+    <controller id="ovrv" model="OVRV" k1="0.02" k2="0.13" eta="21.51" tau="1.71"
+                accelMax="1.4" decelMax="2.5" speedMax="30" sensorRange="200" supervisor="sumo"/>
+    <acc share="0.2" seed="7" setType="acc" controller="ovrv"/>
+    <attacks file="attacks/baseline.xml"/>
+    <output trajectories="acc" period="1"/>
+    <noise spacing="0.2" relativeSpeed="0.1" seed="1"/>
+    <detector id="consistency" type="consistency" window="1" sigma="0.3" drift="0.5" threshold="8"/>
+    <detector id="kalman" type="kalman" sigmaSpacing="0.2" sigmaRelativeSpeed="0.1" accelNoise="3"
+              window="1" falseAlarm="1e-9"/>
+    <detector id="rdc" type="rdc" window="1" threshold="0.5"/>
+    <!-- The cross-check at a third of its tuned threshold (10): a detector set to alarm early. -->
+    <detector id="crosscheck" type="crosscheck" rate="10" latency="0.1" beaconNoise="0.1" sigma="0.15"
+              drift="1" threshold="3"/>
+    <mitigation detector="crosscheck" action="fusion" hold="10" clean="5">
+        <takeover reactionTime="1.5" v0="30" T="1.5" s0="2" a="1.4" b="2" delta="4" decelMax="9"/>
+        <conservative extraGap="10" extraTimeGap="1"/>
+        <fusion beacon="crosscheck" lookback="2" leaderAccel="2" sigmas="3"/>
+        <brake decel="2" speed="0"/>
+    </mitigation>
+</experiment>
