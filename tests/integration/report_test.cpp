@@ -101,6 +101,29 @@ TEST(Reproduce, PaperFiguresAndReport) {
   EXPECT_NE(report.find("figures/fuel.png"), std::string::npos);
   EXPECT_NE(report.find("acc-attack 0."), std::string::npos);
   EXPECT_NE(report.find("reproduce"), std::string::npos);  // the producing command
+
+  // The mitigation section (issue 22): every case without mitigation and with each action; the
+  // row of experiment_mitigate.xml's own action is that run's summary.
+  const size_t section = report.find("## Mitigation");
+  ASSERT_NE(section, std::string::npos);
+  const std::string mitigation = report.substr(section);
+  for (const char* c : cases) {
+    for (const char* a : {"none", "takeover", "conservative", "fusion", "brake"}) {
+      EXPECT_NE(mitigation.find(std::string("| ") + c + " | " + a + " | "), std::string::npos) << c << " " << a;
+    }
+  }
+  const auto run = RunCli("run " + Q(PaperDir() / "experiment_mitigate.xml") + " --attacks " +
+                          Q(PaperDir() / "attacks" / "case5.xml") + " --out " + Q(dir / "case5_fusion"));
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const auto s = nlohmann::json::parse(ReadText(dir / "case5_fusion" / "summary.json"));
+  ASSERT_EQ(s["mitigation"]["action"], "fusion");
+  const size_t at = mitigation.find("| case5 | fusion | ");
+  const std::string row = mitigation.substr(at, mitigation.find('\n', at) - at);
+  EXPECT_NE(row.find("| " + Fixed("%.4f", s["asv_mps"].get<double>()) + " |"), std::string::npos) << row;
+  EXPECT_NE(row.find("| none | 50.3 |"), std::string::npos) << row;  // no collision, switched at 50.3 s
+  const size_t at_none = mitigation.find("| case5 | none | ");
+  EXPECT_NE(mitigation.substr(at_none, mitigation.find('\n', at_none) - at_none).find("v2->v1 @59.6 s"),
+            std::string::npos);
 }
 
 TEST(Plot, AnyRunsGetTheSameFigures) {
