@@ -47,17 +47,23 @@ TEST(StealthRun, Case3IsStealthyAtEveryAttackedSampleAndCase4IsNot) {
   EXPECT_NEAR(s3["g1"]["derivative"]["max"].get<double>(), -0.9, 1e-9);
   EXPECT_NEAR(s3["rdc_partials"]["beta1"]["min"].get<double>(), 0.02 * 0.1, 1e-10);
   EXPECT_NEAR(s3["rdc_partials"]["beta2"]["max"].get<double>(), 0.13 * 0.1, 1e-10);
-  // The spacing the attacked ACC really saw during the attack is recorded.
-  EXPECT_GT(s3["g1"]["s_seen"]["max"].get<double>(), s3["g1"]["s_seen"]["min"].get<double>());
+  // The spacing the attacked ACC really saw during the attack is recorded: from the
+  // equilibrium 57.42 m (OVRV at 21 m/s, eta + tau v) at switch-on up to 323.8 m.
+  EXPECT_NEAR(s3["g1"]["s_seen"]["min"].get<double>(), 57.42, 1e-9);
+  EXPECT_NEAR(s3["g1"]["s_seen"]["max"].get<double>(), 323.8267, 1e-3);
 
   const auto c4 = RunCase(dir, "case4");
   const auto& s4 = c4["stealth"]["v2"];
-  EXPECT_GT(s4["samples"].get<long>(), 0);
-  EXPECT_LT(s4["fraction_in_set"].get<double>(), 1.0);
+  // Case 4 (g1 = -2 s, g2 = -2 dv): all 300 attacked steps have a leader, none in C.
+  EXPECT_EQ(s4["attacked_steps"].get<long>(), 300);
+  EXPECT_EQ(s4["samples"].get<long>(), 300);
+  EXPECT_DOUBLE_EQ(s4["fraction_in_set"].get<double>(), 0.0);
   EXPECT_DOUBLE_EQ(s4["conditions"]["g1_rational_driving"].get<double>(), 0.0);
   EXPECT_DOUBLE_EQ(s4["conditions"]["g1_collision_avoidance"].get<double>(), 1.0);
   EXPECT_DOUBLE_EQ(s4["conditions"]["rdc"].get<double>(), 0.0);
-  EXPECT_LT(s4["rdc_partials"]["beta1"]["max"].get<double>(), 0.0);  // k1 (1 - 2) < 0
+  // beta1 = k1 (1 + g1') = 0.02 * (1 - 2) = -0.02 (seed eq. 3.9).
+  EXPECT_NEAR(s4["rdc_partials"]["beta1"]["min"].get<double>(), -0.02, 1e-10);
+  EXPECT_NEAR(s4["rdc_partials"]["beta1"]["max"].get<double>(), -0.02, 1e-10);
 
   const auto base = RunCase(dir, "baseline");
   EXPECT_TRUE(base["stealth"].is_object());

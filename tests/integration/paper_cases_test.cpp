@@ -82,6 +82,28 @@ TEST_F(PaperCases, FuelGrowsWithAttackSeverity) {
   EXPECT_LT(FuelMean("case2"), FuelMean("case3"));
 }
 
+// The README's table, pinned: ASV, vehicle 2's fuel and the mean fuel of vehicles 2-10 of
+// every case (SUMO 1.15, embedded, deterministic). A changed law, attack, metric or step
+// changes them beyond the tolerance.
+TEST_F(PaperCases, ReadmeTableValues) {
+  struct Row {
+    const char* name;
+    double asv_mps, fuel_v2_l, fuel_mean_l;
+  };
+  const Row rows[] = {{"case1", 0.08928107362, 0.3281365255, 0.3281391865},
+                      {"case2", 0.7847100239, 0.3471869122, 0.338076206},
+                      {"case3", 4.440582216, 0.4194624881, 0.3826318444},
+                      {"case4", 8.847849111, 0.4546173191, 0.4161628942},
+                      {"case5", 2.789864966, 0.4823618335, 0.4030347003},
+                      {"case6", 3.910132281, 0.4896416369, 0.416178108}};
+  for (const Row& r : rows) {
+    EXPECT_NEAR(Asv(r.name), r.asv_mps, 1e-8) << r.name;
+    EXPECT_NEAR(FuelV2(r.name), r.fuel_v2_l, 1e-9) << r.name;
+    EXPECT_NEAR(FuelMean(r.name), r.fuel_mean_l, 1e-9) << r.name;
+  }
+  EXPECT_NEAR(FuelV2("baseline"), 0.3254415784, 1e-9);
+}
+
 TEST_F(PaperCases, BaselineFuelIsUniform) {
   const auto& fuel = Run("baseline").summary["fuel_l"];
   for (const auto& [id, litres] : fuel.items()) {
@@ -95,7 +117,7 @@ TEST_F(PaperCases, StealthyCasesAndCase4CauseNoCollision) {
 
 TEST_F(PaperCases, Case4StopsVehicle2Completely) {
   EXPECT_EQ(Run("case4").summary["speed_min_mps"]["v2"].get<double>(), 0.0);
-  EXPECT_GT(Run("case3").summary["speed_min_mps"]["v2"].get<double>(), 1.0);
+  EXPECT_NEAR(Run("case3").summary["speed_min_mps"]["v2"].get<double>(), 8.690021468, 1e-8);
 }
 
 TEST_F(PaperCases, Cases5And6EndInRearEndCollisionOfVehicle2) {

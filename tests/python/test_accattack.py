@@ -111,7 +111,9 @@ def test_feedback_attack_holds_the_perceived_spacing():
     v2 = t[(t["vehicle"] == "v2") & (t["attack_active"] == 1)]
     assert len(v2) == 300
     assert (v2["perceived_spacing_m"] - 20.0).abs().max() < 1e-9
-    assert run.summary["asv_mps"] > 0.5  # the string is disturbed
+    # The string is disturbed: the deterministic run (no noise) gives this ASV to the last bits on
+    # both engines (test_stepping_the_ode_engine_matches_stepping_sumo).
+    assert run.summary["asv_mps"] == pytest.approx(1.5120184143367497, abs=1e-9)
 
 
 def test_run_writes_a_folder_when_asked(tmp_path):

@@ -48,7 +48,9 @@ TEST(AccController, ActuatorStageSaturates) {
   const AccController c = Paper();
   const SensorAttack a = Additive("10*s", "-5*dv");
   const ControlStep st = StepAccVehicle(c, 60.0, 0.1, {57.42, 0.0, 21.0, true}, &a);
-  EXPECT_GT(st.accel_law, 1.4);
+  // perceived s = 57.42 + 10 * 57.42 = 631.62, dv = 0: a = k1 (631.62 - eta - tau v) =
+  // 0.02 * (631.62 - 21.51 - 1.71 * 21) = 0.02 * 574.2 = 11.484 (seed eq. 3.6), above 1.4.
+  EXPECT_NEAR(st.accel_law, 11.484, 1e-12);
   EXPECT_DOUBLE_EQ(st.accel_applied, 1.4);
   EXPECT_DOUBLE_EQ(st.next_speed, 21.14);
 }

@@ -37,9 +37,10 @@ TEST(Ovrv, RationalDrivingSignsOfEquation26) {
 TEST(Ovrv, WithoutLeaderHoldsCruiseSpeed) {
   OvrvParams p;
   p.cruise_speed = 25.0;
-  EXPECT_GT(OvrvAccel({0.0, 0.0, 20.0, false}, p), 0.0);
+  // Speed control: a = cruise_gain (cruise_speed - v), cruise_gain 0.4 [1/s].
+  EXPECT_DOUBLE_EQ(OvrvAccel({0.0, 0.0, 20.0, false}, p), 2.0);
   EXPECT_DOUBLE_EQ(OvrvAccel({0.0, 0.0, 25.0, false}, p), 0.0);
-  EXPECT_LT(OvrvAccel({0.0, 0.0, 28.0, false}, p), 0.0);
+  EXPECT_DOUBLE_EQ(OvrvAccel({0.0, 0.0, 28.0, false}, p), -1.2);
 }
 
 TEST(Ovrv, ValidateNamesFieldAndValue) {
