@@ -58,8 +58,10 @@ target_compile_definitions(accattack_core PUBLIC ACC_ATTACK_VERSION="${PROJECT_V
 target_link_libraries(accattack_core
   PUBLIC Eigen3::Eigen pugixml::pugixml nlohmann_json::nlohmann_json
   PRIVATE muparser::muparser ZLIB::ZLIB ${CMAKE_DL_LIBS})
+# Versioned SONAMEs: libaccattack_core.so.0 (0.x: a minor release may change the ABI, so the
+# SONAME follows the major version only while it is 0 and every minor bumps PROJECT_VERSION).
 set_target_properties(accattack_core PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}
-  EXPORT_NAME core)
+  EXPORT_NAME core VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 accattack_set_warnings(accattack_core)
 if(ACC_ATTACK_WITH_SUMO)
   target_compile_definitions(accattack_core PRIVATE ACC_ATTACK_HAVE_SUMO=1)
@@ -77,7 +79,11 @@ if(ACC_ATTACK_WITH_SUMO)
   )
   # Installed next to libaccattack_core.so: a program linking it finds the core through $ORIGIN.
   set_target_properties(accattack_sumo PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}
-    EXPORT_NAME sumo INSTALL_RPATH "$ORIGIN")
+    EXPORT_NAME sumo INSTALL_RPATH "$ORIGIN" VERSION ${PROJECT_VERSION}
+    SOVERSION ${PROJECT_VERSION_MAJOR})
+  # The core dlopen()s the module by its SONAME (the file a runtime package ships).
+  target_compile_definitions(accattack_core PRIVATE
+    ACC_ATTACK_SUMO_MODULE_FILE="$<TARGET_SONAME_FILE_NAME:accattack_sumo>")
   add_library(accattack::sumo ALIAS accattack_sumo)
   target_link_libraries(accattack_sumo PUBLIC accattack::core PRIVATE SUMO::libsumocpp SUMO::libtracicpp)
   accattack_set_warnings(accattack_sumo)

@@ -6,6 +6,7 @@ set -euo pipefail
 packages=(
   cmake g++ make pkg-config            # toolchain
   dpkg-dev                             # cpack -G DEB: dpkg-shlibdeps for the Depends field
+  lintian                              # the .deb test (install.deb): no lintian error
   sumo sumo-tools                      # SUMO 1.15: sumo, libsumocpp, libtracicpp, tools
   libeigen3-dev libmuparser-dev libpugixml-dev libcli11-dev nlohmann-json3-dev zlib1g-dev
   libgtest-dev libbenchmark-dev        # tests and benchmarks

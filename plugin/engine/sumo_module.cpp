@@ -15,7 +15,11 @@
 namespace accattack {
 
 namespace {
+#ifdef ACC_ATTACK_SUMO_MODULE_FILE
+constexpr const char* kModuleFile = ACC_ATTACK_SUMO_MODULE_FILE;  // libaccattack_sumo.so.N
+#else
 constexpr const char* kModuleFile = "libaccattack_sumo.so";
+#endif
 
 std::filesystem::path ExecutableDir() {
   char buf[PATH_MAX];

@@ -31,3 +31,12 @@ add_test(NAME install.consumer
     "-DPYTHON=${ACC_ATTACK_PYTHON_EXECUTABLE}"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)
 set_tests_properties(install.consumer PROPERTIES LABELS install TIMEOUT 180)
+
+# The .deb (issue 24): cpack, dpkg -x into an empty folder, the extracted tool runs the paper's
+# Case 3, lintian reports no error. Never installs anything on the machine.
+if(ACC_ATTACK_WITH_SUMO)
+  add_test(NAME install.deb
+    COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+      -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/deb-work -P ${CMAKE_CURRENT_SOURCE_DIR}/deb_test.cmake)
+  set_tests_properties(install.deb PROPERTIES LABELS install TIMEOUT 600 RUN_SERIAL TRUE)
+endif()
