@@ -41,12 +41,18 @@ class ApiAdapter final : public SumoAdapter {
     }
     std::vector<std::string> full{binary_};
     full.insert(full.end(), args.begin(), args.end());
-    Guard("start", "", [&] { api::Simulation::start(full); });
+    Guard("start", "", [&] {
+      api::Simulation::start(full);
+      SubscribeEvents();
+    });
     started_ = true;
   }
   void Connect(const std::string& host, int port) override {
 #ifdef LIBTRACI
-    Guard("connect", "", [&] { api::Simulation::init(port, 60, host); });
+    Guard("connect", "", [&] {
+      api::Simulation::init(port, 60, host);
+      SubscribeEvents();
+    });
     started_ = true;
 #else
     (void)host;
@@ -66,16 +72,24 @@ class ApiAdapter final : public SumoAdapter {
     return Guard("VehicleType.getIDList", "", [] { return api::VehicleType::getIDList(); });
   }
   void Step() override { Guard("simulationStep", "", [] { api::Simulation::step(); }); }
+  // The step's events arrive as one subscription (SubscribeEvents): over TraCI they come with
+  // the step's answer, with no round trip of their own. The collisions are asked for only
+  // when SUMO counts colliding vehicles.
   SumoStepEvents Events() override {
     return Guard("step events", "", [] {
+      const libsumo::TraCIResults res = api::Simulation::getSubscriptionResults();
       SumoStepEvents ev;
-      ev.departed = api::Simulation::getDepartedIDList();
-      ev.arrived = api::Simulation::getArrivedIDList();
-      ev.teleported = api::Simulation::getStartingTeleportIDList();
-      ev.teleport_ended = api::Simulation::getEndingTeleportIDList();
-      const double t = api::Simulation::getTime();
-      for (const auto& c : api::Simulation::getCollisions()) {
-        ev.collisions.push_back({t, c.collider, c.victim});
+      ev.departed = StringList(res, libsumo::VAR_DEPARTED_VEHICLES_IDS);
+      ev.arrived = StringList(res, libsumo::VAR_ARRIVED_VEHICLES_IDS);
+      ev.teleported = StringList(res, libsumo::VAR_TELEPORT_STARTING_VEHICLES_IDS);
+      ev.teleport_ended = StringList(res, libsumo::VAR_TELEPORT_ENDING_VEHICLES_IDS);
+      const auto n = res.find(libsumo::VAR_COLLIDING_VEHICLES_NUMBER);
+      const auto* count = n == res.end() ? nullptr : dynamic_cast<const libsumo::TraCIInt*>(n->second.get());
+      if (count == nullptr || count->value > 0) {
+        const double t = api::Simulation::getTime();
+        for (const auto& c : api::Simulation::getCollisions()) {
+          ev.collisions.push_back({t, c.collider, c.victim});
+        }
       }
       return ev;
     });
@@ -204,12 +218,21 @@ class ApiAdapter final : public SumoAdapter {
   void SetSpeed(const std::string& id, double speed) override {
     Guard("setSpeed", id, [&] { api::Vehicle::setSpeed(id, speed); });
   }
+  // The loops' vehicles by subscription too (no round trip per loop and step over TraCI).
   std::vector<std::string> InductionLoops() override {
-    return Guard("InductionLoop.getIDList", "", [] { return api::InductionLoop::getIDList(); });
+    return Guard("InductionLoop.getIDList", "", [] {
+      std::vector<std::string> loops = api::InductionLoop::getIDList();
+      for (const auto& loop : loops) {
+        api::InductionLoop::subscribe(loop, {libsumo::LAST_STEP_VEHICLE_ID_LIST});
+      }
+      return loops;
+    });
   }
   std::vector<std::string> InductionLoopVehicles(const std::string& loop) override {
-    return Guard("InductionLoop.getLastStepVehicleIDs", loop,
-                 [&] { return api::InductionLoop::getLastStepVehicleIDs(loop); });
+    return Guard("InductionLoop subscription", loop, [&] {
+      return StringList(api::InductionLoop::getSubscriptionResults(loop),
+                        libsumo::LAST_STEP_VEHICLE_ID_LIST);
+    });
   }
   void Close() override {
     if (!started_) return;
@@ -224,6 +247,21 @@ class ApiAdapter final : public SumoAdapter {
     const bool place = !(what & kReadPlace) || (!s.lane.empty() && s.pos > invalid / 2);
     return place && s.speed > invalid / 2 && s.accel > invalid / 2 && std::isfinite(s.speed) &&
            std::isfinite(s.accel);
+  }
+  // Before the first step: its departures are in the first step's results.
+  static void SubscribeEvents() {
+    const std::vector<int> vars{libsumo::VAR_DEPARTED_VEHICLES_IDS, libsumo::VAR_ARRIVED_VEHICLES_IDS,
+                                libsumo::VAR_TELEPORT_STARTING_VEHICLES_IDS,
+                                libsumo::VAR_TELEPORT_ENDING_VEHICLES_IDS,
+                                libsumo::VAR_COLLIDING_VEHICLES_NUMBER};
+    api::Simulation::subscribe(vars);
+  }
+  static std::vector<std::string> StringList(const libsumo::TraCIResults& res, int var) {
+    const auto it = res.find(var);
+    const auto* list = it == res.end() ? nullptr
+                                       : dynamic_cast<const libsumo::TraCIStringList*>(it->second.get());
+    if (list == nullptr) throw SimulationError("no string list for variable " + std::to_string(var));
+    return list->value;
   }
   static double Double(const libsumo::TraCIResults& res, int var) {
     return static_cast<const libsumo::TraCIDouble*>(res.at(var).get())->value;
