@@ -41,18 +41,12 @@ class ApiAdapter final : public SumoAdapter {
     }
     std::vector<std::string> full{binary_};
     full.insert(full.end(), args.begin(), args.end());
-    Guard("start", "", [&] {
-      api::Simulation::start(full);
-      SubscribeEvents();
-    });
+    Guard("start", "", [&] { api::Simulation::start(full); });
     started_ = true;
   }
   void Connect(const std::string& host, int port) override {
 #ifdef LIBTRACI
-    Guard("connect", "", [&] {
-      api::Simulation::init(port, 60, host);
-      SubscribeEvents();
-    });
+    Guard("connect", "", [&] { api::Simulation::init(port, 60, host); });
     started_ = true;
 #else
     (void)host;
@@ -71,7 +65,14 @@ class ApiAdapter final : public SumoAdapter {
   std::vector<std::string> VehicleTypes() override {
     return Guard("VehicleType.getIDList", "", [] { return api::VehicleType::getIDList(); });
   }
-  void Step() override { Guard("simulationStep", "", [] { api::Simulation::step(); }); }
+  void Step() override {
+    Guard("simulationStep", "", [this] {
+      // Before the first step (after a client's setOrder, which must come first): its
+      // departures are in the first step's results.
+      if (!events_subscribed_) SubscribeEvents();
+      api::Simulation::step();
+    });
+  }
   // The step's events arrive as one subscription (SubscribeEvents): over TraCI they come with
   // the step's answer, with no round trip of their own. The collisions are asked for only
   // when SUMO counts colliding vehicles.
@@ -248,13 +249,13 @@ class ApiAdapter final : public SumoAdapter {
     return place && s.speed > invalid / 2 && s.accel > invalid / 2 && std::isfinite(s.speed) &&
            std::isfinite(s.accel);
   }
-  // Before the first step: its departures are in the first step's results.
-  static void SubscribeEvents() {
+  void SubscribeEvents() {
     const std::vector<int> vars{libsumo::VAR_DEPARTED_VEHICLES_IDS, libsumo::VAR_ARRIVED_VEHICLES_IDS,
                                 libsumo::VAR_TELEPORT_STARTING_VEHICLES_IDS,
                                 libsumo::VAR_TELEPORT_ENDING_VEHICLES_IDS,
                                 libsumo::VAR_COLLIDING_VEHICLES_NUMBER};
     api::Simulation::subscribe(vars);
+    events_subscribed_ = true;
   }
   static std::vector<std::string> StringList(const libsumo::TraCIResults& res, int var) {
     const auto it = res.find(var);
@@ -268,6 +269,7 @@ class ApiAdapter final : public SumoAdapter {
   }
   std::string binary_;
   bool started_ = false;
+  bool events_subscribed_ = false;
   libsumo::SubscriptionResults results_;  // this step's (FetchSubscriptions)
   libsumo::SubscriptionResults::const_iterator cursor_ = results_.end();
 };
