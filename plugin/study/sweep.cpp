@@ -487,14 +487,27 @@ SweepReport RunSweep(const Study& st, const SweepOptions& opt, const RunFunction
   if (rank != 0) fs::create_directories(RecordsDir(opt.out_dir));
 
   std::string local_error;
+  int interrupted = 0;  // the signal that stopped this rank's runs (SIGINT, SIGTERM)
   Progress progress(opt.progress && rank == 0, static_cast<long>(mine.size()),
                     "rank 0 of " + std::to_string(size) + ": ");
   try {
     RunPool(st, points, mine, opt, run, progress);
+  } catch (const Interrupted& e) {
+    interrupted = e.signal_number();  // not a rank error: the finished runs are still gathered
   } catch (const std::exception& e) {
     local_error = e.what();
   }
   progress.Finish();
+  // Ctrl-C or SIGTERM to mpirun: it sends SIGTERM to every rank and SIGKILLs them 1 s later
+  // (Open MPI's odls_base_sigkill_timeout), so a stopped rank does not wait in a collective:
+  // its finished runs are recorded (runs.d/), its stopped ones not, and it exits 128 + signal.
+  if (interrupted == 0) interrupted = PendingSignal();
+  if (interrupted != 0) {
+    throw Interrupted(interrupted, "rank " + std::to_string(rank) + " of " + std::to_string(size) +
+                                       ": the finished runs are recorded in " +
+                                       RecordsDir(opt.out_dir).string() + "; continue with --resume");
+  }
+  const int any_signal = 0;
 
   // Gather: every rank sends its records (one JSON per line) to rank 0, which writes those its
   // file system does not hold yet (a run folder that is not shared between nodes).
@@ -526,15 +539,22 @@ SweepReport RunSweep(const Study& st, const SweepOptions& opt, const RunFunction
         if (rec.is_discarded() || !rec.contains("run")) continue;
         if (!fs::exists(RecordPath(opt.out_dir, rec["run"].get<long>()))) WriteRecord(opt.out_dir, rec);
       }
+      if (any_signal != 0) throw Interrupted(any_signal);  // no results.csv: --resume does the rest
       report.ran = static_cast<long>(todo.size());
       report.failed = WriteResults(st, points, opt.out_dir, ReadRecords(opt.out_dir, report.total));
       std::error_code ec;
       fs::remove_all(opt.out_dir / ".work", ec);
+    } catch (const Interrupted&) {
     } catch (const std::exception& e) {
       local_error = e.what();
     }
   }
   MPI_Finalize();
+  if (any_signal != 0) {
+    throw Interrupted(any_signal, "rank " + std::to_string(rank) + " of " + std::to_string(size) +
+                                      ": the finished runs are recorded in " +
+                                      RecordsDir(opt.out_dir).string() + "; continue with --resume");
+  }
   if (!local_error.empty()) throw SimulationError("rank " + std::to_string(rank) + ": " + local_error);
   report.root = rank == 0;
   if (rank != 0) return report;  // only rank 0 reports

@@ -1,6 +1,7 @@
 // acc-attack sweep: --jobs, MPI ranks, kill + --resume, failing runs (issue 7).
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <fcntl.h>
 #include <spawn.h>
 #include <unistd.h>
 
@@ -8,6 +9,8 @@
 #include <functional>
 #include <set>
 #include <thread>
+
+#include <nlohmann/json.hpp>
 
 #include "study/study.h"
 #include "study_test_util.h"
@@ -105,6 +108,62 @@ TEST(Sweep, InterruptedBySigintResumesWithTheRest) {
     EXPECT_EQ(ReadText(e.path()).find("\"failed\""), std::string::npos) << e.path();
   }
   const Cmd resumed = RunCli("sweep '" + study + "' --out '" + dir.string() + "' --jobs 2 --resume");
+  ASSERT_EQ(resumed.code, 0) << resumed.out;
+  EXPECT_NE(resumed.out.find(std::to_string(at_stop) + " already done"), std::string::npos) << resumed.out;
+  const auto rows = ReadCsv(dir / "results.csv");
+  ASSERT_EQ(rows.size(), static_cast<size_t>(total));
+  for (const auto& r : rows) EXPECT_EQ(r.at("status"), "ok") << r.at("message");
+}
+
+// Ctrl-C to `mpirun ... acc-attack sweep`: mpirun passes it on to every rank as SIGTERM (and
+// SIGKILLs them 1 s later); each rank stops its runs within a step, records only the finished
+// ones, writes no results.csv and exits 143 through the Interrupted path; --resume under mpirun
+// then runs exactly the rest.
+TEST(Sweep, MpiInterruptedByCtrlCResumesWithTheRest) {
+  const Cmd help = RunCli("sweep --help");
+  if (help.out.find("this build has no MPI") != std::string::npos) GTEST_SKIP() << "built without MPI";
+  if (std::system("command -v mpirun > /dev/null 2>&1") != 0) GTEST_SKIP() << "mpirun not installed";
+  const fs::path dir = FreshDir("mpi-sigint");
+  const std::string study = StudyData("slow_mpi.xml").string();
+  const long total = 64;
+  const fs::path log = dir.string() + ".log";
+  std::vector<std::string> argv_s = {"mpirun", "--oversubscribe", "--allow-run-as-root", "-np", "2",
+                                     ACC_ATTACK_BINARY, "sweep", study, "--out", dir.string(),
+                                     "--no-progress"};
+  std::vector<char*> argv;
+  for (auto& a : argv_s) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t io;
+  posix_spawn_file_actions_init(&io);
+  posix_spawn_file_actions_addopen(&io, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&io, STDOUT_FILENO, STDERR_FILENO);
+  pid_t pid = 0;
+  ASSERT_EQ(posix_spawnp(&pid, "mpirun", &io, nullptr, argv.data(), environ), 0);
+  posix_spawn_file_actions_destroy(&io);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (CountRecords(dir) < 3 && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  ASSERT_EQ(::kill(pid, SIGINT), 0);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  const std::string out = ReadText(log);
+  const long at_stop = CountRecords(dir);
+  ASSERT_GE(at_stop, 3) << out;
+  ASSERT_LT(at_stop, total) << "the sweep finished before it could be interrupted\n" << out;
+  EXPECT_FALSE(fs::exists(dir / "results.csv")) << out;
+  // The ranks stop through their interruption path (mpirun may drop a rank's last words while
+  // it shuts the job down, so one message is asked for, and no rank error).
+  EXPECT_NE(out.find("interrupted by SIGTERM (rank "), std::string::npos) << out;
+  EXPECT_EQ(out.find("simulation failed"), std::string::npos) << "a rank error:\n" << out;
+  for (const auto& e : fs::directory_iterator(dir / "runs.d")) {
+    if (e.path().extension() != ".json") continue;
+    const auto rec = nlohmann::json::parse(ReadText(e.path()), nullptr, false);
+    ASSERT_FALSE(rec.is_discarded()) << e.path() << " is not a whole record";
+    EXPECT_EQ(rec.value("status", ""), "ok") << e.path();
+  }
+  const Cmd resumed = RunCli("sweep '" + study + "' --out '" + dir.string() + "' --resume",
+                             "mpirun --oversubscribe --allow-run-as-root -np 2");
   ASSERT_EQ(resumed.code, 0) << resumed.out;
   EXPECT_NE(resumed.out.find(std::to_string(at_stop) + " already done"), std::string::npos) << resumed.out;
   const auto rows = ReadCsv(dir / "results.csv");
