@@ -24,10 +24,10 @@ built=$(date +%s)
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1}"
 export LSAN_OPTIONS="suppressions=$root/tests/sanitizers/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-# The MPI test's leak reports come from Open MPI components dlclose'd at exit: full (slow)
+# The MPI tests' leak reports come from Open MPI components dlclose'd at exit: full (slow)
 # unwinding gives them stacks that lsan.supp's Open MPI entries match. Everything else runs with
 # the fast unwinder.
-mpi_test='Sweep.TwoMpiRanksEqualJobsOne'
+mpi_test='^Sweep\.(TwoMpiRanksEqualJobsOne|MpiInterruptedByCtrlCResumesWithTheRest)$'
 status=0
 ctest --test-dir "$build" -j"${JOBS:-2}" --output-on-failure --timeout 600 -E "$mpi_test" "$@" || status=1
 LSAN_OPTIONS="$LSAN_OPTIONS:fast_unwind_on_malloc=0" \

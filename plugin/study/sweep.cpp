@@ -507,7 +507,6 @@ SweepReport RunSweep(const Study& st, const SweepOptions& opt, const RunFunction
                                        ": the finished runs are recorded in " +
                                        RecordsDir(opt.out_dir).string() + "; continue with --resume");
   }
-  const int any_signal = 0;
 
   // Gather: every rank sends its records (one JSON per line) to rank 0, which writes those its
   // file system does not hold yet (a run folder that is not shared between nodes).
@@ -539,22 +538,15 @@ SweepReport RunSweep(const Study& st, const SweepOptions& opt, const RunFunction
         if (rec.is_discarded() || !rec.contains("run")) continue;
         if (!fs::exists(RecordPath(opt.out_dir, rec["run"].get<long>()))) WriteRecord(opt.out_dir, rec);
       }
-      if (any_signal != 0) throw Interrupted(any_signal);  // no results.csv: --resume does the rest
       report.ran = static_cast<long>(todo.size());
       report.failed = WriteResults(st, points, opt.out_dir, ReadRecords(opt.out_dir, report.total));
       std::error_code ec;
       fs::remove_all(opt.out_dir / ".work", ec);
-    } catch (const Interrupted&) {
     } catch (const std::exception& e) {
       local_error = e.what();
     }
   }
   MPI_Finalize();
-  if (any_signal != 0) {
-    throw Interrupted(any_signal, "rank " + std::to_string(rank) + " of " + std::to_string(size) +
-                                      ": the finished runs are recorded in " +
-                                      RecordsDir(opt.out_dir).string() + "; continue with --resume");
-  }
   if (!local_error.empty()) throw SimulationError("rank " + std::to_string(rank) + ": " + local_error);
   report.root = rank == 0;
   if (rank != 0) return report;  // only rank 0 reports

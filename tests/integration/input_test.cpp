@@ -93,7 +93,13 @@ TEST(Input, MalformedXmlIsRefused) {
 TEST(Input, EndlessFilesAreCutAt64MiB) {
   TempDir dir("input");
   // Bounded memory, so that a binary without the cap fails here instead of eating the machine.
+  // AddressSanitizer reserves terabytes of address space for its shadow memory at start, so
+  // under it the bound is left to the plain build's run of this test.
+#if defined(__SANITIZE_ADDRESS__)
+  const std::string limit;
+#else
   const std::string limit = "ulimit -v 4000000; ";
+#endif
   const std::string cap = "larger than 64 MiB, more than an acc-attack file ever holds";
   auto r = RunShell(limit + "'" ACC_ATTACK_BINARY "' check /dev/zero");
   EXPECT_EQ(r.exit_code, 2) << r.output;
@@ -105,7 +111,9 @@ TEST(Input, EndlessFilesAreCutAt64MiB) {
   ExpectNoRunFolder(dir);
   // A FIFO that a writer keeps filling (read as it comes: opened once).
   ASSERT_EQ(::mkfifo((dir / "fifo").c_str(), 0600), 0);
-  r = RunShell(limit + "(yes '<!-- filler -->' > " + Q(dir / "fifo") + " 2>/dev/null &) ; '" +
+  // The writer's own output goes to /dev/null: blocked in open() until a reader comes, it would
+  // otherwise hold this shell's output pipe open after a binary that never opened the FIFO.
+  r = RunShell(limit + "(yes '<!-- filler -->' > " + Q(dir / "fifo") + " 2>/dev/null &) >/dev/null 2>&1; '" +
                ACC_ATTACK_BINARY + "' check " + Q(dir / "fifo"));
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("fifo: " + cap), std::string::npos) << r.output;
