@@ -37,6 +37,9 @@ def main(argv):
     ref = by.get("none", [])
     ref_tp = mean([num(r["network.throughput_vph"]) for r in ref])
     ref_fuel = mean([num(r["network.fuel_total_l"]) for r in ref])
+    # Throughput is arrivals per hour: on a network no vehicle leaves within the run (the paper
+    # string) it is 0 for every run and says nothing; it is shown as "-" then.
+    arrivals = any(num(r["network.throughput_vph"]) > 0 for r in rows)
     head = ["action", "runs", "ACC vehicles", "vehicles switched", "switches", "false switches",
             "time in fallback [s]", "ASV [m/s]", "throughput [veh/h]", "vs none", "mean speed [m/s]",
             "fuel total [L]", "vs none", "collisions"]
@@ -53,7 +56,8 @@ def main(argv):
                     "%d" % total("mitigation.false_switches") if with_m else "-",
                     "%.1f" % total("mitigation.time_in_fallback_s") if with_m else "-",
                     "%.4f" % mean([num(r["asv_mps"]) for r in rs]),
-                    "%.1f" % tp, "%+.2f%%" % (100 * (tp / ref_tp - 1)) if ref and ref_tp else "-",
+                    "%.1f" % tp if arrivals else "-",
+                    "%+.2f%%" % (100 * (tp / ref_tp - 1)) if ref and ref_tp else "-",
                     "%.3f" % mean([num(r["network.speed_mean_mps"]) for r in rs]),
                     "%.3f" % fuel, "%+.2f%%" % (100 * (fuel / ref_fuel - 1)) if ref else "-",
                     "%d" % total("collisions")])
@@ -67,8 +71,8 @@ def main(argv):
         print("  ".join(h.rjust(w[i]) for i, h in enumerate(head)))
         for o in out:
             print("  ".join(x.rjust(w[i]) for i, x in enumerate(o)))
-    print("(sums over the %d runs of each action; throughput, speed and fuel are means per run)"
-          % len(ref or rows))
+    print("(sums over the %d runs of each action; throughput, speed and fuel are means per run%s)"
+          % (len(ref or rows), "" if arrivals else "; throughput: no vehicle left the network"))
 
 
 if __name__ == "__main__":
