@@ -32,6 +32,7 @@ accattack_add_gtest(unit_tests
     unit/metrics_test.cpp
     unit/junction_test.cpp
     unit/detector_test.cpp
+    unit/mitigation_test.cpp
     unit/xml_loader_test.cpp
     unit/csv_test.cpp
     unit/sumo_scenario_test.cpp
@@ -51,6 +52,7 @@ if(ACC_ATTACK_WITH_SUMO)
       integration/network_test.cpp
       integration/game_scenarios_test.cpp
       integration/detection_test.cpp
+      integration/mitigation_test.cpp
       integration/input_test.cpp
     LIBS accattack::sumo
     LABELS integration)
