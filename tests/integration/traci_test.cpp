@@ -54,6 +54,25 @@ TEST(Traci, EqualsEmbeddedRunExactly) {
   EXPECT_EQ(WithoutProvenance(ja), WithoutProvenance(jb));
 }
 
+// libtraci 1.15 returns no collisions from Simulation::getCollisions: the adapter pairs SUMO's
+// colliding vehicles itself. Case 6 has two rear-ends (v2 hits v1, v3 hits v2).
+TEST(Traci, ReportsTheCollisionsEmbeddedSumoReports) {
+  TempDir dir("traci");
+  const std::string base = "run " + Q(PaperDir() / "experiment.xml") + " --attacks " +
+                           Q(PaperDir() / "attacks" / "case6.xml");
+  const auto a = RunCli(base + " --out " + Q(dir / "embedded"));
+  ASSERT_EQ(a.exit_code, 0) << a.output;
+  const auto b = RunCli(base + " --engine traci --out " + Q(dir / "traci"));
+  ASSERT_EQ(b.exit_code, 0) << b.output;
+  const auto ja = nlohmann::json::parse(ReadText(dir / "embedded" / "summary.json"));
+  const auto jb = nlohmann::json::parse(ReadText(dir / "traci" / "summary.json"));
+  ASSERT_EQ(ja["collisions"].size(), 2u) << ja["collisions"].dump();
+  EXPECT_EQ(ja["collisions"][0]["collider"], "v2");
+  EXPECT_EQ(ja["collisions"][0]["victim"], "v1");
+  EXPECT_EQ(ja["collisions"], jb["collisions"]);
+  EXPECT_EQ(WithoutProvenance(ja), WithoutProvenance(jb));
+}
+
 TEST(Traci, ConnectsToARunningSumoServer) {
   TempDir dir("connect");
   const std::string base = "run " + Q(PaperDir() / "experiment.xml") + " --attacks " +

@@ -73,6 +73,33 @@ class ApiAdapter final : public SumoAdapter {
       api::Simulation::step();
     });
   }
+  // libtraci 1.15's Simulation::getCollisions returns nothing (libsumo's works), while SUMO
+  // counts and lists the colliding vehicles. From that list each collider is paired with its
+  // leader when the leader is in the list too (SUMO's collider is the follower); vehicles left
+  // over (a collision that is not a rear-end on one lane) are paired in the list's order.
+  static std::vector<CollisionEvent> CollisionsFromCollidingIds(double t) {
+    std::vector<std::string> ids = api::Simulation::getCollidingVehiclesIDList();
+    std::vector<CollisionEvent> out;
+    std::vector<bool> used(ids.size(), false);
+    for (std::size_t i = 0; i < ids.size(); ++i) {
+      if (used[i]) continue;
+      const std::string leader = api::Vehicle::getLeader(ids[i], 0.0).first;
+      for (std::size_t j = 0; j < ids.size(); ++j) {
+        if (j != i && !used[j] && ids[j] == leader) {
+          out.push_back({t, ids[i], leader});
+          used[i] = used[j] = true;
+          break;
+        }
+      }
+    }
+    std::vector<std::string> rest;
+    for (std::size_t i = 0; i < ids.size(); ++i) {
+      if (!used[i]) rest.push_back(ids[i]);
+    }
+    for (std::size_t i = 0; i + 1 < rest.size(); i += 2) out.push_back({t, rest[i], rest[i + 1]});
+    if (rest.size() % 2 == 1) out.push_back({t, rest.back(), ""});
+    return out;
+  }
   // The step's events arrive as one subscription (SubscribeEvents): over TraCI they come with
   // the step's answer, with no round trip of their own. The collisions are asked for only
   // when SUMO counts colliding vehicles.
@@ -91,6 +118,7 @@ class ApiAdapter final : public SumoAdapter {
         for (const auto& c : api::Simulation::getCollisions()) {
           ev.collisions.push_back({t, c.collider, c.victim});
         }
+        if (ev.collisions.empty()) ev.collisions = CollisionsFromCollidingIds(t);
       }
       return ev;
     });
