@@ -56,6 +56,12 @@ if(ACC_ATTACK_WITH_SUMO)
       integration/input_test.cpp
     LIBS accattack::sumo
     LABELS integration)
+  # sumo-gui's colours under Xvfb, read back from its snapshot (libpng).
+  find_package(PNG REQUIRED)
+  accattack_add_gtest(sumo_gui_tests
+    SOURCES integration/gui_test.cpp
+    LIBS PNG::PNG
+    LABELS integration)
   # Checks inside a run through libsumo itself (a decorator around the adapter).
   accattack_add_gtest(sumo_junction_tests
     SOURCES integration/junction_rules_test.cpp

@@ -11,6 +11,7 @@ packages=(
   libeigen3-dev libmuparser-dev libpugixml-dev libcli11-dev nlohmann-json3-dev zlib1g-dev
   libgtest-dev libbenchmark-dev        # tests and benchmarks
   gnuplot-nox                          # figures (optional at run time: plot, reproduce)
+  xvfb xauth libpng-dev                # the sumo-gui colour test: sumo-gui under Xvfb, its PNG read back
   openmpi-bin libopenmpi-dev           # sweep under mpirun -np N (optional: --jobs works without)
   libnlopt-cxx-dev                     # optimize: NLopt global + local search (optional)
   pybind11-dev python3-dev             # the Python module accattack (for /usr/bin/python3)

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The price of a mitigation from a sweep's results.csv (a study with <mitigationActions> and
 <noiseSeeds>, e.g. scenarios/paper/study_mitigate_price.xml): per action, over the noise seeds,
-the runs, ACC vehicles switched, switches, false switches, time in fallback, ASV (null without <metrics>: "nan"),
+the runs, ACC vehicles switched, switches, false switches, time in fallback, ASV ("-" without <metrics>),
 throughput, mean speed, total fuel and collisions, and the change of throughput and fuel against `none` (the same
 runs without mitigation). Usage: tools/mitigation_price.py OUT/results.csv [--markdown]"""
 import csv
@@ -19,6 +19,11 @@ def num(x):
 def mean(xs):
     xs = [x for x in xs if not math.isnan(x)]
     return sum(xs) / len(xs) if xs else math.nan
+
+
+def fmt(f, x):
+    """x formatted, or "-" for a metric the runs do not have (ASV without <metrics>)."""
+    return "-" if math.isnan(x) else f % x
 
 
 def main(argv):
@@ -55,7 +60,7 @@ def main(argv):
                     "%d" % total("mitigation.switches") if with_m else "-",
                     "%d" % total("mitigation.false_switches") if with_m else "-",
                     "%.1f" % total("mitigation.time_in_fallback_s") if with_m else "-",
-                    "%.4f" % mean([num(r["asv_mps"]) for r in rs]),
+                    fmt("%.4f", mean([num(r["asv_mps"]) for r in rs])),
                     "%.1f" % tp if arrivals else "-",
                     "%+.2f%%" % (100 * (tp / ref_tp - 1)) if ref and ref_tp else "-",
                     "%.3f" % mean([num(r["network.speed_mean_mps"]) for r in rs]),

@@ -20,7 +20,13 @@ void AddEngineOptions(CLI::App* cmd, EngineArgs& a) {
   cmd->add_option("--rtol", a.rtol,
                   "--engine ode --integrator dopri5 only: relative (and absolute, in m and m/s) "
                   "tolerance; default 1e-8");
-  cmd->add_flag("--gui", a.gui, "--engine traci only: start sumo-gui instead of sumo");
+  cmd->add_flag("--gui", a.gui,
+                "--engine traci only: start sumo-gui instead of sumo; controlled vehicles are "
+                "coloured while attacked, alarmed or in a fallback (docs/engines.md)");
+  cmd->add_option("--gui-settings", a.gui_settings,
+                  "--gui only: sumo-gui's view settings file (its --gui-settings-file: scheme, "
+                  "viewport, delay, snapshots)")
+      ->check(CLI::ExistingFile);
   cmd->add_option("--connect", a.connect,
                   "--engine traci only: attach to a running 'sumo --remote-port PORT' at "
                   "HOST:PORT instead of starting one");

@@ -98,6 +98,10 @@ struct EngineReport {
   std::map<std::string, long> detector_vehicles;  // induction loop -> distinct vehicles
 };
 
+// What a controlled vehicle is doing, for an engine that shows it (sumo-gui colours it,
+// docs/engines.md#sumo-gui-colours). A vehicle in several states shows the last one listed.
+enum class VehicleMark : std::uint8_t { kNormal, kAttacked, kAlarm, kFallback };
+
 class Engine {
  public:
   virtual ~Engine() = default;
@@ -142,6 +146,9 @@ class Engine {
   // Engines that integrate between samples take the driven vehicles' law from `law` (which
   // outlives the run); others ignore it.
   virtual void SetStageLaw(const StageLaw* law) { (void)law; }
+  // The engine shows vehicle marks (sumo-gui); the session then calls Mark when one changes.
+  virtual bool ShowsMarks() const { return false; }
+  virtual void Mark(int slot, VehicleMark mark) { (void)slot; (void)mark; }
   virtual void Close() = 0;
   virtual EngineReport Report() = 0;
 };

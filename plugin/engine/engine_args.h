@@ -12,6 +12,7 @@ struct EngineArgs {
   std::optional<double> dt;               // ode: sampling step [s]
   std::optional<double> rtol;             // ode dopri5: tolerance
   bool gui = false;             // traci: start sumo-gui instead of sumo
+  std::string gui_settings;     // traci --gui: sumo-gui's view settings file (--gui-settings-file)
   std::string connect;          // traci: HOST:PORT of a running `sumo --remote-port PORT`
   std::optional<int> client_order;  // traci --connect: setOrder(K) among several clients
   bool sumo_warnings = false;

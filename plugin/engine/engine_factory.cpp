@@ -30,6 +30,9 @@ void ValidateEngineArgs(const EngineArgs& a) {
   if (a.engine != "traci" && (a.gui || !a.connect.empty())) {
     throw InvalidInput("--gui and --connect apply to --engine traci only");
   }
+  if (!a.gui_settings.empty() && !a.gui) {
+    throw InvalidInput("--gui-settings applies to --engine traci --gui only");
+  }
   if (a.client_order && a.connect.empty()) {
     throw InvalidInput("--client-order applies to --engine traci --connect HOST:PORT only (a "
                        "server acc-attack starts itself has no other client)");

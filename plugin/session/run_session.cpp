@@ -361,6 +361,7 @@ void RunSession::DriveAcc(int slot, TrajectoryRow& row, const VehicleState& st, 
     alarms = Detect(s, row, p, st);
   }
   const Decision d = a.mitigation ? Mitigate(s, p, row, alarms) : Decide(*a.controller, p);
+  if (engine_.ShowsMarks()) ShowMark(slot, a, p.attack_active, alarms, row);
   const ControlStep c = Control(p, d, step_);
   row.control = c;
   row.controller = a.controller;
@@ -382,6 +383,27 @@ void RunSession::DriveAcc(int slot, TrajectoryRow& row, const VehicleState& st, 
   row.junction_braking = sv.junction_braking;
   engine_.Command(slot, {sv.speed, sv.safe_speed_cap});
   a.commanded = sv.speed;
+}
+
+// The vehicle's state as the engine shows it (sumo-gui colours): its fallback over any alarm
+// over its attack; told to the engine only when it changes.
+void RunSession::ShowMark(int slot, AccState& a, bool attack_active,
+                          const std::vector<std::uint8_t>* alarms, const TrajectoryRow& row) {
+  bool alarm = false;
+  if (alarms != nullptr) {
+    for (const std::uint8_t f : *alarms) alarm = alarm || f != 0;
+  }
+  VehicleMark m = VehicleMark::kNormal;
+  if (row.mitigation != nullptr && row.mitigation->fallback) {
+    m = VehicleMark::kFallback;
+  } else if (alarm) {
+    m = VehicleMark::kAlarm;
+  } else if (attack_active) {
+    m = VehicleMark::kAttacked;
+  }
+  if (m == a.mark) return;
+  engine_.Mark(slot, m);
+  a.mark = m;
 }
 
 const std::vector<std::uint8_t>* RunSession::Detect(Slot& s, const TrajectoryRow& row,

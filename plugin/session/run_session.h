@@ -90,6 +90,7 @@ class RunSession final : private StageLaw {
     JunctionLimits junction;        // the vType's decel and emergencyDecel
     std::uint64_t noise_key = 0;    // its sensor noise stream (<noise>)
     std::optional<double> commanded;  // speed imposed for the end of the last step [m/s]
+    VehicleMark mark = VehicleMark::kNormal;  // as last shown (engines that show marks)
     std::string leader;             // leader at the last step (a new radar track on a change)
     std::optional<Observation> last_perceived;
     std::optional<DetectorBank> detectors;
@@ -125,6 +126,8 @@ class RunSession final : private StageLaw {
   void ActOn(int slot, bool apply, bool write_step);
   void DriveAcc(int slot, TrajectoryRow& row, const VehicleState& st, bool apply,
                 const std::vector<std::uint8_t>*& alarms);
+  void ShowMark(int slot, AccState& a, bool attack_active,
+                const std::vector<std::uint8_t>* alarms, const TrajectoryRow& row);
   const std::vector<std::uint8_t>* Detect(Slot& s, const TrajectoryRow& row,
                                           const Perception& p, const VehicleState& st);
   // The decision stage with <mitigation> (session/mitigation_stage.cpp).

@@ -102,6 +102,8 @@ class JunctionWatch final : public SumoAdapter {
     inner_->Release(id);
   }
   void SetSpeed(const std::string& id, double v) override { inner_->SetSpeed(id, v); }
+  Rgba Color(const std::string& id) override { return inner_->Color(id); }
+  void SetColor(const std::string& id, const Rgba& c) override { inner_->SetColor(id, c); }
   std::vector<std::string> InductionLoops() override { return inner_->InductionLoops(); }
   std::vector<std::string> InductionLoopVehicles(const std::string& l) override {
     return inner_->InductionLoopVehicles(l);

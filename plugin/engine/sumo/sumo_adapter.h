@@ -11,6 +11,10 @@
 
 namespace accattack {
 
+struct Rgba {
+  int r = 0, g = 0, b = 0, a = 255;
+};
+
 // What happened in the last step.
 struct SumoStepEvents {
   std::vector<std::string> departed;
@@ -73,6 +77,9 @@ class SumoAdapter {
   virtual void Release(const std::string& id) = 0;
   // Speed the vehicle has at the end of the next step [m/s].
   virtual void SetSpeed(const std::string& id, double speed) = 0;
+  // A vehicle's colour in sumo-gui (0-255 each).
+  virtual Rgba Color(const std::string& id) = 0;
+  virtual void SetColor(const std::string& id, const Rgba& color) = 0;
   virtual std::vector<std::string> InductionLoops() = 0;
   virtual std::vector<std::string> InductionLoopVehicles(const std::string& loop) = 0;
   virtual void Close() = 0;

@@ -40,6 +40,11 @@ class ApiAdapter final : public SumoAdapter {
       ::setenv("SUMO_HOME", "/usr/share/sumo", 0);
     }
     std::vector<std::string> full{binary_};
+    // sumo-gui as a TraCI server steps only once its simulation is started (else it waits for
+    // the play button), and it closes its window when the client closes.
+    if (binary_.size() >= 8 && binary_.compare(binary_.size() - 8, 8, "sumo-gui") == 0) {
+      full.insert(full.end(), {"--start", "true", "--quit-on-end", "true"});
+    }
     full.insert(full.end(), args.begin(), args.end());
     Guard("start", "", [&] { api::Simulation::start(full); });
     started_ = true;
@@ -246,6 +251,15 @@ class ApiAdapter final : public SumoAdapter {
   }
   void SetSpeed(const std::string& id, double speed) override {
     Guard("setSpeed", id, [&] { api::Vehicle::setSpeed(id, speed); });
+  }
+  Rgba Color(const std::string& id) override {
+    return Guard("getColor", id, [&] {
+      const libsumo::TraCIColor c = api::Vehicle::getColor(id);
+      return Rgba{c.r, c.g, c.b, c.a};
+    });
+  }
+  void SetColor(const std::string& id, const Rgba& c) override {
+    Guard("setColor", id, [&] { api::Vehicle::setColor(id, libsumo::TraCIColor(c.r, c.g, c.b, c.a)); });
   }
   // The loops' vehicles by subscription too (no round trip per loop and step over TraCI).
   std::vector<std::string> InductionLoops() override {

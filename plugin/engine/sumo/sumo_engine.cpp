@@ -84,6 +84,7 @@ std::vector<std::string> SumoEngine::StartArguments(const std::filesystem::path&
                                 "--duration-log.disable", "true",
                                 "--xml-validation", "never"};
   if (!opt_.warnings) args.insert(args.end(), {"--no-warnings", "true"});
+  if (!opt_.gui_settings.empty()) args.insert(args.end(), {"--gui-settings-file", std::filesystem::absolute(opt_.gui_settings).string()});
   args.insert(args.end(), {"--output-prefix", OutputPrefixInto(sumo_outputs, output_prefix_)});
   if (!exp_.sumo_additional.empty()) {
     args.insert(args.end(), {"--additional-files", JoinComma(additional_files_)});
@@ -152,6 +153,22 @@ void SumoEngine::Admit(int slot, const std::string& id) {
   v.id = id;
   v.visible = true;
   slot_of_[id] = slot;
+}
+
+// Colours of the Okabe-Ito palette (Okabe & Ito 2008, "Color Universal Design"), chosen to stay
+// apart for people with a red-green colour deficiency, against SUMO's default yellow vehicles
+// and white background: vermillion (attack active), blue (a detector alarms), reddish purple
+// (driving a mitigation's fallback). kNormal gives the vehicle its own colour back.
+void SumoEngine::Mark(int slot, VehicleMark mark) {
+  Vehicle& v = slots_[static_cast<size_t>(slot)];
+  if (!v.visible) return;
+  if (!v.own_color) v.own_color = sumo_->Color(v.id);
+  switch (mark) {
+    case VehicleMark::kNormal: sumo_->SetColor(v.id, *v.own_color); break;
+    case VehicleMark::kAttacked: sumo_->SetColor(v.id, {213, 94, 0, 255}); break;
+    case VehicleMark::kAlarm: sumo_->SetColor(v.id, {0, 114, 178, 255}); break;
+    case VehicleMark::kFallback: sumo_->SetColor(v.id, {204, 121, 167, 255}); break;
+  }
 }
 
 void SumoEngine::Watch(int slot, unsigned what) {

@@ -22,6 +22,8 @@ struct SumoEngineOptions {
   // client's order among several (Simulation::setOrder).
   std::optional<std::pair<std::string, int>> connect;
   std::optional<int> client_order;
+  bool gui = false;  // sumo-gui: controlled vehicles are coloured by their VehicleMark
+  std::string gui_settings;  // sumo-gui's --gui-settings-file (empty: none)
 };
 
 // SUMO as a passive engine (engine/engine.h) over the one adapter (embedded libsumo or
@@ -54,6 +56,8 @@ class SumoEngine final : public Engine {
   void Release(int slot) override;
   void Read(const std::vector<SlotRead>& requests, std::vector<VehicleState>& states) override;
   void Command(int slot, const SpeedCommand& command) override;
+  bool ShowsMarks() const override { return opt_.gui; }
+  void Mark(int slot, VehicleMark mark) override;
   void Close() override;
   EngineReport Report() override;
 
@@ -68,6 +72,7 @@ class SumoEngine final : public Engine {
     double lane_length = 0.0;
     int leader_hint = -1;    // the slot its leader had at the last look-up
     double min_gap = 0.0;    // its vType's minGap [m] (getters: read once, after any setType)
+    std::optional<Rgba> own_color;  // its colour before the first mark (sumo-gui)
   };
   const std::string& Id(int slot) const { return slots_[static_cast<size_t>(slot)].id; }
   int SlotOf(const std::string& id) const;

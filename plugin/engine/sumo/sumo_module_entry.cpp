@@ -9,6 +9,8 @@ std::unique_ptr<Engine> MakeSumoEngine(const Experiment& exp, const EngineArgs& 
   SumoEngineOptions opt;
   opt.warnings = a.sumo_warnings;
   opt.getters = a.read == "getters" || (a.read == "auto" && a.engine == "sumo");
+  opt.gui = a.gui;
+  opt.gui_settings = a.gui_settings;
   std::unique_ptr<SumoAdapter> sumo;
   if (a.engine == "traci") {
     sumo = MakeTraciSumo(a.gui ? "sumo-gui" : "sumo");
