@@ -451,36 +451,27 @@ std::vector<long> PrepareOutDir(const Study& st, const SweepOptions& opt, long t
 
 }  // namespace
 
-SweepReport RunSweep(const Study& st, const SweepOptions& opt, const RunFunction& run) {
-  opt.Validate();
-  const std::vector<StudyPoint> points = ExpandStudy(st);
-  SweepReport report;
-  report.total = static_cast<long>(points.size());
+namespace {
 
-  if (!SweepUnderMpi()) {
-    const std::vector<long> todo = PrepareOutDir(st, opt, report.total, report.skipped);
-    Progress progress(opt.progress, static_cast<long>(todo.size()), "");
-    RunPool(st, points, todo, opt, run, progress);
-    progress.Finish();
-    report.ran = static_cast<long>(todo.size());
-    report.failed = WriteResults(st, points, opt.out_dir, ReadRecords(opt.out_dir, report.total));
-    std::error_code ec;
-    fs::remove_all(opt.out_dir / ".work", ec);
-    return report;
-  }
+SweepReport RunSweepLocal(const Study& st, const SweepOptions& opt, const RunFunction& run,
+                          const std::vector<StudyPoint>& points, SweepReport report) {
+  const std::vector<long> todo = PrepareOutDir(st, opt, report.total, report.skipped);
+  Progress progress(opt.progress, static_cast<long>(todo.size()), "");
+  RunPool(st, points, todo, opt, run, progress);
+  progress.Finish();
+  report.ran = static_cast<long>(todo.size());
+  report.failed = WriteResults(st, points, opt.out_dir, ReadRecords(opt.out_dir, report.total));
+  std::error_code ec;
+  fs::remove_all(opt.out_dir / ".work", ec);
+  return report;
+}
 
 #ifdef ACC_ATTACK_HAVE_MPI
-  int initialized = 0;
-  MPI_Initialized(&initialized);
-  if (!initialized) MPI_Init(nullptr, nullptr);
-  int rank = 0, size = 1;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  MPI_Comm_size(MPI_COMM_WORLD, &size);
-  report.ranks = size;
-
-  // Rank 0 checks the folder and deals out the pending runs; an error there stops every rank.
+// Rank 0 checks the folder and finds the pending runs; every rank gets them (and rank 0's error,
+// which stops every rank).
+std::vector<long> DealOutRuns(const Study& st, const SweepOptions& opt, int rank,
+                              SweepReport& report, std::string& error) {
   std::vector<long> todo;
-  std::string error;
   if (rank == 0) {
     try {
       todo = PrepareOutDir(st, opt, report.total, report.skipped);
@@ -495,41 +486,11 @@ SweepReport RunSweep(const Study& st, const SweepOptions& opt, const RunFunction
   report.skipped = counts[2];
   if (counts[0] > 0) MPI_Bcast(todo.data(), static_cast<int>(counts[0]), MPI_LONG, 0, MPI_COMM_WORLD);
   if (counts[1] > 0) MPI_Bcast(error.data(), static_cast<int>(counts[1]), MPI_CHAR, 0, MPI_COMM_WORLD);
-  if (!error.empty()) {
-    MPI_Finalize();
-    if (rank == 0) throw InvalidInput(error);
-    report.root = false;  // rank 0 reports the error
-    report.failed = -1;
-    return report;
-  }
-  std::vector<long> mine;
-  for (size_t k = static_cast<size_t>(rank); k < todo.size(); k += static_cast<size_t>(size)) mine.push_back(todo[k]);
-  if (rank != 0) fs::create_directories(RecordsDir(opt.out_dir));
+  return todo;
+}
 
-  std::string local_error;
-  int interrupted = 0;  // the signal that stopped this rank's runs (SIGINT, SIGTERM)
-  Progress progress(opt.progress && rank == 0, static_cast<long>(mine.size()),
-                    "rank 0 of " + std::to_string(size) + ": ");
-  try {
-    RunPool(st, points, mine, opt, run, progress);
-  } catch (const Interrupted& e) {
-    interrupted = e.signal_number();  // not a rank error: the finished runs are still gathered
-  } catch (const std::exception& e) {
-    local_error = e.what();
-  }
-  progress.Finish();
-  // Ctrl-C or SIGTERM to mpirun: it sends SIGTERM to every rank and SIGKILLs them 1 s later
-  // (Open MPI's odls_base_sigkill_timeout), so a stopped rank does not wait in a collective:
-  // its finished runs are recorded (runs.d/), its stopped ones not, and it exits 128 + signal.
-  if (interrupted == 0) interrupted = PendingSignal();
-  if (interrupted != 0) {
-    throw Interrupted(interrupted, "rank " + std::to_string(rank) + " of " + std::to_string(size) +
-                                       ": the finished runs are recorded in " +
-                                       RecordsDir(opt.out_dir).string() + "; continue with --resume");
-  }
-
-  // Gather: every rank sends its records (one JSON per line) to rank 0, which writes those its
-  // file system does not hold yet (a run folder that is not shared between nodes).
+// Every rank sends its records (one JSON per line) to rank 0; rank 0 gets them all.
+std::string GatherRecords(const SweepOptions& opt, const std::vector<long>& mine, int rank, int size) {
   std::string lines;
   for (long index : mine) {
     std::ifstream in(RecordPath(opt.out_dir, index));
@@ -547,21 +508,82 @@ SweepReport RunSweep(const Study& st, const SweepOptions& opt, const RunFunction
   }
   MPI_Gatherv(lines.data(), len, MPI_CHAR, all.data(), lens.data(), displs.data(), MPI_CHAR, 0,
               MPI_COMM_WORLD);
+  return all;
+}
+
+// Rank 0 writes the gathered records its file system does not hold yet (a run folder that is
+// not shared between nodes), then results.csv.
+void FinishOnRoot(const Study& st, const SweepOptions& opt, const std::vector<StudyPoint>& points,
+                  const std::string& all, long ran, SweepReport& report) {
+  std::stringstream in(all);
+  std::string line;
+  while (std::getline(in, line)) {
+    const Json rec = Json::parse(line, nullptr, false);
+    if (rec.is_discarded() || !rec.contains("run")) continue;
+    if (!fs::exists(RecordPath(opt.out_dir, rec["run"].get<long>()))) WriteRecord(opt.out_dir, rec);
+  }
+  report.ran = ran;
+  report.failed = WriteResults(st, points, opt.out_dir, ReadRecords(opt.out_dir, report.total));
+  std::error_code ec;
+  fs::remove_all(opt.out_dir / ".work", ec);
+}
+
+// This rank's share of the runs. Ctrl-C or SIGTERM to mpirun: it sends SIGTERM to every rank
+// and SIGKILLs them 1 s later (Open MPI's odls_base_sigkill_timeout), so a stopped rank does not
+// wait in a collective: its finished runs are recorded (runs.d/), its stopped ones not, and it
+// exits 128 + signal (Interrupted).
+std::string RunRankShare(const Study& st, const SweepOptions& opt, const RunFunction& run,
+                         const std::vector<StudyPoint>& points, const std::vector<long>& mine,
+                         int rank, int size) {
+  std::string local_error;
+  int interrupted = 0;  // the signal that stopped this rank's runs (SIGINT, SIGTERM)
+  Progress progress(opt.progress && rank == 0, static_cast<long>(mine.size()),
+                    "rank 0 of " + std::to_string(size) + ": ");
+  try {
+    RunPool(st, points, mine, opt, run, progress);
+  } catch (const Interrupted& e) {
+    interrupted = e.signal_number();
+  } catch (const std::exception& e) {
+    local_error = e.what();
+  }
+  progress.Finish();
+  if (interrupted == 0) interrupted = PendingSignal();
+  if (interrupted != 0) {
+    throw Interrupted(interrupted, "rank " + std::to_string(rank) + " of " + std::to_string(size) +
+                                       ": the finished runs are recorded in " +
+                                       RecordsDir(opt.out_dir).string() + "; continue with --resume");
+  }
+  return local_error;
+}
+
+SweepReport RunSweepMpi(const Study& st, const SweepOptions& opt, const RunFunction& run,
+                        const std::vector<StudyPoint>& points, SweepReport report) {
+  int initialized = 0;
+  MPI_Initialized(&initialized);
+  if (!initialized) MPI_Init(nullptr, nullptr);
+  int rank = 0, size = 1;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  report.ranks = size;
+  std::string error;
+  const std::vector<long> todo = DealOutRuns(st, opt, rank, report, error);
+  if (!error.empty()) {
+    MPI_Finalize();
+    if (rank == 0) throw InvalidInput(error);
+    report.root = false;  // rank 0 reports the error
+    report.failed = -1;
+    return report;
+  }
+  std::vector<long> mine;
+  for (size_t k = static_cast<size_t>(rank); k < todo.size(); k += static_cast<size_t>(size)) mine.push_back(todo[k]);
+  if (rank != 0) fs::create_directories(RecordsDir(opt.out_dir));
+  std::string local_error = RunRankShare(st, opt, run, points, mine, rank, size);
+  const std::string all = GatherRecords(opt, mine, rank, size);
   int any_error = local_error.empty() ? 0 : 1, errors = 0;
   MPI_Reduce(&any_error, &errors, 1, MPI_INT, MPI_SUM, 0, MPI_COMM_WORLD);
   if (rank == 0) {
     try {
-      std::stringstream in(all);
-      std::string line;
-      while (std::getline(in, line)) {
-        const Json rec = Json::parse(line, nullptr, false);
-        if (rec.is_discarded() || !rec.contains("run")) continue;
-        if (!fs::exists(RecordPath(opt.out_dir, rec["run"].get<long>()))) WriteRecord(opt.out_dir, rec);
-      }
-      report.ran = static_cast<long>(todo.size());
-      report.failed = WriteResults(st, points, opt.out_dir, ReadRecords(opt.out_dir, report.total));
-      std::error_code ec;
-      fs::remove_all(opt.out_dir / ".work", ec);
+      FinishOnRoot(st, opt, points, all, static_cast<long>(todo.size()), report);
     } catch (const std::exception& e) {
       local_error = e.what();
     }
@@ -572,6 +594,19 @@ SweepReport RunSweep(const Study& st, const SweepOptions& opt, const RunFunction
   if (rank != 0) return report;  // only rank 0 reports
   if (errors) throw SimulationError(std::to_string(errors) + " rank(s) failed; see their messages");
   return report;
+}
+#endif
+
+}  // namespace
+
+SweepReport RunSweep(const Study& st, const SweepOptions& opt, const RunFunction& run) {
+  opt.Validate();
+  const std::vector<StudyPoint> points = ExpandStudy(st);
+  SweepReport report;
+  report.total = static_cast<long>(points.size());
+  if (!SweepUnderMpi()) return RunSweepLocal(st, opt, run, points, report);
+#ifdef ACC_ATTACK_HAVE_MPI
+  return RunSweepMpi(st, opt, run, points, report);
 #else
   throw InvalidInput("internal: MPI launch detected in a build without MPI");
 #endif
