@@ -21,6 +21,7 @@ add_library(accattack_core SHARED
   model/junction.cpp
   detect/detector.cpp
   detect/detection.cpp
+  attack/profile.cpp
   attack/expression.cpp
   attack/sensor_attack.cpp
   attack/activation.cpp

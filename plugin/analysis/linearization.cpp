@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <sstream>
 
 #include "analysis/stealth_set.h"
 #include "model/expression_law.h"
@@ -86,6 +88,20 @@ PerceivedSlope PerceivedMeasurementSlope(const Expression* g, AttackType type, d
     out.derivative = 0.0;
     out.error = 0.0;
     out.trusted = true;
+    out.derivative_left = out.derivative;
+    out.value_left = out.value;
+    return out;
+  }
+  const auto value_of = [&](double derivative) {
+    return type == AttackType::kAdditive ? 1.0 + derivative : EvalOrThrow(*g, x) + x * derivative;
+  };
+  if (const PiecewiseLinear* t = g->table()) {  // exact one-sided slopes
+    out.derivative = t->Slope(x, +1);
+    out.derivative_left = t->Slope(x, -1);
+    out.value = value_of(out.derivative);
+    out.value_left = value_of(out.derivative_left);
+    out.error = 0.0;
+    out.trusted = std::isfinite(out.value) && std::isfinite(out.value_left);
     return out;
   }
   const ScalarFunction f = [g](double y) { return EvalOrThrow(*g, y); };
@@ -100,22 +116,51 @@ PerceivedSlope PerceivedMeasurementSlope(const Expression* g, AttackType type, d
     out.error = std::abs(x) * d.error;
   }
   out.trusted = d.trusted && std::isfinite(out.value);
+  out.derivative_left = out.derivative;
+  out.value_left = out.value;
   return out;
 }
 
+namespace {
+
+// d P / d x of one perceived measurement (P = Apply(...).s or .dv) in one true variable x,
+// the others at `truth`, by Ridders' differences; trusted flag through `trusted`.
+double CrossPartial(const SensorAttack& attack, const AttackClock& clock, const Observation& truth,
+                    bool spacing_out, const char* variable, const DerivativeOptions& opt,
+                    bool& trusted) {
+  const std::string var = variable;
+  const ScalarFunction f = [&](double x) {
+    Observation o = truth;
+    if (var == "s") o.s = x;
+    if (var == "dv") o.dv = x;
+    if (var == "v") o.v = x;
+    const Observation p = attack.Apply(o, clock);
+    return spacing_out ? p.s : p.dv;
+  };
+  const double x = var == "s" ? truth.s : var == "dv" ? truth.dv : truth.v;
+  const double lo = var == "dv" ? -std::numeric_limits<double>::infinity() : 0.0;
+  const DerivativeEstimate d =
+      Differentiate(f, x, lo, std::numeric_limits<double>::infinity(), opt);
+  trusted = trusted && d.trusted;
+  return d.value;
+}
+
+}  // namespace
+
 AttackedPartials AttackedLawPartials(const CarFollowingLaw& law, const SensorAttack* attack,
                                      const Observation& truth, const DerivativeOptions& opt,
-                                     const MeasurementDomains& domains) {
+                                     const MeasurementDomains& domains, const AttackClock& clock) {
   AttackedPartials out;
   out.perceived = truth;
   const AttackType type = attack ? attack->type() : AttackType::kAdditive;
-  const Expression* g1 = attack && attack->g1() ? &*attack->g1() : nullptr;
-  const Expression* g2 = attack && attack->g2() ? &*attack->g2() : nullptr;
-  if (!truth.has_leader) {
+  std::optional<Expression> e1, e2;
+  if (attack != nullptr && truth.has_leader) {
     // Without a leader the attack has nothing to falsify (SensorAttack::Falsify).
-    g1 = nullptr;
-    g2 = nullptr;
+    e1 = attack->Effective(Measurement::kSpacing, clock, truth);
+    e2 = attack->Effective(Measurement::kRelativeSpeed, clock, truth);
   }
+  const Expression* g1 = e1 ? &*e1 : nullptr;
+  const Expression* g2 = e2 ? &*e2 : nullptr;
   out.perceived.s = PerceivedMeasurement(g1, type, truth.s);
   out.perceived.dv = PerceivedMeasurement(g2, type, truth.dv);
   out.spacing = PerceivedMeasurementSlope(g1, type, truth.s, domains.s_lo, domains.s_hi, opt);
@@ -126,6 +171,19 @@ AttackedPartials AttackedLawPartials(const CarFollowingLaw& law, const SensorAtt
     return out;
   }
   const RdcPartials base = LawPartials(law, out.perceived);
+  if (attack != nullptr && truth.has_leader && attack->CrossCoupled()) {
+    bool trusted = true;
+    out.p1_dv = CrossPartial(*attack, clock, truth, true, "dv", opt, trusted);
+    out.p1_v = CrossPartial(*attack, clock, truth, true, "v", opt, trusted);
+    out.p2_s = CrossPartial(*attack, clock, truth, false, "s", opt, trusted);
+    out.p2_v = CrossPartial(*attack, clock, truth, false, "v", opt, trusted);
+    out.partials.f_s = base.f_s * out.spacing.value + base.f_dv * out.p2_s;
+    out.partials.f_dv = base.f_s * out.p1_dv + base.f_dv * out.relative_speed.value;
+    out.partials.f_v = base.f_v + base.f_s * out.p1_v + base.f_dv * out.p2_v;
+    out.trusted = trusted && out.spacing.trusted && out.relative_speed.trusted &&
+                  out.partials.IsFinite();
+    return out;
+  }
   out.partials.f_s = base.f_s * out.spacing.value;
   out.partials.f_dv = base.f_dv * out.relative_speed.value;
   out.partials.f_v = base.f_v;
@@ -134,7 +192,8 @@ AttackedPartials AttackedLawPartials(const CarFollowingLaw& law, const SensorAtt
 }
 
 AttackedEquilibrium FindAttackedEquilibrium(const CarFollowingLaw& law, const SensorAttack* attack,
-                                            double v, double s_lo, double s_hi, long samples) {
+                                            double v, double s_lo, double s_hi, long samples,
+                                            const AttackClock& clock) {
   AttackedEquilibrium eq;
   eq.speed = v;
   try {
@@ -143,15 +202,32 @@ AttackedEquilibrium FindAttackedEquilibrium(const CarFollowingLaw& law, const Se
     eq.note = std::string("no nominal equilibrium: ") + e.what();
   }
   const AttackType type = attack ? attack->type() : AttackType::kAdditive;
-  const Expression* g1 = attack && attack->g1() ? &*attack->g1() : nullptr;
-  const Expression* g2 = attack && attack->g2() ? &*attack->g2() : nullptr;
-  eq.perceived_relative_speed = PerceivedMeasurement(g2, type, 0.0);
+  // An attack of the paper's form at every instant keeps the closed form P2(0); any other is
+  // applied as a whole at (s, 0, v) and its clock.
+  const bool general = attack != nullptr && !attack->Plain();
+  std::optional<Expression> e1, e2;
+  if (attack != nullptr && !general) {
+    e1 = attack->Effective(Measurement::kSpacing, clock, {});
+    e2 = attack->Effective(Measurement::kRelativeSpeed, clock, {});
+  }
+  const Expression* g1 = e1 ? &*e1 : nullptr;
+  const Expression* g2 = e2 ? &*e2 : nullptr;
+  const auto perceived_at = [&](double s) {
+    return attack->Apply({s, 0.0, v, true}, clock);
+  };
+  eq.perceived_relative_speed =
+      general ? perceived_at(0.5 * (s_lo + s_hi)).dv : PerceivedMeasurement(g2, type, 0.0);
   if (!std::isfinite(eq.perceived_relative_speed)) {
     eq.note = "no equilibrium: the perceived relative speed at dv = 0 is not finite (g2(0) = " +
               FormatNumber(g2 ? EvalOrThrow(*g2, 0.0) : 0.0) + ")";
     return eq;
   }
   const auto h = [&](double s) {
+    if (general) {
+      const Observation p = perceived_at(s);
+      if (!std::isfinite(p.s) || !std::isfinite(p.dv)) return kNaN;
+      return law.Accel(p);
+    }
     const double ps = PerceivedMeasurement(g1, type, s);
     if (!std::isfinite(ps)) return kNaN;
     return law.Accel({ps, eq.perceived_relative_speed, v, true});
@@ -222,12 +298,94 @@ AttackedEquilibrium FindAttackedEquilibrium(const CarFollowingLaw& law, const Se
   eq.spacing = *std::min_element(eq.roots.begin(), eq.roots.end(), [&](double x, double y) {
     return std::abs(x - target) < std::abs(y - target);
   });
-  eq.perceived_spacing = PerceivedMeasurement(g1, type, eq.spacing);
+  if (general) {
+    const Observation p = perceived_at(eq.spacing);
+    eq.perceived_spacing = p.s;
+    eq.perceived_relative_speed = p.dv;
+  } else {
+    eq.perceived_spacing = PerceivedMeasurement(g1, type, eq.spacing);
+  }
   if (eq.roots.size() > 1) {
     eq.note = std::to_string(eq.roots.size()) + " equilibrium spacings in s " + domain +
               "; the one nearest the nominal is analysed";
   }
   return eq;
+}
+
+}  // namespace accattack
+
+namespace accattack {
+
+namespace {
+std::string PointText(const Observation& o, const AttackClock& c) {
+  std::ostringstream ss;
+  ss << "s = " << FormatShort(o.s) << " m, dv = " << FormatShort(o.dv) << " m/s, v = "
+     << FormatShort(o.v) << " m/s, tau = " << FormatShort(c.since_onset) << " s";
+  if (std::isfinite(c.until_off)) ss << ", rho = " << FormatShort(c.until_off) << " s";
+  return ss.str();
+}
+}  // namespace
+
+AttackedLawScan ScanAttackedLaw(const CarFollowingLaw& law, const SensorAttack& attack,
+                                const std::vector<double>& s, const std::vector<double>& dv,
+                                const std::vector<double>& v,
+                                const std::vector<AttackClock>& clocks,
+                                const DerivativeOptions& opt) {
+  AttackedLawScan out;
+  const double inf = std::numeric_limits<double>::infinity();
+  out.min = {inf, inf, inf};
+  out.max = {-inf, -inf, -inf};
+  double worst_rational = 0.0, worst_collision = 0.0;
+  for (const AttackClock& c : clocks) {
+    for (double si : s) {
+      for (double dvi : dv) {
+        for (double vi : v) {
+          const Observation truth{si, dvi, vi, true};
+          const AttackedPartials p = AttackedLawPartials(law, &attack, truth, opt, {}, c);
+          if (!p.trusted || !p.partials.IsFinite()) {
+            ++out.untrusted;
+            continue;
+          }
+          ++out.points;
+          const RdcPartials& b = p.partials;
+          out.min = {std::min(out.min.f_s, b.f_s), std::min(out.min.f_dv, b.f_dv),
+                     std::min(out.min.f_v, b.f_v)};
+          out.max = {std::max(out.max.f_s, b.f_s), std::max(out.max.f_dv, b.f_dv),
+                     std::max(out.max.f_v, b.f_v)};
+          const RdcPartials own = LawPartials(law, p.perceived);
+          // Relative to the law's own partials: how far below 0 / above the nominal.
+          const double tol = 1e-9;
+          const double r1 = own.f_s > 0 ? -b.f_s / own.f_s : -b.f_s;
+          const double r2 = own.f_dv > 0 ? -b.f_dv / own.f_dv : -b.f_dv;
+          const double r3 = own.f_v < 0 ? b.f_v / -own.f_v : b.f_v;
+          const double rational = std::max({r1, r2, r3});
+          if (rational > tol) {  // relaxed to >= as eq. 3.19 relaxes eq. 3.12
+            ++out.rational_violations;
+            if (out.rational_violations == 1 || rational > worst_rational) {
+              worst_rational = rational;
+              out.rational_witness =
+                  "beta1~ = " + FormatShort(b.f_s) + ", beta2~ = " + FormatShort(b.f_dv) +
+                  ", beta3~ = " + FormatShort(b.f_v) + " at " + PointText(truth, c);
+            }
+          }
+          const double c1 = own.f_s > 0 ? b.f_s / own.f_s - 1.0 : 0.0;
+          const double c2 = own.f_dv > 0 ? b.f_dv / own.f_dv - 1.0 : 0.0;
+          const double collision = std::max(c1, c2);
+          if (collision > tol) {
+            ++out.collision_violations;
+            if (out.collision_violations == 1 || collision > worst_collision) {
+              worst_collision = collision;
+              out.collision_witness = "beta1~ = " + FormatShort(b.f_s) + " (beta1 " +
+                                      FormatShort(own.f_s) + "), beta2~ = " + FormatShort(b.f_dv) +
+                                      " (beta2 " + FormatShort(own.f_dv) + ") at " +
+                                      PointText(truth, c);
+            }
+          }
+        }
+      }
+    }
+  }
+  return out;
 }
 
 }  // namespace accattack

@@ -1,6 +1,7 @@
 #include "analysis/measured_stealth.h"
 
 #include <cmath>
+#include <optional>
 
 namespace accattack {
 
@@ -37,10 +38,18 @@ bool Tally(MeasuredFunction& m, const Expression* g, AttackType type, double x,
   m.derivative.Add(slope.derivative);
   m.quantity.Add(q);
   const double tol = opt.boundary_tolerance;
-  const bool rational =
-      MeetsCondition(StealthCondition::kRationalDriving, type, q, slope.error, tol);
-  const bool collision =
+  bool rational = MeetsCondition(StealthCondition::kRationalDriving, type, q, slope.error, tol);
+  bool collision =
       MeetsCondition(StealthCondition::kCollisionAvoidance, type, q, slope.error, tol);
+  if (std::isfinite(slope.derivative_left) && slope.derivative_left != slope.derivative) {
+    // A table's knot: both one-sided slopes.
+    const double ql = type == AttackType::kAdditive ? slope.derivative_left : slope.value_left;
+    m.derivative.Add(slope.derivative_left);
+    m.quantity.Add(ql);
+    rational = rational && MeetsCondition(StealthCondition::kRationalDriving, type, ql, 0.0, tol);
+    collision =
+        collision && MeetsCondition(StealthCondition::kCollisionAvoidance, type, ql, 0.0, tol);
+  }
   m.rational_driving += rational ? 1 : 0;
   m.collision_avoidance += collision ? 1 : 0;
   return rational && collision;
@@ -70,22 +79,27 @@ StealthTally::StealthTally(const SensorAttack& attack, const CarFollowingLaw& la
   m_.type = attack.type();
   m_.set = attack.type() == AttackType::kAdditive ? "C" : "D";
   m_.g1.present = attack.g1().has_value();
-  m_.g2.present = attack.g2().has_value();
+  m_.g2.present = attack.g2().has_value() || attack.consistent();
   if (attack.g1()) m_.g1.expression = attack.g1()->text();
   if (attack.g2()) m_.g2.expression = attack.g2()->text();
+  if (attack.consistent()) m_.g2.expression = "consistent";
 }
 
-void StealthTally::Add(const Observation& truth) {
+void StealthTally::Add(const Observation& truth, const AttackClock& clock) {
   ++m_.attacked_steps;
   if (!truth.has_leader) {
     ++m_.samples_without_leader;
     return;
   }
   ++m_.samples;
-  const Expression* g1 = attack_->g1() ? &*attack_->g1() : nullptr;
-  const Expression* g2 = attack_->g2() ? &*attack_->g2() : nullptr;
+  const std::optional<Expression> e1 = attack_->Effective(Measurement::kSpacing, clock, truth);
+  const std::optional<Expression> e2 =
+      attack_->Effective(Measurement::kRelativeSpeed, clock, truth);
+  const Expression* g1 = e1 ? &*e1 : nullptr;
+  const Expression* g2 = e2 ? &*e2 : nullptr;
   // Spacing is never negative; relative speed has no natural bound.
-  const AttackedPartials p = AttackedLawPartials(*law_, attack_, truth, opt_.derivative);
+  const AttackedPartials p =
+      AttackedLawPartials(*law_, attack_, truth, opt_.derivative, {}, clock);
   const bool ok1 = Tally(m_.g1, g1, m_.type, truth.s, p.spacing, opt_);
   const bool ok2 = Tally(m_.g2, g2, m_.type, truth.dv, p.relative_speed, opt_);
   if (ok1 && ok2) ++m_.in_set;
@@ -108,12 +122,15 @@ MeasuredStealth MeasureStealth(const SensorAttack& attack, const CarFollowingLaw
 }
 
 bool SampleMeetsStealthConditions(const SensorAttack& attack, const CarFollowingLaw& law,
-                                  const Observation& truth, const StealthCheckOptions& opt) {
+                                  const Observation& truth, const StealthCheckOptions& opt,
+                                  const AttackClock& clock) {
   if (!truth.has_leader) return true;
   MeasuredFunction m1, m2;
-  const Expression* g1 = attack.g1() ? &*attack.g1() : nullptr;
-  const Expression* g2 = attack.g2() ? &*attack.g2() : nullptr;
-  const AttackedPartials p = AttackedLawPartials(law, &attack, truth, opt.derivative);
+  const std::optional<Expression> e1 = attack.Effective(Measurement::kSpacing, clock, truth);
+  const std::optional<Expression> e2 = attack.Effective(Measurement::kRelativeSpeed, clock, truth);
+  const Expression* g1 = e1 ? &*e1 : nullptr;
+  const Expression* g2 = e2 ? &*e2 : nullptr;
+  const AttackedPartials p = AttackedLawPartials(law, &attack, truth, opt.derivative, {}, clock);
   const bool ok1 = Tally(m1, g1, attack.type(), truth.s, p.spacing, opt);
   const bool ok2 = Tally(m2, g2, attack.type(), truth.dv, p.relative_speed, opt);
   return ok1 && ok2;

@@ -60,8 +60,9 @@ class StealthTally {
  public:
   StealthTally(const SensorAttack& attack, const CarFollowingLaw& law,
                const StealthCheckOptions& opt = {});
-  // One attacked step's true observation (after the sensor range).
-  void Add(const Observation& truth);
+  // One attacked step's true observation (after the sensor range), at `clock` of the attack's
+  // time profile (where the conditions are those of the attack at that instant).
+  void Add(const Observation& truth, const AttackClock& clock = AttackClock{});
   const MeasuredStealth& result() const { return m_; }
 
  private:
@@ -81,7 +82,8 @@ MeasuredStealth MeasureStealth(const SensorAttack& attack, const CarFollowingLaw
 // its functions there (the "in set" test of MeasureStealth)? Without a leader (nothing to
 // falsify) it does.
 bool SampleMeetsStealthConditions(const SensorAttack& attack, const CarFollowingLaw& law,
-                                  const Observation& truth, const StealthCheckOptions& opt = {});
+                                  const Observation& truth, const StealthCheckOptions& opt = {},
+                                  const AttackClock& clock = AttackClock{});
 
 // The summary.json form: {"attack", "type", "set", "samples", "fraction_in_set",
 // "conditions": {"g1_rational_driving": fraction, ...}, "g1": {...}, "g2": {...},

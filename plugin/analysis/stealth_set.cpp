@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include "model/validate.h"
 #include "util/error.h"
@@ -376,6 +377,109 @@ FunctionScan Scanner::Run() {
   return scan;
 }
 
+// A tabulated g: exact slopes on each segment (both one-sided slopes at every knot inside the
+// domain, the end segments continued beyond the end knots). The bounded quantity is the slope
+// (additive) or g + x g' (multiplicative), linear on a segment: its extremes are at the ends.
+FunctionScan ScanTable(const Expression& g, const PiecewiseLinear& t, AttackType type,
+                       const std::string& name, const std::string& var, double lo, double hi,
+                       const StealthCheckOptions& opt) {
+  FunctionScan scan;
+  scan.function = name;
+  scan.variable = var;
+  scan.present = true;
+  scan.expression = g.text();
+  scan.lo = lo;
+  scan.hi = hi;
+  const Band band = BandOf(type);
+  const double tol = opt.boundary_tolerance;
+  // Segments: (-inf, x_1], [x_1, x_2], ..., [x_{K-1}, inf) with the table's slopes.
+  const std::vector<double>& x = t.x();
+  struct Piece {
+    double a, b, slope;
+  };
+  std::vector<Piece> pieces;
+  for (size_t i = 0; i + 1 < x.size(); ++i) {
+    const double a = i == 0 ? -kInf : x[i];
+    const double b = i + 2 == x.size() ? kInf : x[i + 1];
+    const double ca = std::max(a, lo), cb = std::min(b, hi);
+    if (!(ca < cb)) continue;  // outside the domain (or touching it at one end only)
+    pieces.push_back({ca, cb, t.SegmentSlope(i)});
+  }
+  scan.samples = static_cast<long>(pieces.size());
+  StealthViolation worst[2];
+  double worst_excess[2] = {-kInf, -kInf};
+  long count[2] = {0, 0};
+  for (const Piece& p : pieces) {
+    for (double at : {p.a, p.b}) {
+      const double q = type == AttackType::kAdditive ? p.slope : t(at) + at * p.slope;
+      if (!(p.slope >= scan.derivative_min)) {
+        scan.derivative_min = p.slope;
+        scan.derivative_min_at = at;
+      }
+      if (!(p.slope <= scan.derivative_max)) {
+        scan.derivative_max = p.slope;
+        scan.derivative_max_at = at;
+      }
+      if (!(q >= scan.quantity_min)) scan.quantity_min = q;
+      if (!(q <= scan.quantity_max)) scan.quantity_max = q;
+    }
+    for (int k = 0; k < 2; ++k) {
+      const int direction = k == 0 ? -1 : +1;
+      double q_worst = kNaN, at_worst = kNaN, excess = -kInf;
+      for (double at : {p.a, p.b}) {
+        const double q = type == AttackType::kAdditive ? p.slope : t(at) + at * p.slope;
+        const double e = direction < 0 ? LowerExcess(band, q, tol, 0.0) : UpperExcess(band, q, tol, 0.0);
+        if (e > excess) {
+          excess = e;
+          q_worst = q;
+          at_worst = at;
+        }
+      }
+      const bool violated = direction < 0 ? ViolatesLower(band, q_worst, tol, 0.0)
+                                          : ViolatesUpper(band, q_worst, tol, 0.0);
+      if (!violated) continue;
+      ++count[k];
+      if (excess > worst_excess[k]) {
+        worst_excess[k] = excess;
+        StealthViolation& v = worst[k];
+        v.function = name;
+        v.variable = var;
+        v.condition = direction < 0 ? StealthCondition::kRationalDriving
+                                    : StealthCondition::kCollisionAvoidance;
+        v.at = at_worst;
+        v.derivative = p.slope;
+        v.quantity = q_worst;
+        v.bound = direction < 0 ? band.lower : band.upper;
+        v.error = 0.0;
+        v.interval_lo = p.a;
+        v.interval_hi = p.b;
+      }
+    }
+  }
+  for (int k = 0; k < 2; ++k) {
+    if (count[k] == 0) continue;
+    StealthViolation v = worst[k];
+    v.violating_samples = count[k];
+    v.samples = scan.samples;
+    v.everywhere = count[k] == scan.samples;
+    const std::string q = QuantityName(type, name, var);
+    const std::string where =
+        v.everywhere ? " on every segment"
+                     : " on " + var + " in [" + FormatShort(v.interval_lo) + ", " +
+                           FormatShort(v.interval_hi) + "] (" + std::to_string(count[k]) + " of " +
+                           std::to_string(scan.samples) + " segments)";
+    if (v.condition == StealthCondition::kRationalDriving) {
+      v.verdict = "irrational driving: " + q + " = " + FormatShort(v.quantity) +
+                  (band.lower_strict ? " <= " : " < ") + FormatShort(v.bound) + where;
+    } else {
+      v.verdict = "collision-prone: " + q + " = " + FormatShort(v.quantity) + " > " +
+                  FormatShort(v.bound) + where;
+    }
+    scan.violations.push_back(std::move(v));
+  }
+  return scan;
+}
+
 void RequireInterval(const char* what, const char* unit, double lo, double hi,
                      const ValueRange& bounds) {
   if (!std::isfinite(lo) || !std::isfinite(hi)) {
@@ -397,6 +501,7 @@ void RequireInterval(const char* what, const char* unit, double lo, double hi,
 void StealthDomain::Validate() const {
   RequireInterval("s", "m", s_min, s_max, kSpacingDomainRange);
   RequireInterval("dv", "m/s", dv_min, dv_max, kRelativeSpeedDomainRange);
+  RequireInterval("v", "m/s", v_min, v_max, kSpeedRange);
 }
 
 void StealthCheckOptions::Validate() const {
@@ -408,6 +513,18 @@ void StealthCheckOptions::Validate() const {
   RequireNonNegative("stealth check", "boundary_tolerance", boundary_tolerance);
   RequireInRange("stealth check", "untrusted_fraction_limit", untrusted_fraction_limit, 0.0, 1.0);
   derivative.Validate();
+  if (profile_samples < 2 || profile_samples > 100000) {
+    throw InvalidInput("stealth check: profile samples = " + std::to_string(profile_samples) +
+                       ", expected an integer in [2, 100000]");
+  }
+  if (other_samples < 2 || other_samples > 1000) {
+    throw InvalidInput("stealth check: other samples = " + std::to_string(other_samples) +
+                       ", expected an integer in [2, 1000]");
+  }
+  if (!std::isnan(tau_max) && !(tau_max > 0.0 && tau_max <= kMaxTime_s)) {
+    throw InvalidInput("stealth check: tau max = " + FormatNumber(tau_max) +
+                       ", expected a duration > 0 and <= 1e+09 [s]");
+  }
 }
 
 double SnapToBand(AttackType type, double q, double tol) {
@@ -472,8 +589,147 @@ FunctionScan ScanAttackFunction(const Expression* g, AttackType type, const std:
     scan.quantity_min = scan.quantity_max = type == AttackType::kAdditive ? 0.0 : 1.0;
     return scan;
   }
+  if (const PiecewiseLinear* t = g->table()) return ScanTable(*g, *t, type, name, variable, lo, hi, opt);
   return Scanner(*g, type, name, variable, lo, hi, opt).Run();
 }
+
+double ProfileHorizon(const SensorAttack& attack, const StealthCheckOptions& opt) {
+  if (!std::isnan(opt.tau_max)) return opt.tau_max;
+  const bool reads_tau = (attack.g1() && attack.g1()->Uses("tau")) ||
+                         (attack.g2() && attack.g2()->Uses("tau"));
+  if (!reads_tau) return attack.profile().Settle();
+  double h = attack.window().end - attack.window().begin;
+  if (const auto* tr = std::get_if<TriggeredSchedule>(&attack.schedule())) h = std::min(h, tr->duration_s);
+  if (const auto* p = std::get_if<PeriodicSchedule>(&attack.schedule())) h = std::min(h, p->duty * p->period);
+  return std::min(h, 3600.0);
+}
+
+std::vector<double> ProfileTimes(const SensorAttack& attack, const StealthCheckOptions& opt) {
+  const double h = ProfileHorizon(attack, opt);
+  std::vector<double> t;
+  for (double k : attack.profile().Knots()) {
+    if (k <= h) t.push_back(k);
+  }
+  if (h > 0.0) {
+    const long n = opt.profile_samples;
+    for (long i = 0; i < n; ++i) {
+      t.push_back(i + 1 == n ? h : h * static_cast<double>(i) / static_cast<double>(n - 1));
+    }
+  } else {
+    t.push_back(0.0);
+  }
+  std::sort(t.begin(), t.end());
+  t.erase(std::unique(t.begin(), t.end()), t.end());
+  return t;
+}
+
+namespace {
+
+std::vector<double> Linspace(double lo, double hi, long n) {
+  std::vector<double> out;
+  for (long i = 0; i < n; ++i) {
+    out.push_back(i + 1 == n ? hi : lo + (hi - lo) * static_cast<double>(i) / static_cast<double>(n - 1));
+  }
+  return out;
+}
+
+// How far a violation lies beyond its bound (its severity, for picking the worst slice).
+double Severity(const StealthViolation& v) {
+  if (v.condition == StealthCondition::kRationalDriving ||
+      v.condition == StealthCondition::kCollisionAvoidance) {
+    const double d = std::abs(v.quantity - v.bound);
+    return std::isfinite(d) ? d : kInf;
+  }
+  return kInf;  // undefined or not certified: as bad as it gets
+}
+
+// Folds the scan of one slice (at profile time tau, other variables `others`) into `merged`.
+void MergeSlice(FunctionScan& merged, const FunctionScan& scan, double tau, const std::string& others) {
+  merged.samples += scan.samples;
+  merged.undefined_samples += scan.undefined_samples;
+  if (scan.untrusted_samples > 0 && merged.untrusted_samples == 0) {
+    merged.first_untrusted_at = scan.first_untrusted_at;
+  }
+  merged.untrusted_samples += scan.untrusted_samples;
+  merged.max_error_estimate = std::max(merged.max_error_estimate, scan.max_error_estimate);
+  if (!(scan.derivative_min >= merged.derivative_min)) {
+    merged.derivative_min = scan.derivative_min;
+    merged.derivative_min_at = scan.derivative_min_at;
+  }
+  if (!(scan.derivative_max <= merged.derivative_max)) {
+    merged.derivative_max = scan.derivative_max;
+    merged.derivative_max_at = scan.derivative_max_at;
+  }
+  if (!(scan.quantity_min >= merged.quantity_min)) merged.quantity_min = scan.quantity_min;
+  if (!(scan.quantity_max <= merged.quantity_max)) merged.quantity_max = scan.quantity_max;
+  for (StealthViolation v : scan.violations) {
+    v.tau = tau;
+    v.others = others;
+    v.verdict += " at tau = " + FormatShort(tau) + " s" + (others.empty() ? "" : " (" + others + ")");
+    const auto same = std::find_if(merged.violations.begin(), merged.violations.end(),
+                                   [&](const StealthViolation& w) { return w.condition == v.condition; });
+    if (same == merged.violations.end()) {
+      merged.violations.push_back(std::move(v));
+    } else if (Severity(v) > Severity(*same)) {
+      const long n = same->violating_samples + v.violating_samples;
+      *same = std::move(v);
+      same->violating_samples = n;
+    } else {
+      same->violating_samples += v.violating_samples;
+    }
+  }
+}
+
+// One attack function over every profile time and every combination of the other variables.
+FunctionScan ScanOverProfile(const SensorAttack& attack, Measurement which,
+                             const std::vector<double>& taus, const StealthCheckOptions& opt) {
+  const bool spacing = which == Measurement::kSpacing;
+  const StealthDomain& d = opt.domain;
+  const std::string name = spacing ? "g1" : "g2";
+  const std::string var = spacing ? "s" : "dv";
+  const double lo = spacing ? d.s_min : d.dv_min;
+  const double hi = spacing ? d.s_max : d.dv_max;
+  FunctionScan merged;
+  merged.function = name;
+  merged.variable = var;
+  merged.lo = lo;
+  merged.hi = hi;
+  merged.samples = 0;
+  const std::vector<std::string> others = attack.OtherVariables(which);
+  // Grids of the other variables (their domains), combined.
+  std::vector<std::vector<double>> grids;
+  for (const auto& o : others) {
+    grids.push_back(o == "s"    ? Linspace(d.s_min, d.s_max, opt.other_samples)
+                    : o == "dv" ? Linspace(d.dv_min, d.dv_max, opt.other_samples)
+                                : Linspace(d.v_min, d.v_max, opt.other_samples));
+  }
+  size_t combos = 1;
+  for (const auto& g : grids) combos *= g.size();
+  for (double tau : taus) {
+    for (size_t c = 0; c < combos; ++c) {
+      Observation at{0.5 * (d.s_min + d.s_max), 0.0, 0.5 * (d.v_min + d.v_max), true};
+      std::string text;
+      size_t rest = c;
+      for (size_t k = 0; k < grids.size(); ++k) {
+        const double x = grids[k][rest % grids[k].size()];
+        rest /= grids[k].size();
+        if (others[k] == "s") at.s = x;
+        if (others[k] == "dv") at.dv = x;
+        if (others[k] == "v") at.v = x;
+        text += (text.empty() ? "" : ", ") + others[k] + " = " + FormatShort(x);
+      }
+      const std::optional<Expression> g = attack.Effective(which, {tau, kInf}, at);
+      if (!g) return ScanAttackFunction(nullptr, attack.type(), name, var, lo, hi, opt);
+      const FunctionScan scan = ScanAttackFunction(&*g, attack.type(), name, var, lo, hi, opt);
+      merged.present = true;
+      merged.expression = attack.consistent() && !spacing ? "consistent" : scan.expression;
+      MergeSlice(merged, scan, tau, text);
+    }
+  }
+  return merged;
+}
+
+}  // namespace
 
 StealthSetCheck CheckStealthSet(const SensorAttack& attack, const StealthCheckOptions& opt) {
   opt.Validate();
@@ -481,10 +737,37 @@ StealthSetCheck CheckStealthSet(const SensorAttack& attack, const StealthCheckOp
   out.type = attack.type();
   out.set = attack.type() == AttackType::kAdditive ? "C" : "D";
   const StealthDomain& d = opt.domain;
-  out.g1 = ScanAttackFunction(attack.g1() ? &*attack.g1() : nullptr, attack.type(), "g1", "s",
-                              d.s_min, d.s_max, opt);
-  out.g2 = ScanAttackFunction(attack.g2() ? &*attack.g2() : nullptr, attack.type(), "g2", "dv",
-                              d.dv_min, d.dv_max, opt);
+  if (attack.Plain()) {
+    out.profile_times = {kInf};
+    out.profile_note = "of the paper's form at every instant";
+    out.g1 = ScanAttackFunction(attack.g1() ? &*attack.g1() : nullptr, attack.type(), "g1", "s",
+                                d.s_min, d.s_max, opt);
+    out.g2 = ScanAttackFunction(attack.g2() ? &*attack.g2() : nullptr, attack.type(), "g2", "dv",
+                                d.dv_min, d.dv_max, opt);
+  } else {
+    out.profile_times = ProfileTimes(attack, opt);
+    std::vector<double> taus = out.profile_times;
+    const bool reads_tau = (attack.g1() && attack.g1()->Uses("tau")) ||
+                           (attack.g2() && attack.g2()->Uses("tau"));
+    if (!reads_tau) {
+      // G = w g (or 1 + w (g - 1)) with w in [0, 1]: the largest weight decides (see header).
+      double best = taus.front();
+      for (double t : taus) {
+        if (attack.profile().WeightIn(t) > attack.profile().WeightIn(best)) best = t;
+      }
+      taus = {best};
+      out.profile_note = "g1, g2 do not read tau: the slices are the weight times one function, "
+                         "the largest weight w = " +
+                         FormatShort(attack.profile().WeightIn(best)) + " (tau = " + FormatShort(best) +
+                         " s) decides for all " + std::to_string(out.profile_times.size()) +
+                         " profile times";
+    } else {
+      out.profile_note = "every one of " + std::to_string(taus.size()) + " profile times in [0, " +
+                         FormatShort(taus.back()) + "] s";
+    }
+    out.g1 = ScanOverProfile(attack, Measurement::kSpacing, taus, opt);
+    out.g2 = ScanOverProfile(attack, Measurement::kRelativeSpeed, taus, opt);
+  }
   for (const FunctionScan* scan : {&out.g1, &out.g2}) {
     out.violations.insert(out.violations.end(), scan->violations.begin(), scan->violations.end());
   }

@@ -16,6 +16,9 @@ struct StealthDomain {
   double s_max = 250.0;   // upper end of the spacing domain [m], in [0, 10000]
   double dv_min = -20.0;  // lower end of the relative-speed domain [m/s], in [-100, 100], < dv_max
   double dv_max = 20.0;   // upper end of the relative-speed domain [m/s], in [-100, 100]
+  // Own speed [m/s], in [0, 100], lo < hi: only for attack functions that read v.
+  double v_min = 0.0;
+  double v_max = 40.0;
 
   // Throws InvalidInput "empty domain: s in [250, 0.5] m, expected lo < hi" (or non-finite).
   void Validate() const;
@@ -33,6 +36,15 @@ struct StealthCheckOptions {
   // "not certified" [-], in [0, 1]; default 0.01 (isolated kinks are fine, see the README).
   double untrusted_fraction_limit = 0.01;
   DerivativeOptions derivative;
+  // Attacks that change over their on-interval (a time profile, functions of tau): the
+  // profile times checked are the knots of the profile plus `profile_samples` [-] (in
+  // [2, 10^5], default 101) evenly spaced times since onset over [0, tau_max]. tau_max [s]:
+  // NaN picks the attack's: its window's length when it reads tau (at most 3600 s), else
+  // the time its profile settles. Functions that also read another measurement or v are
+  // checked at `other_samples` [-] (in [2, 1000], default 5) evenly spaced values of each.
+  long profile_samples = 101;
+  double tau_max = std::numeric_limits<double>::quiet_NaN();
+  long other_samples = 5;
 
   void Validate() const;
 };
@@ -79,6 +91,10 @@ struct StealthViolation {
   bool from_mean_slope = false;
   double interval_lo = std::numeric_limits<double>::quiet_NaN();
   double interval_hi = std::numeric_limits<double>::quiet_NaN();
+  // An attack that changes over its on-interval: the profile time of the witness [s] and the
+  // other variables it was found at ("dv = 5 m/s"; empty when the function reads no other).
+  double tau = std::numeric_limits<double>::quiet_NaN();
+  std::string others;
   std::string verdict;  // in words, e.g. "irrational driving: g2' = -2 < -1 at every dv"
 };
 
@@ -108,8 +124,12 @@ struct FunctionScan {
 struct StealthSetCheck {
   AttackType type = AttackType::kAdditive;
   std::string set;  // "C" (additive, eq. 3.19) or "D" (multiplicative, eq. 3.24)
-  FunctionScan g1;
+  FunctionScan g1;  // over every profile time: ranges of all slices, the worst violations
   FunctionScan g2;
+  // The profile times checked [s] (one, +inf, for an attack of the paper's form at every
+  // instant) and how: "every profile time" or why one slice stands for all of them.
+  std::vector<double> profile_times;
+  std::string profile_note;
   std::vector<StealthViolation> violations;  // g1's, then g2's
   bool in_set = false;
   // "stealthy: in C" or the violations' verdicts joined by "; ".
@@ -126,7 +146,18 @@ FunctionScan ScanAttackFunction(const Expression* g, AttackType type, const std:
                                 const StealthCheckOptions& opt);
 
 // Set membership of an attack over opt.domain: set C for additive attacks, D for multiplicative.
+// An attack that is not of the paper's form at every instant is checked at every profile time
+// (ProfileTimes): the slices G1(s), G2(dv) of SensorAttack::Effective, each over the domain at
+// each combination of the other variables it reads; the worst witness of each condition is
+// reported with its tau. When neither g reads tau, the slices differ by the weight alone,
+// G = w g with w in [0, 1] (additive) or 1 + w (g - 1) (multiplicative), and C and D are closed
+// under it: the slice at the largest weight then decides for every profile time.
 StealthSetCheck CheckStealthSet(const SensorAttack& attack, const StealthCheckOptions& opt);
+
+// The profile times at which an attack is checked (see StealthCheckOptions): sorted, unique.
+std::vector<double> ProfileTimes(const SensorAttack& attack, const StealthCheckOptions& opt);
+// The tau_max used for an attack [s].
+double ProfileHorizon(const SensorAttack& attack, const StealthCheckOptions& opt);
 
 // For display: a bounded quantity within `tolerance` of a bound of `type`'s band is shown as
 // the bound (g1' = -7e-08 in Case 1 is "0" at the default tolerance).

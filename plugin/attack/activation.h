@@ -1,5 +1,6 @@
 #pragma once
 
+#include <limits>
 #include <optional>
 #include <random>
 #include <string>
@@ -19,12 +20,26 @@ class AttackActivation {
   // Call once per step with increasing t.
   bool Update(double t, const std::string& edge, const Observation& truth);
 
+  // Where t (the instant of the last Update, which returned true) lies in the on-interval: the
+  // time since this vehicle's attack switched on (its first attacked sample) and the time
+  // until its schedule switches it off (the window's end, the period's duty, the random
+  // schedule's next switch, the trigger's duration; +inf with neither window end nor schedule).
+  AttackClock Clock(double t) const;
+  // The first attacked sample of the current on-interval [s] (NaN before any).
+  double onset() const { return onset_; }
+  // The instant the current on-interval ends [s].
+  double off_at() const { return off_at_; }
+
  private:
   const SensorAttack* attack_;
   std::mt19937_64 rng_;
   bool on_ = false;
   double next_switch_ = 0.0;
   std::optional<double> triggered_at_;
+  bool was_on_ = false;
+  double onset_ = std::numeric_limits<double>::quiet_NaN();
+  double off_at_ = std::numeric_limits<double>::infinity();
+  bool Track(bool on, double t);
 };
 
 }  // namespace accattack

@@ -1,26 +1,110 @@
 #include "attack/expression.h"
 
+#include <algorithm>
+#include <cctype>
 #include <optional>
+#include <set>
+#include <span>
 
 #include "util/error.h"
 #include "util/formula.h"
 
 namespace accattack {
 
-// A one-variable view of util/formula.h (the project's single muParser wrapper).
+// A view of util/formula.h (the project's single muParser wrapper), a table or a callable.
 struct Expression::Impl {
   std::string text;
   std::string variable;
-  std::optional<Formula> formula;    // Compile
-  std::function<double(double)> fn;  // FromFunction: evaluated instead of a formula
+  std::optional<Formula> formula;      // Compile
+  std::vector<std::string> variables;  // the formula's, own variable first
+  std::vector<int> slots;              // each one's index in an AttackPoint (s, dv, v, tau)
+  std::optional<PiecewiseLinear> table;  // Table
+  std::function<double(double)> fn;      // FromFunction: evaluated instead of a formula
 };
+
+namespace {
+
+// Identifiers in a muParser text (letters, digits, '_'; not starting with a digit).
+std::set<std::string> Identifiers(const std::string& text) {
+  std::set<std::string> out;
+  size_t i = 0;
+  while (i < text.size()) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    if (std::isalpha(c) || c == '_') {
+      size_t j = i;
+      while (j < text.size() && (std::isalnum(static_cast<unsigned char>(text[j])) || text[j] == '_')) ++j;
+      out.insert(text.substr(i, j - i));
+      i = j;
+    } else if (std::isdigit(c) || c == '.') {
+      // A number, with an exponent such as 1e-3 (whose 'e' is no identifier).
+      size_t j = i;
+      while (j < text.size() && (std::isdigit(static_cast<unsigned char>(text[j])) || text[j] == '.')) ++j;
+      if (j < text.size() && (text[j] == 'e' || text[j] == 'E')) {
+        size_t k = j + 1;
+        if (k < text.size() && (text[k] == '+' || text[k] == '-')) ++k;
+        if (k < text.size() && std::isdigit(static_cast<unsigned char>(text[k]))) {
+          j = k;
+          while (j < text.size() && std::isdigit(static_cast<unsigned char>(text[j]))) ++j;
+        }
+      }
+      i = j;
+    } else {
+      ++i;
+    }
+  }
+  return out;
+}
+
+// An AttackPoint's field for s, dv, v, tau; -1 for another variable (e.g. a profile's t).
+int SlotOf(const std::string& name) {
+  if (name == "s") return 0;
+  if (name == "dv") return 1;
+  if (name == "v") return 2;
+  if (name == "tau") return 3;
+  return -1;
+}
+
+double SlotValue(const AttackPoint& p, int slot) {
+  switch (slot) {
+    case 0: return p.s;
+    case 1: return p.dv;
+    case 2: return p.v;
+    case 3: return p.tau;
+    default: throw SimulationError("internal: an attack point has no such variable");
+  }
+}
+
+}  // namespace
 
 Expression Expression::Compile(const std::string& text, const std::string& variable,
                                const std::map<std::string, double>& constants) {
+  return Compile(text, variable, constants, {});
+}
+
+Expression Expression::Compile(const std::string& text, const std::string& variable,
+                               const std::map<std::string, double>& constants,
+                               const std::vector<std::string>& extra) {
   auto impl = std::make_unique<Impl>();
-  impl->formula.emplace(Formula::Compile(text, {variable}, constants));
+  impl->variables = {variable};
+  const std::set<std::string> ids = Identifiers(text);
+  for (const auto& name : extra) {
+    if (name != variable && ids.count(name)) impl->variables.push_back(name);
+  }
+  impl->formula.emplace(Formula::Compile(text, impl->variables, constants));
+  for (const auto& name : impl->variables) impl->slots.push_back(SlotOf(name));
   impl->text = text;
   impl->variable = variable;
+  return Expression(std::move(impl));
+}
+
+Expression Expression::Table(PiecewiseLinear table, const std::string& text,
+                             const std::string& variable) {
+  auto impl = std::make_unique<Impl>();
+  impl->text = text;
+  impl->variable = variable;
+  impl->variables = {variable};
+  impl->slots = {SlotOf(variable)};
+  impl->table.emplace(std::move(table));
   return Expression(std::move(impl));
 }
 
@@ -30,6 +114,8 @@ Expression Expression::FromFunction(std::function<double(double)> f, const std::
   auto impl = std::make_unique<Impl>();
   impl->text = text;
   impl->variable = variable;
+  impl->variables = {variable};
+  impl->slots = {SlotOf(variable)};
   impl->fn = std::move(f);
   return Expression(std::move(impl));
 }
@@ -41,11 +127,56 @@ Expression::~Expression() = default;
 
 double Expression::operator()(double x) const {
   if (impl_->fn) return impl_->fn(x);
+  if (impl_->table) return (*impl_->table)(x);
+  if (impl_->variables.size() != 1) {
+    throw SimulationError("internal: expression '" + impl_->text +
+                          "' reads several variables and was evaluated at one");
+  }
   const double values[1] = {x};
   return (*impl_->formula)(values);
 }
 
+double Expression::At(const AttackPoint& p) const {
+  if (impl_->fn || impl_->table || impl_->variables.size() == 1) {
+    return (*this)(SlotValue(p, impl_->slots.front()));
+  }
+  double values[4];
+  const size_t n = impl_->variables.size();
+  for (size_t i = 0; i < n; ++i) values[i] = SlotValue(p, impl_->slots[i]);
+  return (*impl_->formula)(std::span<const double>(values, n));
+}
+
+bool Expression::Uses(const std::string& name) const {
+  return std::find(impl_->variables.begin(), impl_->variables.end(), name) != impl_->variables.end();
+}
+
+bool Expression::OwnVariableOnly() const { return impl_->variables.size() == 1; }
+
+const PiecewiseLinear* Expression::table() const {
+  return impl_->table ? &*impl_->table : nullptr;
+}
+
 const std::string& Expression::text() const { return impl_->text; }
 const std::string& Expression::variable() const { return impl_->variable; }
+
+double PointValue(const AttackPoint& p, const std::string& name) {
+  if (SlotOf(name) < 0) throw SimulationError("internal: no attack variable '" + name + "'");
+  return SlotValue(p, SlotOf(name));
+}
+
+AttackPoint WithValue(AttackPoint p, const std::string& name, double x) {
+  if (name == "s") {
+    p.s = x;
+  } else if (name == "dv") {
+    p.dv = x;
+  } else if (name == "v") {
+    p.v = x;
+  } else if (name == "tau") {
+    p.tau = x;
+  } else {
+    throw SimulationError("internal: no attack variable '" + name + "'");
+  }
+  return p;
+}
 
 }  // namespace accattack

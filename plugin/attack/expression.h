@@ -4,19 +4,44 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
+
+#include "attack/profile.h"
 
 namespace accattack {
 
-// A scalar function of one variable written as a muParser expression, e.g. "0.4*sin(s) - 0.5*s".
-// Named constants (study parameters such as r1) may be supplied at compile time; any other
-// identifier is rejected. Movable, not copyable; not thread-safe (one per thread).
+// Where an attack function is evaluated: the (sensed) measurements, own speed and the time
+// since the attack's onset.
+struct AttackPoint {
+  double s = 0.0;    // spacing [m]
+  double dv = 0.0;   // relative speed [m/s]
+  double v = 0.0;    // own speed [m/s]
+  double tau = 0.0;  // time since onset [s]
+};
+
+// An attack function g of one measurement, its `variable` (s for g1, dv for g2), e.g.
+// "0.4*sin(s) - 0.5*s". Three kinds:
+//   - a muParser expression; it may also read the other variables of an AttackPoint (s, dv, v,
+//     tau) when they are allowed at compile time, and named constants (study parameters);
+//   - a piecewise-linear table of its variable (exact slopes, linear beyond the end knots);
+//   - a function given as code (the Python API's callables g1(s), g2(dv)).
+// Movable, not copyable; not thread-safe (one per thread).
 class Expression {
  public:
-  // Throws InvalidInput: "cannot parse expression '<text>': <reason> at position N",
-  // "unknown variable 'x' in expression '<text>' (allowed: s)", and for what muParser accepts
-  // but is no function of one variable: an assignment (s=5) and a comma list (1,2).
+  // One variable only. Throws InvalidInput: "cannot parse expression '<text>': <reason> at
+  // position N", "unknown variable 'x' in expression '<text>' (allowed: s)", and for what
+  // muParser accepts but is no function: an assignment (s=5) and a comma list (1,2).
   static Expression Compile(const std::string& text, const std::string& variable,
                             const std::map<std::string, double>& constants = {});
+  // `variable` plus those of `extra` (a subset of s, dv, v, tau) that the text mentions; a
+  // constant of the same name as one of them is an error.
+  static Expression Compile(const std::string& text, const std::string& variable,
+                            const std::map<std::string, double>& constants,
+                            const std::vector<std::string>& extra);
+
+  // A piecewise-linear function of `variable` (PiecewiseLinear::Outside::kExtend).
+  static Expression Table(PiecewiseLinear table, const std::string& text,
+                          const std::string& variable);
 
   // A function given as code instead of text (the Python API's callables g1(s), g2(dv)):
   // `text` describes it in outputs. Evaluation calls `f`; what it throws propagates.
@@ -27,8 +52,17 @@ class Expression {
   Expression& operator=(Expression&&) noexcept;
   ~Expression();
 
-  // Value at x. May be non-finite (e.g. 1/s at s = 0); callers decide what that means.
+  // Value at x. Only for a function of its own variable alone (OwnVariableOnly()); the others
+  // are read through At(). May be non-finite (e.g. 1/s at s = 0): callers decide.
   double operator()(double x) const;
+  // Value at a point: the own variable and whichever others the expression reads.
+  double At(const AttackPoint& p) const;
+
+  // Whether it reads `name` (s, dv, v or tau); its own variable always counts.
+  bool Uses(const std::string& name) const;
+  bool OwnVariableOnly() const;
+  // The table of a tabulated function, else null.
+  const PiecewiseLinear* table() const;
 
   const std::string& text() const;
   const std::string& variable() const;
@@ -38,5 +72,10 @@ class Expression {
   explicit Expression(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;
 };
+
+// The value of an AttackPoint's variable named s, dv, v or tau.
+double PointValue(const AttackPoint& p, const std::string& name);
+// `p` with that variable set to x.
+AttackPoint WithValue(AttackPoint p, const std::string& name, double x);
 
 }  // namespace accattack

@@ -1,6 +1,9 @@
 #include "attack/sensor_attack.h"
 
+#include <algorithm>
 #include <cmath>
+
+#include "util/error.h"
 
 namespace accattack {
 
@@ -24,7 +27,37 @@ double Falsified(AttackType type, const std::optional<Expression>& g, double x) 
   const double gx = (*g)(x);
   return type == AttackType::kAdditive ? x + gx : x * gx;
 }
+
+// x + g or x g at a point, then weighted: x + w (falsified - x), exactly the falsified value at w = 1.
+double Weighted(AttackType type, const Expression& g, double x, const AttackPoint& p, double w) {
+  const double gx = g.At(p);
+  const double f = type == AttackType::kAdditive ? x + gx : x * gx;
+  return w == 1.0 ? f : x + w * (f - x);
+}
+
+// The effective function of the paper's form at weight w: w g (additive), 1 + w (g - 1).
+double EffectiveValue(AttackType type, double g, double w) {
+  if (w == 1.0) return g;
+  return type == AttackType::kAdditive ? w * g : 1.0 + w * (g - 1.0);
+}
+
 }  // namespace
+
+double AttackPartial(const Expression& g, const std::string& variable, const AttackPoint& p,
+                     int side) {
+  if (!g.Uses(variable)) return 0.0;
+  if (const PiecewiseLinear* t = g.table()) return t->Slope(PointValue(p, variable), side);
+  const double x = PointValue(p, variable);
+  const double h = 1e-5 * std::max(1.0, std::abs(x));
+  const bool nonnegative = variable == "s" || variable == "tau";
+  if (nonnegative && x - h < 0.0) {
+    const double f0 = g.At(p);
+    const double f1 = g.At(WithValue(p, variable, x + h));
+    const double f2 = g.At(WithValue(p, variable, x + 2.0 * h));
+    return (-3.0 * f0 + 4.0 * f1 - f2) / (2.0 * h);
+  }
+  return (g.At(WithValue(p, variable, x + h)) - g.At(WithValue(p, variable, x - h))) / (2.0 * h);
+}
 
 bool SensorAttack::ActiveAt(double t) const {
   if (!window_.Contains(t)) return false;
@@ -37,17 +70,141 @@ bool SensorAttack::ActiveAt(double t) const {
   return false;  // decided per vehicle (AttackActivation)
 }
 
-Observation SensorAttack::Falsify(double t, const Observation& truth) const {
-  if (!ActiveAt(t)) return truth;
-  return Apply(truth);
+AttackClock SensorAttack::ClockAt(double t) const {
+  if (const auto* p = std::get_if<PeriodicSchedule>(&schedule_)) {
+    const double start =
+        window_.begin + std::floor((t - window_.begin) / p->period + 1e-12) * p->period;
+    return {std::max(0.0, t - start), std::min(start + p->duty * p->period, window_.end) - t};
+  }
+  return {std::max(0.0, t - window_.begin), window_.end - t};
 }
 
-Observation SensorAttack::Apply(const Observation& truth) const {
-  if (!truth.has_leader) return truth;
-  Observation perceived = truth;
-  perceived.s = Falsified(type_, g1_, truth.s);
-  perceived.dv = Falsified(type_, g2_, truth.dv);
+Observation SensorAttack::Falsify(double t, const Observation& truth) const {
+  if (!ActiveAt(t)) return truth;
+  return Apply(truth, ClockAt(t));
+}
+
+bool SensorAttack::Plain() const {
+  return !consistent_ && profile_.Identity() && (!g1_ || g1_->OwnVariableOnly()) &&
+         (!g2_ || g2_->OwnVariableOnly());
+}
+
+bool SensorAttack::TimeVarying() const {
+  return !profile_.Identity() || (g1_ && g1_->Uses("tau")) || (g2_ && g2_->Uses("tau"));
+}
+
+std::vector<std::string> SensorAttack::OtherVariables(Measurement which) const {
+  std::vector<std::string> out;
+  const bool spacing = which == Measurement::kSpacing;
+  const std::optional<Expression>& g = spacing ? g1_ : g2_;
+  const std::string other = spacing ? "dv" : "s";
+  if (!spacing && consistent_) return {"s"};  // A(s) and its slope: G2 varies with s
+  if (g && g->Uses(other)) out.push_back(other);
+  if (g && g->Uses("v")) out.push_back("v");
+  return out;
+}
+
+bool SensorAttack::CrossCoupled() const {
+  return !OtherVariables(Measurement::kSpacing).empty() ||
+         !OtherVariables(Measurement::kRelativeSpeed).empty();
+}
+
+void SensorAttack::SetProfile(TimeProfile p) {
+  p.Validate();
+  profile_ = std::move(p);
+}
+
+void SensorAttack::SetConsistent(bool on) {
+  if (on) {
+    if (type_ != AttackType::kAdditive) {
+      throw InvalidInput("relativeSpeed=\"consistent\" needs an additive attack (a multiplicative "
+                         "one's relative speed dv g2(dv) cannot follow the spacing's derivative)");
+    }
+    if (!g1_) throw InvalidInput("relativeSpeed=\"consistent\" needs a spacing function g1 to follow");
+    if (g1_->Uses("dv") || g1_->Uses("v")) {
+      throw InvalidInput("relativeSpeed=\"consistent\": g1 = " + g1_->text() +
+                         " reads dv or v, whose time derivatives (accelerations) the attacker does "
+                         "not measure; the consistent pair needs g1(s, tau)");
+    }
+    g2_.reset();
+  }
+  consistent_ = on;
+}
+
+double SensorAttack::ConsistentRelativeSpeed(const Observation& sensed,
+                                             const AttackClock& clock) const {
+  const AttackPoint p{sensed.s, sensed.dv, sensed.v, clock.since_onset};
+  const double w = profile_.Weight(clock);
+  const double rate = profile_.Rate(clock);
+  const int side = sensed.dv >= 0.0 ? +1 : -1;  // where s goes next
+  const double a = g1_->At(p);
+  const double a_s = AttackPartial(*g1_, "s", p, side);
+  const double a_tau = AttackPartial(*g1_, "tau", p, +1);
+  return sensed.dv + rate * a + w * (a_s * sensed.dv + a_tau);
+}
+
+Observation SensorAttack::Apply(const Observation& sensed, const AttackClock& clock) const {
+  if (!sensed.has_leader) return sensed;
+  Observation perceived = sensed;
+  if (Plain()) {
+    perceived.s = Falsified(type_, g1_, sensed.s);
+    perceived.dv = Falsified(type_, g2_, sensed.dv);
+    return perceived;
+  }
+  const AttackPoint p{sensed.s, sensed.dv, sensed.v, clock.since_onset};
+  const double w = profile_.Weight(clock);
+  if (g1_) perceived.s = Weighted(type_, *g1_, sensed.s, p, w);
+  if (consistent_) {
+    perceived.dv = ConsistentRelativeSpeed(sensed, clock);
+  } else if (g2_) {
+    perceived.dv = Weighted(type_, *g2_, sensed.dv, p, w);
+  }
   return perceived;
+}
+
+std::optional<Expression> SensorAttack::Effective(Measurement which, const AttackClock& clock,
+                                                  const Observation& at) const {
+  const bool spacing = which == Measurement::kSpacing;
+  const std::string var = spacing ? "s" : "dv";
+  const double w = profile_.Weight(clock);
+  const AttackPoint base{at.s, at.dv, at.v, clock.since_onset};
+  if (!spacing && consistent_) {
+    const double rate = profile_.Rate(clock);
+    const Expression* g1 = &*g1_;
+    const double a = g1->At(base);
+    const double a_tau = AttackPartial(*g1, "tau", base, +1);
+    const double right = AttackPartial(*g1, "s", base, +1);
+    const double left = AttackPartial(*g1, "s", base, -1);
+    // G2(dv) = w' A + w (A_s dv + A_tau): linear in dv, the slope side following the motion.
+    return Expression::FromFunction(
+        [=](double dv) { return rate * a + w * ((dv >= 0.0 ? right : left) * dv + a_tau); },
+        "consistent(" + g1->text() + ")", "dv");
+  }
+  const std::optional<Expression>& g = spacing ? g1_ : g2_;
+  if (!g) return std::nullopt;
+  const Expression* gp = &*g;
+  const AttackType type = type_;
+  if (const PiecewiseLinear* t = gp->table()) {
+    std::vector<double> y = t->y();
+    for (double& v : y) v = EffectiveValue(type, v, w);
+    return Expression::Table(PiecewiseLinear(t->x(), std::move(y), t->outside(), gp->text()),
+                             gp->text(), var);
+  }
+  if (gp->OwnVariableOnly() && w == 1.0) {
+    return Expression::FromFunction([gp](double x) { return (*gp)(x); }, gp->text(), var);
+  }
+  return Expression::FromFunction(
+      [gp, base, var, w, type](double x) {
+        return EffectiveValue(type, gp->At(WithValue(base, var, x)), w);
+      },
+      gp->text(), var);
+}
+
+std::string SensorAttack::Describe() const {
+  std::string out = "g1 = " + (g1_ ? g1_->text() : std::string("none"));
+  out += ", g2 = " + (consistent_ ? std::string("consistent") : g2_ ? g2_->text() : std::string("none"));
+  if (!profile_.Identity()) out += ", " + profile_.Describe();
+  return out;
 }
 
 }  // namespace accattack

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "attack/expression.h"
+#include "attack/profile.h"
 #include "model/observation.h"
 
 namespace accattack {
@@ -63,10 +64,18 @@ struct TriggeredSchedule {
 using AttackSchedule =
     std::variant<FixedSchedule, PeriodicSchedule, RandomSchedule, TriggeredSchedule>;
 
+// Which measurement an attack function falsifies.
+enum class Measurement { kSpacing, kRelativeSpeed };
+
 // One false-data-injection attack: a decorator on the observation of the vehicles it targets.
+// At a fixed instant of its profile it is of the paper's form (seed eq. 3.3 / 3.20); over its
+// on-interval a time profile w fades it in and out (perceived = sensed + w (falsified - sensed)),
+// its functions may read s, dv, v and the time since onset tau, and a consistent pair makes the
+// perceived relative speed the time derivative of the perceived spacing.
 class SensorAttack {
  public:
-  // g1 is an expression in "s", g2 in "dv"; an absent one leaves that measurement untouched.
+  // g1 is a function of "s", g2 of "dv" (each may read the other variables, see Expression);
+  // an absent one leaves that measurement untouched.
   SensorAttack(std::string id, AttackType type, std::optional<Expression> g1,
                std::optional<Expression> g2, TimeWindow window, std::vector<std::string> vehicles);
 
@@ -77,14 +86,32 @@ class SensorAttack {
     return std::holds_alternative<FixedSchedule>(schedule_) ||
            std::holds_alternative<PeriodicSchedule>(schedule_);
   }
+  // For a time-only schedule active at t: where t lies in its on-interval, for a vehicle present
+  // since the window began (AttackActivation knows each vehicle's own onset).
+  AttackClock ClockAt(double t) const;
 
-  // The falsified observation, unconditionally (without a leader the truth passes through).
-  Observation Apply(const Observation& truth) const;
+  // The falsified observation, unconditionally (without a leader the truth passes through), at
+  // `clock` of the on-interval (the default: steady, tau = rho = +inf).
+  Observation Apply(const Observation& sensed, const AttackClock& clock = AttackClock{}) const;
 
-  // The observation the attacked controller perceives at time t. Outside the window, or
-  // without a leader, the truth passes through unchanged. Values may be non-finite; the
-  // controller decides what to do with them.
+  // The observation the attacked controller perceives at time t (time-only schedules, clock of
+  // ClockAt). Outside the window, or without a leader, the truth passes through unchanged.
+  // Values may be non-finite; the controller decides what to do with them.
   Observation Falsify(double t, const Observation& truth) const;
+
+  // The attack at one instant in the paper's form: the perceived measurement `which` is
+  // x + G(x) (additive) or x G(x) (multiplicative) with G a function of that one measurement x,
+  // the other measurements at `at` and the clock fixed. G = w g (additive), 1 + w (g - 1)
+  // (multiplicative), exactly g when w = 1; for the consistent pair's relative speed
+  // G(dv) = w' A + w (A_s dv + A_tau) with A = g1 at (at.s, tau). Tables stay tables (exact
+  // slopes). nullopt when the measurement is not falsified.
+  std::optional<Expression> Effective(Measurement which, const AttackClock& clock,
+                                      const Observation& at) const;
+
+  // The perceived relative speed of the consistent pair at a sensed observation: dv + d/dt of
+  // the injection w(t) A(s, tau), A = g1 (additive): dv + w' A + w (dA/ds dv + dA/dtau), with
+  // ds/dt = dv and one-sided table slopes along the motion (dv >= 0: the right one).
+  double ConsistentRelativeSpeed(const Observation& sensed, const AttackClock& clock) const;
 
   const std::string& id() const { return id_; }
   AttackType type() const { return type_; }
@@ -94,8 +121,27 @@ class SensorAttack {
   const std::vector<std::string>& vehicles() const { return vehicles_; }
   const AttackTargets& targets() const { return targets_; }
   const AttackSchedule& schedule() const { return schedule_; }
+  const TimeProfile& profile() const { return profile_; }
+  // relativeSpeed="consistent" (additive attacks with a g1 of s and tau only).
+  bool consistent() const { return consistent_; }
   void SetTargets(const AttackTargets& t) { targets_ = t; }
   void SetSchedule(const AttackSchedule& s) { schedule_ = s; }
+  // Throws InvalidInput for an invalid profile.
+  void SetProfile(TimeProfile p);
+  // Throws InvalidInput unless additive with a g1 that reads s and tau only, and no g2.
+  void SetConsistent(bool on);
+
+  // The paper's form at every instant: no profile, no consistent pair, g1(s) and g2(dv) only.
+  bool Plain() const;
+  // The functions or the profile change with the time since onset.
+  bool TimeVarying() const;
+  // A perceived measurement depends on the other measurement or on own speed (the attacked
+  // law's partials then have cross terms, see analysis/linearization.h).
+  bool CrossCoupled() const;
+  // Which measurement variables a perceived measurement reads besides its own (for the check).
+  std::vector<std::string> OtherVariables(Measurement which) const;
+  // "g1 = -0.9*s, g2 = consistent, rampIn=20 s (smooth)": for outputs.
+  std::string Describe() const;
 
  private:
   std::string id_;
@@ -106,6 +152,14 @@ class SensorAttack {
   std::vector<std::string> vehicles_;
   AttackTargets targets_ = ListedTargets{};
   AttackSchedule schedule_ = FixedSchedule{};
+  TimeProfile profile_;
+  bool consistent_ = false;
 };
+
+// d g / d `variable` at p: a table's exact slope on `side` (+1 right, -1 left) in its own
+// variable (0 in the others), 0 for a variable g does not read, else a second-order central
+// difference (one-sided forward for s and tau near 0, where g may not be defined below).
+double AttackPartial(const Expression& g, const std::string& variable, const AttackPoint& p,
+                     int side = +1);
 
 }  // namespace accattack

@@ -44,13 +44,21 @@ bool Targets(const SensorAttack* attack, const std::string& vehicle) {
   return std::find(v.begin(), v.end(), vehicle) != v.end();
 }
 
+// The clock at which an attack's equilibrium and stability are analysed: its steady profile
+// time (the default clock for an attack of the paper's form at every instant).
+AttackClock SteadyClock(const SensorAttack* attack, const CheckOptions& opt) {
+  if (attack == nullptr || attack->Plain()) return AttackClock{};
+  return {ProfileHorizon(*attack, opt.stealth), kInf};
+}
+
 VehicleLinearisation LineariseVehicle(const CarFollowingLaw& law, const SensorAttack* attack,
                                       double v, const double sensor_range,
                                       const CheckOptions& opt) {
   const StealthDomain& d = opt.stealth.domain;
   VehicleLinearisation out;
+  const AttackClock clock = SteadyClock(attack, opt);
   out.equilibrium =
-      FindAttackedEquilibrium(law, attack, v, d.s_min, d.s_max, opt.stealth.samples);
+      FindAttackedEquilibrium(law, attack, v, d.s_min, d.s_max, opt.stealth.samples, clock);
   if (!out.equilibrium.exists) {
     out.note = out.equilibrium.note;
     return out;
@@ -63,7 +71,7 @@ VehicleLinearisation LineariseVehicle(const CarFollowingLaw& law, const SensorAt
     md.dv_hi = d.dv_max;
   }
   out.partials = AttackedLawPartials(law, attack, {out.equilibrium.spacing, 0.0, v, true},
-                                     opt.stealth.derivative, md);
+                                     opt.stealth.derivative, md, clock);
   if (!out.partials.partials.IsFinite()) {
     out.note = "the partial derivatives at the equilibrium are not finite";
     return out;
@@ -397,6 +405,70 @@ ControllerChoice ControllerOf(const Experiment& exp, const std::string& vehicle)
   return DefaultController();
 }
 
+std::vector<double> Grid(double lo, double hi, long n) {
+  std::vector<double> out;
+  for (long i = 0; i < n; ++i) {
+    out.push_back(i + 1 == n ? hi : lo + (hi - lo) * static_cast<double>(i) / static_cast<double>(n - 1));
+  }
+  return out;
+}
+
+// The attacked law's own conditions (eq. 3.8, 3.13-3.14) for an attack not of the paper's form:
+// s and dv on 26 and 21 points of the domain, v at the check speed (and the v domain's grid
+// when a function reads v), the profile times (at most 21 of them, the knots kept) and, with a
+// rampOut, 11 times before the switch-off at the steady profile time.
+void ScanLaw(AttackCheck& c, const SensorAttack& a, const CarFollowingLaw& law, double speed,
+             const CheckOptions& opt) {
+  const StealthDomain& d = opt.stealth.domain;
+  std::vector<double> taus = c.set.profile_times;
+  if (taus.size() > 21) {
+    std::vector<double> keep;
+    for (size_t i = 0; i < 21; ++i) keep.push_back(taus[i * (taus.size() - 1) / 20]);
+    for (double k : a.profile().Knots()) {
+      if (k <= taus.back()) keep.push_back(k);
+    }
+    std::sort(keep.begin(), keep.end());
+    keep.erase(std::unique(keep.begin(), keep.end()), keep.end());
+    taus = keep;
+  }
+  std::vector<AttackClock> clocks;
+  for (double t : taus) clocks.push_back({t, kInf});
+  if (a.profile().ramp_out_s > 0.0) {
+    for (double rho : Grid(0.0, a.profile().ramp_out_s, 11)) clocks.push_back({c.steady_tau, rho});
+  }
+  std::vector<double> v{speed};
+  const bool reads_v = (a.g1() && a.g1()->Uses("v")) || (a.g2() && a.g2()->Uses("v"));
+  if (reads_v) v = Grid(d.v_min, d.v_max, opt.stealth.other_samples);
+  const std::vector<double> s = Grid(d.s_min, d.s_max, 26);
+  const std::vector<double> dv = Grid(d.dv_min, d.dv_max, 21);
+  c.law_scan = ScanAttackedLaw(law, a, s, dv, v, clocks, opt.stealth.derivative);
+  c.law_grid = "26 s x 21 dv x " + std::to_string(v.size()) + " v x " + std::to_string(clocks.size()) +
+               " profile clocks";
+}
+
+std::string LawScanLine(const AttackCheck& c) {
+  const AttackedLawScan& l = c.law_scan;
+  std::string out = "attacked law (eq. 3.8, 3.13-3.14) over " + c.law_grid + ": ";
+  if (l.rational_violations == 0 && l.collision_violations == 0) {
+    out += "holds at all " + std::to_string(l.points) + " points";
+  } else {
+    if (l.rational_violations > 0) {
+      out += "rational driving fails at " + std::to_string(l.rational_violations) + " of " +
+             std::to_string(l.points) + " points (worst: " + l.rational_witness + ")";
+    }
+    if (l.collision_violations > 0) {
+      out += std::string(l.rational_violations > 0 ? "; " : "") + "collision avoidance fails at " +
+             std::to_string(l.collision_violations) + " of " + std::to_string(l.points) +
+             " points (worst: " + l.collision_witness + ")";
+    }
+  }
+  out += "; beta1~ in [" + FormatShort(l.min.f_s) + ", " + FormatShort(l.max.f_s) + "], beta2~ in [" +
+         FormatShort(l.min.f_dv) + ", " + FormatShort(l.max.f_dv) + "], beta3~ in [" +
+         FormatShort(l.min.f_v) + ", " + FormatShort(l.max.f_v) + "]";
+  if (l.untrusted > 0) out += "; " + std::to_string(l.untrusted) + " points not reliably estimated";
+  return out;
+}
+
 }  // namespace
 
 void CheckOptions::Validate() const {
@@ -452,8 +524,15 @@ CheckReport CheckAttacks(const AttackSet& attacks, const Experiment* exp, const 
     c.type = a.type();
     c.vehicles = a.vehicles();
     c.set = CheckStealthSet(a, opt.stealth);
-    const ControllerChoice ctl = exp ? ControllerOf(*exp, a.vehicles().front()) : DefaultController();
+    const ControllerChoice ctl = exp && !a.vehicles().empty() ? ControllerOf(*exp, a.vehicles().front())
+                                                             : DefaultController();
     c.controller = ctl.description;
+    if (!a.Plain()) {
+      c.general = true;
+      c.description = a.Describe();
+      c.steady_tau = SteadyClock(&a, opt).since_onset;
+      ScanLaw(c, a, ctl.controller->law(), r.speed, opt);
+    }
     if (exp) {
       for (const auto& v : a.vehicles()) {
         const AccController* other = exp->ControllerFor(v);
@@ -510,6 +589,25 @@ nlohmann::ordered_json CheckReportToJson(const CheckReport& r) {
     Json v = Json::array();
     for (const auto& x : c.set.violations) v.push_back(ViolationJson(x, c.type));
     e["violations"] = v;
+    if (c.general) {
+      Json times = Json::array();
+      for (double t : c.set.profile_times) times.push_back(Num(t));
+      const AttackedLawScan& l = c.law_scan;
+      e["profile"] = {{"description", c.description},
+                      {"profile_times_s", times},
+                      {"how", c.set.profile_note},
+                      {"steady_tau_s", Num(c.steady_tau)}};
+      e["attacked_law"] = {{"grid", c.law_grid},
+                           {"points", l.points},
+                           {"untrusted", l.untrusted},
+                           {"rational_driving_violations", l.rational_violations},
+                           {"collision_avoidance_violations", l.collision_violations},
+                           {"rational_witness", l.rational_witness},
+                           {"collision_witness", l.collision_witness},
+                           {"beta1", {Num(l.min.f_s), Num(l.max.f_s)}},
+                           {"beta2", {Num(l.min.f_dv), Num(l.max.f_dv)}},
+                           {"beta3", {Num(l.min.f_v), Num(l.max.f_v)}}};
+    }
     e["controller"] = c.controller;
     StabilityJson(c.stability, e);
     e["notes"] = c.notes;
@@ -559,6 +657,11 @@ std::string FormatCheckReport(const CheckReport& r) {
          "f_v^2 - 2 f_dv f_v - 2 f_s)\n";
   for (const AttackCheck& c : r.attacks) {
     out << "\n" << c.id << " (" << c.where << "): " << c.set.verdict << "\n";
+    if (c.general) {
+      out << "  attack: " << c.description << "; checked at " << c.set.profile_note
+          << "; equilibrium at tau = " << FormatShort(c.steady_tau) << " s\n";
+      out << "  " << LawScanLine(c) << "\n";
+    }
     out << "  " << StabilityLine(c.stability) << "\n";
     if (const std::string m = MixedLine(c.stability); !m.empty()) out << "  " << m << "\n";
     for (const auto& n : c.notes) out << "  note: " << n << "\n";

@@ -71,6 +71,15 @@ struct AttackCheck {
   AttackType type = AttackType::kAdditive;
   std::vector<std::string> vehicles;
   StealthSetCheck set;
+  // Attacks not of the paper's form at every instant (a time profile, functions of tau, v or
+  // the other measurement, the consistent pair): their description, the profile time at which
+  // equilibrium and stability are analysed (the steady one), and the attacked law's own
+  // conditions over a grid (ScanAttackedLaw), which C and D no longer imply for them.
+  bool general = false;
+  std::string description;
+  double steady_tau = std::numeric_limits<double>::quiet_NaN();
+  AttackedLawScan law_scan;
+  std::string law_grid;  // the grid, in words
   std::string controller;  // description of the analysed controller
   StabilityAnalysis stability;
   std::vector<std::string> notes;

@@ -133,7 +133,7 @@ class RdcDetector final : public Detector {
   double Update(const DetectorInput& in) override {
     bool violated = false;
     if (in.attack_active && in.attack != nullptr && in.law != nullptr && in.truth.has_leader) {
-      violated = !SampleMeetsStealthConditions(*in.attack, *in.law, in.truth);
+      violated = !SampleMeetsStealthConditions(*in.attack, *in.law, in.truth, {}, in.clock);
     }
     const size_t n = static_cast<size_t>(WindowSteps(p_.window_s, in.dt));
     window_.push_back(violated ? 1 : 0);

@@ -4,6 +4,7 @@
 #include <memory>
 #include <string>
 
+#include "attack/profile.h"
 #include "model/observation.h"
 
 namespace accattack {
@@ -33,6 +34,7 @@ struct DetectorInput {
   Observation truth;
   const SensorAttack* attack = nullptr;
   bool attack_active = false;
+  AttackClock clock;  // where the active attack is in its time profile
   const CarFollowingLaw* law = nullptr;
 };
 

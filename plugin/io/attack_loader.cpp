@@ -4,9 +4,11 @@
 #include <cmath>
 #include <limits>
 #include <set>
+#include <span>
 
 #include "io/xml_file.h"
 #include "util/error.h"
+#include "util/formula.h"
 #include "util/seeded_hash.h"
 
 namespace accattack {
@@ -50,15 +52,101 @@ namespace {
 constexpr ValueRange kMeanRange{1e-3, kMaxTime_s, false, false, "s"};
 constexpr long kMaxCount = 10000000;  // count= [vehicles]
 
+// The variables an attack function may read besides its own: the other measurement, own
+// speed and the time since onset.
+std::vector<std::string> ExtraVariables(const char* var) {
+  return std::string(var) == "s" ? std::vector<std::string>{"dv", "v", "tau"}
+                                 : std::vector<std::string>{"s", "v", "tau"};
+}
+
 std::optional<Expression> CompileAttr(const ElementReader& r, const char* attr, const char* var,
                                       const std::map<std::string, double>& constants) {
   auto text = r.OptionalString(attr);
   if (!text) return std::nullopt;
   try {
-    return Expression::Compile(*text, var, constants);
+    return Expression::Compile(*text, var, constants, ExtraVariables(var));
   } catch (const InvalidInput& e) {
     r.Fail("attribute " + std::string(attr) + ": " + e.what());
   }
+}
+
+// A number written as a muParser expression of the constants (study parameters): "5", "T",
+// "10*a1+10*a2".
+double ConstantValue(const ElementReader& r, const std::string& attr, const std::string& text,
+                     const std::map<std::string, double>& constants) {
+  try {
+    const Formula f = Formula::Compile(text, {}, constants);
+    const double x = f(std::span<const double>());
+    if (!std::isfinite(x)) r.Fail(attr + ": '" + text + "' is " + FormatNumber(x) + ", expected a finite number");
+    return x;
+  } catch (const InvalidInput& e) {
+    r.Fail(attr + ": " + e.what());
+  }
+}
+
+// "x0:y0 x1:y1 ...": knots separated by blanks, each position and value a number or an
+// expression of the constants without blanks.
+PiecewiseLinear ReadKnots(const ElementReader& r, const char* attr,
+                          const std::map<std::string, double>& constants,
+                          PiecewiseLinear::Outside outside) {
+  std::vector<double> x, y;
+  const std::vector<std::string> words = SplitIds(r.String(attr));
+  if (words.empty()) r.Fail(std::string(attr) + ": no knots (expected \"x0:y0 x1:y1 ...\")");
+  for (const std::string& w : words) {
+    const size_t colon = w.find(':');
+    if (colon == std::string::npos || colon == 0 || colon + 1 == w.size() ||
+        w.find(':', colon + 1) != std::string::npos) {
+      r.Fail(std::string(attr) + ": '" + w + "' is not a knot x:y (blanks separate knots, so an "
+             "expression in a knot has none)");
+    }
+    x.push_back(ConstantValue(r, attr, w.substr(0, colon), constants));
+    y.push_back(ConstantValue(r, attr, w.substr(colon + 1), constants));
+  }
+  try {
+    return PiecewiseLinear(std::move(x), std::move(y), outside, attr);
+  } catch (const InvalidInput& e) {
+    r.Fail(e.what());
+  }
+}
+
+// spacing="g1" or spacingTable="s:g ..." (the same for the relative speed), at most one.
+std::optional<Expression> ReadFunction(const ElementReader& r, const char* attr,
+                                       const char* table_attr, const char* var,
+                                       const std::map<std::string, double>& constants) {
+  if (r.Has(attr) && r.Has(table_attr)) {
+    r.Fail(std::string("gives both ") + attr + " and " + table_attr + ": use one");
+  }
+  if (!r.Has(table_attr)) return CompileAttr(r, attr, var, constants);
+  PiecewiseLinear t = ReadKnots(r, table_attr, constants, PiecewiseLinear::Outside::kExtend);
+  const std::string text = "table(" + t.Text() + ")";
+  return Expression::Table(std::move(t), text, var);
+}
+
+// rampIn, rampOut, rampShape, weight: the time profile.
+TimeProfile ReadProfile(const ElementReader& r, const std::map<std::string, double>& constants) {
+  TimeProfile p;
+  if (r.Has("rampIn")) p.ramp_in_s = ConstantValue(r, "rampIn", r.String("rampIn"), constants);
+  if (r.Has("rampOut")) p.ramp_out_s = ConstantValue(r, "rampOut", r.String("rampOut"), constants);
+  if (r.Has("rampShape")) {
+    const std::string shape = r.String("rampShape");
+    if (shape == "linear") {
+      p.shape = TimeProfile::Shape::kLinear;
+    } else if (shape == "smooth") {
+      p.shape = TimeProfile::Shape::kSmooth;
+    } else {
+      r.Fail("rampShape=\"" + shape + "\": expected linear or smooth");
+    }
+    if (!r.Has("rampIn") && !r.Has("rampOut")) r.Fail("rampShape needs rampIn or rampOut");
+  }
+  if (r.Has("weight")) {
+    p.weight.push_back(ReadKnots(r, "weight", constants, PiecewiseLinear::Outside::kHold));
+  }
+  try {
+    p.Validate();
+  } catch (const InvalidInput& e) {
+    r.Fail(e.what());
+  }
+  return p;
 }
 
 // <attacks spacingMin spacingMax relativeSpeedMin relativeSpeedMax>: the check's domain.
@@ -94,7 +182,9 @@ void RequireSomewhereFinite(const ElementReader& r, const std::optional<Expressi
                             const char* attr, double lo, double hi) {
   if (!g) return;
   for (int i = 0; i <= 1000; ++i) {
-    if (std::isfinite((*g)(lo + (hi - lo) * i / 1000.0))) return;
+    // The other variables at 0 (tau: the onset), own speed at 20 m/s.
+    const AttackPoint p = WithValue({0.0, 0.0, 20.0, 0.0}, g->variable(), lo + (hi - lo) * i / 1000.0);
+    if (std::isfinite(g->At(p))) return;
   }
   r.Fail("attribute " + std::string(attr) + "=\"" + g->text() + "\" is NaN or infinite at every " +
          g->variable() + " in [" + FormatNumber(lo) + ", " + FormatNumber(hi) + "]");
@@ -210,18 +300,25 @@ void ReadAttack(const XmlFile& xml, pugi::xml_node node,
                 const std::map<std::string, double>& constants, std::set<std::string>& ids,
                 std::map<std::string, size_t>& vehicle_owner, AttackSet& set) {
   ElementReader r(xml, node,
-                  {"id", "type", "spacing", "relativeSpeed", "vehicles", "vType", "share",
+                  {"id", "type", "spacing", "relativeSpeed", "spacingTable", "relativeSpeedTable",
+                   "rampIn", "rampOut", "rampShape", "weight", "vehicles", "vType", "share",
                    "count", "seed", "begin", "end", "period", "duty", "meanOn", "meanOff",
                    "triggerEdge", "triggerSpacingBelow", "triggerSpeedBelow", "duration"});
   RejectUnknownChildren(xml, node, {});
   const std::string id = r.String("id");
   if (!ids.insert(id).second) r.Fail("duplicate attack id '" + id + "'");
   const AttackType type = ReadType(r);
-  auto g1 = CompileAttr(r, "spacing", "s", constants);
-  auto g2 = CompileAttr(r, "relativeSpeed", "dv", constants);
+  const bool consistent = r.OptionalString("relativeSpeed") == std::optional<std::string>("consistent");
+  if (consistent && r.Has("relativeSpeedTable")) {
+    r.Fail("relativeSpeed=\"consistent\" and relativeSpeedTable both give the relative speed: use one");
+  }
+  auto g1 = ReadFunction(r, "spacing", "spacingTable", "s", constants);
+  auto g2 = consistent ? std::nullopt
+                       : ReadFunction(r, "relativeSpeed", "relativeSpeedTable", "dv", constants);
   RequireSomewhereFinite(r, g1, "spacing", 0.0, 500.0);
   RequireSomewhereFinite(r, g2, "relativeSpeed", -50.0, 50.0);
   if (!g1 && !g2) r.Fail("falsifies nothing: give spacing=\"g1(s)\" and/or relativeSpeed=\"g2(dv)\"");
+  const TimeProfile profile = ReadProfile(r, constants);
   ScheduleKinds kinds;
   AttackSchedule sched = ReadSchedule(r, kinds);
   const TimeWindow w = ReadWindow(r, kinds);
@@ -232,6 +329,12 @@ void ReadAttack(const XmlFile& xml, pugi::xml_node node,
                                                        w, std::move(vehicles)));
   set.attacks.back()->SetTargets(tg);
   set.attacks.back()->SetSchedule(sched);
+  try {
+    set.attacks.back()->SetProfile(profile);
+    set.attacks.back()->SetConsistent(consistent);
+  } catch (const InvalidInput& e) {
+    r.Fail(e.what());
+  }
   set.where.push_back(r.Where());
 }
 

@@ -7,7 +7,8 @@
 namespace accattack {
 
 Perception Perceive(const AccController& controller, const Observation& measured, NoiseDraw noise,
-                    const SensorAttack* attack, bool attack_on, const NoiseDraw* offsets) {
+                    const SensorAttack* attack, bool attack_on, const NoiseDraw* offsets,
+                    const AttackClock& clock) {
   Perception out;
   const SensorReading r = Sense(measured, controller.sensor_range_m(), noise);
   out.truth = r.truth;
@@ -27,7 +28,8 @@ Perception Perceive(const AccController& controller, const Observation& measured
     }
   } else if (attack != nullptr && attack_on) {
     out.attack_active = true;
-    const Observation falsified = attack->Apply(out.sensed);
+    out.clock = clock;
+    const Observation falsified = attack->Apply(out.sensed, clock);
     if (std::isfinite(falsified.s) && std::isfinite(falsified.dv)) {
       out.perceived = falsified;
     } else {
@@ -51,14 +53,16 @@ ControlStep Control(const Perception& p, const Decision& d, double dt) {
 
 ControlStep StepAccVehicle(const AccController& controller, double dt, const Observation& measured,
                            const SensorAttack* attack, bool attack_on, NoiseDraw noise,
-                           const NoiseDraw* offsets) {
-  const Perception p = Perceive(controller, measured, noise, attack, attack_on, offsets);
+                           const NoiseDraw* offsets, const AttackClock& clock) {
+  const Perception p = Perceive(controller, measured, noise, attack, attack_on, offsets, clock);
   return Control(p, Decide(controller, p), dt);
 }
 
 ControlStep StepAccVehicle(const AccController& controller, double t, double dt,
                            const Observation& measured, const SensorAttack* attack) {
-  return StepAccVehicle(controller, dt, measured, attack, attack != nullptr && attack->ActiveAt(t));
+  const bool on = attack != nullptr && attack->ActiveAt(t);
+  return StepAccVehicle(controller, dt, measured, attack, on, {}, nullptr,
+                        on ? attack->ClockAt(t) : AttackClock{});
 }
 
 bool InJunctionArea(bool internal_lane, double to_lane_end_m, double speed_mps, double decel_mps2) {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "attack/profile.h"
 #include "model/acc_controller.h"
 #include "model/junction.h"
 #include "model/observation.h"
@@ -22,13 +23,17 @@ struct Perception {
   Observation perceived;  // what the law will be fed (unless the decision stage says otherwise)
   bool attack_active = false;
   bool nonfinite_perceived = false;  // falsified value was NaN/inf: the sensed one was used
+  AttackClock clock;  // where the active attack is in its on-interval (its time profile)
 };
 
-// Sensor and attack stages. `attack` (may be null) is applied when `attack_on`; `offsets`,
-// when given, replace it: they are added to the sensed spacing and relative speed (a
-// closed-loop attack set from outside, e.g. by the Python API). NaN/inf never reach the law.
+// Sensor and attack stages. `attack` (may be null) is applied when `attack_on`, at `clock` of
+// its on-interval (the time since its onset for this vehicle and until its switch-off:
+// AttackActivation::Clock); `offsets`, when given, replace it: they are added to the sensed
+// spacing and relative speed (a closed-loop attack set from outside, e.g. by the Python API).
+// NaN/inf never reach the law.
 Perception Perceive(const AccController& controller, const Observation& measured, NoiseDraw noise,
-                    const SensorAttack* attack, bool attack_on, const NoiseDraw* offsets = nullptr);
+                    const SensorAttack* attack, bool attack_on, const NoiseDraw* offsets = nullptr,
+                    const AttackClock& clock = AttackClock{});
 
 // The decision stage: which controller drives the vehicle this step and what it is fed.
 // Today it is always the vehicle's own controller on what it perceives (the mitigation issue
@@ -53,8 +58,10 @@ ControlStep Control(const Perception& p, const Decision& d, double dt);
 // evaluates between samples, and the tests.
 ControlStep StepAccVehicle(const AccController& controller, double dt, const Observation& measured,
                            const SensorAttack* attack, bool attack_on, NoiseDraw noise = {},
-                           const NoiseDraw* offsets = nullptr);
-// The same with the attack on when its time-only schedule says so at t (SensorAttack::ActiveAt).
+                           const NoiseDraw* offsets = nullptr,
+                           const AttackClock& clock = AttackClock{});
+// The same with the attack on when its time-only schedule says so at t (SensorAttack::ActiveAt),
+// at its clock for a vehicle present since the window began (SensorAttack::ClockAt).
 ControlStep StepAccVehicle(const AccController& controller, double t, double dt,
                            const Observation& measured, const SensorAttack* attack);
 

@@ -86,7 +86,7 @@ void RunRecorder::Aggregate(const TrajectoryRow& row, VehicleRecord& r) {
   }
   if (row.control->attack_active) {
     ++st.attacked_steps;
-    if (r.stealth) r.stealth->Add(row.control->truth);
+    if (r.stealth) r.stealth->Add(row.control->truth, row.control->clock);
   }
   if (row.control->nonfinite_perceived) ++st.nonfinite_perceived;
   if (row.supervisor_intervened) ++st.supervisor_interventions;

@@ -344,9 +344,10 @@ void RunSession::DriveAcc(int slot, TrajectoryRow& row, const VehicleState& st, 
   Slot& s = slots_[static_cast<size_t>(slot)];
   AccState& a = s.acc;
   const bool on = a.activation && a.activation->Update(t_, st.edge, row.truth);
+  const AttackClock clock = on ? a.activation->Clock(t_) : AttackClock{};
   const NoiseDraw noise = exp_.noise.enabled() ? exp_.noise.Draw(a.noise_key, k_) : NoiseDraw{};
   const Perception p = Perceive(*a.controller, row.truth, noise, a.attack, on,
-                                a.offsets ? &*a.offsets : nullptr);
+                                a.offsets ? &*a.offsets : nullptr, clock);
   a.offsets.reset();
   a.last_perceived = p.perceived;
   if (detection_) {
@@ -393,6 +394,7 @@ const std::vector<std::uint8_t>* RunSession::Detect(Slot& s, const TrajectoryRow
   in.truth = p.truth;
   in.attack = s.acc.attack;
   in.attack_active = p.attack_active;
+  in.clock = p.clock;
   in.law = &s.acc.controller->law();
   return &detection_->Update(*s.acc.detectors, in);
 }
@@ -414,10 +416,15 @@ void RunSession::Progress() {
 }
 
 double RunSession::Accel(int slot, double t, double schedule_t, const Observation& truth) const {
-  (void)t;
   const AccState& a = slots_[static_cast<size_t>(slot)].acc;
   const bool on = a.attack != nullptr && a.attack->ActiveAt(schedule_t);
-  return StepAccVehicle(*a.controller, 0.0, truth, a.attack, on).accel_applied;
+  // The time profile between samples: the onset and switch-off of this vehicle's on-interval
+  // (set at the sample that starts the segment), at the stage's own time t.
+  AttackClock clock;
+  if (on && a.activation && std::isfinite(a.activation->onset())) {
+    clock = {std::max(0.0, t - a.activation->onset()), std::max(0.0, a.activation->off_at() - t)};
+  }
+  return StepAccVehicle(*a.controller, 0.0, truth, a.attack, on, {}, nullptr, clock).accel_applied;
 }
 
 // ---------------------------------------------------------------------------------------------
