@@ -28,6 +28,7 @@ accattack_add_gtest(unit_tests
     unit/actuator_test.cpp
     unit/expression_test.cpp
     unit/sensor_attack_test.cpp
+    unit/attack_profile_test.cpp
     unit/acc_controller_test.cpp
     unit/metrics_test.cpp
     unit/junction_test.cpp

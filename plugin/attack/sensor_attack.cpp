@@ -48,15 +48,17 @@ double AttackPartial(const Expression& g, const std::string& variable, const Att
   if (!g.Uses(variable)) return 0.0;
   if (const PiecewiseLinear* t = g.table()) return t->Slope(PointValue(p, variable), side);
   const double x = PointValue(p, variable);
-  const double h = 1e-5 * std::max(1.0, std::abs(x));
+  // Central differences with steps h and h/2, extrapolated (Richardson): error O(h^4), and a
+  // step large enough that rounding stays near 1e-13 of g.
+  const double h = 1e-3 * std::max(1.0, std::abs(x));
+  const auto at = [&](double y) { return g.At(WithValue(p, variable, y)); };
   const bool nonnegative = variable == "s" || variable == "tau";
-  if (nonnegative && x - h < 0.0) {
-    const double f0 = g.At(p);
-    const double f1 = g.At(WithValue(p, variable, x + h));
-    const double f2 = g.At(WithValue(p, variable, x + 2.0 * h));
-    return (-3.0 * f0 + 4.0 * f1 - f2) / (2.0 * h);
+  if (nonnegative && x - h < 0.0) {  // one-sided, second order, extrapolated likewise
+    const auto forward = [&](double k) { return (-3.0 * at(x) + 4.0 * at(x + k) - at(x + 2.0 * k)) / (2.0 * k); };
+    return (4.0 * forward(0.5 * h) - forward(h)) / 3.0;
   }
-  return (g.At(WithValue(p, variable, x + h)) - g.At(WithValue(p, variable, x - h))) / (2.0 * h);
+  const auto central = [&](double k) { return (at(x + k) - at(x - k)) / (2.0 * k); };
+  return (4.0 * central(0.5 * h) - central(h)) / 3.0;
 }
 
 bool SensorAttack::ActiveAt(double t) const {

@@ -31,20 +31,29 @@ __all__ = ["Attack", "Run", "run", "check", "sweep", "Simulation", "InvalidInput
 class Attack:
     """One false-data-injection attack (seed eq. 3.1/3.20), as <attack> in an attack file.
 
-    spacing, relative_speed: g1(s) and g2(dv), each an expression string ("-0.9*s") or a Python
-    callable (lambda s: -0.9 * s); type "additive" (s' = s + g1(s)) or "multiplicative"
-    (s' = s * g1(s)). Targets: exactly one of vehicles (ids), vtype, share (+ seed), count.
+    spacing, relative_speed: g1 and g2, each an expression string ("-0.9*s"; g1 may also read
+    dv, v and tau, the time since onset, and g2 s, v and tau) or a Python callable of its own
+    variable (lambda s: -0.9 * s); type "additive" (s' = s + g1(s)) or "multiplicative"
+    (s' = s * g1(s)). relative_speed="consistent": the perceived relative speed is the time
+    derivative of the perceived spacing (additive, g1 of s and tau). spacing_table,
+    relative_speed_table: piecewise-linear g1(s), g2(dv) as "x0:y0 x1:y1 ..." or [(x0, y0), ...].
+    Time profile: ramp_in, ramp_out [s] with ramp_shape "linear" or "smooth", or weight (knots
+    tau:w, w in [0, 1]). Targets: exactly one of vehicles (ids), vtype, share (+ seed), count.
     Window [begin, end) in s; schedules: period + duty, or mean_on + mean_off (+ seed).
     """
 
-    _keys = ("id", "type", "spacing", "relative_speed", "vehicles", "vtype", "share", "count",
+    _keys = ("id", "type", "spacing", "relative_speed", "spacing_table", "relative_speed_table",
+             "ramp_in", "ramp_out", "ramp_shape", "weight", "vehicles", "vtype", "share", "count",
              "seed", "begin", "end", "period", "duty", "mean_on", "mean_off")
 
-    def __init__(self, id, type="additive", *, spacing=None, relative_speed=None, vehicles=None,
-                 vtype=None, share=None, count=None, seed=None, begin=0.0, end=None, period=None,
-                 duty=None, mean_on=None, mean_off=None):
+    def __init__(self, id, type="additive", *, spacing=None, relative_speed=None, spacing_table=None,
+                 relative_speed_table=None, ramp_in=None, ramp_out=None, ramp_shape=None, weight=None,
+                 vehicles=None, vtype=None, share=None, count=None, seed=None, begin=0.0, end=None,
+                 period=None, duty=None, mean_on=None, mean_off=None):
         self.id, self.type = id, type
         self.spacing, self.relative_speed = spacing, relative_speed
+        self.spacing_table, self.relative_speed_table = spacing_table, relative_speed_table
+        self.ramp_in, self.ramp_out, self.ramp_shape, self.weight = ramp_in, ramp_out, ramp_shape, weight
         self.vehicles, self.vtype, self.share, self.count, self.seed = vehicles, vtype, share, count, seed
         self.begin, self.end = begin, end
         self.period, self.duty, self.mean_on, self.mean_off = period, duty, mean_on, mean_off

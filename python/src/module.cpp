@@ -135,11 +135,72 @@ Expression FromCallable(const py::object& f, const std::string& name, const std:
       text, variable);
 }
 
+// Knots as "x0:y0 x1:y1" or a sequence of (x, y) pairs.
+PiecewiseLinear Knots(const py::object& o, const char* key, PiecewiseLinear::Outside outside) {
+  std::vector<double> x, y;
+  if (py::isinstance<py::str>(o)) {
+    for (const auto& w : SplitIds(Text(o, key))) {
+      const size_t colon = w.find(':');
+      size_t a = 0, b = 0;
+      try {
+        if (colon == std::string::npos) throw std::invalid_argument(w);
+        x.push_back(std::stod(w.substr(0, colon), &a));
+        y.push_back(std::stod(w.substr(colon + 1), &b));
+      } catch (const std::exception&) {
+        a = 0;
+      }
+      if (colon == std::string::npos || a != colon || b != w.size() - colon - 1) {
+        throw InvalidInput(std::string(key) + ": '" + w + "' is not a knot x:y of two numbers");
+      }
+    }
+  } else {
+    for (const auto& item : o) {
+      const py::sequence pair = item.cast<py::sequence>();
+      if (pair.size() != 2) throw InvalidInput(std::string(key) + ": expected (x, y) pairs");
+      x.push_back(pair[0].cast<double>());
+      y.push_back(pair[1].cast<double>());
+    }
+  }
+  return PiecewiseLinear(std::move(x), std::move(y), outside, key);
+}
+
+// rampIn/rampOut/rampShape/weight of an accattack.Attack.
+TimeProfile ProfileOf(const py::dict& a) {
+  TimeProfile p;
+  if (a.contains("ramp_in") && !a["ramp_in"].is_none()) p.ramp_in_s = a["ramp_in"].cast<double>();
+  if (a.contains("ramp_out") && !a["ramp_out"].is_none()) p.ramp_out_s = a["ramp_out"].cast<double>();
+  if (a.contains("ramp_shape") && !a["ramp_shape"].is_none()) {
+    const std::string shape = Text(a["ramp_shape"], "ramp_shape");
+    if (shape != "linear" && shape != "smooth") {
+      throw InvalidInput("ramp_shape='" + shape + "', expected 'linear' or 'smooth'");
+    }
+    p.shape = shape == "linear" ? TimeProfile::Shape::kLinear : TimeProfile::Shape::kSmooth;
+  }
+  if (a.contains("weight") && !a["weight"].is_none()) {
+    p.weight.push_back(Knots(a["weight"], "weight", PiecewiseLinear::Outside::kHold));
+  }
+  p.Validate();
+  return p;
+}
+
 std::optional<Expression> Function(const py::dict& a, const char* key, const char* variable,
                                    const std::map<std::string, double>& constants) {
+  const std::string table_key = std::string(key) + "_table";
+  const bool has_table = a.contains(table_key.c_str()) && !a[table_key.c_str()].is_none();
+  if (has_table) {
+    if (a.contains(key) && !a[key].is_none()) {
+      throw InvalidInput(std::string("gives both ") + key + "= and " + table_key + "=: use one");
+    }
+    PiecewiseLinear t = Knots(a[table_key.c_str()], table_key.c_str(), PiecewiseLinear::Outside::kExtend);
+    const std::string text = "table(" + t.Text() + ")";
+    return Expression::Table(std::move(t), text, variable);
+  }
   if (!a.contains(key) || a[key].is_none()) return std::nullopt;
   const py::object f = a[key];
-  if (py::isinstance<py::str>(f)) return Expression::Compile(Text(f, key), variable, constants);
+  const std::vector<std::string> extra =
+      std::string(variable) == "s" ? std::vector<std::string>{"dv", "v", "tau"}
+                                   : std::vector<std::string>{"s", "v", "tau"};
+  if (py::isinstance<py::str>(f)) return Expression::Compile(Text(f, key), variable, constants, extra);
   if (!PyCallable_Check(f.ptr())) {
     throw InvalidInput(std::string(key) + ": expected an expression string in " + variable +
                        " or a callable g(" + variable + "), got " + py::str(f.get_type()).cast<std::string>());
@@ -215,9 +276,13 @@ AttackSet AttacksFrom(const py::list& list) {
       } else {
         throw InvalidInput("type=\"" + type_name + "\", expected additive or multiplicative");
       }
+      const bool consistent = a.contains("relative_speed") && py::isinstance<py::str>(a["relative_speed"]) &&
+                              Text(a["relative_speed"], "relative_speed") == "consistent";
       auto g1 = Function(a, "spacing", "s", {});
-      auto g2 = Function(a, "relative_speed", "dv", {});
+      std::optional<Expression> g2;
+      if (!consistent) g2 = Function(a, "relative_speed", "dv", {});
       if (!g1 && !g2) throw InvalidInput("falsifies nothing: give spacing= and/or relative_speed=");
+      const TimeProfile profile = ProfileOf(a);
       TimeWindow w{Number(a, "begin", 0.0), Number(a, "end", INFINITY)};
       std::vector<std::string> vehicles;
       if (a.contains("vehicles") && !a["vehicles"].is_none()) {
@@ -245,6 +310,8 @@ AttackSet AttacksFrom(const py::list& list) {
       auto attack = std::make_unique<SensorAttack>(id, type, std::move(g1), std::move(g2), w, vehicles);
       attack->SetTargets(tg);
       attack->SetSchedule(sched);
+      attack->SetProfile(profile);
+      attack->SetConsistent(consistent);
       set.attacks.push_back(std::move(attack));
       set.where.push_back(where);
     } catch (const InvalidInput& e) {

@@ -415,3 +415,32 @@ def test_out_follows_the_command_line_rules(tmp_path):
     run = accattack.run(EXPERIMENT, out=link)
     assert link.is_symlink() and (target / "summary.json").is_file()
     assert run.summary["complete"] is True
+
+
+def test_profiles_tables_and_the_consistent_pair_match_the_attack_file(tmp_path):
+    """Issue 21: ramp_in/ramp_out, weight, tables and relative_speed="consistent" are the attack
+    file's rampIn/rampOut, weight, spacingTable and relativeSpeed="consistent"."""
+    xml = tmp_path / "ramped.xml"
+    xml.write_text('<attacks><attack id="r" type="additive" vehicles="v2" spacing="-0.9*s" '
+                   'relativeSpeed="consistent" rampIn="20" rampOut="10" rampShape="smooth" '
+                   'begin="50" end="120"/></attacks>')
+    by_file = accattack.run(EXPERIMENT, attacks=str(xml), engine="ode")
+    by_object = accattack.run(EXPERIMENT, engine="ode", attacks=[accattack.Attack(
+        "r", spacing="-0.9*s", relative_speed="consistent", ramp_in=20, ramp_out=10,
+        ramp_shape="smooth", vehicles="v2", begin=50, end=120)])
+    assert by_object.summary["asv_mps"] == by_file.summary["asv_mps"]
+    assert by_file.summary["stealth"]["v2"]["fraction_in_set"] == 1.0
+    table = accattack.run(EXPERIMENT, engine="ode", attacks=[accattack.Attack(
+        "t", spacing_table=[(0, 0), (100, -90), (1000, -900)], relative_speed="-0.9*dv",
+        weight="0:0 10:1", vehicles="v2", begin=50, end=80)])
+    formula = accattack.run(EXPERIMENT, engine="ode", attacks=[accattack.Attack(
+        "t", spacing="-0.9*s", relative_speed="-0.9*dv", weight="0:0 10:1", vehicles="v2",
+        begin=50, end=80)])
+    assert table.summary["asv_mps"] == pytest.approx(formula.summary["asv_mps"], abs=1e-9)
+    verdict = accattack.check([accattack.Attack("w", spacing="-1.5*s", weight=[(0, 0), (10, 0.6)],
+                                                vehicles="v2", begin=50, end=80)])
+    assert verdict["attacks"][0]["stealthy"] is True
+    assert "largest weight" in verdict["attacks"][0]["profile"]["how"]
+    with pytest.raises(accattack.InvalidInput, match="expected a weight in"):
+        accattack.check([accattack.Attack("w", spacing="-s", weight="0:0 5:2", vehicles="v2",
+                                          begin=50, end=80)])
