@@ -35,5 +35,6 @@ Command AddSweepCommand(CLI::App& app, const std::string& command_line);
 Command AddOptimizeCommand(CLI::App& app, const std::string& command_line);
 Command AddDatasetCommand(CLI::App& app, const std::string& command_line);
 Command AddRocCommand(CLI::App& app);
+Command AddSynthesizeCommand(CLI::App& app, const std::string& command_line);
 
 }  // namespace accattack::cli

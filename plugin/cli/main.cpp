@@ -41,6 +41,7 @@ int main(int argc, char** argv) {
   commands.push_back(cli::AddReproduceCommand(app, command_line));
   commands.push_back(cli::AddSweepCommand(app, command_line));
   commands.push_back(cli::AddOptimizeCommand(app, command_line));
+  commands.push_back(cli::AddSynthesizeCommand(app, command_line));
   commands.push_back(cli::AddDatasetCommand(app, command_line));
   commands.push_back(cli::AddRocCommand(app));
 

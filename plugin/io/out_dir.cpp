@@ -23,7 +23,7 @@ namespace {
 
 constexpr OutKind kAllKinds[] = {OutKind::kRun, OutKind::kSweep, OutKind::kDataset,
                                  OutKind::kReport, OutKind::kOptimize, OutKind::kRoc,
-                                 OutKind::kFigures};
+                                 OutKind::kFigures, OutKind::kSynthesize};
 
 // A path for a message: very long ones are cut (the user knows what they typed).
 std::string Shown(const fs::path& p) {
@@ -109,6 +109,8 @@ bool LooksLikeLegacy(const fs::path& dir, OutKind kind) {
       return StartsWith(FirstLine(dir / "roc.csv"), "detector,attacks,threshold,fpr,tpr");
     case OutKind::kFigures:
       return IsLegacyFigures(dir);
+    case OutKind::kSynthesize:  // newer than the marker: never without one
+      return false;
   }
   return false;
 }
@@ -250,6 +252,7 @@ const char* ToString(OutKind kind) {
     case OutKind::kOptimize: return "optimize";
     case OutKind::kRoc: return "roc";
     case OutKind::kFigures: return "figures";
+    case OutKind::kSynthesize: return "synthesize";
   }
   return "?";
 }

@@ -21,11 +21,12 @@ enum class OutKind {
   kOptimize,  // acc-attack optimize
   kRoc,       // acc-attack roc (and plot's roc_<sweep>/)
   kFigures,   // acc-attack plot (and reproduce's figures/)
+  kSynthesize,  // acc-attack synthesize
 };
 
 inline constexpr const char* kOutMarkerFile = ".acc-attack";
 
-// "run", "sweep", "dataset", "report", "optimize", "roc", "figures".
+// "run", "sweep", "dataset", "report", "optimize", "roc", "figures", "synthesize".
 const char* ToString(OutKind kind);
 
 struct OutDirRules {

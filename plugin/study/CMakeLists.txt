@@ -6,6 +6,8 @@ target_sources(accattack_core PRIVATE
   sweep.cpp
   optimizer.cpp
   dataset.cpp
+  synthesis_spec.cpp
+  synthesis.cpp
 )
 
 # Open MPI (Debian openmpi-bin libopenmpi-dev): `mpirun -np N acc-attack sweep ...`.
@@ -22,7 +24,7 @@ if(ACC_ATTACK_WITH_MPI)
     message(FATAL_ERROR "ACC_ATTACK_WITH_MPI=ON but no MPI was found: install libopenmpi-dev")
   endif()
   target_link_libraries(accattack_core PRIVATE MPI::MPI_C)
-  set_property(SOURCE sweep.cpp TARGET_DIRECTORY accattack_core APPEND PROPERTY COMPILE_DEFINITIONS ACC_ATTACK_HAVE_MPI=1)
+  set_property(SOURCE sweep.cpp synthesis.cpp TARGET_DIRECTORY accattack_core APPEND PROPERTY COMPILE_DEFINITIONS ACC_ATTACK_HAVE_MPI=1)
   message(STATUS "acc-attack sweep: MPI ${MPI_C_VERSION} (${MPI_C_LIBRARIES})")
 else()
   message(STATUS "acc-attack sweep: without MPI (--jobs only)")
@@ -46,5 +48,6 @@ endif()
 list(APPEND ACC_ATTACK_CLI_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/../cli/sweep_command.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/../cli/optimize_command.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/../cli/dataset_command.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/../cli/dataset_command.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/../cli/synthesize_command.cpp)
 set(ACC_ATTACK_CLI_SOURCES ${ACC_ATTACK_CLI_SOURCES} PARENT_SCOPE)

@@ -112,12 +112,29 @@ OptimizeResult MaximizeFeasible(const std::vector<double>& lo, const std::vector
   global.set_lower_bounds(lo);
   global.set_upper_bounds(hi);
   global.set_max_objective(Objective, &ctx);
+  if (opt.constrained_global) {
+    try {
+      global.add_inequality_constraint(Violation, &ctx, 0.0);
+      ctx.constrained = true;
+    } catch (const std::invalid_argument&) {
+      ctx.constrained = false;  // the penalty alone
+    }
+  }
   global.set_maxeval(opt.global_evaluations);
+  if (opt.population > 0) global.set_population(static_cast<unsigned>(opt.population));
   std::vector<double> x(n);
   for (unsigned i = 0; i < n; ++i) x[i] = 0.5 * (lo[i] + hi[i]);
   result.global_status = Run(global, x);
 
-  if (opt.local_evaluations > 0 && result.found) {
+  // Where the local phase starts: the best feasible point, else (polish_infeasible) the least
+  // infeasible one.
+  std::vector<double> from = result.found ? result.best.x : std::vector<double>{};
+  if (!result.found && opt.polish_infeasible && !result.path.empty()) {
+    const auto least = std::min_element(result.path.begin(), result.path.end(),
+                                        [](const Evaluation& a, const Evaluation& b) { return a.violation < b.violation; });
+    from = least->x;
+  }
+  if (opt.local_evaluations > 0 && !from.empty()) {
     ctx.phase = "local";
     nlopt::opt local = MakeOpt(opt.local, n);
     if (opt.local.rfind("LN_", 0) != 0) throw InvalidInput("--local " + opt.local + ": expected a derivative-free local (LN_) algorithm");
@@ -136,7 +153,7 @@ OptimizeResult MaximizeFeasible(const std::vector<double>& lo, const std::vector
     std::vector<double> step(n);
     for (unsigned i = 0; i < n; ++i) step[i] = 0.1 * (hi[i] - lo[i]);
     local.set_initial_step(step);
-    std::vector<double> y = result.best.x;
+    std::vector<double> y = from;
     result.local_status = Run(local, y);
   } else if (opt.local_evaluations > 0) {
     result.local_status = "skipped: the global phase found no feasible point";

@@ -35,6 +35,16 @@ struct OptimizeOptions {
   int local_evaluations = 80;          // budget of the local phase, >= 0 (0: none)
   double xtol_rel = 1e-6;              // local phase's relative tolerance on x, > 0
   unsigned seed = 1;                   // NLopt's random seed (stochastic global methods)
+  // The global phase too gets violation(x) <= 0 as a constraint when its method takes one
+  // (GN_ISRES, GN_ORIG_DIRECT): it sees the metric at infeasible points instead of the
+  // penalty. Methods without constraints (GN_DIRECT_L, GN_CRS2_LM) keep the penalty.
+  bool constrained_global = false;
+  // Population of the stochastic global methods (GN_ISRES, GN_CRS2_LM), >= 0; 0: NLopt's
+  // default (20 (n + 1) for ISRES), which a small budget does not get past one generation of.
+  int population = 0;
+  // Without a feasible point after the global phase, polish from the least infeasible one
+  // (a constrained local method such as LN_COBYLA walks towards the feasible set).
+  bool polish_infeasible = false;
 
   void Validate() const;  // throws InvalidInput
 };

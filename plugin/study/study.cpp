@@ -99,7 +99,7 @@ void ReadHead(StudyFile& f) {
   Study& st = f.st;
   ElementReader head(f.xml, f.root, {"experiment", "attacks"});
   RejectUnknownChildren(f.xml, f.root, {"parameter", "penetration", "attackedShare", "seeds",
-                                        "engine", "attackFiles", "noiseSeeds"});
+                                        "engine", "attackFiles", "noiseSeeds", "synthesize"});
   st.experiment = f.xml.Resolve(head.String("experiment"));
   if (!std::filesystem::is_regular_file(st.experiment)) {
     head.Fail("experiment=\"" + head.String("experiment") + "\": " + st.experiment.string() +
@@ -122,8 +122,10 @@ void ReadParameters(StudyFile& f) {
     StudyParameter p;
     p.name = r.String("name");
     p.where = r.Where();
-    if (!IsIdentifier(p.name) || p.name == "s" || p.name == "dv" || p.name == "t") {
-      r.Fail("name=\"" + p.name + "\": expected an identifier other than s, dv and t");
+    if (!IsIdentifier(p.name) || p.name == "s" || p.name == "dv" || p.name == "t" || p.name == "v" ||
+        p.name == "tau") {
+      r.Fail("name=\"" + p.name + "\": expected an identifier other than s, dv, v, tau and t (the variables "
+             "of the attack and profile functions)");
     }
     if (!names.insert(p.name).second) r.Fail("duplicate parameter name '" + p.name + "'");
     p.values = ReadValues(r);
@@ -287,6 +289,7 @@ void CheckAgainstExperiment(StudyFile& f) {
                        st.experiment.string() + " has no <noise> with a standard deviation > 0");
   }
   for (const auto& d : exp.detectors) st.detector_ids.push_back(d.id);
+  if (st.synthesis) CheckSynthesisAgainst(*st.synthesis, exp);
   if (!st.penetration.empty() &&
       std::none_of(exp.acc.begin(), exp.acc.end(), [](const AccAssignment& a) { return a.share.has_value(); })) {
     throw InvalidInput(f.penetration_where + ": <penetration> rewrites <acc share>, but the experiment " +
@@ -333,6 +336,7 @@ Study LoadStudy(const std::filesystem::path& file) {
   }
   ReadAttackFiles(f);
   ReadEngine(f);
+  if (const auto node = f.Single("synthesize")) st.synthesis = ReadSynthesisSpec(xml, node);
   CheckGridSize(f);
   CheckAgainstExperiment(f);
   return st;

@@ -8,6 +8,7 @@
 
 #include "engine/engine_args.h"
 #include "io/experiment.h"
+#include "study/synthesis_spec.h"
 
 namespace accattack {
 
@@ -64,6 +65,8 @@ struct Study {
   StudyEngine engine;
   // The experiment's detector ids (results.csv gets their detection.<id>.* columns).
   std::vector<std::string> detector_ids;
+  // <synthesize>: what `acc-attack synthesize` searches for (sweep and optimize ignore it).
+  std::optional<SynthesisSpec> synthesis;
 
   // Number of runs: the product of the sizes of the non-empty dimensions.
   long RunCount() const;

@@ -96,7 +96,7 @@ TEST(StudyLoader, RejectsBadGrids) {
                 .find("duplicate parameter"),
             std::string::npos);
   EXPECT_NE(LoadError(WriteStudy("c.xml", std::string(kHead) + "  <parameter name=\"s\" values=\"0\"/>\n</study>\n"))
-                .find("other than s, dv and t"),
+                .find("other than s, dv, v, tau and t"),
             std::string::npos);
   EXPECT_NE(LoadError(WriteStudy("d.xml", std::string(kHead) +
                                               "  <parameter name=\"r1\" from=\"0\" to=\"1\"/>\n"

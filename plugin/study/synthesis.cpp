@@ -1,0 +1,986 @@
+#include "study/synthesis.h"
+
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#ifdef ACC_ATTACK_HAVE_MPI
+#define OMPI_SKIP_MPICXX 1
+#define MPICH_SKIP_MPICXX 1
+#include <mpi.h>
+#endif
+
+#include "analysis/stealth_set.h"
+#include "check/check.h"
+#include "io/attack_loader.h"
+#include "io/out_dir.h"
+#include "io/run_dir.h"
+#include "io/xml_file.h"
+#include "session/run.h"
+#include "study/optimizer.h"
+#include "study/sweep.h"
+#include "util/csv.h"
+#include "util/error.h"
+#include "util/interrupt.h"
+#include "util/json_text.h"
+
+namespace accattack {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::ordered_json;
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr const char* kDescriptionFile = "synthesis.txt";
+
+std::string ReadTextFile(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string FirstLine(const std::string& text) {
+  std::string s = text.substr(0, text.find('\n'));
+  if (s.size() > 2000) s = s.substr(0, 2000) + "...";
+  return s;
+}
+
+// Everything the searches and the final phase share.
+struct Context {
+  const Study* study = nullptr;
+  const SynthesisSpec* spec = nullptr;
+  const SynthesisRunFunction* run = nullptr;
+  std::vector<size_t> searched;  // indices into study->parameters
+  std::vector<double> lo, hi;
+  StudyPoint fixed;
+  EngineArgs search_engine;  // ODE (euler with noise)
+  fs::path attack_template;
+  StealthCheckOptions search_check;
+  StealthCheckOptions final_check;
+};
+
+StealthCheckOptions CheckOptionsOf(const AttackSet& attacks) {
+  StealthCheckOptions c;
+  if (attacks.domain.s_min) c.domain.s_min = *attacks.domain.s_min;
+  if (attacks.domain.s_max) c.domain.s_max = *attacks.domain.s_max;
+  if (attacks.domain.dv_min) c.domain.dv_min = *attacks.domain.dv_min;
+  if (attacks.domain.dv_max) c.domain.dv_max = *attacks.domain.dv_max;
+  return c;
+}
+
+StudyPoint PointOf(const Context& ctx, const std::vector<double>& x) {
+  StudyPoint p = ctx.fixed;
+  for (const auto& q : ctx.study->parameters) p.parameters.push_back(q.values.front());
+  for (size_t k = 0; k < ctx.searched.size(); ++k) p.parameters[ctx.searched[k]] = x[k];
+  return p;
+}
+
+std::map<std::string, double> ConstantsAt(const Context& ctx, const std::vector<double>& x) {
+  return ConstantsOf(*ctx.study, PointOf(ctx, x).parameters);
+}
+
+// Every attack of the experiment in its stealth set at every profile time; the violation is
+// how far the witnesses lie beyond their bounds (1 for an undefined or uncertified function).
+bool InSet(const Experiment& exp, const StealthCheckOptions& base, double& violation,
+           std::string& verdict) {
+  violation = 0.0;
+  bool all = true;
+  StealthCheckOptions opt = CheckOptionsOf(exp.attacks);
+  opt.samples = base.samples;
+  opt.profile_samples = base.profile_samples;
+  for (const auto& a : exp.attacks.attacks) {
+    const StealthSetCheck c = CheckStealthSet(*a, opt);
+    if (c.in_set) continue;
+    all = false;
+    verdict += (verdict.empty() ? "" : "; ") + a->id() + ": " + c.verdict;
+    for (const auto& v : c.violations) {
+      const double d = std::abs(v.quantity - v.bound);
+      violation += std::isfinite(d) ? d : 1.0;
+    }
+  }
+  if (!all && !(violation > 0.0)) violation = 1e-9;
+  return all;
+}
+
+double Number(const Json& j, const std::string& key) {
+  return j.contains(key) && j[key].is_number() ? j[key].get<double>() : kNaN;
+}
+
+// The attacked vehicles' smallest measured fraction of attacked samples in the set.
+double FractionInSet(const Json& summary) {
+  double f = kNaN;
+  if (!summary.contains("stealth") || !summary["stealth"].is_object()) return f;
+  for (const auto& [id, s] : summary["stealth"].items()) {
+    const double x = s.contains("fraction_in_set") && s["fraction_in_set"].is_number()
+                         ? s["fraction_in_set"].get<double>()
+                         : kNaN;
+    if (std::isfinite(x) && !(x >= f)) f = x;
+  }
+  return f;
+}
+
+// Runs `exp` once per seed (the detectors at `thresholds`) and folds the summaries.
+SeedSetResult RunSeeds(const Context& ctx, Experiment& exp, const std::vector<long>& seeds,
+                       const EngineArgs& engine, const std::string& phase,
+                       const std::map<std::string, double>& thresholds) {
+  SeedSetResult r;
+  r.seeds = seeds;
+  for (auto& d : exp.detectors) {
+    if (const auto it = thresholds.find(d.id); it != thresholds.end()) d.threshold = it->second;
+  }
+  std::vector<long> list = seeds;
+  if (list.empty()) list.push_back(exp.noise.seed);  // without noise: one deterministic run
+  const std::string key = ctx.spec->ObjectiveKey();
+  double sum = 0.0, asv = 0.0, fuel = 0.0;
+  for (long seed : list) {
+    exp.noise.seed = seed;
+    Json summary;
+    try {
+      summary = (*ctx.run)(exp, engine, phase);
+    } catch (const Interrupted&) {
+      throw;
+    } catch (const std::exception& e) {
+      r.error = "noise seed " + std::to_string(seed) + ": " + FirstLine(e.what());
+      return r;
+    }
+    const Json m = MetricsOfSummary(summary);
+    sum += Number(m, key);
+    asv += Number(m, "asv_mps");
+    fuel += Number(m, "fuel_mean_l");
+    const double a = Number(m, "asv_mps");
+    if (!(a >= r.asv_min)) r.asv_min = a;
+    r.collisions += m["collisions"].is_number() ? m["collisions"].get<long>() : 0;
+    const double f = FractionInSet(summary);
+    if (std::isfinite(f) && !(f >= r.fraction_in_set_min)) r.fraction_in_set_min = f;
+    if (summary.contains("detection")) {
+      for (const auto& [id, d] : summary["detection"].items()) {
+        const double st = d.contains("max_statistic_attacked") && d["max_statistic_attacked"].is_number()
+                              ? d["max_statistic_attacked"].get<double>()
+                              : 0.0;  // the attack never ran: it added nothing
+        auto [it, fresh] = r.max_statistic.emplace(id, st);
+        if (!fresh) it->second = std::max(it->second, st);
+        r.alarms[id] += d.value("alarms", 0L);
+      }
+    }
+  }
+  const double n = static_cast<double>(list.size());
+  r.objective = sum / n;
+  r.asv_mps = asv / n;
+  r.fuel_mean_l = fuel / n;
+  return r;
+}
+
+Experiment BaselineExperiment(const Context& ctx) {
+  Experiment exp = BuildExperiment(*ctx.study, PointOf(ctx, ctx.lo));
+  exp.attacks = AttackSet{};
+  return exp;
+}
+
+// Per detector: its statistic over the whole attack-free run (max_statistic), per seed.
+std::map<std::string, std::vector<double>> BaselineStatistics(const Context& ctx) {
+  std::map<std::string, std::vector<double>> out;
+  Experiment exp = BaselineExperiment(ctx);
+  for (long seed : ctx.spec->training_seeds) {
+    exp.noise.seed = seed;
+    const Json s = (*ctx.run)(exp, ctx.search_engine, "baseline");
+    if (!s.contains("detection")) continue;
+    for (const auto& [id, d] : s["detection"].items()) {
+      out[id].push_back(d.contains("max_statistic") && d["max_statistic"].is_number()
+                            ? d["max_statistic"].get<double>()
+                            : 0.0);
+    }
+  }
+  return out;
+}
+
+// The thresholds and their false-alarm rates on the training baseline, for one target.
+void ThresholdsOf(const Context& ctx, const std::map<std::string, std::vector<double>>& base,
+                  TargetResult& t) {
+  const Experiment exp = BaselineExperiment(ctx);
+  for (const auto& id : t.target.evade) {
+    double thr = 0.0;
+    for (const auto& d : exp.detectors) {
+      if (d.id == id) thr = d.threshold;
+    }
+    const auto it = base.find(id);
+    std::vector<double> stats = it != base.end() ? it->second : std::vector<double>{};
+    std::sort(stats.begin(), stats.end(), std::greater<double>());
+    if (t.target.false_alarm_rate && !stats.empty()) {
+      const size_t k = std::min(stats.size() - 1,
+                                static_cast<size_t>(std::floor(*t.target.false_alarm_rate *
+                                                               static_cast<double>(stats.size()) + 1e-9)));
+      thr = stats[k];
+    }
+    long above = 0;
+    for (double s : stats) above += s > thr;
+    t.thresholds[id] = thr;
+    t.false_alarm_rate[id] = stats.empty() ? kNaN : static_cast<double>(above) / static_cast<double>(stats.size());
+  }
+}
+
+// One point of one target's search: the damage over the training seeds and the violation.
+void EvaluatePoint(const Context& ctx, const TargetResult& t, Evaluation& e) {
+  Experiment exp;
+  try {
+    exp = BuildExperiment(*ctx.study, PointOf(ctx, e.x));
+  } catch (const std::exception& ex) {
+    e.violation = 1.0;
+    e.note = "cannot build the experiment: " + FirstLine(ex.what());
+    return;
+  }
+  std::string verdict;
+  const bool in_set = InSet(exp, ctx.search_check, e.violation, verdict);
+  const SeedSetResult r = RunSeeds(ctx, exp, ctx.spec->training_seeds, ctx.search_engine, "search", t.thresholds);
+  if (!r.error.empty()) {
+    e.violation = std::max(e.violation, 1.0);
+    e.note = "run failed: " + r.error;
+    return;
+  }
+  e.value = ctx.spec->Maximise() ? r.objective : -r.objective;
+  std::string why = in_set ? "" : "not in the set: " + verdict;
+  if (r.collisions > 0) {
+    e.violation += static_cast<double>(r.collisions);
+    why += (why.empty() ? "" : "; ") + std::to_string(r.collisions) + " collision(s)";
+  }
+  for (const auto& [id, thr] : t.thresholds) {
+    const double bound = thr * (1.0 - t.margin);
+    const auto it = r.max_statistic.find(id);
+    const double st = it == r.max_statistic.end() ? 0.0 : it->second;
+    if (st < bound) continue;
+    e.violation += (st - bound) / std::max(thr, 1e-9) + 1e-9;
+    why += (why.empty() ? "" : "; ") + id + " statistic " + FormatNumber(st) + " >= " + FormatNumber(bound);
+  }
+  e.feasible = why.empty() && std::isfinite(e.value);
+  e.note = why;
+}
+
+// One search (target, start): NLopt over the box; the record of what it found.
+Json Search(const Context& ctx, const TargetResult& t, int start) {
+  OptimizeOptions o;
+  o.global = ctx.spec->global;
+  o.local = ctx.spec->local;
+  o.global_evaluations = ctx.spec->global_evaluations;
+  o.local_evaluations = ctx.spec->local_evaluations;
+  o.seed = static_cast<unsigned>(ctx.spec->seed + start);
+  o.constrained_global = true;
+  o.polish_infeasible = true;
+  o.population = ctx.spec->population;
+  const ObjectiveFunction f = [&](Evaluation& e) { EvaluatePoint(ctx, t, e); };
+  const OptimizeResult res = MaximizeFeasible(ctx.lo, ctx.hi, f, o);
+  Json rec;
+  rec["target"] = t.target.id;
+  rec["start"] = start;
+  rec["status"] = "ok";
+  rec["found"] = res.found;
+  rec["x"] = res.found ? Json(res.best.x) : Json(nullptr);
+  rec["value"] = res.found ? Json(res.best.value) : Json(nullptr);
+  rec["global_status"] = res.global_status;
+  rec["local_status"] = res.local_status;
+  Json path = Json::array();
+  for (const auto& e : res.path) {
+    path.push_back({{"phase", e.phase}, {"x", e.x}, {"feasible", e.feasible},
+                    {"value", std::isfinite(e.value) ? Json(e.value) : Json(nullptr)},
+                    {"violation", e.violation}, {"note", e.note}});
+  }
+  rec["path"] = path;
+  return rec;
+}
+
+// --- Records, the pool of forked searches, MPI ----------------------------------------------
+
+fs::path RecordsDir(const fs::path& out) { return out / "searches.d"; }
+fs::path RecordPath(const fs::path& out, const std::string& target, int start) {
+  return RecordsDir(out) / (target + "." + std::to_string(start) + ".json");
+}
+
+struct Job {
+  size_t target;
+  int start;
+};
+
+std::optional<Json> ReadRecord(const fs::path& p) {
+  std::ifstream in(p);
+  if (!in) return std::nullopt;
+  Json j = Json::parse(in, nullptr, false);
+  if (j.is_discarded() || !j.contains("target") || !j.contains("status")) {
+    throw InvalidInput(p.string() + ": not a search record of acc-attack synthesize; remove it to redo the search");
+  }
+  return j;
+}
+
+void RunPool(const Context& ctx, const std::vector<TargetResult>& targets, const std::vector<Job>& todo,
+             const SynthesisOptions& opt) {
+  std::map<pid_t, Job> running;
+  size_t next = 0;
+  const pid_t parent = ::getpid();
+  int forwarded = 0;
+  while (next < todo.size() || !running.empty()) {
+    if (const int sig = PendingSignal(); sig != 0 && forwarded == 0) {
+      forwarded = sig;
+      for (const auto& [pid, job] : running) ::kill(pid, sig);
+      next = todo.size();
+    }
+    while (forwarded == 0 && next < todo.size() && static_cast<int>(running.size()) < opt.jobs) {
+      const Job job = todo[next++];
+      std::fflush(nullptr);
+      const pid_t pid = ::fork();
+      if (pid < 0) throw SimulationError(std::string("fork failed: ") + std::strerror(errno));
+      if (pid == 0) {
+        ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+        if (::getppid() != parent) ::_exit(1);
+        int code = 0;
+        try {
+          const TargetResult& t = targets[job.target];
+          WriteFileAtomically(RecordPath(opt.out_dir, t.target.id, job.start),
+                              DumpJson(Search(ctx, t, job.start)) + "\n");
+        } catch (const Interrupted& e) {
+          std::fflush(nullptr);
+          ::_exit(e.exit_code());
+        } catch (const std::exception& e) {
+          std::fprintf(stderr, "acc-attack synthesize: search %s.%d: %s\n",
+                       targets[job.target].target.id.c_str(), job.start, e.what());
+          code = 1;
+        }
+        std::fflush(nullptr);
+        ::_exit(code);
+      }
+      running.emplace(pid, job);
+    }
+    int status = 0;
+    const pid_t pid = ::waitpid(-1, &status, 0);
+    if (pid < 0) {
+      if (errno == EINTR) continue;
+      throw SimulationError(std::string("waitpid failed: ") + std::strerror(errno));
+    }
+    const auto it = running.find(pid);
+    if (it == running.end()) continue;
+    const Job job = it->second;
+    running.erase(it);
+    const fs::path rec = RecordPath(opt.out_dir, targets[job.target].target.id, job.start);
+    if (!fs::exists(rec) && forwarded == 0 && PendingSignal() == 0) {
+      Json j{{"target", targets[job.target].target.id}, {"start", job.start}, {"status", "failed"},
+             {"message", "the search's worker process " +
+                             std::string(WIFSIGNALED(status) ? "was killed by signal " + std::to_string(WTERMSIG(status))
+                                                             : "exited with code " + std::to_string(WEXITSTATUS(status))) +
+                             " before recording it"}};
+      WriteFileAtomically(rec, DumpJson(j) + "\n");
+    }
+    if (opt.progress && ::isatty(STDERR_FILENO) == 1) {
+      std::fprintf(stderr, "\rsynthesize: search %s.%d done   ", targets[job.target].target.id.c_str(), job.start);
+    }
+  }
+  if (const int sig = forwarded != 0 ? forwarded : PendingSignal()) {
+    throw Interrupted(sig, "the finished searches are recorded in " + RecordsDir(opt.out_dir).string() +
+                               "; continue with --resume");
+  }
+}
+
+std::string Describe(const Study& st, const SynthesisSpec& s) {
+  std::ostringstream d;
+  d << DescribeGrid(st);
+  d << "objective " << s.objective << " margin " << FormatNumber(s.margin) << " global " << s.global << " "
+    << s.global_evaluations << " local " << s.local << " " << s.local_evaluations << " starts " << s.starts
+    << " seed " << s.seed << " population " << s.population << " check " << s.check_samples << " "
+    << s.check_profile_samples << "\n";
+  d << "training";
+  for (long x : s.training_seeds) d << " " << x;
+  d << "\nheld-out";
+  for (long x : s.held_out_seeds) d << " " << x;
+  d << "\n";
+  for (const auto& t : s.targets) {
+    d << "target " << t.id << " evade";
+    for (const auto& e : t.evade) d << " " << e;
+    d << " fpr " << (t.false_alarm_rate ? FormatNumber(*t.false_alarm_rate) : "-") << " margin "
+      << (t.margin ? FormatNumber(*t.margin) : "-") << "\n";
+  }
+  return d.str();
+}
+
+// Checks/creates DIR and returns the searches still to do (rank 0).
+std::vector<Job> PrepareOutDir(const Study& st, const SynthesisSpec& spec, const std::vector<TargetResult>& targets,
+                               const SynthesisOptions& opt, long& skipped) {
+  const OutDirRules rules{StudyInputs(st), opt.force};
+  CheckOutDir(opt.out_dir, OutKind::kSynthesize, rules);
+  const std::string description = Describe(st, spec);
+  const fs::path file = opt.out_dir / kDescriptionFile;
+  if (fs::exists(file)) {
+    std::ifstream in(file);
+    std::stringstream old;
+    old << in.rdbuf();
+    if (old.str() != description) {
+      throw InvalidInput(opt.out_dir.string() + " holds a synthesis of a different study (" + file.string() +
+                         " differs); use another --out");
+    }
+  }
+  std::vector<Job> todo;
+  skipped = 0;
+  for (size_t i = 0; i < targets.size(); ++i) {
+    for (int k = 0; k < spec.starts; ++k) {
+      const auto rec = ReadRecord(RecordPath(opt.out_dir, targets[i].target.id, k));
+      if (rec && (*rec)["status"] == "ok") {
+        ++skipped;
+        continue;
+      }
+      todo.push_back({i, k});
+    }
+  }
+  if (skipped > 0 && !opt.resume) {
+    throw InvalidInput(opt.out_dir.string() + " already holds " + std::to_string(skipped) +
+                       " finished searches of this study: pass --resume to continue it, or use another --out");
+  }
+  MakeOutDir(opt.out_dir, OutKind::kSynthesize, rules);
+  fs::create_directories(RecordsDir(opt.out_dir));
+  if (!fs::exists(file)) WriteFileAtomically(file, description);
+  return todo;
+}
+
+}  // namespace
+
+nlohmann::ordered_json RunInMemory(const Experiment& exp, const EngineArgs& engine, const std::string& phase) {
+  (void)phase;
+  RunOptions ro;
+  ro.trajectories = TrajectoryFilter::kNone;
+  ro.progress = false;
+  return RunExperiment(exp, engine, ro);
+}
+
+std::string InstantiateAttackFile(const fs::path& template_file, const std::map<std::string, double>& constants,
+                                  const std::string& comment) {
+  pugi::xml_document doc;
+  const pugi::xml_parse_result ok = doc.load_file(template_file.c_str(), pugi::parse_default | pugi::parse_comments);
+  if (!ok) throw InvalidInput(template_file.string() + ": " + ok.description());
+  const auto substitute = [&](const std::string& text) {
+    std::string out;
+    size_t i = 0;
+    while (i < text.size()) {
+      const unsigned char c = static_cast<unsigned char>(text[i]);
+      if (std::isalpha(c) || c == '_') {
+        size_t j = i;
+        while (j < text.size() && (std::isalnum(static_cast<unsigned char>(text[j])) || text[j] == '_')) ++j;
+        const std::string word = text.substr(i, j - i);
+        const auto it = constants.find(word);
+        out += it == constants.end() ? word : "(" + FormatNumber(it->second) + ")";
+        i = j;
+      } else if (std::isdigit(c) || c == '.') {  // a number, its exponent included
+        size_t j = i;
+        while (j < text.size() && (std::isalnum(static_cast<unsigned char>(text[j])) || text[j] == '.' ||
+                                   ((text[j] == '+' || text[j] == '-') && (text[j - 1] == 'e' || text[j - 1] == 'E')))) {
+          ++j;
+        }
+        out += text.substr(i, j - i);
+        i = j;
+      } else {
+        out += text[i++];
+      }
+    }
+    return out;
+  };
+  for (pugi::xml_node a : doc.document_element().children("attack")) {
+    for (pugi::xml_attribute at : a.attributes()) at.set_value(substitute(at.value()).c_str());
+  }
+  doc.insert_child_before(pugi::node_comment, doc.document_element()).set_value((" " + comment + " ").c_str());
+  std::ostringstream ss;
+  doc.save(ss, "    ");
+  return ss.str();
+}
+
+namespace {
+
+// --- The final phase: each target's best attack as a file, checked, validated, confirmed ----
+
+std::string Pairs(const std::map<std::string, double>& m) {
+  std::string out;
+  for (const auto& [k, v] : m) out += (out.empty() ? "" : ";") + k + "=" + FormatNumber(v);
+  return out;
+}
+
+std::string Alarms(const SeedSetResult& r, const std::vector<std::string>& ids) {
+  std::string out;
+  for (const auto& id : ids) {
+    const auto it = r.alarms.find(id);
+    out += (out.empty() ? "" : ";") + id + "=" + std::to_string(it == r.alarms.end() ? 0 : it->second);
+  }
+  return out;
+}
+
+long EvadedAlarms(const SeedSetResult& r, const TargetResult& t) {
+  long n = 0;
+  for (const auto& id : t.target.evade) {
+    if (const auto it = r.alarms.find(id); it != r.alarms.end()) n += it->second;
+  }
+  return n;
+}
+
+// max over the evaded detectors of statistic / threshold (NaN without detectors).
+double MaxRatio(const SeedSetResult& r, const TargetResult& t) {
+  double m = kNaN;
+  for (const auto& [id, thr] : t.thresholds) {
+    const auto it = r.max_statistic.find(id);
+    const double x = (it == r.max_statistic.end() ? 0.0 : it->second) / std::max(thr, 1e-12);
+    if (!(x <= m)) m = x;
+  }
+  return m;
+}
+
+double Increase(double value, double base) {
+  return std::isfinite(value) && std::isfinite(base) && base != 0.0 ? 100.0 * (value - base) / base : kNaN;
+}
+
+std::string Cell(double x) { return std::isfinite(x) ? FormatNumber(x) : std::string(); }
+std::string Short(double x, int digits = 4) {
+  if (!std::isfinite(x)) return "-";
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.*g", digits, x);
+  return buf;
+}
+
+// The records of one target: the best feasible point over its starts.
+void Collect(TargetResult& t, const std::vector<Json>& recs) {
+  for (const Json& rec : recs) {
+    if (rec["status"] != "ok") {
+      t.statuses.push_back("failed: " + rec.value("message", std::string()));
+      continue;
+    }
+    t.statuses.push_back(rec["global_status"].get<std::string>() + " / " + rec["local_status"].get<std::string>());
+    for (const Json& e : rec["path"]) {
+      ++t.evaluations;
+      t.feasible_evaluations += e["feasible"].get<bool>();
+    }
+    if (!rec["found"].get<bool>()) continue;
+    const double v = rec["value"].get<double>();
+    if (!t.feasible || v > t.search_objective) {
+      t.feasible = true;
+      t.search_objective = v;
+      t.x = rec["x"].get<std::vector<double>>();
+      t.best_start = rec["start"].get<int>();
+    }
+  }
+}
+
+// Runs the written attack file of a target everywhere it is reported.
+void Validate(const Context& ctx, const fs::path& file, TargetResult& t) {
+  Study st = *ctx.study;
+  st.attacks = file;
+  st.parameters.clear();
+  StudyPoint p = ctx.fixed;
+  Experiment exp = BuildExperiment(st, p);
+  CheckOptions co;
+  const StealthCheckOptions d = CheckOptionsOf(exp.attacks);
+  co.stealth.domain = d.domain;
+  const CheckReport check = CheckAttacks(exp.attacks, &exp, co);
+  t.check_in_set = true;
+  for (const auto& a : check.attacks) {
+    t.check_in_set = t.check_in_set && a.set.in_set;
+    t.check_verdict += (t.check_verdict.empty() ? "" : "; ") + a.id + ": " + a.set.verdict;
+  }
+  const std::string text = FormatCheckReport(check);
+  if (const size_t at = text.find("attacked law ("); at != std::string::npos) {
+    t.law_scan = text.substr(at, text.find('\n', at) - at);
+  }
+  const SynthesisSpec& spec = *ctx.spec;
+  t.train_ode = RunSeeds(ctx, exp, spec.training_seeds, ctx.search_engine, "validate", t.thresholds);
+  if (!spec.held_out_seeds.empty()) {
+    t.held_out_ode = RunSeeds(ctx, exp, spec.held_out_seeds, ctx.search_engine, "validate", t.thresholds);
+  }
+  if (!spec.confirm_sumo) return;
+  const EngineArgs sumo;  // embedded SUMO
+  t.train_sumo = RunSeeds(ctx, exp, spec.training_seeds, sumo, "confirm", t.thresholds);
+  if (!spec.held_out_seeds.empty()) {
+    t.held_out_sumo = RunSeeds(ctx, exp, spec.held_out_seeds, sumo, "confirm", t.thresholds);
+  }
+}
+
+void Baselines(const Context& ctx, SynthesisReport& r) {
+  const SynthesisSpec& spec = *ctx.spec;
+  Experiment exp = BaselineExperiment(ctx);
+  r.baseline_train_ode = RunSeeds(ctx, exp, spec.training_seeds, ctx.search_engine, "baseline", {});
+  if (!spec.held_out_seeds.empty()) {
+    r.baseline_held_out_ode = RunSeeds(ctx, exp, spec.held_out_seeds, ctx.search_engine, "validate", {});
+  }
+  if (!spec.confirm_sumo) return;
+  r.baseline_train_sumo = RunSeeds(ctx, exp, spec.training_seeds, EngineArgs{}, "confirm", {});
+  if (!spec.held_out_seeds.empty()) {
+    r.baseline_held_out_sumo = RunSeeds(ctx, exp, spec.held_out_seeds, EngineArgs{}, "confirm", {});
+  }
+}
+
+std::string EvaluationsCsv(const SynthesisReport& r, const std::vector<std::vector<Json>>& records) {
+  std::ostringstream csv;
+  csv << "target,start,eval,phase";
+  for (const auto& p : r.parameters) csv << "," << CsvField(p);
+  csv << ",feasible,objective,violation,note\n";
+  for (size_t i = 0; i < records.size(); ++i) {
+    for (const Json& rec : records[i]) {
+      if (rec["status"] != "ok") continue;
+      long k = 0;
+      for (const Json& e : rec["path"]) {
+        csv << CsvField(r.targets[i].target.id) << "," << rec["start"].get<int>() << "," << k++ << ","
+            << e["phase"].get<std::string>();
+        for (const Json& x : e["x"]) csv << "," << FormatNumber(x.get<double>());
+        csv << "," << (e["feasible"].get<bool>() ? "true" : "false") << ","
+            << (e["value"].is_number() ? FormatNumber(e["value"].get<double>()) : std::string()) << ","
+            << FormatNumber(e["violation"].get<double>()) << "," << CsvField(e["note"].get<std::string>()) << "\n";
+      }
+    }
+  }
+  return csv.str();
+}
+
+std::string FrontierCsv(const SynthesisReport& r, const std::vector<std::string>& detectors) {
+  std::ostringstream csv;
+  csv << "target,evade,margin,thresholds,false_alarm_rates,feasible";
+  for (const auto& p : r.parameters) csv << "," << CsvField(p);
+  csv << ",objective,asv_mps,fuel_increase_pct,collisions,fraction_in_set_min,max_statistic_ratio,alarms,"
+         "evaded_alarms,heldout_asv_mps,heldout_fuel_increase_pct,heldout_collisions,heldout_max_statistic_ratio,"
+         "heldout_alarms,heldout_evaded_alarms,sumo_asv_mps,sumo_fuel_increase_pct,sumo_collisions,sumo_alarms,"
+         "sumo_evaded_alarms,sumo_heldout_asv_mps,sumo_heldout_collisions,sumo_heldout_alarms,"
+         "sumo_heldout_evaded_alarms,check_in_set\n";
+  for (const TargetResult& t : r.targets) {
+    std::string evade;
+    for (const auto& e : t.target.evade) evade += (evade.empty() ? "" : " ") + e;
+    csv << CsvField(t.target.id) << "," << CsvField(evade) << "," << FormatNumber(t.margin) << ","
+        << CsvField(Pairs(t.thresholds)) << "," << CsvField(Pairs(t.false_alarm_rate)) << ","
+        << (t.feasible ? "true" : "false");
+    for (size_t k = 0; k < r.parameters.size(); ++k) csv << "," << (t.feasible ? FormatNumber(t.x[k]) : "");
+    if (!t.feasible) {
+      csv << std::string(25, ',') << "\n";
+      continue;
+    }
+    const auto& a = t.train_ode;
+    const auto& h = t.held_out_ode;
+    const auto& s = t.train_sumo;
+    const auto& sh = t.held_out_sumo;
+    csv << "," << Cell(a.objective) << "," << Cell(a.asv_mps) << ","
+        << Cell(Increase(a.fuel_mean_l, r.baseline_train_ode.fuel_mean_l)) << "," << a.collisions << ","
+        << Cell(a.fraction_in_set_min) << "," << Cell(MaxRatio(a, t)) << "," << CsvField(Alarms(a, detectors)) << ","
+        << EvadedAlarms(a, t) << "," << Cell(h.asv_mps) << ","
+        << Cell(Increase(h.fuel_mean_l, r.baseline_held_out_ode.fuel_mean_l)) << "," << h.collisions << ","
+        << Cell(MaxRatio(h, t)) << "," << CsvField(Alarms(h, detectors)) << "," << EvadedAlarms(h, t) << ","
+        << Cell(s.asv_mps) << "," << Cell(Increase(s.fuel_mean_l, r.baseline_train_sumo.fuel_mean_l)) << ","
+        << s.collisions << "," << CsvField(Alarms(s, detectors)) << "," << EvadedAlarms(s, t) << ","
+        << Cell(sh.asv_mps) << "," << sh.collisions << "," << CsvField(Alarms(sh, detectors)) << ","
+        << EvadedAlarms(sh, t) << "," << (t.check_in_set ? "true" : "false") << "\n";
+  }
+  return csv.str();
+}
+
+std::string ReportMd(const Context& ctx, const SynthesisReport& r, const SynthesisOptions& opt) {
+  const SynthesisSpec& spec = *ctx.spec;
+  std::ostringstream md;
+  const size_t n_train = std::max<size_t>(1, spec.training_seeds.size());
+  md << "# acc-attack synthesize: " << ctx.study->file.filename().string() << "\n\n";
+  md << "Command: `" << opt.command_line << "`\n\n";
+  md << "- Objective: " << spec.objective << " (`" << spec.ObjectiveKey() << "`, "
+     << (spec.Maximise() ? "maximised" : "minimised") << ")";
+  if (spec.training_seeds.empty()) {
+    md << ", one deterministic run per evaluation (the experiment has no <noise>).\n";
+  } else {
+    md << ", averaged over " << spec.training_seeds.size() << " training noise seeds (" << spec.training_seeds.front()
+       << "..." << spec.training_seeds.back() << "); " << spec.held_out_seeds.size()
+       << " held-out seeds, never run before the searches ended.\n";
+  }
+  md << "- Decision variables:";
+  for (size_t k = 0; k < r.parameters.size(); ++k) {
+    md << " " << r.parameters[k] << " in [" << FormatNumber(ctx.lo[k]) << ", " << FormatNumber(ctx.hi[k]) << "]";
+  }
+  md << " (template `" << ctx.attack_template.string() << "`).\n";
+  md << "- Budget per target: " << spec.starts << " start(s) x (" << spec.global << " " << spec.global_evaluations
+     << " + " << spec.local << " " << spec.local_evaluations << " evaluations"
+     << (spec.population > 0 ? ", population " + std::to_string(spec.population) : std::string()) << "), each evaluation " << n_train
+     << " run(s) on ODE " << ctx.search_engine.integrator.value_or("euler") << "; the stealth check at "
+     << spec.check_samples << " samples and " << spec.check_profile_samples << " profile times during the search.\n";
+  md << "- Constraints: every attack in C (D) at every profile time, no collision, and for each evaded detector "
+        "max over the training seeds of `max_statistic_attacked` < threshold x (1 - margin).\n\n";
+  md << "| target | evades | threshold (FPR on training baseline) | ASV [m/s] (train) | fuel [%] | max stat/thr | "
+        "held-out ASV | held-out alarms | SUMO ASV | SUMO fuel [%] | SUMO alarms (train / held-out) | collisions |\n";
+  md << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const TargetResult& t : r.targets) {
+    std::string evade, thr;
+    for (const auto& e : t.target.evade) evade += (evade.empty() ? "" : ", ") + e;
+    for (const auto& id : t.target.evade) {
+      thr += (thr.empty() ? "" : ", ") + id + " " + Short(t.thresholds.at(id)) + " (" +
+             Short(t.false_alarm_rate.at(id), 2) + ")";
+    }
+    if (!t.feasible) {
+      md << "| " << t.target.id << " | " << (evade.empty() ? "none" : evade) << " | " << (thr.empty() ? "-" : thr)
+         << " | **infeasible** | | | | | | | | |\n";
+      continue;
+    }
+    const long col = t.train_ode.collisions + t.held_out_ode.collisions + t.train_sumo.collisions +
+                     t.held_out_sumo.collisions;
+    md << "| " << t.target.id << " | " << (evade.empty() ? "none" : evade) << " | " << (thr.empty() ? "-" : thr)
+       << " | " << Short(t.train_ode.asv_mps) << " | " << Short(Increase(t.train_ode.fuel_mean_l, r.baseline_train_ode.fuel_mean_l), 3)
+       << " | " << Short(MaxRatio(t.train_ode, t), 3) << " | " << Short(t.held_out_ode.asv_mps) << " | "
+       << EvadedAlarms(t.held_out_ode, t) << " | " << Short(t.train_sumo.asv_mps) << " | "
+       << Short(Increase(t.train_sumo.fuel_mean_l, r.baseline_train_sumo.fuel_mean_l), 3) << " | "
+       << EvadedAlarms(t.train_sumo, t) << " / " << EvadedAlarms(t.held_out_sumo, t) << " | " << col << " |\n";
+  }
+  md << "\nAlarms count the evaded detectors' onsets at the target's thresholds (without the margin); "
+        "fuel is the mean fuel of the ASV vehicles against the attack-free runs of the same seeds.\n\n";
+  for (const TargetResult& t : r.targets) {
+    md << "## " << t.target.id << "\n\n";
+    if (!t.feasible) {
+      md << "Infeasible: no evaluated attack met the constraints (" << t.evaluations << " evaluations, "
+         << t.feasible_evaluations << " feasible). Searches:";
+      for (const auto& s : t.statuses) md << " " << s << ";";
+      md << "\n\n";
+      continue;
+    }
+    md << "- Best (start " << t.best_start << "):";
+    for (size_t k = 0; k < r.parameters.size(); ++k) md << " " << r.parameters[k] << " = " << FormatNumber(t.x[k]);
+    md << "; `" << t.attack_file.string() << "`.\n";
+    md << "- " << t.evaluations << " evaluations, " << t.feasible_evaluations << " feasible; NLopt:";
+    for (const auto& s : t.statuses) md << " " << s << ";";
+    md << "\n- check: " << t.check_verdict << "\n";
+    if (!t.law_scan.empty()) md << "- " << t.law_scan << "\n";
+    md << "- measured fraction of attacked samples in the set (min over training seeds): "
+       << Short(t.train_ode.fraction_in_set_min) << "\n\n";
+  }
+  return md.str();
+}
+
+void Finish(const Context& ctx, const SynthesisOptions& opt, SynthesisReport& r,
+            const std::vector<std::vector<Json>>& records) {
+  Baselines(ctx, r);
+  const Experiment probe = BaselineExperiment(ctx);
+  std::vector<std::string> detectors;
+  for (const auto& d : probe.detectors) detectors.push_back(d.id);
+  for (size_t i = 0; i < r.targets.size(); ++i) {
+    TargetResult& t = r.targets[i];
+    Collect(t, records[i]);
+    if (!t.feasible) {
+      r.infeasible.push_back(t.target.id);
+      continue;
+    }
+    std::string comment = "acc-attack synthesize " + ctx.study->file.filename().string() + ", target " +
+                          t.target.id + ":";
+    const auto constants = ConstantsAt(ctx, t.x);
+    for (size_t k = 0; k < r.parameters.size(); ++k) {
+      comment += " " + r.parameters[k] + "=" + FormatNumber(t.x[k]);
+    }
+    const fs::path dir = opt.out_dir / "targets" / t.target.id;
+    fs::create_directories(dir);
+    t.attack_file = dir / "best.xml";
+    WriteFileAtomically(t.attack_file, InstantiateAttackFile(ctx.attack_template, constants, comment));
+    Validate(ctx, t.attack_file, t);
+  }
+  const SynthesisTarget& best = ctx.spec->BestTarget();
+  for (const TargetResult& t : r.targets) {
+    if (t.target.id == best.id && t.feasible) {
+      r.best_target = t.target.id;
+      WriteFileAtomically(opt.out_dir / "best.xml", ReadTextFile(t.attack_file));
+    }
+  }
+  WriteFileAtomically(opt.out_dir / "evaluations.csv", EvaluationsCsv(r, records));
+  WriteFileAtomically(opt.out_dir / "frontier.csv", FrontierCsv(r, detectors));
+  std::ostringstream dat;
+  dat << "# index target asv_train asv_heldout asv_sumo fuel_increase_pct fpr\n";
+  for (size_t i = 0; i < r.targets.size(); ++i) {
+    const TargetResult& t = r.targets[i];
+    double fpr = kNaN;
+    for (const auto& [id, f] : t.false_alarm_rate) fpr = std::isfinite(fpr) ? std::max(fpr, f) : f;
+    dat << i << " \"" << t.target.id << "\" " << (t.feasible ? Cell(t.train_ode.asv_mps) : "0") << " "
+        << (t.feasible && std::isfinite(t.held_out_ode.asv_mps) ? Cell(t.held_out_ode.asv_mps) : "0") << " "
+        << (t.feasible && std::isfinite(t.train_sumo.asv_mps) ? Cell(t.train_sumo.asv_mps) : "0") << " "
+        << (t.feasible ? Cell(Increase(t.train_ode.fuel_mean_l, r.baseline_train_ode.fuel_mean_l)) : "0") << " "
+        << (std::isfinite(fpr) ? FormatNumber(fpr) : "0") << "\n";
+  }
+  WriteFileAtomically(opt.out_dir / "frontier.dat", dat.str());
+  WriteFileAtomically(opt.out_dir / "report.md", ReportMd(ctx, r, opt));
+}
+
+}  // namespace
+
+std::string FrontierPlot(const SynthesisReport& report, const fs::path& dat) {
+  (void)report;
+  std::ostringstream p;
+  p << "set title 'Largest damage with zero alarms, per detector set'\n"
+       "set style data histograms\nset style histogram clustered gap 1\nset style fill solid 0.8 border -1\n"
+       "set boxwidth 0.9\nset ylabel 'ASV [m/s]'\nset yrange [0:*]\nset grid ytics\nset key top right\n"
+       "set xtics rotate by -30 nomirror\n"
+       "plot '" << dat.string() << "' using 3:xtic(2) title 'ODE, training seeds', '' using 4 title 'ODE, held-out seeds', "
+       "'' using 5 title 'SUMO, training seeds'\n";
+  return p.str();
+}
+
+SynthesisReport Synthesize(const Study& study, const SynthesisOptions& opt, const SynthesisRunFunction& run) {
+  if (!study.synthesis) throw InvalidInput(study.file.string() + ": no <synthesize> element: nothing to synthesize");
+  if (opt.jobs < 1) throw InvalidInput("--jobs " + std::to_string(opt.jobs) + ": expected >= 1");
+  const SynthesisSpec& spec = *study.synthesis;
+  const auto one = [&](const char* what, size_t n) {
+    if (n > 1) {
+      throw InvalidInput(study.file.string() + ": synthesize searches the named parameters only; <" + what +
+                         "> has " + std::to_string(n) + " values, give one");
+    }
+  };
+  one("penetration", study.penetration.size());
+  one("attackedShare", study.attacked_share.size());
+  one("seeds", study.seeds.size());
+  if (!study.noise_seeds.empty() || !study.attack_files.empty()) {
+    throw InvalidInput(study.file.string() + ": synthesize takes its noise seeds from <trainingSeeds> and "
+                       "<heldOutSeeds> and its attacks from <study attacks>: remove <noiseSeeds>/<attackFiles>");
+  }
+  SynthesisReport report;
+  std::vector<TargetResult> targets;
+  for (const auto& t : spec.targets) {
+    TargetResult r;
+    r.target = t;
+    r.margin = t.margin.value_or(spec.margin);
+    targets.push_back(r);
+  }
+  Context ctx;
+  ctx.study = &study;
+  ctx.spec = &spec;
+  ctx.run = &run;
+  for (size_t i = 0; i < study.parameters.size(); ++i) {
+    if (study.parameters[i].lo < study.parameters[i].hi) {
+      ctx.searched.push_back(i);
+      ctx.lo.push_back(study.parameters[i].lo);
+      ctx.hi.push_back(study.parameters[i].hi);
+      report.parameters.push_back(study.parameters[i].name);
+    }
+  }
+  if (ctx.searched.empty()) {
+    throw InvalidInput(study.file.string() + ": synthesize needs a <parameter> with a range (from < to)");
+  }
+  if (!study.penetration.empty()) ctx.fixed.penetration = study.penetration.front();
+  if (!study.attacked_share.empty()) ctx.fixed.attacked_share = study.attacked_share.front();
+  if (!study.seeds.empty()) ctx.fixed.seed = study.seeds.front();
+  ctx.search_engine.engine = "ode";
+  ctx.search_engine.integrator = "euler";
+  if (study.engine.name == "ode") {
+    ctx.search_engine = EngineArgsOf(study.engine);
+    if (!spec.training_seeds.empty() && ctx.search_engine.integrator.value_or("euler") != "euler") {
+      throw InvalidInput(study.engine.where + ": the search runs with sensor noise, which the ODE engine "
+                         "takes only with integrator=\"euler\"");
+    }
+  }
+  ctx.search_check.samples = spec.check_samples;
+  ctx.search_check.profile_samples = spec.check_profile_samples;
+  const Experiment first = BuildExperiment(study, PointOf(ctx, ctx.lo));
+  ctx.attack_template = study.attacks ? *study.attacks : first.attacks.file;
+  if (ctx.attack_template.empty() || first.attacks.attacks.empty()) {
+    throw InvalidInput(study.file.string() + ": the attack template (<study attacks> or the experiment's "
+                       "<attacks file>) has no attack to synthesize");
+  }
+  report.searches = static_cast<long>(targets.size()) * spec.starts;
+
+  // The thresholds (false-alarm rates measured on the training seeds' attack-free runs).
+  const auto base = BaselineStatistics(ctx);
+  for (auto& t : targets) ThresholdsOf(ctx, base, t);
+
+  std::vector<Job> todo;
+  if (!SweepUnderMpi()) {
+    todo = PrepareOutDir(study, spec, targets, opt, report.skipped);
+    RunPool(ctx, targets, todo, opt);
+  } else {
+#ifdef ACC_ATTACK_HAVE_MPI
+    int initialized = 0;
+    MPI_Initialized(&initialized);
+    if (!initialized) MPI_Init(nullptr, nullptr);
+    int rank = 0, size = 1;
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    MPI_Comm_size(MPI_COMM_WORLD, &size);
+    report.ranks = size;
+    std::string error;
+    if (rank == 0) {
+      try {
+        todo = PrepareOutDir(study, spec, targets, opt, report.skipped);
+      } catch (const std::exception& e) {
+        error = e.what();
+      }
+    }
+    long counts[3] = {static_cast<long>(todo.size()), static_cast<long>(error.size()), report.skipped};
+    MPI_Bcast(counts, 3, MPI_LONG, 0, MPI_COMM_WORLD);
+    std::vector<long> flat(2 * static_cast<size_t>(counts[0]));
+    for (size_t i = 0; i < todo.size(); ++i) {
+      flat[2 * i] = static_cast<long>(todo[i].target);
+      flat[2 * i + 1] = todo[i].start;
+    }
+    if (counts[0] > 0) MPI_Bcast(flat.data(), static_cast<int>(flat.size()), MPI_LONG, 0, MPI_COMM_WORLD);
+    error.resize(static_cast<size_t>(counts[1]));
+    if (counts[1] > 0) MPI_Bcast(error.data(), static_cast<int>(counts[1]), MPI_CHAR, 0, MPI_COMM_WORLD);
+    report.skipped = counts[2];
+    if (!error.empty()) {
+      MPI_Finalize();
+      if (rank == 0) throw InvalidInput(error);
+      report.root = false;
+      return report;
+    }
+    std::vector<Job> mine;
+    for (size_t k = static_cast<size_t>(rank); k < static_cast<size_t>(counts[0]); k += static_cast<size_t>(size)) {
+      mine.push_back({static_cast<size_t>(flat[2 * k]), static_cast<int>(flat[2 * k + 1])});
+    }
+    if (rank != 0) fs::create_directories(RecordsDir(opt.out_dir));
+    std::string local_error;
+    try {
+      RunPool(ctx, targets, mine, opt);
+    } catch (const std::exception& e) {
+      local_error = e.what();
+    }
+    // Gather every rank's records on rank 0 (node-local folders included), one JSON per line.
+    std::string lines;
+    for (const Job& j : mine) {
+      std::ifstream in(RecordPath(opt.out_dir, targets[j.target].target.id, j.start));
+      std::string line;
+      if (std::getline(in, line)) lines += line + "\n";
+    }
+    const int len = static_cast<int>(lines.size());
+    std::vector<int> lens(static_cast<size_t>(size));
+    MPI_Gather(&len, 1, MPI_INT, lens.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
+    std::vector<int> displs(static_cast<size_t>(size), 0);
+    std::string all;
+    if (rank == 0) {
+      for (int r = 1; r < size; ++r) displs[r] = displs[r - 1] + lens[r - 1];
+      all.resize(static_cast<size_t>(displs[size - 1] + lens[size - 1]));
+    }
+    MPI_Gatherv(lines.data(), len, MPI_CHAR, all.data(), lens.data(), displs.data(), MPI_CHAR, 0, MPI_COMM_WORLD);
+    int any = local_error.empty() ? 0 : 1, errors = 0;
+    MPI_Reduce(&any, &errors, 1, MPI_INT, MPI_SUM, 0, MPI_COMM_WORLD);
+    MPI_Finalize();
+    if (!local_error.empty()) throw SimulationError("rank " + std::to_string(rank) + ": " + local_error);
+    if (rank != 0) {
+      report.root = false;
+      return report;
+    }
+    if (errors) throw SimulationError(std::to_string(errors) + " rank(s) failed; see their messages");
+    std::stringstream in(all);
+    std::string line;
+    while (std::getline(in, line)) {
+      const Json rec = Json::parse(line, nullptr, false);
+      if (rec.is_discarded() || !rec.contains("target") || !rec.contains("start")) continue;
+      const fs::path p = RecordPath(opt.out_dir, rec["target"].get<std::string>(), rec["start"].get<int>());
+      if (!fs::exists(p)) WriteFileAtomically(p, line + "\n");
+    }
+#else
+    throw InvalidInput("internal: MPI launch detected in a build without MPI");
+#endif
+  }
+  if (opt.progress && ::isatty(STDERR_FILENO) == 1) std::fprintf(stderr, "\n");
+
+  std::vector<std::vector<Json>> records(targets.size());
+  for (size_t i = 0; i < targets.size(); ++i) {
+    for (int k = 0; k < spec.starts; ++k) {
+      const auto rec = ReadRecord(RecordPath(opt.out_dir, targets[i].target.id, k));
+      if (!rec) throw SimulationError("search " + targets[i].target.id + "." + std::to_string(k) + " left no record");
+      records[i].push_back(*rec);
+    }
+  }
+  report.targets = std::move(targets);
+  Finish(ctx, opt, report, records);
+  return report;
+}
+
+}  // namespace accattack
