@@ -806,9 +806,12 @@ void Finish(const Context& ctx, const SynthesisOptions& opt, SynthesisReport& r,
 std::string FrontierPlot(const SynthesisReport& report, const fs::path& dat) {
   (void)report;
   std::ostringstream p;
-  p << "set title 'Largest damage with zero alarms, per detector set'\n"
+  // Target ids are shown as written (noenhanced: an underscore is not a subscript); the key sits
+  // below the plot, clear of the bars.
+  p << "set termoption noenhanced\n"
+       "set title 'Largest ASV found per evaded detector set (statistics below threshold x (1 - margin) on the training seeds)'\n"
        "set style data histograms\nset style histogram clustered gap 1\nset style fill solid 0.8 border -1\n"
-       "set boxwidth 0.9\nset ylabel 'ASV [m/s]'\nset yrange [0:*]\nset grid ytics\nset key top right\n"
+       "set boxwidth 0.9\nset ylabel 'ASV [m/s]'\nset yrange [0:*]\nset grid ytics\nset key below horizontal\n"
        "set xtics rotate by -30 nomirror\n"
        "plot '" << dat.string() << "' using 3:xtic(2) title 'ODE, training seeds', '' using 4 title 'ODE, held-out seeds', "
        "'' using 5 title 'SUMO, training seeds'\n";
