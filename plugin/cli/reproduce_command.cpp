@@ -46,9 +46,13 @@ std::string Describe(const AttackSet& set) {
   std::ostringstream ss;
   for (const auto& a : set.attacks) {
     if (ss.tellp() > 0) ss << "; ";
-    ss << ToString(a->type()) << " g1 = " << (a->g1() ? a->g1()->text() : "none")
-       << ", g2 = " << (a->g2() ? a->g2()->text() : "none") << " on [" << a->window().begin
-       << ", " << a->window().end << ") s";
+    ss << ToString(a->type()) << " ";
+    if (a->Plain()) {
+      ss << "g1 = " << (a->g1() ? a->g1()->text() : "none") << ", g2 = " << (a->g2() ? a->g2()->text() : "none");
+    } else {
+      ss << a->Describe();  // a time profile or the consistent pair (issue 21)
+    }
+    ss << " on [" << a->window().begin << ", " << a->window().end << ") s";
   }
   return ss.str();
 }
