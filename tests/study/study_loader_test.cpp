@@ -49,6 +49,59 @@ TEST(StudyLoader, ExpandsTheGridLastDimensionFastest) {
   EXPECT_EQ(st.engine.name, "ode");
 }
 
+// <synthesize> (issue 21): read strictly, every error with the element's file:line.
+TEST(StudyLoader, SynthesizeIsReadStrictly) {
+  const std::string detect =
+      "<study experiment=\"../../../scenarios/paper/experiment_detect.xml\" "
+      "attacks=\"../../../scenarios/paper/study_linear_attacks.xml\">\n"
+      "  <parameter name=\"r1\" from=\"-1\" to=\"0\" count=\"2\"/>\n"
+      "  <parameter name=\"r2\" from=\"-1\" to=\"0\" count=\"2\"/>\n";
+  const auto error = [&](const std::string& name, const std::string& synth) {
+    return LoadError(WriteStudy(name, detect + synth + "</study>\n"));
+  };
+  // A good one loads: evade="all" expands to the experiment's four detectors.
+  {
+    const fs::path p = WriteStudy("ok.xml", detect +
+                                                "  <synthesize margin=\"0.2\" starts=\"2\">\n"
+                                                "    <trainingSeeds from=\"1\" count=\"3\"/>\n"
+                                                "    <heldOutSeeds values=\"7 8\"/>\n"
+                                                "    <target id=\"a\" evade=\"all\"/>\n"
+                                                "    <target id=\"b\" evade=\"kalman\" falseAlarmRate=\"0.1\" best=\"true\"/>\n"
+                                                "  </synthesize>\n</study>\n");
+    const Study st = LoadStudy(p);
+    fs::remove(p);
+    ASSERT_TRUE(st.synthesis.has_value());
+    EXPECT_EQ(st.synthesis->training_seeds, (std::vector<long>{1, 2, 3}));
+    EXPECT_EQ(st.synthesis->held_out_seeds, (std::vector<long>{7, 8}));
+    EXPECT_EQ(st.synthesis->targets[0].evade, (std::vector<std::string>{"consistency", "kalman", "rdc", "crosscheck"}));
+    EXPECT_EQ(st.synthesis->BestTarget().id, "b");
+    EXPECT_EQ(st.synthesis->margin, 0.2);
+  }
+  const std::string t = "    <target id=\"a\" evade=\"kalman\"/>\n";
+  EXPECT_NE(error("s1.xml", "  <synthesize budget=\"3\">\n" + t + "  </synthesize>\n").find(":4: <synthesize> unknown attribute 'budget'"), std::string::npos);
+  EXPECT_NE(error("s2.xml", "  <synthesize objective=\"speed\">\n" + t + "  </synthesize>\n")
+                .find("expected asv, fuel, throughput or timeLoss"),
+            std::string::npos);
+  EXPECT_NE(error("s3.xml", "  <synthesize margin=\"1\">\n" + t + "  </synthesize>\n").find("margin"), std::string::npos);
+  EXPECT_NE(error("s4.xml", "  <synthesize>\n    <trainingSeeds values=\"1 2\"/>\n    <heldOutSeeds values=\"2 3\"/>\n" + t +
+                                "  </synthesize>\n")
+                .find("noise seed 2 is also a training seed"),
+            std::string::npos);
+  EXPECT_NE(error("s5.xml", "  <synthesize>\n    <target id=\"a\" evade=\"radar\"/>\n  </synthesize>\n")
+                .find("evade names detector 'radar', which the experiment"),
+            std::string::npos);
+  EXPECT_NE(error("s6.xml", "  <synthesize>\n" + t + t + "  </synthesize>\n").find("duplicate target id 'a'"),
+            std::string::npos);
+  EXPECT_NE(error("s7.xml", "  <synthesize/>\n").find("needs at least one <target"), std::string::npos);
+  EXPECT_NE(error("s8.xml", "  <synthesize starts=\"2\" global=\"GN_DIRECT_L\">\n" + t + "  </synthesize>\n")
+                .find("deterministic"),
+            std::string::npos);
+  EXPECT_NE(error("s9.xml", "  <synthesize>\n    <target id=\"a\" evade=\"kalman\" falseAlarmRate=\"0.1\"/>\n  </synthesize>\n")
+                .find("falseAlarmRate needs <trainingSeeds>"),
+            std::string::npos);
+  EXPECT_NE(error("s10.xml", "  <synthesize>\n" + t + "    <detector/>\n  </synthesize>\n").find("detector"), std::string::npos);
+}
+
 TEST(StudyLoader, LinspaceEndsAreExact) {
   const Study st = LoadStudy(fs::path(ACC_ATTACK_SOURCE_DIR) / "scenarios/paper/study_linear.xml");
   ASSERT_EQ(st.parameters[0].values.size(), 11u);
