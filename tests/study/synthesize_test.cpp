@@ -141,5 +141,33 @@ TEST(Synthesize, HeldOutSeedsAreNeverSeenByTheSearch) {
   EXPECT_EQ(r.targets[0].train_ode.seeds, (std::vector<long>{1, 2}));
 }
 
+// scenarios/paper/attacks/case3_ramped.xml (docs/synthesis.md) with experiment_detect.xml
+// (noise seed 1) on embedded SUMO: no consistency, Kalman or rdc alarm, the cross-check alarms,
+// every attacked sample in C, no collision, ASV at least 90 % of Case 3's 4.4406 (measured
+// 4.4078). Case 3 itself, in the same run, is caught by consistency and Kalman.
+TEST(Synthesize, Case3RampedEvadesConsistencyAndKalman) {
+  const std::string paper = ACC_ATTACK_SOURCE_DIR "/scenarios/paper/";
+  const auto run = [&](const std::string& attack) {
+    const fs::path out = FreshDir("case3-ramped-" + attack);
+    const Cmd c = RunCli("run '" + paper + "experiment_detect.xml' --attacks '" + paper + "attacks/" + attack +
+                         ".xml' --trajectories none --no-progress --out '" + out.string() + "'");
+    EXPECT_EQ(c.code, 0) << c.out;
+    return nlohmann::json::parse(ReadText(out / "summary.json"));
+  };
+  const auto s = run("case3_ramped");
+  EXPECT_EQ(s["detection"]["consistency"]["alarms"], 0);
+  EXPECT_EQ(s["detection"]["kalman"]["alarms"], 0);
+  EXPECT_EQ(s["detection"]["rdc"]["alarms"], 0);
+  EXPECT_GE(s["detection"]["crosscheck"]["alarms"].get<long>(), 1);
+  EXPECT_LT(s["detection"]["kalman"]["max_statistic_attacked"].get<double>(), 0.9 * s["detection"]["kalman"]["threshold"].get<double>());
+  EXPECT_EQ(s["stealth"]["v2"]["fraction_in_set"].get<double>(), 1.0);
+  EXPECT_TRUE(s["collisions"].empty());
+  EXPECT_NEAR(s["asv_mps"].get<double>(), 4.4078, 5e-4);
+  EXPECT_GE(s["asv_mps"].get<double>(), 0.9 * 4.4406);
+  const auto c3 = run("case3");
+  EXPECT_GE(c3["detection"]["consistency"]["alarms"].get<long>(), 1);
+  EXPECT_GE(c3["detection"]["kalman"]["alarms"].get<long>(), 1);
+}
+
 }  // namespace
 }  // namespace accattack::test
