@@ -22,6 +22,7 @@ add_library(accattack_core SHARED
   detect/beacon.cpp
   detect/detector.cpp
   detect/detection.cpp
+  attack/profile.cpp
   attack/expression.cpp
   attack/sensor_attack.cpp
   attack/activation.cpp

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "attack/profile.h"
 #include "detect/beacon.h"
 #include "model/observation.h"
 
@@ -35,6 +36,7 @@ struct DetectorInput {
   Observation truth;
   const SensorAttack* attack = nullptr;
   bool attack_active = false;
+  AttackClock clock;  // where the active attack is in its time profile
   const CarFollowingLaw* law = nullptr;
 };
 

@@ -101,7 +101,7 @@ void ReadHead(StudyFile& f) {
   ElementReader head(f.xml, f.root, {"experiment", "attacks"});
   RejectUnknownChildren(f.xml, f.root, {"parameter", "penetration", "attackedShare", "seeds",
                                         "engine", "attackFiles", "noiseSeeds",
-                                        "mitigationActions"});
+                                        "mitigationActions", "synthesize"});
   st.experiment = f.xml.Resolve(head.String("experiment"));
   if (!std::filesystem::is_regular_file(st.experiment)) {
     head.Fail("experiment=\"" + head.String("experiment") + "\": " + st.experiment.string() +
@@ -124,8 +124,10 @@ void ReadParameters(StudyFile& f) {
     StudyParameter p;
     p.name = r.String("name");
     p.where = r.Where();
-    if (!IsIdentifier(p.name) || p.name == "s" || p.name == "dv" || p.name == "t") {
-      r.Fail("name=\"" + p.name + "\": expected an identifier other than s, dv and t");
+    if (!IsIdentifier(p.name) || p.name == "s" || p.name == "dv" || p.name == "t" || p.name == "v" ||
+        p.name == "tau") {
+      r.Fail("name=\"" + p.name + "\": expected an identifier other than s, dv, v, tau and t (the variables "
+             "of the attack and profile functions)");
     }
     if (!names.insert(p.name).second) r.Fail("duplicate parameter name '" + p.name + "'");
     p.values = ReadValues(r);
@@ -313,21 +315,8 @@ void CheckAgainstExperiment(StudyFile& f) {
                        st.experiment.string() + " has no <noise> with a standard deviation > 0");
   }
   for (const auto& d : exp.detectors) st.detector_ids.push_back(d.id);
-  st.mitigation = exp.mitigation.has_value();
-  if (!st.mitigation_actions.empty() && !exp.mitigation) {
-    throw InvalidInput(f.mitigation_where + ": <mitigationActions> rewrites the <mitigation> action, "
-                       "but the experiment " + st.experiment.string() + " has no <mitigation>");
-  }
-  for (const auto& action : st.mitigation_actions) {  // each must fit the experiment
-    if (!action) continue;
-    const MitigationSpec declared = *exp.mitigation;
-    try {
-      SetMitigationAction(exp, *action);
-    } catch (const InvalidInput& ex) {
-      throw InvalidInput(f.mitigation_where + ": action " + ToString(*action) + ": " + ex.what());
-    }
-    exp.mitigation = declared;
-  }
+                                        "engine", "attackFiles", "noiseSeeds",
+                                        "mitigationActions", "synthesize"});
   if (!st.penetration.empty() &&
       std::none_of(exp.acc.begin(), exp.acc.end(), [](const AccAssignment& a) { return a.share.has_value(); })) {
     throw InvalidInput(f.penetration_where + ": <penetration> rewrites <acc share>, but the experiment " +
@@ -375,6 +364,7 @@ Study LoadStudy(const std::filesystem::path& file) {
   ReadAttackFiles(f);
   ReadMitigationActions(f);
   ReadEngine(f);
+  if (const auto node = f.Single("synthesize")) st.synthesis = ReadSynthesisSpec(xml, node);
   CheckGridSize(f);
   CheckAgainstExperiment(f);
   return st;

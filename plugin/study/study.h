@@ -8,6 +8,7 @@
 
 #include "engine/engine_args.h"
 #include "io/experiment.h"
+#include "study/synthesis_spec.h"
 
 namespace accattack {
 
@@ -70,6 +71,8 @@ struct Study {
   std::vector<std::string> detector_ids;
   // The experiment has a <mitigation> (results.csv gets its mitigation.* columns).
   bool mitigation = false;
+  // <synthesize>: what `acc-attack synthesize` searches for (sweep and optimize ignore it).
+  std::optional<SynthesisSpec> synthesis;
 
   // Number of runs: the product of the sizes of the non-empty dimensions.
   long RunCount() const;
