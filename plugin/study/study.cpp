@@ -315,8 +315,22 @@ void CheckAgainstExperiment(StudyFile& f) {
                        st.experiment.string() + " has no <noise> with a standard deviation > 0");
   }
   for (const auto& d : exp.detectors) st.detector_ids.push_back(d.id);
-                                        "engine", "attackFiles", "noiseSeeds",
-                                        "mitigationActions", "synthesize"});
+  st.mitigation = exp.mitigation.has_value();
+  if (!st.mitigation_actions.empty() && !exp.mitigation) {
+    throw InvalidInput(f.mitigation_where + ": <mitigationActions> rewrites the <mitigation> action, "
+                       "but the experiment " + st.experiment.string() + " has no <mitigation>");
+  }
+  for (const auto& action : st.mitigation_actions) {  // each must fit the experiment
+    if (!action) continue;
+    const MitigationSpec declared = *exp.mitigation;
+    try {
+      SetMitigationAction(exp, *action);
+    } catch (const InvalidInput& ex) {
+      throw InvalidInput(f.mitigation_where + ": action " + ToString(*action) + ": " + ex.what());
+    }
+    exp.mitigation = declared;
+  }
+  if (st.synthesis) CheckSynthesisAgainst(*st.synthesis, exp);
   if (!st.penetration.empty() &&
       std::none_of(exp.acc.begin(), exp.acc.end(), [](const AccAssignment& a) { return a.share.has_value(); })) {
     throw InvalidInput(f.penetration_where + ": <penetration> rewrites <acc share>, but the experiment " +
