@@ -37,7 +37,7 @@ void AddEngineOptions(CLI::App* cmd, EngineArgs& a) {
   cmd->add_flag("--sumo-warnings", a.sumo_warnings, "Show SUMO's own warnings");
   cmd->add_option("--read", a.read,
                   "How SUMO state is read each step: getters (one call per value; the faster "
-                  "in-process: 12.6 s against 27.4 s for the freeway 900 s), subscriptions (one "
+                  "in-process: 12.6 s against 18.1 s for the freeway 900 s), subscriptions (one "
                   "batch; the fewer round trips over TraCI), or auto (getters embedded, "
                   "subscriptions over TraCI)")
       ->check(CLI::IsMember({"auto", "subscriptions", "getters"}))
