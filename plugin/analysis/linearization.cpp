@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <optional>
 #include <sstream>
 
@@ -191,6 +192,82 @@ AttackedPartials AttackedLawPartials(const CarFollowingLaw& law, const SensorAtt
   return out;
 }
 
+namespace {
+
+using SpacingFunction = std::function<double(double)>;
+
+// Every root of h on [s_lo, s_hi]: exact zeros of a sample grid, and sign changes between
+// neighbouring samples refined by bisection (a sign change across a pole or jump is dropped).
+std::vector<double> FindSpacingRoots(const SpacingFunction& h, double s_lo, double s_hi,
+                                     long samples) {
+  std::vector<double> roots;
+  samples = std::max(samples, 3L);
+  std::vector<double> xs(static_cast<size_t>(samples));
+  std::vector<double> hs(xs.size());
+  for (long i = 0; i < samples; ++i) {
+    xs[i] = i + 1 == samples ? s_hi
+                             : s_lo + (s_hi - s_lo) * static_cast<double>(i) /
+                                          static_cast<double>(samples - 1);
+    hs[i] = h(xs[i]);
+  }
+  for (long i = 0; i < samples; ++i) {
+    if (hs[i] == 0.0) {
+      roots.push_back(xs[i]);
+      continue;
+    }
+    if (i + 1 == samples || !std::isfinite(hs[i]) || !std::isfinite(hs[i + 1]) ||
+        hs[i + 1] == 0.0 || (hs[i] > 0.0) == (hs[i + 1] > 0.0)) {
+      continue;
+    }
+    double a = xs[i], b = xs[i + 1], ha = hs[i];
+    for (int it = 0; it < kBisections && b - a > 1e-13 * std::max(1.0, std::abs(a)); ++it) {
+      const double c = 0.5 * (a + b);
+      const double hc = h(c);
+      if (!std::isfinite(hc)) break;
+      if ((hc > 0.0) == (ha > 0.0)) {
+        a = c;
+        ha = hc;
+      } else {
+        b = c;
+      }
+    }
+    const double root = 0.5 * (a + b);
+    // A sign change across a pole or a jump is not an equilibrium.
+    const double scale = std::max(std::abs(hs[i]), std::abs(hs[i + 1]));
+    if (std::abs(h(root)) <= 1e-6 * scale + 1e-12) roots.push_back(root);
+  }
+  return roots;
+}
+
+// Why no root was found in the domain, with a hint where one lies outside it.
+std::string NoEquilibriumNote(const SpacingFunction& h, double v, double s_hi,
+                              double nominal_spacing, const std::string& domain) {
+  std::string why = "no equilibrium spacing in s " + domain + " at v = " + FormatShort(v) +
+                    " m/s";
+  if (std::isfinite(nominal_spacing)) {
+    why += " (nominal " + FormatShort(nominal_spacing) + " m)";
+  }
+  // A hint only: g is evaluated outside the domain, coarsely, up to 100 times its upper end.
+  if (s_hi > 0.0) {
+    const long hint_samples = 100001;
+    double prev_s = s_hi, prev_h = h(s_hi);
+    for (long i = 1; i < hint_samples; ++i) {
+      const double s = s_hi * std::pow(100.0, static_cast<double>(i) / (hint_samples - 1));
+      const double hs_now = h(s);
+      if (std::isfinite(prev_h) && std::isfinite(hs_now) && (prev_h > 0.0) != (hs_now > 0.0)) {
+        why += "; F(s, 0, v) = 0 near s = " + FormatShort(0.5 * (prev_s + s)) +
+               " m, outside the domain (widen it with --s-range)";
+        break;
+      }
+      prev_s = s;
+      prev_h = hs_now;
+    }
+  }
+  return why;
+}
+
+}  // namespace
+
 AttackedEquilibrium FindAttackedEquilibrium(const CarFollowingLaw& law, const SensorAttack* attack,
                                             double v, double s_lo, double s_hi, long samples,
                                             const AttackClock& clock) {
@@ -222,7 +299,7 @@ AttackedEquilibrium FindAttackedEquilibrium(const CarFollowingLaw& law, const Se
               FormatNumber(g2 ? EvalOrThrow(*g2, 0.0) : 0.0) + ")";
     return eq;
   }
-  const auto h = [&](double s) {
+  const SpacingFunction h = [&](double s) {
     if (general) {
       const Observation p = perceived_at(s);
       if (!std::isfinite(p.s) || !std::isfinite(p.dv)) return kNaN;
@@ -232,64 +309,10 @@ AttackedEquilibrium FindAttackedEquilibrium(const CarFollowingLaw& law, const Se
     if (!std::isfinite(ps)) return kNaN;
     return law.Accel({ps, eq.perceived_relative_speed, v, true});
   };
-  samples = std::max(samples, 3L);
-  std::vector<double> xs(static_cast<size_t>(samples));
-  std::vector<double> hs(xs.size());
-  for (long i = 0; i < samples; ++i) {
-    xs[i] = i + 1 == samples ? s_hi
-                             : s_lo + (s_hi - s_lo) * static_cast<double>(i) /
-                                          static_cast<double>(samples - 1);
-    hs[i] = h(xs[i]);
-  }
-  for (long i = 0; i < samples; ++i) {
-    if (hs[i] == 0.0) {
-      eq.roots.push_back(xs[i]);
-      continue;
-    }
-    if (i + 1 == samples || !std::isfinite(hs[i]) || !std::isfinite(hs[i + 1]) ||
-        hs[i + 1] == 0.0 || (hs[i] > 0.0) == (hs[i + 1] > 0.0)) {
-      continue;
-    }
-    double a = xs[i], b = xs[i + 1], ha = hs[i];
-    for (int it = 0; it < kBisections && b - a > 1e-13 * std::max(1.0, std::abs(a)); ++it) {
-      const double c = 0.5 * (a + b);
-      const double hc = h(c);
-      if (!std::isfinite(hc)) break;
-      if ((hc > 0.0) == (ha > 0.0)) {
-        a = c;
-        ha = hc;
-      } else {
-        b = c;
-      }
-    }
-    const double root = 0.5 * (a + b);
-    // A sign change across a pole or a jump is not an equilibrium.
-    const double scale = std::max(std::abs(hs[i]), std::abs(hs[i + 1]));
-    if (std::abs(h(root)) <= 1e-6 * scale + 1e-12) eq.roots.push_back(root);
-  }
+  eq.roots = FindSpacingRoots(h, s_lo, s_hi, samples);
   const std::string domain = "[" + FormatShort(s_lo) + ", " + FormatShort(s_hi) + "] m";
   if (eq.roots.empty()) {
-    std::string why = "no equilibrium spacing in s " + domain + " at v = " + FormatShort(v) +
-                      " m/s";
-    if (std::isfinite(eq.nominal_spacing)) {
-      why += " (nominal " + FormatShort(eq.nominal_spacing) + " m)";
-    }
-    // A hint only: g is evaluated outside the domain, coarsely, up to 100 times its upper end.
-    if (s_hi > 0.0) {
-      const long hint_samples = 100001;
-      double prev_s = s_hi, prev_h = h(s_hi);
-      for (long i = 1; i < hint_samples; ++i) {
-        const double s = s_hi * std::pow(100.0, static_cast<double>(i) / (hint_samples - 1));
-        const double hs_now = h(s);
-        if (std::isfinite(prev_h) && std::isfinite(hs_now) && (prev_h > 0.0) != (hs_now > 0.0)) {
-          why += "; F(s, 0, v) = 0 near s = " + FormatShort(0.5 * (prev_s + s)) +
-                 " m, outside the domain (widen it with --s-range)";
-          break;
-        }
-        prev_s = s;
-        prev_h = hs_now;
-      }
-    }
+    const std::string why = NoEquilibriumNote(h, v, s_hi, eq.nominal_spacing, domain);
     eq.note = eq.note.empty() ? why : eq.note + "; " + why;
     return eq;
   }
