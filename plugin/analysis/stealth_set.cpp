@@ -117,6 +117,10 @@ class Scanner {
   }
 
   void CheckCondition(int direction, FunctionScan& scan) const;
+  long WorstPoint(int direction, long* count) const;
+  long WorstGap(int direction, double* excess) const;
+  void PolishPoint(int direction, long worst, StealthViolation& v) const;
+  void LocaliseGap(int direction, long worst_gap, StealthViolation& v) const;
   std::string Verdict(const StealthViolation& v) const;
 
   const Expression& g_;
@@ -171,16 +175,23 @@ std::string Scanner::Verdict(const StealthViolation& v) const {
   return "";
 }
 
-void Scanner::CheckCondition(int direction, FunctionScan& scan) const {
+void TakePoint(const Sample& p, StealthViolation& v) {
+  v.at = p.x;
+  v.derivative = p.derivative;
+  v.quantity = p.quantity;
+  v.error = p.error;
+}
+
+// The point sample that violates the bound the most (-1 if none); *count of violating samples.
+long Scanner::WorstPoint(int direction, long* count) const {
   const long n = static_cast<long>(samples_.size());
-  // Point samples.
-  long count = 0;
+  *count = 0;
   long worst = -1;
   double worst_excess = -kInf;
   for (long i = 0; i < n; ++i) {
     const Sample& p = samples_[i];
     if (!p.trusted || !Violates(direction, p.quantity, p.error)) continue;
-    ++count;
+    ++*count;
     // Prefer the earliest sample among equals (up to round-off) so that a constant derivative
     // gives a stable witness; a peak is located exactly by the polishing below.
     const double e = Excess(direction, p.quantity, p.error);
@@ -189,9 +200,15 @@ void Scanner::CheckCondition(int direction, FunctionScan& scan) const {
       worst = i;
     }
   }
-  // Mean slopes between neighbours (mean-value theorem).
+  return worst;
+}
+
+// The gap between neighbours whose mean slope (mean-value theorem) violates the bound the most
+// (-1 if none); *excess its excess.
+long Scanner::WorstGap(int direction, double* excess) const {
+  const long n = static_cast<long>(samples_.size());
   long worst_gap = -1;
-  double worst_gap_excess = -kInf;
+  *excess = -kInf;
   for (long i = 0; i + 1 < n; ++i) {
     const Sample& a = samples_[i];
     const Sample& b = samples_[i + 1];
@@ -200,11 +217,96 @@ void Scanner::CheckCondition(int direction, FunctionScan& scan) const {
     const double m = MeanSlope(a.x, a.integral, b.x, b.integral, &r);
     if (!Violates(direction, m, r)) continue;
     const double e = Excess(direction, m, r);
-    if (e > worst_gap_excess) {
-      worst_gap_excess = e;
+    if (e > *excess) {
+      *excess = e;
       worst_gap = i;
     }
   }
+  return worst_gap;
+}
+
+// Takes the worst sample into v, then polishes it: golden-section search for the extreme of the
+// quantity between the neighbours, unless the quantity is flat there (then any point is as bad).
+void Scanner::PolishPoint(int direction, long worst, StealthViolation& v) const {
+  const long n = static_cast<long>(samples_.size());
+  TakePoint(samples_[worst], v);
+  const double tol = opt_.boundary_tolerance;
+  const Sample& w = samples_[worst];
+  const bool flat = (worst == 0 || std::abs(samples_[worst - 1].quantity - w.quantity) <= tol) &&
+                    (worst + 1 == n || std::abs(samples_[worst + 1].quantity - w.quantity) <= tol);
+  if (flat) return;
+  double a = samples_[std::max(0L, worst - 1)].x;
+  double b = samples_[std::min(n - 1, worst + 1)].x;
+  const double phi = 0.5 * (std::sqrt(5.0) - 1.0);
+  const auto score = [&](const Sample& p) {
+    return p.trusted ? Excess(direction, p.quantity, p.error) : -kInf;
+  };
+  Sample c = At(b - phi * (b - a));
+  Sample d = At(a + phi * (b - a));
+  for (int it = 0; it < kPolishIterations && b - a > 1e-12 * std::max(1.0, std::abs(a)); ++it) {
+    if (score(c) >= score(d)) {
+      b = d.x;
+      d = c;
+      c = At(b - phi * (b - a));
+    } else {
+      a = c.x;
+      c = d;
+      d = At(a + phi * (b - a));
+    }
+  }
+  const Sample& best = score(c) >= score(d) ? c : d;
+  if (score(best) > Excess(direction, v.quantity, v.error)) TakePoint(best, v);
+}
+
+// Narrows the worst gap by bisection on the mean slopes and takes its midpoint (or, if the
+// midpoint itself does not violate, the mean slope over the narrowed interval) into v.
+void Scanner::LocaliseGap(int direction, long worst_gap, StealthViolation& v) const {
+  double a = samples_[worst_gap].x;
+  double ia = samples_[worst_gap].integral;
+  double b = samples_[worst_gap + 1].x;
+  double ib = samples_[worst_gap + 1].integral;
+  for (int it = 0; it < kLocaliseIterations &&
+                   b - a > 1e-10 * std::max({1.0, std::abs(a), std::abs(b)});
+       ++it) {
+    const double c = 0.5 * (a + b);
+    const double gc = Eval(c);
+    if (!std::isfinite(gc)) break;
+    const double ic = Integral(c, gc);
+    double r1 = 0.0, r2 = 0.0;
+    const double m1 = MeanSlope(a, ia, c, ic, &r1);
+    const double m2 = MeanSlope(c, ic, b, ib, &r2);
+    if (Excess(direction, m1, r1) >= Excess(direction, m2, r2)) {
+      b = c;
+      ib = ic;
+    } else {
+      a = c;
+      ia = ic;
+    }
+  }
+  const Sample mid = At(0.5 * (a + b));
+  double r = 0.0;
+  const double m = MeanSlope(a, ia, b, ib, &r);
+  if (mid.trusted && Violates(direction, mid.quantity, mid.error)) {
+    TakePoint(mid, v);
+  } else {
+    v.at = mid.x;
+    v.quantity = m;
+    v.error = r;
+    v.derivative = type_ == AttackType::kAdditive
+                       ? m
+                       : (mid.x != 0.0 && std::isfinite(mid.g) ? (m - mid.g) / mid.x : kNaN);
+    v.from_mean_slope = true;
+    v.interval_lo = a;
+    v.interval_hi = b;
+  }
+}
+
+void Scanner::CheckCondition(int direction, FunctionScan& scan) const {
+  const long n = static_cast<long>(samples_.size());
+  long count = 0;
+  const long worst = WorstPoint(direction, &count);
+  double worst_gap_excess = -kInf;
+  const long worst_gap = WorstGap(direction, &worst_gap_excess);
   if (worst < 0 && worst_gap < 0) return;
 
   StealthViolation v;
@@ -217,88 +319,12 @@ void Scanner::CheckCondition(int direction, FunctionScan& scan) const {
   v.samples = n;
   v.everywhere = count == n;
 
-  const auto take_point = [&](const Sample& p) {
-    v.at = p.x;
-    v.derivative = p.derivative;
-    v.quantity = p.quantity;
-    v.error = p.error;
-  };
-
-  if (worst >= 0) {
-    take_point(samples_[worst]);
-    // Polish: golden-section search for the extreme of the quantity between the neighbours,
-    // unless the quantity is flat there (then any point is as bad).
-    const double tol = opt_.boundary_tolerance;
-    const Sample& w = samples_[worst];
-    const bool flat = (worst == 0 || std::abs(samples_[worst - 1].quantity - w.quantity) <= tol) &&
-                      (worst + 1 == n || std::abs(samples_[worst + 1].quantity - w.quantity) <= tol);
-    if (!flat) {
-      double a = samples_[std::max(0L, worst - 1)].x;
-      double b = samples_[std::min(n - 1, worst + 1)].x;
-      const double phi = 0.5 * (std::sqrt(5.0) - 1.0);
-      const auto score = [&](const Sample& p) {
-        return p.trusted ? Excess(direction, p.quantity, p.error) : -kInf;
-      };
-      Sample c = At(b - phi * (b - a));
-      Sample d = At(a + phi * (b - a));
-      for (int it = 0; it < kPolishIterations && b - a > 1e-12 * std::max(1.0, std::abs(a)); ++it) {
-        if (score(c) >= score(d)) {
-          b = d.x;
-          d = c;
-          c = At(b - phi * (b - a));
-        } else {
-          a = c.x;
-          c = d;
-          d = At(a + phi * (b - a));
-        }
-      }
-      const Sample& best = score(c) >= score(d) ? c : d;
-      if (score(best) > Excess(direction, v.quantity, v.error)) take_point(best);
-    }
-  }
-
+  if (worst >= 0) PolishPoint(direction, worst, v);
   // A gap whose mean slope is worse than every sample hides something between two samples.
   if (worst_gap >= 0 &&
       (worst < 0 ||
        worst_gap_excess > Excess(direction, v.quantity, v.error) + opt_.boundary_tolerance)) {
-    double a = samples_[worst_gap].x;
-    double ia = samples_[worst_gap].integral;
-    double b = samples_[worst_gap + 1].x;
-    double ib = samples_[worst_gap + 1].integral;
-    for (int it = 0; it < kLocaliseIterations &&
-                     b - a > 1e-10 * std::max({1.0, std::abs(a), std::abs(b)});
-         ++it) {
-      const double c = 0.5 * (a + b);
-      const double gc = Eval(c);
-      if (!std::isfinite(gc)) break;
-      const double ic = Integral(c, gc);
-      double r1 = 0.0, r2 = 0.0;
-      const double m1 = MeanSlope(a, ia, c, ic, &r1);
-      const double m2 = MeanSlope(c, ic, b, ib, &r2);
-      if (Excess(direction, m1, r1) >= Excess(direction, m2, r2)) {
-        b = c;
-        ib = ic;
-      } else {
-        a = c;
-        ia = ic;
-      }
-    }
-    const Sample mid = At(0.5 * (a + b));
-    double r = 0.0;
-    const double m = MeanSlope(a, ia, b, ib, &r);
-    if (mid.trusted && Violates(direction, mid.quantity, mid.error)) {
-      take_point(mid);
-    } else {
-      v.at = mid.x;
-      v.quantity = m;
-      v.error = r;
-      v.derivative = type_ == AttackType::kAdditive
-                         ? m
-                         : (mid.x != 0.0 && std::isfinite(mid.g) ? (m - mid.g) / mid.x : kNaN);
-      v.from_mean_slope = true;
-      v.interval_lo = a;
-      v.interval_hi = b;
-    }
+    LocaliseGap(direction, worst_gap, v);
   }
   v.verdict = Verdict(v);
   scan.violations.push_back(std::move(v));
@@ -377,6 +403,108 @@ FunctionScan Scanner::Run() {
   return scan;
 }
 
+// A segment of a table clipped to the domain, with the table's slope on it.
+struct TablePiece {
+  double a, b, slope;
+};
+
+// Segments: (-inf, x_1], [x_1, x_2], ..., [x_{K-1}, inf) with the table's slopes, clipped to
+// [lo, hi]; segments outside the domain (or touching it at one end only) are dropped.
+std::vector<TablePiece> TablePieces(const PiecewiseLinear& t, double lo, double hi) {
+  const std::vector<double>& x = t.x();
+  std::vector<TablePiece> pieces;
+  for (size_t i = 0; i + 1 < x.size(); ++i) {
+    const double a = i == 0 ? -kInf : x[i];
+    const double b = i + 2 == x.size() ? kInf : x[i + 1];
+    const double ca = std::max(a, lo), cb = std::min(b, hi);
+    if (!(ca < cb)) continue;  // outside the domain (or touching it at one end only)
+    pieces.push_back({ca, cb, t.SegmentSlope(i)});
+  }
+  return pieces;
+}
+
+double TableQuantity(const PiecewiseLinear& t, AttackType type, const TablePiece& p, double at) {
+  return type == AttackType::kAdditive ? p.slope : t(at) + at * p.slope;
+}
+
+// The derivative and quantity extremes over the ends of a piece.
+void RecordTableExtremes(const PiecewiseLinear& t, AttackType type, const TablePiece& p,
+                         FunctionScan& scan) {
+  for (double at : {p.a, p.b}) {
+    const double q = TableQuantity(t, type, p, at);
+    if (!(p.slope >= scan.derivative_min)) {
+      scan.derivative_min = p.slope;
+      scan.derivative_min_at = at;
+    }
+    if (!(p.slope <= scan.derivative_max)) {
+      scan.derivative_max = p.slope;
+      scan.derivative_max_at = at;
+    }
+    if (!(q >= scan.quantity_min)) scan.quantity_min = q;
+    if (!(q <= scan.quantity_max)) scan.quantity_max = q;
+  }
+}
+
+// The worst violation of one bound over the table's pieces; *count the violating pieces.
+StealthViolation WorstTableViolation(const PiecewiseLinear& t, AttackType type,
+                                     const std::string& name, const std::string& var,
+                                     const std::vector<TablePiece>& pieces, int direction,
+                                     double tol, long* count) {
+  const Band band = BandOf(type);
+  StealthViolation worst;
+  double worst_excess = -kInf;
+  *count = 0;
+  for (const TablePiece& p : pieces) {
+    double q_worst = kNaN, at_worst = kNaN, excess = -kInf;
+    for (double at : {p.a, p.b}) {
+      const double q = TableQuantity(t, type, p, at);
+      const double e = direction < 0 ? LowerExcess(band, q, tol, 0.0) : UpperExcess(band, q, tol, 0.0);
+      if (e > excess) {
+        excess = e;
+        q_worst = q;
+        at_worst = at;
+      }
+    }
+    const bool violated = direction < 0 ? ViolatesLower(band, q_worst, tol, 0.0)
+                                        : ViolatesUpper(band, q_worst, tol, 0.0);
+    if (!violated) continue;
+    ++*count;
+    if (excess > worst_excess) {
+      worst_excess = excess;
+      StealthViolation& v = worst;
+      v.function = name;
+      v.variable = var;
+      v.condition = direction < 0 ? StealthCondition::kRationalDriving
+                                  : StealthCondition::kCollisionAvoidance;
+      v.at = at_worst;
+      v.derivative = p.slope;
+      v.quantity = q_worst;
+      v.bound = direction < 0 ? band.lower : band.upper;
+      v.error = 0.0;
+      v.interval_lo = p.a;
+      v.interval_hi = p.b;
+    }
+  }
+  return worst;
+}
+
+std::string TableVerdict(const StealthViolation& v, AttackType type, const std::string& name,
+                         const std::string& var, long count, long segments) {
+  const Band band = BandOf(type);
+  const std::string q = QuantityName(type, name, var);
+  const std::string where =
+      v.everywhere ? " on every segment"
+                   : " on " + var + " in [" + FormatShort(v.interval_lo) + ", " +
+                         FormatShort(v.interval_hi) + "] (" + std::to_string(count) + " of " +
+                         std::to_string(segments) + " segments)";
+  if (v.condition == StealthCondition::kRationalDriving) {
+    return "irrational driving: " + q + " = " + FormatShort(v.quantity) +
+           (band.lower_strict ? " <= " : " < ") + FormatShort(v.bound) + where;
+  }
+  return "collision-prone: " + q + " = " + FormatShort(v.quantity) + " > " +
+         FormatShort(v.bound) + where;
+}
+
 // A tabulated g: exact slopes on each segment (both one-sided slopes at every knot inside the
 // domain, the end segments continued beyond the end knots). The bounded quantity is the slope
 // (additive) or g + x g' (multiplicative), linear on a segment: its extremes are at the ends.
@@ -390,91 +518,19 @@ FunctionScan ScanTable(const Expression& g, const PiecewiseLinear& t, AttackType
   scan.expression = g.text();
   scan.lo = lo;
   scan.hi = hi;
-  const Band band = BandOf(type);
-  const double tol = opt.boundary_tolerance;
-  // Segments: (-inf, x_1], [x_1, x_2], ..., [x_{K-1}, inf) with the table's slopes.
-  const std::vector<double>& x = t.x();
-  struct Piece {
-    double a, b, slope;
-  };
-  std::vector<Piece> pieces;
-  for (size_t i = 0; i + 1 < x.size(); ++i) {
-    const double a = i == 0 ? -kInf : x[i];
-    const double b = i + 2 == x.size() ? kInf : x[i + 1];
-    const double ca = std::max(a, lo), cb = std::min(b, hi);
-    if (!(ca < cb)) continue;  // outside the domain (or touching it at one end only)
-    pieces.push_back({ca, cb, t.SegmentSlope(i)});
-  }
+  const std::vector<TablePiece> pieces = TablePieces(t, lo, hi);
   scan.samples = static_cast<long>(pieces.size());
-  StealthViolation worst[2];
-  double worst_excess[2] = {-kInf, -kInf};
-  long count[2] = {0, 0};
-  for (const Piece& p : pieces) {
-    for (double at : {p.a, p.b}) {
-      const double q = type == AttackType::kAdditive ? p.slope : t(at) + at * p.slope;
-      if (!(p.slope >= scan.derivative_min)) {
-        scan.derivative_min = p.slope;
-        scan.derivative_min_at = at;
-      }
-      if (!(p.slope <= scan.derivative_max)) {
-        scan.derivative_max = p.slope;
-        scan.derivative_max_at = at;
-      }
-      if (!(q >= scan.quantity_min)) scan.quantity_min = q;
-      if (!(q <= scan.quantity_max)) scan.quantity_max = q;
-    }
-    for (int k = 0; k < 2; ++k) {
-      const int direction = k == 0 ? -1 : +1;
-      double q_worst = kNaN, at_worst = kNaN, excess = -kInf;
-      for (double at : {p.a, p.b}) {
-        const double q = type == AttackType::kAdditive ? p.slope : t(at) + at * p.slope;
-        const double e = direction < 0 ? LowerExcess(band, q, tol, 0.0) : UpperExcess(band, q, tol, 0.0);
-        if (e > excess) {
-          excess = e;
-          q_worst = q;
-          at_worst = at;
-        }
-      }
-      const bool violated = direction < 0 ? ViolatesLower(band, q_worst, tol, 0.0)
-                                          : ViolatesUpper(band, q_worst, tol, 0.0);
-      if (!violated) continue;
-      ++count[k];
-      if (excess > worst_excess[k]) {
-        worst_excess[k] = excess;
-        StealthViolation& v = worst[k];
-        v.function = name;
-        v.variable = var;
-        v.condition = direction < 0 ? StealthCondition::kRationalDriving
-                                    : StealthCondition::kCollisionAvoidance;
-        v.at = at_worst;
-        v.derivative = p.slope;
-        v.quantity = q_worst;
-        v.bound = direction < 0 ? band.lower : band.upper;
-        v.error = 0.0;
-        v.interval_lo = p.a;
-        v.interval_hi = p.b;
-      }
-    }
-  }
+  for (const TablePiece& p : pieces) RecordTableExtremes(t, type, p, scan);
   for (int k = 0; k < 2; ++k) {
-    if (count[k] == 0) continue;
-    StealthViolation v = worst[k];
-    v.violating_samples = count[k];
+    const int direction = k == 0 ? -1 : +1;
+    long count = 0;
+    StealthViolation v = WorstTableViolation(t, type, name, var, pieces, direction,
+                                             opt.boundary_tolerance, &count);
+    if (count == 0) continue;
+    v.violating_samples = count;
     v.samples = scan.samples;
-    v.everywhere = count[k] == scan.samples;
-    const std::string q = QuantityName(type, name, var);
-    const std::string where =
-        v.everywhere ? " on every segment"
-                     : " on " + var + " in [" + FormatShort(v.interval_lo) + ", " +
-                           FormatShort(v.interval_hi) + "] (" + std::to_string(count[k]) + " of " +
-                           std::to_string(scan.samples) + " segments)";
-    if (v.condition == StealthCondition::kRationalDriving) {
-      v.verdict = "irrational driving: " + q + " = " + FormatShort(v.quantity) +
-                  (band.lower_strict ? " <= " : " < ") + FormatShort(v.bound) + where;
-    } else {
-      v.verdict = "collision-prone: " + q + " = " + FormatShort(v.quantity) + " > " +
-                  FormatShort(v.bound) + where;
-    }
+    v.everywhere = count == scan.samples;
+    v.verdict = TableVerdict(v, type, name, var, count, scan.samples);
     scan.violations.push_back(std::move(v));
   }
   return scan;
