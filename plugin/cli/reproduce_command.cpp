@@ -58,15 +58,144 @@ std::string Describe(const AttackSet& set) {
   return ss.str();
 }
 
+struct ReproduceArgs {
+  std::string scenario;
+  std::optional<std::string> out;
+  bool force = false;
+};
+
+// The scenario folder, its cases and their experiments, loaded before any run.
+struct Reproduction {
+  fs::path scenario;
+  fs::path name;  // the scenario folder's name
+  fs::path out;
+  fs::path experiment;
+  std::vector<fs::path> cases;
+  std::vector<Experiment> exps;
+};
+
+// Loads everything first: bad input stops the command before any run.
+Reproduction LoadReproduction(const ReproduceArgs& args) {
+  Reproduction r;
+  r.scenario = args.scenario;
+  r.name = fs::weakly_canonical(r.scenario).filename();
+  r.out = args.out ? fs::path(*args.out) : fs::path("results") / r.name;
+  r.experiment = r.scenario / "experiment.xml";
+  if (!fs::is_regular_file(r.experiment)) {
+    throw InvalidInput(r.scenario.string() + ": no experiment.xml");
+  }
+  r.cases = CaseFiles(r.scenario / "attacks");
+  if (r.cases.empty()) throw InvalidInput(r.scenario.string() + ": no attacks/*.xml");
+  FindGnuplot();  // say what to install before running anything
+  for (const auto& c : r.cases) r.exps.push_back(LoadExperiment(r.experiment, c));
+  return r;
+}
+
+// Checks every folder the command will write, before the first run, and makes the report's.
+OutDirRules PrepareOutDirs(const Reproduction& r, bool force) {
+  OutDirRules rules{{r.experiment, r.scenario / "experiment_detect.xml",
+                     r.scenario / "experiment_mitigate.xml"},
+                    force};
+  for (const auto& e : r.exps) {
+    for (const auto& f : ExperimentInputs(e)) rules.inputs.push_back(f);
+  }
+  CheckOutDir(r.out, OutKind::kReport, rules);
+  for (const auto& c : r.cases) {  // every folder it will write, before the first run
+    CheckOutDir(r.out / c.stem(), OutKind::kRun, rules);
+    CheckOutDir(r.out / "detect" / c.stem(), OutKind::kRun, rules);
+  }
+  CheckOutDir(r.out / "figures", OutKind::kFigures, rules);
+  MakeOutDir(r.out, OutKind::kReport, rules);
+  return rules;
+}
+
+struct CaseRuns {
+  std::vector<RunData> runs;
+  std::vector<ReportCaseInfo> info;
+  std::vector<size_t> stealthy_runs;  // cases whose attacks are all in the stealth set
+};
+
+// Every case on embedded SUMO, with its attacks described and checked against the stealth set.
+CaseRuns RunCases(const Reproduction& r, bool force, const std::string& command_line) {
+  CaseRuns c;
+  for (size_t i = 0; i < r.cases.size(); ++i) {
+    RunOptions opt;
+    opt.out_dir = r.out / r.cases[i].stem();
+    opt.force = force;
+    opt.command_line = command_line;
+    RunExperiment(r.exps[i], EngineArgs{}, opt);  // embedded SUMO
+    std::cout << "ran " << r.cases[i].stem().string() << " -> " << opt.out_dir.string() << "\n";
+    c.runs.push_back(ReadRunData(opt.out_dir));
+    ReportCaseInfo ci;
+    ci.attack = Describe(r.exps[i].attacks);
+    if (!r.exps[i].attacks.attacks.empty()) {
+      const CheckReport check = CheckAttacks(r.exps[i].attacks, &r.exps[i], CheckOptions{});
+      bool all_in = true;
+      for (const auto& a : check.attacks) {
+        ci.stealth += (ci.stealth.empty() ? "" : "; ") + a.set.verdict;
+        all_in = all_in && a.set.in_set;
+      }
+      if (all_in) c.stealthy_runs.push_back(i);
+    }
+    c.info.push_back(std::move(ci));
+  }
+  return c;
+}
+
+// Detection (issue 14): the same cases with noise and detectors, when the scenario has an
+// experiment_detect.xml; the report's section (empty without one).
+std::string RunDetection(const Reproduction& r, const std::vector<size_t>& stealthy_runs,
+                         bool force, const std::string& command_line) {
+  const fs::path detect_experiment = r.scenario / "experiment_detect.xml";
+  if (!fs::is_regular_file(detect_experiment)) return std::string();
+  std::vector<DetectionCase> dcases;
+  for (size_t i = 0; i < r.cases.size(); ++i) {
+    const Experiment dexp = LoadExperiment(detect_experiment, r.cases[i]);
+    RunOptions opt;
+    opt.out_dir = r.out / "detect" / r.cases[i].stem();
+    opt.force = force;
+    opt.command_line = command_line;
+    DetectionCase dc;
+    dc.name = r.cases[i].stem().string();
+    dc.summary = RunExperiment(dexp, EngineArgs{}, opt);
+    dc.stealth = dexp.attacks.attacks.empty() ? "-"
+                 : std::find(stealthy_runs.begin(), stealthy_runs.end(), i) != stealthy_runs.end()
+                     ? "in C"
+                     : "not in C";
+    dcases.push_back(std::move(dc));
+    std::cout << "ran " << r.cases[i].stem().string() << " with detectors -> "
+              << opt.out_dir.string() << "\n";
+  }
+  return FormatDetectionSection(dcases, "experiment_detect.xml");
+}
+
+int RunReproduce(const ReproduceArgs& args, const std::string& command_line) {
+  const Reproduction r = LoadReproduction(args);
+  const OutDirRules rules = PrepareOutDirs(r, args.force);
+  const CaseRuns c = RunCases(r, args.force, command_line);
+  std::string detection = RunDetection(r, c.stealthy_runs, args.force, command_line);
+  // Mitigation (issue 22): with an experiment_mitigate.xml, each case without and
+  // with each fallback action (kept in memory).
+  const fs::path mitigate_experiment = r.scenario / "experiment_mitigate.xml";
+  if (fs::is_regular_file(mitigate_experiment)) {
+    detection += FormatMitigationSection(
+        RunMitigationCases(mitigate_experiment, r.cases, command_line),
+        "experiment_mitigate.xml");
+  }
+  const FigureFiles figs =
+      DrawFigures(c.runs, c.stealthy_runs, MakeOutDir(r.out / "figures", OutKind::kFigures, rules));
+  const fs::path report = r.out / "report.md";
+  WriteFileAtomically(report, FormatReport("acc-attack report: " + r.name.string(), c.runs,
+                                           c.info, figs, report, command_line) +
+                                  detection);
+  std::cout << "wrote " << report.string() << "\n";
+  return 0;
+}
+
 }  // namespace
 
 Command AddReproduceCommand(CLI::App& app, const std::string& command_line) {
-  struct Args {
-    std::string scenario;
-    std::optional<std::string> out;
-    bool force = false;
-  };
-  auto args = std::make_shared<Args>();
+  auto args = std::make_shared<ReproduceArgs>();
   CLI::App* cmd = app.add_subcommand(
       "reproduce",
       "Run a scenario folder's baseline and attack cases (experiment.xml, attacks/*.xml), draw "
@@ -76,101 +205,7 @@ Command AddReproduceCommand(CLI::App& app, const std::string& command_line) {
       ->check(CLI::ExistingDirectory);
   cmd->add_option("--out", args->out, "Output folder (default results/<scenario name>)");
   AddForceFlag(cmd, args->force);
-  return {cmd, [args, command_line]() {
-            const fs::path scenario = args->scenario;
-            const fs::path name = fs::weakly_canonical(scenario).filename();
-            const fs::path out = args->out ? fs::path(*args->out) : fs::path("results") / name;
-            const fs::path experiment = scenario / "experiment.xml";
-            if (!fs::is_regular_file(experiment)) {
-              throw InvalidInput(scenario.string() + ": no experiment.xml");
-            }
-            const auto cases = CaseFiles(scenario / "attacks");
-            if (cases.empty()) throw InvalidInput(scenario.string() + ": no attacks/*.xml");
-            FindGnuplot();  // say what to install before running anything
-            // Load everything first: bad input stops the command before any run.
-            std::vector<Experiment> exps;
-            for (const auto& c : cases) exps.push_back(LoadExperiment(experiment, c));
-            OutDirRules rules{{experiment, scenario / "experiment_detect.xml",
-                               scenario / "experiment_mitigate.xml"},
-                              args->force};
-            for (const auto& e : exps) {
-              for (const auto& f : ExperimentInputs(e)) rules.inputs.push_back(f);
-            }
-            CheckOutDir(out, OutKind::kReport, rules);
-            for (const auto& c : cases) {  // every folder it will write, before the first run
-              CheckOutDir(out / c.stem(), OutKind::kRun, rules);
-              CheckOutDir(out / "detect" / c.stem(), OutKind::kRun, rules);
-            }
-            CheckOutDir(out / "figures", OutKind::kFigures, rules);
-            MakeOutDir(out, OutKind::kReport, rules);
-
-            std::vector<RunData> runs;
-            std::vector<ReportCaseInfo> info;
-            std::vector<size_t> stealthy_runs;
-            for (size_t i = 0; i < cases.size(); ++i) {
-              RunOptions opt;
-              opt.out_dir = out / cases[i].stem();
-              opt.force = args->force;
-              opt.command_line = command_line;
-              RunExperiment(exps[i], EngineArgs{}, opt);  // embedded SUMO
-              std::cout << "ran " << cases[i].stem().string() << " -> " << opt.out_dir.string()
-                        << "\n";
-              runs.push_back(ReadRunData(opt.out_dir));
-              ReportCaseInfo ci;
-              ci.attack = Describe(exps[i].attacks);
-              if (!exps[i].attacks.attacks.empty()) {
-                const CheckReport check = CheckAttacks(exps[i].attacks, &exps[i], CheckOptions{});
-                bool all_in = true;
-                for (const auto& a : check.attacks) {
-                  ci.stealth += (ci.stealth.empty() ? "" : "; ") + a.set.verdict;
-                  all_in = all_in && a.set.in_set;
-                }
-                if (all_in) stealthy_runs.push_back(i);
-              }
-              info.push_back(std::move(ci));
-            }
-            // Detection (issue 14): the same cases with noise and detectors, when the scenario
-            // has an experiment_detect.xml.
-            std::string detection;
-            const fs::path detect_experiment = scenario / "experiment_detect.xml";
-            if (fs::is_regular_file(detect_experiment)) {
-              std::vector<DetectionCase> dcases;
-              for (size_t i = 0; i < cases.size(); ++i) {
-                const Experiment dexp = LoadExperiment(detect_experiment, cases[i]);
-                RunOptions opt;
-                opt.out_dir = out / "detect" / cases[i].stem();
-                opt.force = args->force;
-                opt.command_line = command_line;
-                DetectionCase dc;
-                dc.name = cases[i].stem().string();
-                dc.summary = RunExperiment(dexp, EngineArgs{}, opt);
-                dc.stealth = dexp.attacks.attacks.empty() ? "-"
-                             : std::find(stealthy_runs.begin(), stealthy_runs.end(), i) != stealthy_runs.end()
-                                 ? "in C"
-                                 : "not in C";
-                dcases.push_back(std::move(dc));
-                std::cout << "ran " << cases[i].stem().string() << " with detectors -> "
-                          << opt.out_dir.string() << "\n";
-              }
-              detection = FormatDetectionSection(dcases, "experiment_detect.xml");
-            }
-            // Mitigation (issue 22): with an experiment_mitigate.xml, each case without and
-            // with each fallback action (kept in memory).
-            const fs::path mitigate_experiment = scenario / "experiment_mitigate.xml";
-            if (fs::is_regular_file(mitigate_experiment)) {
-              detection += FormatMitigationSection(
-                  RunMitigationCases(mitigate_experiment, cases, command_line),
-                  "experiment_mitigate.xml");
-            }
-            const FigureFiles figs =
-                DrawFigures(runs, stealthy_runs, MakeOutDir(out / "figures", OutKind::kFigures, rules));
-            const fs::path report = out / "report.md";
-            WriteFileAtomically(report, FormatReport("acc-attack report: " + name.string(), runs,
-                                                     info, figs, report, command_line) +
-                                            detection);
-            std::cout << "wrote " << report.string() << "\n";
-            return 0;
-          }};
+  return {cmd, [args, command_line]() { return RunReproduce(*args, command_line); }};
 }
 
 }  // namespace accattack::cli
