@@ -96,132 +96,155 @@ Json Columns(const std::vector<std::string>& detectors) {
   return c;
 }
 
-}  // namespace
-
-DatasetReport WriteDataset(const Study& study, const fs::path& dir, const DatasetOptions& opt) {
-  if (!(opt.test_fraction > 0.0 && opt.test_fraction < 1.0)) {
-    throw InvalidInput("--test-fraction " + FormatNumber(opt.test_fraction) + ": expected a share in (0, 1)");
-  }
-  const std::vector<StudyPoint> points = ExpandStudy(study);
-  DatasetReport rep;
-  rep.samples_file = dir / (opt.gzip ? "samples.csv.gz" : "samples.csv");
-  rep.manifest_file = dir / "manifest.json";
-  // The split: a seeded draw per run; at least one run in each part when there are two runs.
-  std::vector<char> test(points.size(), 0);
-  long n_test = 0;
-  for (size_t i = 0; i < points.size(); ++i) {
+// The split: a seeded draw per run; at least one run in each part when there are two runs.
+std::vector<char> SplitRuns(size_t runs, const DatasetOptions& opt, long* n_test) {
+  std::vector<char> test(runs, 0);
+  *n_test = 0;
+  for (size_t i = 0; i < runs; ++i) {
     test[i] = UniformFromId(static_cast<std::uint64_t>(opt.split_seed) ^ 0xda7a5e7ull, std::to_string(i)) <
               opt.test_fraction;
-    n_test += test[i];
+    *n_test += test[i];
   }
-  if (points.size() >= 2 && n_test == 0) test.back() = 1, n_test = 1;
-  if (points.size() >= 2 && n_test == static_cast<long>(points.size())) test.front() = 0, --n_test;
+  if (runs >= 2 && *n_test == 0) test.back() = 1, *n_test = 1;
+  if (runs >= 2 && *n_test == static_cast<long>(runs)) test.front() = 0, --*n_test;
+  return test;
+}
 
-  SampleSink sink(rep.samples_file, opt.gzip);
+std::string SampleHeader(const Study& study) {
   std::string header = "run,vehicle,t,spacing_m,rel_speed_mps,perceived_spacing_m,perceived_rel_speed_mps,"
                        "speed_mps,accel_mps2,label,attack_id,attack_type,attack_in_set";
   for (const auto& d : study.detector_ids) header += "," + CsvField("alarm_" + d);
-  sink.Write(header + "\n");
+  return header + "\n";
+}
 
-  Json runs = Json::array();
-  std::map<std::string, bool> verdicts;  // attack file + id -> in the stealthy set
-  for (const StudyPoint& p : points) {
-    const fs::path run_dir = dir / "runs" / std::to_string(p.index);
-    const fs::path traj = run_dir / "trajectories.csv";
-    std::ifstream sj(run_dir / "summary.json");
-    std::ifstream in(traj);
-    if (!sj || !in) {
-      throw InvalidInput(run_dir.string() + ": run " + std::to_string(p.index) +
-                         " has no trajectories.csv and summary.json (a failed run, or a sweep "
-                         "without --keep-runs); rerun with --resume");
-    }
-    const Json summary = Json::parse(sj, nullptr, /*allow_exceptions=*/false);
-    if (summary.is_discarded() || !summary.value("complete", false)) {
-      throw InvalidInput(run_dir.string() + "/summary.json: run " + std::to_string(p.index) +
-                         " is not complete; rerun the dataset with --resume");
-    }
-    // Attacks of this run: id, type, set verdict.
-    const Experiment exp = BuildExperiment(study, p);
-    std::map<std::string, std::pair<std::string, int>> attack_of;  // attack id -> (type, in set)
-    Json attacks = Json::array();
-    for (const auto& a : exp.attacks.attacks) {
-      const std::string key = exp.attacks.file.string() + "#" + a->id() + "#" +
-                              (a->g1() ? a->g1()->text() : "") + "#" + (a->g2() ? a->g2()->text() : "");
-      auto it = verdicts.find(key);
-      if (it == verdicts.end()) it = verdicts.emplace(key, CheckStealthSet(*a, StealthCheckOptions{}).in_set).first;
-      attack_of[a->id()] = {ToString(a->type()), it->second ? 1 : 0};
-      attacks.push_back({{"id", a->id()},
+// Opens a kept run's trajectories (into `in`) and returns its summary, which must be complete.
+Json OpenRun(const fs::path& run_dir, long index, std::ifstream& in) {
+  std::ifstream sj(run_dir / "summary.json");
+  in.open(run_dir / "trajectories.csv");
+  if (!sj || !in) {
+    throw InvalidInput(run_dir.string() + ": run " + std::to_string(index) +
+                       " has no trajectories.csv and summary.json (a failed run, or a sweep "
+                       "without --keep-runs); rerun with --resume");
+  }
+  const Json summary = Json::parse(sj, nullptr, /*allow_exceptions=*/false);
+  if (summary.is_discarded() || !summary.value("complete", false)) {
+    throw InvalidInput(run_dir.string() + "/summary.json: run " + std::to_string(index) +
+                       " is not complete; rerun the dataset with --resume");
+  }
+  return summary;
+}
+
+// Attacks of a run: id, type, set verdict.
+struct RunAttacks {
+  std::map<std::string, std::pair<std::string, int>> attack_of;  // attack id -> (type, in set)
+  Json attacks = Json::array();                                  // the manifest's entries
+};
+
+// `verdicts` caches the stealth-set check by attack file + id + functions.
+RunAttacks DescribeAttacks(const Experiment& exp, std::map<std::string, bool>& verdicts) {
+  RunAttacks r;
+  for (const auto& a : exp.attacks.attacks) {
+    const std::string key = exp.attacks.file.string() + "#" + a->id() + "#" +
+                            (a->g1() ? a->g1()->text() : "") + "#" + (a->g2() ? a->g2()->text() : "");
+    auto it = verdicts.find(key);
+    if (it == verdicts.end()) it = verdicts.emplace(key, CheckStealthSet(*a, StealthCheckOptions{}).in_set).first;
+    r.attack_of[a->id()] = {ToString(a->type()), it->second ? 1 : 0};
+    r.attacks.push_back({{"id", a->id()},
                          {"type", ToString(a->type())},
                          {"spacing", a->g1() ? Json(a->g1()->text()) : Json(nullptr)},
                          {"relative_speed", a->g2() ? Json(a->g2()->text()) : Json(nullptr)},
                          {"begin_s", a->window().begin},
                          {"end_s", a->window().end},
                          {"in_stealthy_set", it->second}});
-    }
-    std::map<std::string, std::string> vehicle_attack;
-    if (summary.contains("acc_vehicles")) {
-      for (const auto& [id, v] : summary["acc_vehicles"].items()) {
-        if (v.contains("attack") && v["attack"].is_string()) vehicle_attack[id] = v["attack"].get<std::string>();
-      }
-    }
-    CsvReader reader(in, traj);
-    std::vector<std::string> cols;
-    reader.Next(cols);
-    std::map<std::string, size_t> col;
-    for (size_t i = 0; i < cols.size(); ++i) col[cols[i]] = i;
-    for (const char* need : {"time", "vehicle", "speed_mps", "accel_mps2", "spacing_m", "rel_speed_mps",
-                             "perceived_spacing_m", "perceived_rel_speed_mps", "attack_active"}) {
-      if (!col.count(need)) throw InvalidInput(traj.string() + ":1: no column " + need);
-    }
-    std::vector<size_t> alarm_cols;
-    for (const auto& d : study.detector_ids) {
-      if (!col.count("alarm_" + d)) throw InvalidInput(traj.string() + ":1: no column alarm_" + d);
-      alarm_cols.push_back(col["alarm_" + d]);
-    }
-    long run_samples = 0, run_attacked = 0;
-    std::string out;
-    std::vector<std::string> c;
-    while (reader.Next(c)) {
-      if (c.size() != cols.size()) continue;
-      const std::string& active = c[col["attack_active"]];
-      if (active.empty()) continue;  // not an ACC vehicle
-      const std::string& vehicle = c[col["vehicle"]];
-      const auto va = vehicle_attack.find(vehicle);
-      const std::string attack_id = va == vehicle_attack.end() ? "" : va->second;
-      const auto ao = attack_of.find(attack_id);
-      out.clear();
-      out += std::to_string(p.index) + "," + CsvField(vehicle) + "," + c[col["time"]] + "," + c[col["spacing_m"]] + "," +
-             c[col["rel_speed_mps"]] + "," + c[col["perceived_spacing_m"]] + "," +
-             c[col["perceived_rel_speed_mps"]] + "," + c[col["speed_mps"]] + "," + c[col["accel_mps2"]] + "," +
-             active + "," + CsvField(attack_id) + "," + (ao == attack_of.end() ? "" : ao->second.first) + "," +
-             (ao == attack_of.end() ? "" : std::to_string(ao->second.second));
-      for (size_t a : alarm_cols) out += "," + c[a];
-      out += "\n";
-      sink.Write(out);
-      ++run_samples;
-      run_attacked += active == "1";
-    }
-    Json r;
-    r["run"] = p.index;
-    r["split"] = test[static_cast<size_t>(p.index)] ? "test" : "train";
-    Json params = Json::object();
-    for (size_t i = 0; i < study.parameters.size(); ++i) params[study.parameters[i].name] = p.parameters[i];
-    r["parameters"] = params;
-    r["attack_file"] = exp.attacks.file.empty() ? Json(nullptr) : Json(exp.attacks.file.string());
-    r["attacks"] = attacks;
-    r["sumo_seed"] = exp.seed;
-    r["noise"] = {{"spacing_m", exp.noise.sigma_s_m}, {"relative_speed_mps", exp.noise.sigma_dv_mps},
-                  {"seed", exp.noise.seed}};
-    if (p.penetration) r["penetration"] = *p.penetration;
-    if (p.attacked_share) r["attacked_share"] = *p.attacked_share;
-    r["samples"] = run_samples;
-    r["attacked_samples"] = run_attacked;
-    runs.push_back(std::move(r));
-    rep.samples += run_samples;
-    rep.attacked += run_attacked;
-    ++rep.runs;
   }
-  sink.Commit();
+  return r;
+}
+
+// Vehicle id -> its attack's id, from the run's summary.
+std::map<std::string, std::string> VehicleAttacks(const Json& summary) {
+  std::map<std::string, std::string> vehicle_attack;
+  if (summary.contains("acc_vehicles")) {
+    for (const auto& [id, v] : summary["acc_vehicles"].items()) {
+      if (v.contains("attack") && v["attack"].is_string()) vehicle_attack[id] = v["attack"].get<std::string>();
+    }
+  }
+  return vehicle_attack;
+}
+
+struct RunCounts {
+  long samples = 0;
+  long attacked = 0;
+};
+
+// The ACC vehicles' rows of a run's trajectories, labelled, into the sink.
+RunCounts WriteRunSamples(std::istream& in, const fs::path& traj, const Study& study, long index,
+                          const RunAttacks& attacks,
+                          const std::map<std::string, std::string>& vehicle_attack,
+                          SampleSink& sink) {
+  CsvReader reader(in, traj);
+  std::vector<std::string> cols;
+  reader.Next(cols);
+  std::map<std::string, size_t> col;
+  for (size_t i = 0; i < cols.size(); ++i) col[cols[i]] = i;
+  for (const char* need : {"time", "vehicle", "speed_mps", "accel_mps2", "spacing_m", "rel_speed_mps",
+                           "perceived_spacing_m", "perceived_rel_speed_mps", "attack_active"}) {
+    if (!col.count(need)) throw InvalidInput(traj.string() + ":1: no column " + need);
+  }
+  std::vector<size_t> alarm_cols;
+  for (const auto& d : study.detector_ids) {
+    if (!col.count("alarm_" + d)) throw InvalidInput(traj.string() + ":1: no column alarm_" + d);
+    alarm_cols.push_back(col["alarm_" + d]);
+  }
+  const auto& attack_of = attacks.attack_of;
+  RunCounts n;
+  std::string out;
+  std::vector<std::string> c;
+  while (reader.Next(c)) {
+    if (c.size() != cols.size()) continue;
+    const std::string& active = c[col["attack_active"]];
+    if (active.empty()) continue;  // not an ACC vehicle
+    const std::string& vehicle = c[col["vehicle"]];
+    const auto va = vehicle_attack.find(vehicle);
+    const std::string attack_id = va == vehicle_attack.end() ? "" : va->second;
+    const auto ao = attack_of.find(attack_id);
+    out.clear();
+    out += std::to_string(index) + "," + CsvField(vehicle) + "," + c[col["time"]] + "," + c[col["spacing_m"]] + "," +
+           c[col["rel_speed_mps"]] + "," + c[col["perceived_spacing_m"]] + "," +
+           c[col["perceived_rel_speed_mps"]] + "," + c[col["speed_mps"]] + "," + c[col["accel_mps2"]] + "," +
+           active + "," + CsvField(attack_id) + "," + (ao == attack_of.end() ? "" : ao->second.first) + "," +
+           (ao == attack_of.end() ? "" : std::to_string(ao->second.second));
+    for (size_t a : alarm_cols) out += "," + c[a];
+    out += "\n";
+    sink.Write(out);
+    ++n.samples;
+    n.attacked += active == "1";
+  }
+  return n;
+}
+
+// The manifest's entry of a run.
+Json RunEntry(const Study& study, const StudyPoint& p, const Experiment& exp, const Json& attacks,
+              bool test, const RunCounts& n) {
+  Json r;
+  r["run"] = p.index;
+  r["split"] = test ? "test" : "train";
+  Json params = Json::object();
+  for (size_t i = 0; i < study.parameters.size(); ++i) params[study.parameters[i].name] = p.parameters[i];
+  r["parameters"] = params;
+  r["attack_file"] = exp.attacks.file.empty() ? Json(nullptr) : Json(exp.attacks.file.string());
+  r["attacks"] = attacks;
+  r["sumo_seed"] = exp.seed;
+  r["noise"] = {{"spacing_m", exp.noise.sigma_s_m}, {"relative_speed_mps", exp.noise.sigma_dv_mps},
+                {"seed", exp.noise.seed}};
+  if (p.penetration) r["penetration"] = *p.penetration;
+  if (p.attacked_share) r["attacked_share"] = *p.attacked_share;
+  r["samples"] = n.samples;
+  r["attacked_samples"] = n.attacked;
+  return r;
+}
+
+Json Manifest(const Study& study, const DatasetOptions& opt, const DatasetReport& rep, long runs,
+              long n_test, Json run_entries) {
   Json m;
   m["tool"] = "acc-attack";
   m["study"] = study.file.string();
@@ -232,8 +255,44 @@ DatasetReport WriteDataset(const Study& study, const fs::path& dir, const Datase
   m["attacked_samples"] = rep.attacked;
   m["columns"] = Columns(study.detector_ids);
   m["split"] = {{"by", "run"}, {"test_fraction", opt.test_fraction}, {"seed", opt.split_seed},
-                {"test_runs", n_test}, {"train_runs", static_cast<long>(points.size()) - n_test}};
-  m["runs"] = runs;
+                {"test_runs", n_test}, {"train_runs", runs - n_test}};
+  m["runs"] = std::move(run_entries);
+  return m;
+}
+
+}  // namespace
+
+DatasetReport WriteDataset(const Study& study, const fs::path& dir, const DatasetOptions& opt) {
+  if (!(opt.test_fraction > 0.0 && opt.test_fraction < 1.0)) {
+    throw InvalidInput("--test-fraction " + FormatNumber(opt.test_fraction) + ": expected a share in (0, 1)");
+  }
+  const std::vector<StudyPoint> points = ExpandStudy(study);
+  DatasetReport rep;
+  rep.samples_file = dir / (opt.gzip ? "samples.csv.gz" : "samples.csv");
+  rep.manifest_file = dir / "manifest.json";
+  long n_test = 0;
+  const std::vector<char> test = SplitRuns(points.size(), opt, &n_test);
+
+  SampleSink sink(rep.samples_file, opt.gzip);
+  sink.Write(SampleHeader(study));
+
+  Json runs = Json::array();
+  std::map<std::string, bool> verdicts;  // attack file + id -> in the stealthy set
+  for (const StudyPoint& p : points) {
+    const fs::path run_dir = dir / "runs" / std::to_string(p.index);
+    std::ifstream in;
+    const Json summary = OpenRun(run_dir, p.index, in);
+    const Experiment exp = BuildExperiment(study, p);
+    const RunAttacks attacks = DescribeAttacks(exp, verdicts);
+    const RunCounts n = WriteRunSamples(in, run_dir / "trajectories.csv", study, p.index, attacks,
+                                        VehicleAttacks(summary), sink);
+    runs.push_back(RunEntry(study, p, exp, attacks.attacks, test[static_cast<size_t>(p.index)], n));
+    rep.samples += n.samples;
+    rep.attacked += n.attacked;
+    ++rep.runs;
+  }
+  sink.Commit();
+  const Json m = Manifest(study, opt, rep, static_cast<long>(points.size()), n_test, std::move(runs));
   WriteFileAtomically(rep.manifest_file, DumpJson(m, 2) + "\n");
   // A dataset written before with the other --gzip setting: its samples are stale now.
   std::error_code ec;
