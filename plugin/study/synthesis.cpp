@@ -801,27 +801,10 @@ void Finish(const Context& ctx, const SynthesisOptions& opt, SynthesisReport& r,
   WriteFileAtomically(opt.out_dir / "report.md", ReportMd(ctx, r, opt));
 }
 
-}  // namespace
+// --- Synthesize's steps ------------------------------------------------------------------
 
-std::string FrontierPlot(const SynthesisReport& report, const fs::path& dat) {
-  (void)report;
-  std::ostringstream p;
-  // Target ids are shown as written (noenhanced: an underscore is not a subscript); the key sits
-  // below the plot, clear of the bars.
-  p << "set termoption noenhanced\n"
-       "set title 'Largest ASV found per evaded detector set (statistics below threshold x (1 - margin) on the training seeds)'\n"
-       "set style data histograms\nset style histogram clustered gap 1\nset style fill solid 0.8 border -1\n"
-       "set boxwidth 0.9\nset ylabel 'ASV [m/s]'\nset yrange [0:*]\nset grid ytics\nset key below horizontal\n"
-       "set xtics rotate by -30 nomirror\n"
-       "plot '" << dat.string() << "' using 3:xtic(2) title 'ODE, training seeds', '' using 4 title 'ODE, held-out seeds', "
-       "'' using 5 title 'SUMO, training seeds'\n";
-  return p.str();
-}
-
-SynthesisReport Synthesize(const Study& study, const SynthesisOptions& opt, const SynthesisRunFunction& run) {
-  if (!study.synthesis) throw InvalidInput(study.file.string() + ": no <synthesize> element: nothing to synthesize");
-  if (opt.jobs < 1) throw InvalidInput("--jobs " + std::to_string(opt.jobs) + ": expected >= 1");
-  const SynthesisSpec& spec = *study.synthesis;
+// synthesize searches the named parameters at one point of the other dimensions.
+void RequireSynthesisGrid(const Study& study) {
   const auto one = [&](const char* what, size_t n) {
     if (n > 1) {
       throw InvalidInput(study.file.string() + ": synthesize searches the named parameters only; <" + what +
@@ -835,7 +818,9 @@ SynthesisReport Synthesize(const Study& study, const SynthesisOptions& opt, cons
     throw InvalidInput(study.file.string() + ": synthesize takes its noise seeds from <trainingSeeds> and "
                        "<heldOutSeeds> and its attacks from <study attacks>: remove <noiseSeeds>/<attackFiles>");
   }
-  SynthesisReport report;
+}
+
+std::vector<TargetResult> TargetsOf(const SynthesisSpec& spec) {
   std::vector<TargetResult> targets;
   for (const auto& t : spec.targets) {
     TargetResult r;
@@ -843,6 +828,13 @@ SynthesisReport Synthesize(const Study& study, const SynthesisOptions& opt, cons
     r.margin = t.margin.value_or(spec.margin);
     targets.push_back(r);
   }
+  return targets;
+}
+
+// The searched parameters (into report.parameters too), the fixed point, the search's engine and
+// check options, and the attack template.
+Context MakeContext(const Study& study, const SynthesisSpec& spec, const SynthesisRunFunction& run,
+                    SynthesisReport& report) {
   Context ctx;
   ctx.study = &study;
   ctx.spec = &spec;
@@ -878,101 +870,127 @@ SynthesisReport Synthesize(const Study& study, const SynthesisOptions& opt, cons
     throw InvalidInput(study.file.string() + ": the attack template (<study attacks> or the experiment's "
                        "<attacks file>) has no attack to synthesize");
   }
-  report.searches = static_cast<long>(targets.size()) * spec.starts;
+  return ctx;
+}
 
-  // The thresholds (false-alarm rates measured on the training seeds' attack-free runs).
-  const auto base = BaselineStatistics(ctx);
-  for (auto& t : targets) ThresholdsOf(ctx, base, t);
-
-  std::vector<Job> todo;
-  if (!SweepUnderMpi()) {
-    todo = PrepareOutDir(study, spec, targets, opt, report.skipped);
-    RunPool(ctx, targets, todo, opt);
-  } else {
 #ifdef ACC_ATTACK_HAVE_MPI
-    int initialized = 0;
-    MPI_Initialized(&initialized);
-    if (!initialized) MPI_Init(nullptr, nullptr);
-    int rank = 0, size = 1;
-    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-    MPI_Comm_size(MPI_COMM_WORLD, &size);
-    report.ranks = size;
-    std::string error;
-    if (rank == 0) {
-      try {
-        todo = PrepareOutDir(study, spec, targets, opt, report.skipped);
-      } catch (const std::exception& e) {
-        error = e.what();
-      }
-    }
-    long counts[3] = {static_cast<long>(todo.size()), static_cast<long>(error.size()), report.skipped};
-    MPI_Bcast(counts, 3, MPI_LONG, 0, MPI_COMM_WORLD);
-    std::vector<long> flat(2 * static_cast<size_t>(counts[0]));
-    for (size_t i = 0; i < todo.size(); ++i) {
-      flat[2 * i] = static_cast<long>(todo[i].target);
-      flat[2 * i + 1] = todo[i].start;
-    }
-    if (counts[0] > 0) MPI_Bcast(flat.data(), static_cast<int>(flat.size()), MPI_LONG, 0, MPI_COMM_WORLD);
-    error.resize(static_cast<size_t>(counts[1]));
-    if (counts[1] > 0) MPI_Bcast(error.data(), static_cast<int>(counts[1]), MPI_CHAR, 0, MPI_COMM_WORLD);
-    report.skipped = counts[2];
-    if (!error.empty()) {
-      MPI_Finalize();
-      if (rank == 0) throw InvalidInput(error);
-      report.root = false;
-      return report;
-    }
-    std::vector<Job> mine;
-    for (size_t k = static_cast<size_t>(rank); k < static_cast<size_t>(counts[0]); k += static_cast<size_t>(size)) {
-      mine.push_back({static_cast<size_t>(flat[2 * k]), static_cast<int>(flat[2 * k + 1])});
-    }
-    if (rank != 0) fs::create_directories(RecordsDir(opt.out_dir));
-    std::string local_error;
+// Rank 0 prepares the output folder and the jobs; every rank receives the jobs, the skipped
+// count (into report) and rank 0's error (empty if none).
+std::vector<Job> BroadcastJobs(const Context& ctx, int rank, const std::vector<TargetResult>& targets,
+                               const SynthesisOptions& opt, SynthesisReport& report, std::string& error) {
+  std::vector<Job> todo;
+  if (rank == 0) {
     try {
-      RunPool(ctx, targets, mine, opt);
+      todo = PrepareOutDir(*ctx.study, *ctx.spec, targets, opt, report.skipped);
     } catch (const std::exception& e) {
-      local_error = e.what();
+      error = e.what();
     }
-    // Gather every rank's records on rank 0 (node-local folders included), one JSON per line.
-    std::string lines;
-    for (const Job& j : mine) {
-      std::ifstream in(RecordPath(opt.out_dir, targets[j.target].target.id, j.start));
-      std::string line;
-      if (std::getline(in, line)) lines += line + "\n";
-    }
-    const int len = static_cast<int>(lines.size());
-    std::vector<int> lens(static_cast<size_t>(size));
-    MPI_Gather(&len, 1, MPI_INT, lens.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
-    std::vector<int> displs(static_cast<size_t>(size), 0);
-    std::string all;
-    if (rank == 0) {
-      for (int r = 1; r < size; ++r) displs[r] = displs[r - 1] + lens[r - 1];
-      all.resize(static_cast<size_t>(displs[size - 1] + lens[size - 1]));
-    }
-    MPI_Gatherv(lines.data(), len, MPI_CHAR, all.data(), lens.data(), displs.data(), MPI_CHAR, 0, MPI_COMM_WORLD);
-    int any = local_error.empty() ? 0 : 1, errors = 0;
-    MPI_Reduce(&any, &errors, 1, MPI_INT, MPI_SUM, 0, MPI_COMM_WORLD);
-    MPI_Finalize();
-    if (!local_error.empty()) throw SimulationError("rank " + std::to_string(rank) + ": " + local_error);
-    if (rank != 0) {
-      report.root = false;
-      return report;
-    }
-    if (errors) throw SimulationError(std::to_string(errors) + " rank(s) failed; see their messages");
-    std::stringstream in(all);
-    std::string line;
-    while (std::getline(in, line)) {
-      const Json rec = Json::parse(line, nullptr, false);
-      if (rec.is_discarded() || !rec.contains("target") || !rec.contains("start")) continue;
-      const fs::path p = RecordPath(opt.out_dir, rec["target"].get<std::string>(), rec["start"].get<int>());
-      if (!fs::exists(p)) WriteFileAtomically(p, line + "\n");
-    }
-#else
-    throw InvalidInput("internal: MPI launch detected in a build without MPI");
-#endif
   }
-  if (opt.progress && ::isatty(STDERR_FILENO) == 1) std::fprintf(stderr, "\n");
+  long counts[3] = {static_cast<long>(todo.size()), static_cast<long>(error.size()), report.skipped};
+  MPI_Bcast(counts, 3, MPI_LONG, 0, MPI_COMM_WORLD);
+  std::vector<long> flat(2 * static_cast<size_t>(counts[0]));
+  for (size_t i = 0; i < todo.size(); ++i) {
+    flat[2 * i] = static_cast<long>(todo[i].target);
+    flat[2 * i + 1] = todo[i].start;
+  }
+  if (counts[0] > 0) MPI_Bcast(flat.data(), static_cast<int>(flat.size()), MPI_LONG, 0, MPI_COMM_WORLD);
+  error.resize(static_cast<size_t>(counts[1]));
+  if (counts[1] > 0) MPI_Bcast(error.data(), static_cast<int>(counts[1]), MPI_CHAR, 0, MPI_COMM_WORLD);
+  report.skipped = counts[2];
+  std::vector<Job> all;
+  for (size_t k = 0; k < static_cast<size_t>(counts[0]); ++k) {
+    all.push_back({static_cast<size_t>(flat[2 * k]), static_cast<int>(flat[2 * k + 1])});
+  }
+  return all;
+}
 
+// Gathers every rank's records on rank 0 (node-local folders included), one JSON per line;
+// returns them on rank 0.
+std::string GatherRecordLines(int rank, int size, const std::vector<Job>& mine,
+                              const std::vector<TargetResult>& targets, const SynthesisOptions& opt) {
+  std::string lines;
+  for (const Job& j : mine) {
+    std::ifstream in(RecordPath(opt.out_dir, targets[j.target].target.id, j.start));
+    std::string line;
+    if (std::getline(in, line)) lines += line + "\n";
+  }
+  const int len = static_cast<int>(lines.size());
+  std::vector<int> lens(static_cast<size_t>(size));
+  MPI_Gather(&len, 1, MPI_INT, lens.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
+  std::vector<int> displs(static_cast<size_t>(size), 0);
+  std::string all;
+  if (rank == 0) {
+    for (int r = 1; r < size; ++r) displs[r] = displs[r - 1] + lens[r - 1];
+    all.resize(static_cast<size_t>(displs[size - 1] + lens[size - 1]));
+  }
+  MPI_Gatherv(lines.data(), len, MPI_CHAR, all.data(), lens.data(), displs.data(), MPI_CHAR, 0, MPI_COMM_WORLD);
+  return all;
+}
+
+// Writes the gathered records rank 0 does not have yet.
+void WriteGatheredRecords(const std::string& all, const SynthesisOptions& opt) {
+  std::stringstream in(all);
+  std::string line;
+  while (std::getline(in, line)) {
+    const Json rec = Json::parse(line, nullptr, false);
+    if (rec.is_discarded() || !rec.contains("target") || !rec.contains("start")) continue;
+    const fs::path p = RecordPath(opt.out_dir, rec["target"].get<std::string>(), rec["start"].get<int>());
+    if (!fs::exists(p)) WriteFileAtomically(p, line + "\n");
+  }
+}
+
+// The searches shared between the MPI ranks; false on a rank that is done (not rank 0).
+bool RunSearchesUnderMpi(const Context& ctx, const std::vector<TargetResult>& targets,
+                         const SynthesisOptions& opt, SynthesisReport& report) {
+  int initialized = 0;
+  MPI_Initialized(&initialized);
+  if (!initialized) MPI_Init(nullptr, nullptr);
+  int rank = 0, size = 1;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  report.ranks = size;
+  std::string error;
+  const std::vector<Job> jobs = BroadcastJobs(ctx, rank, targets, opt, report, error);
+  if (!error.empty()) {
+    MPI_Finalize();
+    if (rank == 0) throw InvalidInput(error);
+    report.root = false;
+    return false;
+  }
+  std::vector<Job> mine;
+  for (size_t k = static_cast<size_t>(rank); k < jobs.size(); k += static_cast<size_t>(size)) {
+    mine.push_back(jobs[k]);
+  }
+  if (rank != 0) fs::create_directories(RecordsDir(opt.out_dir));
+  std::string local_error;
+  try {
+    RunPool(ctx, targets, mine, opt);
+  } catch (const std::exception& e) {
+    local_error = e.what();
+  }
+  const std::string all = GatherRecordLines(rank, size, mine, targets, opt);
+  int any = local_error.empty() ? 0 : 1, errors = 0;
+  MPI_Reduce(&any, &errors, 1, MPI_INT, MPI_SUM, 0, MPI_COMM_WORLD);
+  MPI_Finalize();
+  if (!local_error.empty()) throw SimulationError("rank " + std::to_string(rank) + ": " + local_error);
+  if (rank != 0) {
+    report.root = false;
+    return false;
+  }
+  if (errors) throw SimulationError(std::to_string(errors) + " rank(s) failed; see their messages");
+  WriteGatheredRecords(all, opt);
+  return true;
+}
+#else
+bool RunSearchesUnderMpi(const Context&, const std::vector<TargetResult>&, const SynthesisOptions&,
+                         SynthesisReport&) {
+  throw InvalidInput("internal: MPI launch detected in a build without MPI");
+}
+#endif
+
+// Every search's record, by target and start.
+std::vector<std::vector<Json>> ReadRecords(const std::vector<TargetResult>& targets,
+                                           const SynthesisSpec& spec, const SynthesisOptions& opt) {
   std::vector<std::vector<Json>> records(targets.size());
   for (size_t i = 0; i < targets.size(); ++i) {
     for (int k = 0; k < spec.starts; ++k) {
@@ -981,6 +999,49 @@ SynthesisReport Synthesize(const Study& study, const SynthesisOptions& opt, cons
       records[i].push_back(*rec);
     }
   }
+  return records;
+}
+
+}  // namespace
+
+std::string FrontierPlot(const SynthesisReport& report, const fs::path& dat) {
+  (void)report;
+  std::ostringstream p;
+  // Target ids are shown as written (noenhanced: an underscore is not a subscript); the key sits
+  // below the plot, clear of the bars.
+  p << "set termoption noenhanced\n"
+       "set title 'Largest ASV found per evaded detector set (statistics below threshold x (1 - margin) on the training seeds)'\n"
+       "set style data histograms\nset style histogram clustered gap 1\nset style fill solid 0.8 border -1\n"
+       "set boxwidth 0.9\nset ylabel 'ASV [m/s]'\nset yrange [0:*]\nset grid ytics\nset key below horizontal\n"
+       "set xtics rotate by -30 nomirror\n"
+       "plot '" << dat.string() << "' using 3:xtic(2) title 'ODE, training seeds', '' using 4 title 'ODE, held-out seeds', "
+       "'' using 5 title 'SUMO, training seeds'\n";
+  return p.str();
+}
+
+SynthesisReport Synthesize(const Study& study, const SynthesisOptions& opt, const SynthesisRunFunction& run) {
+  if (!study.synthesis) throw InvalidInput(study.file.string() + ": no <synthesize> element: nothing to synthesize");
+  if (opt.jobs < 1) throw InvalidInput("--jobs " + std::to_string(opt.jobs) + ": expected >= 1");
+  const SynthesisSpec& spec = *study.synthesis;
+  RequireSynthesisGrid(study);
+  SynthesisReport report;
+  std::vector<TargetResult> targets = TargetsOf(spec);
+  const Context ctx = MakeContext(study, spec, run, report);
+  report.searches = static_cast<long>(targets.size()) * spec.starts;
+
+  // The thresholds (false-alarm rates measured on the training seeds' attack-free runs).
+  const auto base = BaselineStatistics(ctx);
+  for (auto& t : targets) ThresholdsOf(ctx, base, t);
+
+  if (!SweepUnderMpi()) {
+    const std::vector<Job> todo = PrepareOutDir(study, spec, targets, opt, report.skipped);
+    RunPool(ctx, targets, todo, opt);
+  } else if (!RunSearchesUnderMpi(ctx, targets, opt, report)) {
+    return report;
+  }
+  if (opt.progress && ::isatty(STDERR_FILENO) == 1) std::fprintf(stderr, "\n");
+
+  const std::vector<std::vector<Json>> records = ReadRecords(targets, spec, opt);
   report.targets = std::move(targets);
   Finish(ctx, opt, report, records);
   return report;
