@@ -35,6 +35,7 @@ add_library(accattack_core SHARED
   io/xml_file.cpp
   io/attack_loader.cpp
   io/sumo_scenario.cpp
+  io/controller_loader.cpp
   io/experiment.cpp
   io/run_dir.cpp
   io/out_dir.cpp

@@ -61,6 +61,8 @@ int SlotOf(const std::string& name) {
   if (name == "dv") return 1;
   if (name == "v") return 2;
   if (name == "tau") return 3;
+  if (name == "vl") return 4;
+  if (name == "al") return 5;
   return -1;
 }
 
@@ -70,6 +72,8 @@ double SlotValue(const AttackPoint& p, int slot) {
     case 1: return p.dv;
     case 2: return p.v;
     case 3: return p.tau;
+    case 4: return p.vl;
+    case 5: return p.al;
     default: throw SimulationError("internal: an attack point has no such variable");
   }
 }
@@ -173,6 +177,10 @@ AttackPoint WithValue(AttackPoint p, const std::string& name, double x) {
     p.v = x;
   } else if (name == "tau") {
     p.tau = x;
+  } else if (name == "vl") {
+    p.vl = x;
+  } else if (name == "al") {
+    p.al = x;
   } else {
     throw SimulationError("internal: no attack variable '" + name + "'");
   }

@@ -17,6 +17,8 @@ struct AttackPoint {
   double dv = 0.0;   // relative speed [m/s]
   double v = 0.0;    // own speed [m/s]
   double tau = 0.0;  // time since onset [s]
+  double vl = 0.0;   // the V2V beacon's leader speed [m/s] (leaderSpeed attacks)
+  double al = 0.0;   // the V2V beacon's leader acceleration [m/s^2] (leaderAccel attacks)
 };
 
 // An attack function g of one measurement, its `variable` (s for g1, dv for g2), e.g.
@@ -73,7 +75,7 @@ class Expression {
   std::unique_ptr<Impl> impl_;
 };
 
-// The value of an AttackPoint's variable named s, dv, v or tau.
+// The value of an AttackPoint's variable named s, dv, v, tau, vl or al.
 double PointValue(const AttackPoint& p, const std::string& name);
 // `p` with that variable set to x.
 AttackPoint WithValue(AttackPoint p, const std::string& name, double x);

@@ -92,7 +92,8 @@ bool SensorAttack::Plain() const {
 }
 
 bool SensorAttack::TimeVarying() const {
-  return !profile_.Identity() || (g1_ && g1_->Uses("tau")) || (g2_ && g2_->Uses("tau"));
+  return !profile_.Identity() || (g1_ && g1_->Uses("tau")) || (g2_ && g2_->Uses("tau")) ||
+         (g3_ && g3_->Uses("tau")) || (g4_ && g4_->Uses("tau"));
 }
 
 std::vector<std::string> SensorAttack::OtherVariables(Measurement which) const {
@@ -164,6 +165,24 @@ Observation SensorAttack::Apply(const Observation& sensed, const AttackClock& cl
   return perceived;
 }
 
+void SensorAttack::SetV2v(std::optional<Expression> g3, std::optional<Expression> g4) {
+  g3_ = std::move(g3);
+  g4_ = std::move(g4);
+}
+
+V2vInput SensorAttack::ApplyV2v(const V2vInput& received, const AttackClock& clock) const {
+  if (!received.received || !FalsifiesV2v()) return received;
+  V2vInput out = received;
+  AttackPoint p;
+  p.tau = clock.since_onset;
+  p.vl = received.leader_speed;
+  p.al = received.leader_accel;
+  const double w = profile_.Weight(clock);
+  if (g3_) out.leader_speed = Weighted(type_, *g3_, received.leader_speed, p, w);
+  if (g4_) out.leader_accel = Weighted(type_, *g4_, received.leader_accel, p, w);
+  return out;
+}
+
 std::optional<Expression> SensorAttack::Effective(Measurement which, const AttackClock& clock,
                                                   const Observation& at) const {
   const bool spacing = which == Measurement::kSpacing;
@@ -205,6 +224,8 @@ std::optional<Expression> SensorAttack::Effective(Measurement which, const Attac
 std::string SensorAttack::Describe() const {
   std::string out = "g1 = " + (g1_ ? g1_->text() : std::string("none"));
   out += ", g2 = " + (consistent_ ? std::string("consistent") : g2_ ? g2_->text() : std::string("none"));
+  if (g3_) out += ", leaderSpeed = " + g3_->text();
+  if (g4_) out += ", leaderAccel = " + g4_->text();
   if (!profile_.Identity()) out += ", " + profile_.Describe();
   return out;
 }

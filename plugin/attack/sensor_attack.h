@@ -8,6 +8,7 @@
 #include "attack/expression.h"
 #include "attack/profile.h"
 #include "model/observation.h"
+#include "model/v2v.h"
 
 namespace accattack {
 
@@ -90,6 +91,18 @@ class SensorAttack {
   // since the window began (AttackActivation knows each vehicle's own onset).
   AttackClock ClockAt(double t) const;
 
+  // The second channel (issue 23, docs/laws.md "V2V"): the leader's beacon as a cooperative
+  // law (CACC) receives it. g3 is a function of "vl" (the beacon's leader speed), g4 of "al"
+  // (its acceleration); each may read tau and is combined like g1, g2 (vl + g3 or vl g3) and
+  // weighted by the same time profile. An absent one leaves that field untouched.
+  void SetV2v(std::optional<Expression> g3, std::optional<Expression> g4);
+  const std::optional<Expression>& g3() const { return g3_; }
+  const std::optional<Expression>& g4() const { return g4_; }
+  bool FalsifiesRadar() const { return g1_.has_value() || g2_.has_value() || consistent_; }
+  bool FalsifiesV2v() const { return g3_.has_value() || g4_.has_value(); }
+  // The falsified beacon, unconditionally (a beacon not received passes through), at `clock`.
+  V2vInput ApplyV2v(const V2vInput& received, const AttackClock& clock = AttackClock{}) const;
+
   // The falsified observation, unconditionally (without a leader the truth passes through), at
   // `clock` of the on-interval (the default: steady, tau = rho = +inf).
   Observation Apply(const Observation& sensed, const AttackClock& clock = AttackClock{}) const;
@@ -148,6 +161,8 @@ class SensorAttack {
   AttackType type_;
   std::optional<Expression> g1_;
   std::optional<Expression> g2_;
+  std::optional<Expression> g3_;  // leaderSpeed (V2V)
+  std::optional<Expression> g4_;  // leaderAccel (V2V)
   TimeWindow window_;
   std::vector<std::string> vehicles_;
   AttackTargets targets_ = ListedTargets{};

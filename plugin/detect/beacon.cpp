@@ -7,12 +7,14 @@
 namespace accattack {
 
 const std::vector<Beacon>& BeaconLink::Update(long k, double t, double dt, bool leader_known,
-                                              double leader_speed_true, std::uint64_t key) {
+                                              double leader_speed_true, std::uint64_t key,
+                                              double leader_accel_true) {
   received_.clear();
   // The leader sends a beacon every 1/rate s (at the first step at or after its time).
   if (leader_known && t + 1e-9 >= next_send_) {
     const double noise = noise_mps_ > 0.0 ? noise_mps_ * StandardNormal(key, k, 7) : 0.0;
-    in_flight_.push_back({k, t, leader_speed_true + noise});
+    const bool lost = loss_ > 0.0 && UniformDraw(key, k, 8) < loss_;
+    if (!lost) in_flight_.push_back({k, t, leader_speed_true + noise, leader_accel_true});
     const double period = 1.0 / rate_hz_;
     next_send_ = std::max(next_send_ + period, t + period - 0.5 * dt);
   }

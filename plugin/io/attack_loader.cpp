@@ -55,8 +55,10 @@ constexpr long kMaxCount = 10000000;  // count= [vehicles]
 // The variables an attack function may read besides its own: the other measurement, own
 // speed and the time since onset.
 std::vector<std::string> ExtraVariables(const char* var) {
-  return std::string(var) == "s" ? std::vector<std::string>{"dv", "v", "tau"}
-                                 : std::vector<std::string>{"s", "v", "tau"};
+  const std::string v(var);
+  if (v == "vl" || v == "al") return {"tau"};  // the V2V beacon's fields (leaderSpeed, leaderAccel)
+  return v == "s" ? std::vector<std::string>{"dv", "v", "tau"}
+                  : std::vector<std::string>{"s", "v", "tau"};
 }
 
 std::optional<Expression> CompileAttr(const ElementReader& r, const char* attr, const char* var,
@@ -301,7 +303,7 @@ void ReadAttack(const XmlFile& xml, pugi::xml_node node,
                 std::map<std::string, size_t>& vehicle_owner, AttackSet& set) {
   ElementReader r(xml, node,
                   {"id", "type", "spacing", "relativeSpeed", "spacingTable", "relativeSpeedTable",
-                   "rampIn", "rampOut", "rampShape", "weight", "vehicles", "vType", "share",
+                   "leaderSpeed", "leaderAccel", "rampIn", "rampOut", "rampShape", "weight", "vehicles", "vType", "share",
                    "count", "seed", "begin", "end", "period", "duty", "meanOn", "meanOff",
                    "triggerEdge", "triggerSpacingBelow", "triggerSpeedBelow", "duration"});
   RejectUnknownChildren(xml, node, {});
@@ -317,7 +319,14 @@ void ReadAttack(const XmlFile& xml, pugi::xml_node node,
                        : ReadFunction(r, "relativeSpeed", "relativeSpeedTable", "dv", constants);
   RequireSomewhereFinite(r, g1, "spacing", 0.0, 500.0);
   RequireSomewhereFinite(r, g2, "relativeSpeed", -50.0, 50.0);
-  if (!g1 && !g2) r.Fail("falsifies nothing: give spacing=\"g1(s)\" and/or relativeSpeed=\"g2(dv)\"");
+  auto g3 = CompileAttr(r, "leaderSpeed", "vl", constants);
+  auto g4 = CompileAttr(r, "leaderAccel", "al", constants);
+  RequireSomewhereFinite(r, g3, "leaderSpeed", 0.0, 50.0);
+  RequireSomewhereFinite(r, g4, "leaderAccel", -10.0, 10.0);
+  if (!g1 && !g2 && !g3 && !g4) {
+    r.Fail("falsifies nothing: give spacing=\"g1(s)\", relativeSpeed=\"g2(dv)\", "
+           "leaderSpeed=\"g3(vl)\" and/or leaderAccel=\"g4(al)\"");
+  }
   const TimeProfile profile = ReadProfile(r, constants);
   ScheduleKinds kinds;
   AttackSchedule sched = ReadSchedule(r, kinds);
@@ -329,6 +338,7 @@ void ReadAttack(const XmlFile& xml, pugi::xml_node node,
                                                        w, std::move(vehicles)));
   set.attacks.back()->SetTargets(tg);
   set.attacks.back()->SetSchedule(sched);
+  set.attacks.back()->SetV2v(std::move(g3), std::move(g4));
   try {
     set.attacks.back()->SetProfile(profile);
     set.attacks.back()->SetConsistent(consistent);

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <set>
 
+#include "io/controller_loader.h"
 #include "io/sumo_scenario.h"
 #include "io/xml_file.h"
 #include "util/error.h"
@@ -61,73 +62,6 @@ const SpeedProfile* Experiment::ProfileFor(const std::string& vehicle) const {
 }
 
 namespace {
-
-// One controller's law and actuator from the attributes its model allows; the parameter
-// structs' Validate() refuse values outside their documented ranges.
-std::shared_ptr<const AccController> MakeController(const XmlFile& xml, pugi::xml_node node,
-                                                    const ElementReader& head,
-                                                    const std::string& model) {
-  std::shared_ptr<const CarFollowingLaw> law;
-  ActuatorLimits lim;
-  double range = 200.0;
-  const auto read_common = [&](const ElementReader& r) {
-    lim.accel_max = r.Double("accelMax", lim.accel_max);
-    lim.decel_max = r.Double("decelMax", lim.decel_max);
-    lim.speed_max = r.Double("speedMax", lim.speed_max);
-    range = r.Double("sensorRange", range, kSensorRangeRange);
-  };
-  if (model == "OVRV") {
-    ElementReader r(xml, node,
-                    {"id", "model", "k1", "k2", "eta", "tau", "cruiseSpeed", "cruiseGain",
-                     "accelMax", "decelMax", "speedMax", "sensorRange", "supervisor"});
-    read_common(r);
-    OvrvParams p;
-    p.k1 = r.Double("k1", p.k1);
-    p.k2 = r.Double("k2", p.k2);
-    p.eta = r.Double("eta", p.eta);
-    p.tau = r.Double("tau", p.tau);
-    p.cruise_speed = r.Double("cruiseSpeed", lim.speed_max);
-    p.cruise_gain = r.Double("cruiseGain", p.cruise_gain);
-    law = std::make_shared<OvrvLaw>(p);
-  } else if (model == "IDM") {
-    ElementReader r(xml, node,
-                    {"id", "model", "v0", "T", "s0", "a", "b", "delta", "accelMax", "decelMax",
-                     "speedMax", "sensorRange", "supervisor"});
-    read_common(r);
-    IdmParams p;
-    p.v0 = r.Double("v0", p.v0);
-    p.T = r.Double("T", p.T);
-    p.s0 = r.Double("s0", p.s0);
-    p.a = r.Double("a", p.a);
-    p.b = r.Double("b", p.b);
-    p.delta = r.Double("delta", p.delta);
-    law = std::make_shared<IdmLaw>(p);
-  } else {
-    head.Fail("attribute model=\"" + model + "\": expected OVRV or IDM");
-  }
-  return std::make_shared<AccController>(law, lim, range);
-}
-
-ControllerSpec ReadController(const ElementReader& head, const XmlFile& xml, pugi::xml_node node) {
-  const std::string model = head.String("model");
-  ControllerSpec spec;
-  spec.id = head.String("id");
-  spec.model = model;
-  spec.where = head.Where();
-  try {
-    spec.controller = MakeController(xml, node, head, model);
-    const std::string supervisor = head.OptionalString("supervisor").value_or("none");
-    if (supervisor != "none" && supervisor != "sumo") {
-      head.Fail("supervisor=\"" + supervisor + "\": expected none or sumo");
-    }
-    spec.sumo_supervisor = supervisor == "sumo";
-  } catch (const InvalidInput& e) {
-    const std::string msg = e.what();
-    if (msg.rfind(xml.path().string(), 0) == 0) throw;  // already located
-    head.Fail(msg);
-  }
-  return spec;
-}
 
 // Every vehicle id and vType named must be one the scenario defines. When a SUMO file could
 // not be read up front, ids this reader does not know are left to the run (which checks vTypes
@@ -231,13 +165,11 @@ void ReadSumo(ExperimentFile& f) {
 
 void ReadControllers(ExperimentFile& f) {
   for (const pugi::xml_node& node : f.root.children("controller")) {
-    ElementReader head(f.xml, node,
-                       {"id", "model", "k1", "k2", "eta", "tau", "cruiseSpeed", "cruiseGain",
-                        "v0", "T", "s0", "a", "b", "delta", "accelMax", "decelMax", "speedMax",
-                        "sensorRange", "supervisor"});
     RejectUnknownChildren(f.xml, node, {});
-    ControllerSpec spec = ReadController(head, f.xml, node);
-    if (f.exp.controllers.count(spec.id)) head.Fail("duplicate controller id '" + spec.id + "'");
+    ControllerSpec spec = ReadController(f.xml, node, f.exp.step_length);
+    if (f.exp.controllers.count(spec.id)) {
+      throw InvalidInput(spec.where + ": <controller> duplicate controller id '" + spec.id + "'");
+    }
     f.exp.controllers.emplace(spec.id, std::move(spec));
   }
 }
@@ -280,9 +212,9 @@ void ReadAcc(ExperimentFile& f, pugi::xml_node node) {
   exp.acc.push_back(std::move(a));
 }
 
-// <profile vehicles speed/>
+// <profile vehicles speed [beacons]/>
 void ReadProfile(ExperimentFile& f, pugi::xml_node node) {
-  ElementReader r(f.xml, node, {"vehicles", "speed"});
+  ElementReader r(f.xml, node, {"vehicles", "speed", "beacons"});
   RejectUnknownChildren(f.xml, node, {});
   SpeedProfile p;
   p.vehicles = r.IdList("vehicles");
@@ -291,6 +223,11 @@ void ReadProfile(ExperimentFile& f, pugi::xml_node node) {
   } catch (const InvalidInput& e) {
     r.Fail(std::string("attribute speed: ") + e.what());
   }
+  const std::string beacons = r.OptionalString("beacons").value_or("false");
+  if (beacons != "true" && beacons != "false") {
+    r.Fail("beacons=\"" + beacons + "\": expected true or false");
+  }
+  p.beacons = beacons == "true";
   p.where = r.Where();
   for (const auto& v : p.vehicles) f.Claim(r, v);
   f.exp.profiles.push_back(std::move(p));

@@ -38,7 +38,7 @@ ValueRange TrajectoryPeriodRange(double end_s);
 // <controller id model ... />: a named ACC controller (law + actuator limits + sensor range).
 struct ControllerSpec {
   std::string id;
-  std::string model;  // "OVRV" or "IDM"
+  std::string model;  // OVRV, IDM, ACC, CACC, linear or expression
   std::shared_ptr<const AccController> controller;
   // supervisor="sumo": SUMO caps the imposed speed at the safe speed of the vehicle's own
   // car-following model (speed-mode bit 1), a collision-avoidance layer outside the control law
@@ -76,6 +76,9 @@ TrajectoryFilter ParseTrajectoryFilter(const std::string& text);  // throws Inva
 struct SpeedProfile {
   std::vector<std::string> vehicles;
   std::shared_ptr<const Expression> speed;  // expression in t
+  // beacons="true": it sends V2V beacons (its speed and acceleration) that its followers'
+  // cooperative laws (CACC) receive, as a CACC platoon leader would.
+  bool beacons = false;
   std::string where;
 
   // v(t) [m/s]; throws InvalidInput (where, t, value) unless it is finite and >= 0. The one

@@ -5,10 +5,18 @@
 namespace accattack {
 
 AccController::AccController(std::shared_ptr<const CarFollowingLaw> law, ActuatorLimits limits,
-                             double sensor_range_m)
-    : law_(std::move(law)), limits_(limits), sensor_range_m_(sensor_range_m) {
+                             double sensor_range_m, V2vLinkParams v2v)
+    : law_(std::move(law)), limits_(limits), sensor_range_m_(sensor_range_m), v2v_(v2v) {
   limits_.Validate();
   RequirePositive("controller", "sensorRange", sensor_range_m_);
+  v2v_.Validate();
+}
+
+void V2vLinkParams::Validate() const {
+  RequireIn("controller", "beaconRate", rate_hz, {0.0, 1000.0, true, false, "Hz"});
+  RequireIn("controller", "beaconLatency", latency_s, {0.0, 10.0, false, false, "s"});
+  RequireIn("controller", "beaconLoss", loss, {0.0, 1.0, false, true, ""});
+  RequireIn("controller", "beaconTimeout", timeout_s, {0.0, 60.0, true, false, "s"});
 }
 
 }  // namespace accattack

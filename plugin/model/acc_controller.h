@@ -16,16 +16,19 @@ class AccController {
  public:
   // Throws InvalidInput for invalid limits or a sensor range that is not > 0.
   AccController(std::shared_ptr<const CarFollowingLaw> law, ActuatorLimits limits,
-                double sensor_range_m);
+                double sensor_range_m, V2vLinkParams v2v = V2vLinkParams{});
 
   const CarFollowingLaw& law() const { return *law_; }
   const ActuatorLimits& limits() const { return limits_; }
   double sensor_range_m() const { return sensor_range_m_; }  // [m], > 0
+  // Its V2V receiver; used only when its law reads beacons (law().UsesV2v()).
+  const V2vLinkParams& v2v() const { return v2v_; }
 
  private:
   std::shared_ptr<const CarFollowingLaw> law_;
   ActuatorLimits limits_;
   double sensor_range_m_;
+  V2vLinkParams v2v_;
 };
 
 }  // namespace accattack

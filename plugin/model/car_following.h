@@ -40,6 +40,9 @@ class CarFollowingLaw {
   }
   // True for laws that read in.v2v (CACC-like): the pipeline must then feed beacons.
   virtual bool UsesV2v() const { return false; }
+  // The step length a discrete-time law's gains are for [s] (SUMO's CACC: per-step gains);
+  // 0 for a continuous-time law. A run must step at it (the run session refuses otherwise).
+  virtual double StepLength() const { return 0.0; }
   // Equilibrium spacing at speed v [m].
   virtual double EquilibriumSpacing(double v) const = 0;
   virtual std::string Name() const = 0;

@@ -47,6 +47,7 @@ class SumoCaccLaw final : public CarFollowingLaw {
     return r.accel;
   }
   bool UsesV2v() const override { return true; }
+  double StepLength() const override { return p_.step_s; }
   // The cooperative equilibrium (a CACC leader); behind a non-CACC leader the ACC one applies.
   double EquilibriumSpacing(double v) const override { return SumoCaccEquilibriumSpacing(v, p_); }
   std::string Name() const override { return "CACC"; }

@@ -12,4 +12,20 @@ struct V2vInput {
   double leader_accel = 0.0;  // the leader's acceleration a_l [m/s^2], meaningful when received
 };
 
+// The V2V receiver of a cooperative controller (<controller model="CACC" beaconRate ...>): the
+// leader's beacons arrive over detect/beacon.h's BeaconLink (the cross-check detector's model).
+// The defaults are SUMO 1.15's CACC, which reads the leader's state of the same step: a beacon
+// every 0.1 s step, no latency, no loss.
+struct V2vLinkParams {
+  double rate_hz = 10.0;    // beacons per second (beaconRate) [Hz], in (0, 1000]
+  double latency_s = 0.0;   // delivery delay (beaconLatency) [s], in [0, 10]
+  double loss = 0.0;        // probability that a beacon is lost (beaconLoss), in [0, 1)
+  // The law uses the newest beacon of its current leader while it is at most this old
+  // (beaconTimeout) [s], in (0, 60]; older, or none: the law's radar-only fallback.
+  double timeout_s = 1.0;
+
+  // Throws InvalidInput naming the field, value and violated constraint.
+  void Validate() const;
+};
+
 }  // namespace accattack

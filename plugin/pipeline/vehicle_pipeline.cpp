@@ -8,8 +8,10 @@ namespace accattack {
 
 Perception Perceive(const AccController& controller, const Observation& measured, NoiseDraw noise,
                     const SensorAttack* attack, bool attack_on, const NoiseDraw* offsets,
-                    const AttackClock& clock) {
+                    const AttackClock& clock, const V2vInput& beacon) {
   Perception out;
+  out.v2v = beacon;
+  out.v2v_perceived = beacon;
   const SensorReading r = Sense(measured, controller.sensor_range_m(), noise);
   out.truth = r.truth;
   out.sensed = r.sensed;
@@ -35,17 +37,32 @@ Perception Perceive(const AccController& controller, const Observation& measured
     } else {
       out.nonfinite_perceived = true;  // never let NaN/inf reach the plant
     }
+    if (attack->FalsifiesV2v()) {
+      const V2vInput f = attack->ApplyV2v(beacon, clock);
+      if (std::isfinite(f.leader_speed) && std::isfinite(f.leader_accel)) {
+        out.v2v_perceived = f;
+      } else {
+        out.nonfinite_perceived = true;
+      }
+    }
   }
   return out;
 }
 
 Decision Decide(const AccController& own, const Perception& p) { return {&own, p.perceived, {}}; }
 
-ControlStep Control(const Perception& p, const Decision& d, double dt) {
+ControlStep Control(const Perception& p, const Decision& d, double dt, LawMemory* memory,
+                    double own_accel) {
   ControlStep out;
   static_cast<Perception&>(out) = p;
   const ActuatorLimits& lim = d.controller->limits();
-  out.accel_law = d.accel ? *d.accel : d.controller->law().Accel(d.input);
+  if (d.accel) {
+    out.accel_law = *d.accel;
+  } else {
+    LawMemory following{true};
+    out.accel_law = d.controller->law().Step({d.input, own_accel, p.v2v_perceived},
+                                             memory != nullptr ? *memory : following);
+  }
   out.accel_applied = SaturateAccel(out.accel_law, lim);
   out.next_speed = NextSpeed(p.truth.v, out.accel_law, dt, lim);
   return out;

@@ -26,16 +26,21 @@ struct Perception {
   bool attack_active = false;
   bool nonfinite_perceived = false;  // falsified value was NaN/inf: the sensed one was used
   AttackClock clock;  // where the active attack is in its on-interval (its time profile)
+  // The second channel (cooperative laws only): the leader's beacon as received, and as the
+  // law will be fed it (falsified by an active leaderSpeed/leaderAccel attack).
+  V2vInput v2v;
+  V2vInput v2v_perceived;
 };
 
 // Sensor and attack stages. `attack` (may be null) is applied when `attack_on`, at `clock` of
 // its on-interval (the time since its onset for this vehicle and until its switch-off:
 // AttackActivation::Clock); `offsets`, when given, replace it: they are added to the sensed
 // spacing and relative speed (a closed-loop attack set from outside, e.g. by the Python API).
-// NaN/inf never reach the law.
+// `beacon` is what the V2V stage received this step (not received: no beacon). NaN/inf never
+// reach the law.
 Perception Perceive(const AccController& controller, const Observation& measured, NoiseDraw noise,
                     const SensorAttack* attack, bool attack_on, const NoiseDraw* offsets = nullptr,
-                    const AttackClock& clock = AttackClock{});
+                    const AttackClock& clock = AttackClock{}, const V2vInput& beacon = V2vInput{});
 
 // The decision stage: which controller drives the vehicle this step and what it is fed.
 // Without mitigation it is always the vehicle's own controller on what it perceives; with a
@@ -57,8 +62,12 @@ struct ControlStep : Perception {
   double next_speed = 0.0;     // speed to impose for the end of the step [m/s]
 };
 
-// Law and actuator stages over a step of dt [s] from own speed p.truth.v.
-ControlStep Control(const Perception& p, const Decision& d, double dt);
+// Law and actuator stages over a step of dt [s] from own speed p.truth.v. The law reads
+// d.input, the perceived beacon and `own_accel` (the vehicle's realised acceleration over the
+// last step [m/s^2]) and updates `memory` (its modes' hysteresis; one per vehicle). Without a
+// memory it is evaluated as a following vehicle's (gap-law memory) and nothing is kept.
+ControlStep Control(const Perception& p, const Decision& d, double dt, LawMemory* memory = nullptr,
+                    double own_accel = 0.0);
 
 // Sensor -> attack -> decide -> law -> actuator in one call (no detectors): what an integrator
 // evaluates between samples, and the tests.

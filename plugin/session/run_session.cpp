@@ -59,6 +59,20 @@ RunSession::RunSession(const Experiment& exp, const RunOptions& opt, Engine& eng
   CheckOutputFits(engine_.VehicleEstimate());
   CheckProfiles();
   CheckMitigation();
+  CheckStepLaws();
+}
+
+// A discrete-time law (SUMO's CACC: gains per step) runs at the step it was declared for.
+void RunSession::CheckStepLaws() const {
+  for (const auto& [id, spec] : exp_.controllers) {
+    const double law_step = spec.controller->law().StepLength();
+    if (law_step > 0.0 && std::abs(law_step - step_) > 1e-9 * law_step) {
+      throw InvalidInput(spec.where + ": controller '" + id + "' (" + spec.model +
+                         ") has per-step gains for step-length " + Num(law_step) +
+                         " s, but this run steps at " + Num(step_) +
+                         " s (use the experiment's step, not --dt)");
+    }
+  }
 }
 
 RunSession::~RunSession() {
@@ -187,6 +201,7 @@ void RunSession::ApplyEvents(const EngineEvents& ev) {
     s.driver = Driver::kHuman;
     s.acc = AccState{};
     s.profile = nullptr;
+    s.sends_beacons = false;
     s.record.agg.teleported = true;
     if (s.record.acc && s.record.acc->mitigation) s.record.acc->mitigation->Close(t_);
     s.record.agg.restart = true;  // the next sample starts a new segment
@@ -206,6 +221,7 @@ void RunSession::Depart(const std::string& id) {
   Slot& s = slots_[static_cast<size_t>(slot)];
   s = Slot{};
   s.id = id;
+  s.depart_k = k_;
   slot_of_[id] = slot;
   const auto pos = std::lower_bound(order_.begin(), order_.end(), id, [&](int a, const std::string& b) {
     return slots_[static_cast<size_t>(a)].id < b;
@@ -219,6 +235,7 @@ void RunSession::Depart(const std::string& id) {
     what |= AccReads(s);
   } else if ((s.profile = exp_.ProfileFor(id)) != nullptr) {
     s.driver = Driver::kProfile;
+    s.sends_beacons = s.profile->beacons;
   }
   // Rows of trajectories.csv need place and leader.
   if (filter_ != TrajectoryFilter::kNone) {
@@ -245,6 +262,7 @@ void RunSession::AssignAcc(Slot& s, int slot, const AccAssignment& rule, std::st
   s.driver = Driver::kAcc;
   a.controller = spec.controller.get();
   a.supervised = spec.sumo_supervisor;
+  s.sends_beacons = a.controller->law().UsesV2v();
   const VehicleLimits lim = engine_.Limits(slot);
   a.junction = {lim.decel, lim.emergency_decel};
   a.attack = assign_.Assign(s.id, type);
@@ -352,8 +370,9 @@ void RunSession::DriveAcc(int slot, TrajectoryRow& row, const VehicleState& st, 
   const bool on = a.activation && a.activation->Update(t_, st.edge, row.truth);
   const AttackClock clock = on ? a.activation->Clock(t_) : AttackClock{};
   const NoiseDraw noise = exp_.noise.enabled() ? exp_.noise.Draw(a.noise_key, k_) : NoiseDraw{};
+  if (a.controller->law().UsesV2v()) a.v2v_in = Receive(a, st);
   const Perception p = Perceive(*a.controller, row.truth, noise, a.attack, on,
-                                a.offsets ? &*a.offsets : nullptr, clock);
+                                a.offsets ? &*a.offsets : nullptr, clock, a.v2v_in);
   a.offsets.reset();
   a.last_perceived = p.perceived;
   if (detection_) {
@@ -363,7 +382,8 @@ void RunSession::DriveAcc(int slot, TrajectoryRow& row, const VehicleState& st, 
   }
   const Decision d = a.mitigation ? Mitigate(s, p, row, alarms) : Decide(*a.controller, p);
   if (engine_.ShowsMarks()) ShowMark(slot, a, p.attack_active, alarms, row);
-  const ControlStep c = Control(p, d, step_);
+  a.own_accel = row.accel;  // 0 at the first sample, as SUMO's getAcceleration() after insertion
+  const ControlStep c = Control(p, d, step_, &a.memory, a.own_accel);
   row.control = c;
   row.controller = a.controller;
   row.attack = a.attack;
@@ -405,6 +425,40 @@ void RunSession::ShowMark(int slot, AccState& a, bool attack_active,
   if (m == a.mark) return;
   engine_.Mark(slot, m);
   a.mark = m;
+}
+
+// The V2V stage: the beacons of the current leader, if it sends any (a vehicle whose law reads
+// beacons, or a <profile beacons="true">), over the controller's link. A new leader is a new
+// link: nothing of the old one's carries over.
+V2vInput RunSession::Receive(AccState& a, const VehicleState& st) {
+  const std::string& leader = st.has_leader ? st.leader : std::string();
+  if (!a.link || leader != a.v2v_leader) {
+    const V2vLinkParams& lp = a.controller->v2v();
+    a.v2v_leader = leader;
+    const auto it = leader.empty() ? slot_of_.end() : slot_of_.find(leader);
+    a.v2v_leader_slot = it == slot_of_.end() ? -1 : it->second;
+    a.link.emplace(lp.rate_hz, lp.latency_s, 0.0, lp.loss);
+    a.beacon.reset();
+  }
+  bool sends = false;
+  double leader_accel = 0.0;
+  if (a.v2v_leader_slot >= 0) {
+    const Slot& l = slots_[static_cast<size_t>(a.v2v_leader_slot)];
+    const VehicleState& ls = states_[static_cast<size_t>(a.v2v_leader_slot)];
+    sends = l.sends_beacons && ls.present && ls.valid;
+    // Its realised acceleration, 0 where the engine's figure is not one (first sample).
+    leader_accel = k_ > l.depart_k ? ls.accel : 0.0;
+  }
+  const std::vector<Beacon>& got =
+      a.link->Update(k_, t_, step_, sends, st.leader_speed, a.noise_key ^ 0x5632u, leader_accel);
+  if (!got.empty()) a.beacon = got.back();
+  V2vInput in;
+  if (a.beacon && t_ - a.beacon->sent_s <= a.controller->v2v().timeout_s + 1e-9) {
+    in.received = true;
+    in.leader_speed = a.beacon->leader_speed_mps;
+    in.leader_accel = a.beacon->leader_accel_mps2;
+  }
+  return in;
 }
 
 const std::vector<std::uint8_t>* RunSession::Detect(Slot& s, const TrajectoryRow& row,
@@ -453,7 +507,9 @@ double RunSession::Accel(int slot, double t, double schedule_t, const Observatio
   if (on && a.activation && std::isfinite(a.activation->onset())) {
     clock = {std::max(0.0, t - a.activation->onset()), std::max(0.0, a.activation->off_at() - t)};
   }
-  return StepAccVehicle(*a.controller, 0.0, truth, a.attack, on, {}, nullptr, clock).accel_applied;
+  const Perception p = Perceive(*a.controller, truth, {}, a.attack, on, nullptr, clock, a.v2v_in);
+  LawMemory memory = a.memory;  // a stage of the integrator: the memory moves at samples only
+  return Control(p, Decide(*a.controller, p), 0.0, &memory, a.own_accel).accel_applied;
 }
 
 // ---------------------------------------------------------------------------------------------

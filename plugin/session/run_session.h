@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "attack/activation.h"
+#include "detect/beacon.h"
 #include "detect/detection.h"
 #include "engine/engine.h"
 #include "io/attack_loader.h"
@@ -98,6 +99,15 @@ class RunSession final : private StageLaw {
     // <mitigation>: its decision stage (held by pointer: a slot moves without throwing).
     std::unique_ptr<VehicleMitigation> mitigation;
     MitigationOutcome decided;                    // this step's (the row points at it)
+    LawMemory memory;   // its law's modes (default at departure: SUMO's state at insertion)
+    double own_accel = 0.0;  // realised acceleration over the last step, as the law read it
+    // V2V (a law that reads beacons): the link from the current leader, its newest beacon,
+    // the leader's slot (looked up when the leader changes) and what the law was fed.
+    std::string v2v_leader;
+    int v2v_leader_slot = -1;
+    std::optional<BeaconLink> link;
+    std::optional<Beacon> beacon;
+    V2vInput v2v_in;
   };
   struct Slot {
     std::string id;
@@ -105,11 +115,14 @@ class RunSession final : private StageLaw {
     AccState acc;                           // kAcc
     const SpeedProfile* profile = nullptr;  // kProfile
     double decel = 0.0;                     // vType decel [m/s^2] (hard braking beyond it)
+    bool sends_beacons = false;  // its followers' cooperative laws receive its state (V2V)
+    long depart_k = 0;           // the step it departed at (its first sample has no accel)
     VehicleRecord record;
   };
 
   double Accel(int slot, double t, double schedule_t, const Observation& truth) const override;
   void CheckProfiles() const;
+  void CheckStepLaws() const;
   void CheckOutputFits(double vehicles) const;
   template <class F>
   auto Guarded(F&& f) -> decltype(f());
@@ -128,6 +141,7 @@ class RunSession final : private StageLaw {
                 const std::vector<std::uint8_t>*& alarms);
   void ShowMark(int slot, AccState& a, bool attack_active,
                 const std::vector<std::uint8_t>* alarms, const TrajectoryRow& row);
+  V2vInput Receive(AccState& a, const VehicleState& st);
   const std::vector<std::uint8_t>* Detect(Slot& s, const TrajectoryRow& row,
                                           const Perception& p, const VehicleState& st);
   // The decision stage with <mitigation> (session/mitigation_stage.cpp).

@@ -33,4 +33,10 @@ double StandardNormal(std::uint64_t key, long k, unsigned channel) {
   return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
 }
 
+double UniformDraw(std::uint64_t key, long k, unsigned channel) {
+  const std::uint64_t base =
+      SplitMix64(key ^ SplitMix64(static_cast<std::uint64_t>(k) * 0x2545f4914f6cdd1dull + channel));
+  return static_cast<double>(SplitMix64(base) >> 11) * 0x1.0p-53;
+}
+
 }  // namespace accattack

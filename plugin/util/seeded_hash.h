@@ -27,5 +27,7 @@ inline double UniformFromId(std::uint64_t seed, std::string_view id) {
 std::uint64_t NoiseKey(std::uint64_t seed, std::string_view vehicle);
 // A standard normal number N(0, 1) for (key, step k, channel).
 double StandardNormal(std::uint64_t key, long k, unsigned channel);
+// A uniform number in [0, 1) for (key, step k, channel) (e.g. whether a beacon is lost).
+double UniformDraw(std::uint64_t key, long k, unsigned channel);
 
 }  // namespace accattack
