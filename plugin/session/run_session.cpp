@@ -474,6 +474,8 @@ const std::vector<std::uint8_t>* RunSession::Detect(Slot& s, const TrajectoryRow
   in.v = st.speed;
   in.leader_speed_known = row.truth.has_leader;
   in.leader_speed_true = row.truth.v + row.truth.dv;
+  // A V2V attack falsifies the leader's beacon itself: the cross-check's beacons carry it too.
+  if (p.v2v_perceived.received) in.leader_speed_true += p.v2v_perceived.leader_speed - p.v2v.leader_speed;
   in.truth = p.truth;
   in.attack = s.acc.attack;
   in.attack_active = p.attack_active;

@@ -1,0 +1,18 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- A CACC platoon of 8 (docs/laws.md, "CACC platoon"): p0 drives issue 23's profile (25 m/s,
+     braking at 1 m/s^2 to 15 m/s from 30 s, back to 25 m/s from 70 s) and sends V2V beacons;
+     p1-p7 run SUMO 1.15's CACC law (tau 0.6 s) on the radar spacing and the beacon of the
+     vehicle ahead (every 0.1 s, no latency, no loss: SUMO's CACC). Attack files: attacks/v2v.xml
+     (a falsified beacon), attacks/radar.xml (a falsified radar); experiment_detect.xml adds
+     noise and the four detectors. -->
+<experiment>
+    <sumo config="platoon.sumocfg" step-length="0.1" end="150"/>
+    <controller id="cacc" model="CACC" tau="0.6" minGap="2.5" length="5" tauCACCToACC="1.0"
+                accelMax="3" decelMax="9" speedMax="30" sensorRange="250"
+                beaconRate="10" beaconLatency="0" beaconLoss="0"/>
+    <acc vehicles="p1 p2 p3 p4 p5 p6 p7" controller="cacc"/>
+    <profile vehicles="p0" beacons="true"
+             speed="25 - min(max(t - 30, 0), 10) + min(max(t - 70, 0), 10)"/>
+    <attacks file="attacks/baseline.xml"/>
+    <metrics asvVehicles="p1 p2 p3 p4 p5 p6 p7" asvBegin="20" asvEnd="150" referenceSpeed="25"/>
+</experiment>
