@@ -25,6 +25,7 @@ accattack_add_gtest(unit_tests
     unit/sumo_cacc_test.cpp
     unit/linear_test.cpp
     unit/expression_law_test.cpp
+    unit/v2v_test.cpp
     unit/actuator_test.cpp
     unit/expression_test.cpp
     unit/sensor_attack_test.cpp
@@ -55,6 +56,7 @@ if(ACC_ATTACK_WITH_SUMO)
       integration/detection_test.cpp
       integration/mitigation_test.cpp
       integration/input_test.cpp
+      integration/laws_test.cpp
     LIBS accattack::sumo
     LABELS integration)
   # sumo-gui's colours under Xvfb, read back from its snapshot (libpng).

@@ -1,0 +1,221 @@
+// Issue 23 through the run pipeline (sensor -> attack -> law -> actuator -> engine): SUMO's own
+// carFollowModel="ACC"/"CACC" against acc-attack's ACC/CACC controllers, the per-law paper
+// experiments, and the CACC platoon with V2V and radar attacks on every engine.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <string>
+#include <utility>
+
+#include <nlohmann/json.hpp>
+
+#include "test_util.h"
+
+namespace accattack {
+namespace {
+
+using testing::PaperDir;
+using testing::Q;
+using testing::ReadCsv;
+using testing::ReadText;
+using testing::RunCli;
+using testing::SourceDir;
+using testing::TempDir;
+using testing::WriteText;
+
+// Two strings of a leader and 3 followers on the paper's road, 3 km apart: string a is driven
+// by SUMO's `sumo_model`, string b by acc-attack's controller of the same law. Both leaders
+// drive issue 23's profile (25 -> 15 -> 25 m/s) as <profile>s. docs/laws.md, "Side by side".
+void WriteSideBySide(const std::filesystem::path& dir, const std::string& sumo_model,
+                     const std::string& controller) {
+  const std::string common =
+      "length=\"5\" minGap=\"2.5\" maxSpeed=\"30\" accel=\"3\" decel=\"5\" emergencyDecel=\"9\" "
+      "speedFactor=\"1\" speedDev=\"0\" tau=\"1\" collisionMinGapFactor=\"0\"";
+  std::string r = "<routes>\n";
+  r += "  <vType id=\"sumo\" carFollowModel=\"" + sumo_model + "\" " + common + "/>\n";
+  r += "  <vType id=\"ours\" carFollowModel=\"Krauss\" sigma=\"0\" " + common + "/>\n";
+  r += "  <route id=\"r\" edges=\"road\"/>\n";
+  for (const auto& [prefix, type, front] :
+       {std::tuple{"a", "sumo", 2000.0}, std::tuple{"b", "ours", 5000.0}}) {
+    for (int i = 0; i <= 3; ++i) {
+      r += "  <vehicle id=\"" + std::string(prefix) + std::to_string(i) + "\" type=\"" + type +
+           "\" route=\"r\" depart=\"0\" departPos=\"" + std::to_string(front - i * 45.0) +
+           "\" departSpeed=\"25\"/>\n";
+    }
+  }
+  WriteText(dir / "r.rou.xml", r + "</routes>\n");
+  WriteText(dir / "s.sumocfg",
+            "<configuration><input><net-file value=\"" + (PaperDir() / "paper.net.xml").string() +
+                "\"/><route-files value=\"r.rou.xml\"/></input></configuration>\n");
+  WriteText(dir / "e.xml",
+            "<experiment>\n  <sumo config=\"s.sumocfg\" step-length=\"0.1\" end=\"120\"/>\n  " +
+                controller +
+                "\n  <acc vehicles=\"b1 b2 b3\" controller=\"c\"/>\n"
+                "  <profile vehicles=\"a0 b0\" beacons=\"true\" "
+                "speed=\"25 - min(max(t - 20, 0), 10) + min(max(t - 50, 0), 10)\"/>\n"
+                "</experiment>\n");
+}
+
+// max over samples and followers of |v(a_i) - v(b_i)| [m/s], and the lowest speed of a1.
+std::pair<double, double> CompareStrings(const std::filesystem::path& dir) {
+  const auto run = RunCli("run " + Q(dir / "e.xml") + " --no-progress --out " + Q(dir / "out"));
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  const auto t = ReadCsv(dir / "out" / "trajectories.csv");
+  const size_t ct = t.Column("time"), cv = t.Column("vehicle"), cs = t.Column("speed_mps");
+  std::map<std::pair<std::string, std::string>, double> speed;  // (time, vehicle)
+  for (const auto& row : t.rows) speed[{row[ct], row[cv]}] = std::stod(row[cs]);
+  double worst = 0.0, lowest = 1e9;
+  size_t compared = 0;
+  for (const auto& [key, v] : speed) {
+    if (key.second[0] != 'a' || key.second == "a0") continue;
+    const auto other = speed.find({key.first, "b" + key.second.substr(1)});
+    if (other == speed.end()) continue;
+    worst = std::max(worst, std::fabs(v - other->second));
+    if (key.second == "a1") lowest = std::min(lowest, v);
+    ++compared;
+  }
+  EXPECT_EQ(compared, 3u * 1201u) << "every follower at every sample";
+  return {worst, lowest};
+}
+
+std::filesystem::path PlatoonDir() { return SourceDir() / "scenarios" / "platoon"; }
+
+const char* kAcc =
+    "<controller id=\"c\" model=\"ACC\" tau=\"1\" minGap=\"2.5\" length=\"5\" accelMax=\"3\" "
+    "decelMax=\"9\" speedMax=\"30\" sensorRange=\"1000\"";
+
+TEST(Laws, AccControllerDrivesLikeSumosOwnAcc) {
+  TempDir dir("laws-acc");
+  WriteSideBySide(dir.path(), "ACC", std::string(kAcc) + "/>");
+  const auto [worst, lowest] = CompareStrings(dir.path());
+  std::printf("ACC: max |v_sumo - v_acc-attack| = %.3g m/s, a1 down to %.2f m/s\n", worst, lowest);
+  EXPECT_LT(lowest, 16.0) << "the follower has to brake with the leader";
+  EXPECT_LT(worst, 1e-6);  // the issue asks 0.2 m/s; it is SUMO's own formula
+}
+
+// Negative control: SUMO >= 1.19's margin (no vehicle length, PR #13755) is not 1.15's.
+TEST(Laws, AccControllerWithoutTheLengthInItsMarginDoesNotAgree) {
+  TempDir dir("laws-acc-l0");
+  std::string c = kAcc;
+  c.replace(c.find("length=\"5\""), 10, "length=\"0\"");
+  WriteSideBySide(dir.path(), "ACC", c + "/>");
+  EXPECT_GT(CompareStrings(dir.path()).first, 0.2);
+}
+
+const char* kCacc =
+    "<controller id=\"c\" model=\"CACC\" tau=\"1\" minGap=\"2.5\" length=\"5\" accelMax=\"3\" "
+    "decelMax=\"9\" speedMax=\"30\" sensorRange=\"1000\"";
+
+TEST(Laws, CaccControllerDrivesLikeSumosOwnCacc) {
+  TempDir dir("laws-cacc");
+  WriteSideBySide(dir.path(), "CACC", std::string(kCacc) + "/>");
+  const auto [worst, lowest] = CompareStrings(dir.path());
+  std::printf("CACC: max |v_sumo - v_acc-attack| = %.3g m/s, a1 down to %.2f m/s\n", worst, lowest);
+  EXPECT_LT(lowest, 16.0);
+  EXPECT_LT(worst, 1e-6);
+}
+
+// Negative controls: the paper's sign of h a in the gap-error derivative (issue #15683), and
+// a beacon 0.3 s late, are not SUMO 1.15's CACC.
+TEST(Laws, CaccControllerWithThePapersSignOrALateBeaconDoesNotAgree) {
+  TempDir dir("laws-cacc-sign");
+  WriteSideBySide(dir.path(), "CACC", std::string(kCacc) + " ownAccelSign=\"-1\"/>");
+  EXPECT_GT(CompareStrings(dir.path()).first, 0.2);
+  TempDir late("laws-cacc-late");
+  WriteSideBySide(late.path(), "CACC", std::string(kCacc) + " beaconLatency=\"0.3\"/>");
+  EXPECT_GT(CompareStrings(late.path()).first, 0.05);
+}
+
+nlohmann::json Summary(const std::filesystem::path& run) {
+  return nlohmann::json::parse(ReadText(run / "summary.json"));
+}
+
+// The same V2V and radar attacks give byte-identical trajectories on embedded SUMO, over TraCI
+// and on the ODE engine (Euler at SUMO's step), and each attack changes the platoon.
+TEST(Laws, PlatoonUnderV2vAndRadarAttacksIsEqualOnEveryEngine) {
+  TempDir dir("platoon");
+  std::map<std::string, std::string> embedded;
+  for (const std::string c : {"baseline", "v2v", "radar"}) {
+    for (const std::string e : {"sumo", "traci", "ode"}) {
+      const auto run = RunCli("run " + Q(PlatoonDir() / "experiment.xml") + " --attacks " +
+                              Q(PlatoonDir() / "attacks" / (c + ".xml")) + " --engine " + e +
+                              " --no-progress --out " + Q(dir / (c + "-" + e)));
+      ASSERT_EQ(run.exit_code, 0) << run.output;
+      const std::string traj = ReadText(dir / (c + "-" + e) / "trajectories.csv");
+      if (e == "sumo") {
+        embedded[c] = traj;
+      } else {
+        EXPECT_EQ(traj, embedded[c]) << c << " on " << e;
+      }
+    }
+    EXPECT_EQ(Summary(dir / (c + "-sumo"))["collisions"].size(), 0u) << c;
+  }
+  EXPECT_NE(embedded["v2v"], embedded["baseline"]);
+  EXPECT_NE(embedded["radar"], embedded["baseline"]);
+}
+
+// With the detectors: the falsified beacon reaches the cross-check (which alarms on p4 within
+// 0.2 s), the falsified radar the consistency detector.
+TEST(Laws, PlatoonDetectorsSeeEachChannel) {
+  TempDir dir("platoon-detect");
+  for (const std::string c : {"v2v", "radar"}) {
+    const auto run = RunCli("run " + Q(PlatoonDir() / "experiment_detect.xml") + " --attacks " +
+                            Q(PlatoonDir() / "attacks" / (c + ".xml")) +
+                            " --trajectories none --no-progress --out " + Q(dir / c));
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+  }
+  const auto v2v = Summary(dir / "v2v")["detection"];
+  EXPECT_EQ(v2v["crosscheck"]["false_alarms"], 0);
+  EXPECT_NEAR(v2v["crosscheck"]["first_alarm_s"].get<double>(), 40.1, 0.11);
+  const auto radar = Summary(dir / "radar")["detection"];
+  EXPECT_EQ(radar["crosscheck"]["alarms"], 0) << "the beacon is honest";
+  EXPECT_NEAR(radar["consistency"]["first_alarm_s"].get<double>(), 40.0, 0.11);
+}
+
+// The paper's experiment with each law as vehicle 2's: each runs, Case 5 still collides, and
+// the laws give different numbers (the table in docs/laws.md).
+TEST(Laws, PaperExperimentRunsWithEveryLaw) {
+  TempDir dir("laws-paper");
+  std::map<std::string, double> asv;
+  for (const std::string law : {"acc", "cacc", "linear", "idm", "expression"}) {
+    const auto run = RunCli("run " + Q(PaperDir() / ("experiment_law_" + law + ".xml")) +
+                            " --attacks " + Q(PaperDir() / "attacks" / "case5.xml") +
+                            " --trajectories none --no-progress --out " + Q(dir / law));
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+    const auto j = Summary(dir / law);
+    EXPECT_EQ(j["collisions"].size(), 1u) << law << ": v2 hits v1";
+    asv[law] = j["asv_mps"].get<double>();
+  }
+  EXPECT_NEAR(asv["acc"], 0.8657, 1e-3);
+  EXPECT_NEAR(asv["cacc"], 0.4690, 1e-3);
+  EXPECT_NEAR(asv["idm"], 6.0956, 1e-3);
+}
+
+TEST(Laws, RefusesWhatAModelDoesNotRead) {
+  TempDir dir("laws-bad");
+  WriteSideBySide(dir.path(), "ACC", std::string(kAcc) + " k1=\"0.02\"/>");
+  auto run = RunCli("run " + Q(dir / "e.xml") + " --out " + Q(dir / "out"));
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_NE(run.output.find("e.xml:3"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("k1"), std::string::npos) << run.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+  WriteSideBySide(dir.path(), "CACC", std::string(kCacc) + " beaconLoss=\"1\"/>");
+  run = RunCli("run " + Q(dir / "e.xml") + " --out " + Q(dir / "out"));
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_NE(run.output.find("beaconLoss"), std::string::npos) << run.output;
+  // CACC's gains are per step: an ODE run at another step is refused before it starts.
+  run = RunCli("run " + Q(PlatoonDir() / "experiment.xml") + " --engine ode --dt 0.05 --out " +
+               Q(dir / "out"));
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_NE(run.output.find("per-step gains"), std::string::npos) << run.output;
+  WriteSideBySide(dir.path(), "ACC",
+                  "<controller id=\"c\" model=\"expression\" accel=\"k*(s-20)\" parameters=\"k\"/>");
+  run = RunCli("run " + Q(dir / "e.xml") + " --out " + Q(dir / "out"));
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_NE(run.output.find("expected name=number"), std::string::npos) << run.output;
+}
+
+}  // namespace
+}  // namespace accattack

@@ -1,0 +1,82 @@
+// The V2V channel (issue 23): falsified beacons (SensorAttack::ApplyV2v), the beacon link's
+// loss, and the pipeline stage that feeds a cooperative law.
+#include <gtest/gtest.h>
+
+#include "attack/sensor_attack.h"
+#include "detect/beacon.h"
+#include "model/laws.h"
+#include "pipeline/vehicle_pipeline.h"
+
+namespace accattack {
+namespace {
+
+SensorAttack V2vAttack(AttackType type, const char* g3, const char* g4) {
+  SensorAttack a("v", type, std::nullopt, std::nullopt, {0.0, 100.0}, {"p4"});
+  std::optional<Expression> e3, e4;
+  if (g3) e3 = Expression::Compile(g3, "vl", {}, {"tau"});
+  if (g4) e4 = Expression::Compile(g4, "al", {}, {"tau"});
+  a.SetV2v(std::move(e3), std::move(e4));
+  return a;
+}
+
+TEST(V2v, AttackFalsifiesTheBeaconLikeTheRadar) {
+  const V2vInput beacon{true, 20.0, -1.0};
+  const V2vInput add = V2vAttack(AttackType::kAdditive, "2", "0.5*al").ApplyV2v(beacon);
+  EXPECT_TRUE(add.received);
+  EXPECT_DOUBLE_EQ(add.leader_speed, 22.0);
+  EXPECT_DOUBLE_EQ(add.leader_accel, -1.5);
+  const V2vInput mul = V2vAttack(AttackType::kMultiplicative, "1.1", nullptr).ApplyV2v(beacon);
+  EXPECT_DOUBLE_EQ(mul.leader_speed, 22.0);
+  EXPECT_DOUBLE_EQ(mul.leader_accel, -1.0);
+  // A ramp weights it like the radar's (perceived = received + w (falsified - received)).
+  SensorAttack ramped = V2vAttack(AttackType::kAdditive, "tau", nullptr);
+  TimeProfile p;
+  p.ramp_in_s = 4.0;
+  ramped.SetProfile(p);
+  EXPECT_DOUBLE_EQ(ramped.ApplyV2v(beacon, {1.0, 1e9}).leader_speed, 20.0 + 0.25 * 1.0);
+  // Nothing received: nothing to falsify.
+  EXPECT_FALSE(V2vAttack(AttackType::kAdditive, "2", nullptr).ApplyV2v({}).received);
+  EXPECT_EQ(V2vAttack(AttackType::kAdditive, "2", nullptr).Describe(),
+            "g1 = none, g2 = none, leaderSpeed = 2");
+}
+
+TEST(V2v, PipelineFeedsTheFalsifiedBeaconToTheLawAndLeavesTheRadar) {
+  SumoCaccParams cp;
+  const AccController c(std::make_shared<SumoCaccLaw>(cp), ActuatorLimits{3.0, 9.0, 30.0}, 250.0);
+  const SensorAttack a = V2vAttack(AttackType::kAdditive, "2", nullptr);
+  const Observation truth{27.5, 0.0, 25.0, true};
+  const V2vInput beacon{true, 25.0, 0.0};
+  const Perception p = Perceive(c, truth, {}, &a, true, nullptr, {}, beacon);
+  EXPECT_DOUBLE_EQ(p.perceived.s, 27.5);
+  EXPECT_DOUBLE_EQ(p.v2v.leader_speed, 25.0);
+  EXPECT_DOUBLE_EQ(p.v2v_perceived.leader_speed, 27.0);
+  LawMemory m{true};
+  const ControlStep step = Control(p, Decide(c, p), 0.1, &m, 0.0);
+  // Cooperative gap closing at e = 27.5 - 2.5 - 25 = 0 (SUMO: gap closing at e = 0, below the
+  // desired speed): dv_step = 0.005 e + 0.05 edot with edot = 27 - 25 = 2 -> a = 0.1 / 0.1.
+  EXPECT_NEAR(step.accel_law, 1.0, 1e-12);
+  const Perception honest = Perceive(c, truth, {}, &a, false, nullptr, {}, beacon);
+  LawMemory m2{true};
+  EXPECT_NEAR(Control(honest, Decide(c, honest), 0.1, &m2, 0.0).accel_law, 0.0, 1e-12);
+}
+
+TEST(V2v, BeaconLinkLosesTheGivenShare) {
+  for (const double loss : {0.0, 0.3}) {
+    BeaconLink link(10.0, 0.0, 0.0, loss);
+    int received = 0;
+    for (long k = 0; k < 20000; ++k) {
+      received += static_cast<int>(link.Update(k, 0.1 * k, 0.1, true, 20.0, 77, -0.5).size());
+    }
+    EXPECT_NEAR(received / 20000.0, 1.0 - loss, 0.015) << loss;
+  }
+  BeaconLink link(10.0, 0.2, 0.0);
+  EXPECT_TRUE(link.Update(0, 0.0, 0.1, true, 20.0, 1, -0.5).empty());  // 0.2 s in flight
+  EXPECT_TRUE(link.Update(1, 0.1, 0.1, true, 21.0, 1, -0.5).empty());
+  const auto& got = link.Update(2, 0.2, 0.1, true, 22.0, 1, -0.5);
+  ASSERT_EQ(got.size(), 1u);
+  EXPECT_DOUBLE_EQ(got[0].leader_speed_mps, 20.0);
+  EXPECT_DOUBLE_EQ(got[0].leader_accel_mps2, -0.5);
+}
+
+}  // namespace
+}  // namespace accattack
