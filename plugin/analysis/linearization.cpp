@@ -54,6 +54,21 @@ RdcPartials IdmPartials(const Observation& obs, const IdmParams& p) {
   return out;
 }
 
+CfPartials CooperativeLawPartials(const CarFollowingLaw& law, const Observation& obs, double vl) {
+  const V2vInput beacon{obs.has_leader, vl, 0.0};
+  if (const auto* cacc = dynamic_cast<const SumoCaccLaw*>(&law)) {
+    return SumoCaccPartials(obs, beacon, SumoCaccState{true}, cacc->params());
+  }
+  if (const auto* ex = dynamic_cast<const ExpressionLaw*>(&law)) return ex->Partials(obs, &beacon).value;
+  throw InvalidInput("no cooperative partials for the car-following law " + law.Name());
+}
+
+double AttackedLawValue(const CarFollowingLaw& law, const Observation& perceived, double vl) {
+  if (!law.UsesV2v()) return law.Accel(perceived);
+  LawMemory memory{true};
+  return law.Step({perceived, 0.0, V2vInput{perceived.has_leader, vl, 0.0}}, memory);
+}
+
 RdcPartials LawPartials(const CarFollowingLaw& law, const Observation& obs) {
   if (const auto* ovrv = dynamic_cast<const OvrvLaw*>(&law)) {
     if (!obs.has_leader) return {0.0, 0.0, -ovrv->params().cruise_gain};
@@ -65,8 +80,9 @@ RdcPartials LawPartials(const CarFollowingLaw& law, const Observation& obs) {
   if (const auto* acc = dynamic_cast<const SumoAccLaw*>(&law)) {
     return rdc(SumoAccPartials(obs, SumoAccState{true}, acc->params()));
   }
-  if (const auto* cacc = dynamic_cast<const SumoCaccLaw*>(&law)) {
-    return rdc(SumoCaccPartials(obs, V2vInput{}, SumoCaccState{true}, cacc->params()));
+  if (law.UsesV2v()) {  // cooperative, the beacon agreeing with the radar: v_l = v + dv
+    const CfPartials d = CooperativeLawPartials(law, obs, obs.v + obs.dv);
+    return {d.f_s, d.f_dv + d.f_vl, d.f_v + d.f_vl};
   }
   if (const auto* lin = dynamic_cast<const LinearLaw*>(&law)) {
     return rdc(LinearPartials(obs, lin->params()));
@@ -185,6 +201,20 @@ AttackedPartials AttackedLawPartials(const CarFollowingLaw& law, const SensorAtt
                   out.partials.IsFinite();
     return out;
   }
+  if (law.UsesV2v() && truth.has_leader) {
+    // A cooperative law reads the leader's speed from the beacon, v_l = v + dv (true), falsified
+    // by g3 (leaderSpeed): F_dv = f_dv P2' + f_vl P3', F_v = f_v + f_vl P3' (docs/laws.md, "V2V").
+    const Expression* g3 = attack != nullptr && attack->g3() ? &*attack->g3() : nullptr;
+    const double vl = truth.v + truth.dv;
+    const PerceivedSlope p3 = PerceivedMeasurementSlope(g3, type, vl, 0.0, 100.0, opt);
+    const CfPartials cf = CooperativeLawPartials(law, out.perceived, PerceivedMeasurement(g3, type, vl));
+    out.partials.f_s = cf.f_s * out.spacing.value;
+    out.partials.f_dv = cf.f_dv * out.relative_speed.value + cf.f_vl * p3.value;
+    out.partials.f_v = cf.f_v + cf.f_vl * p3.value;
+    out.trusted = out.spacing.trusted && out.relative_speed.trusted && p3.trusted &&
+                  out.partials.IsFinite();
+    return out;
+  }
   out.partials.f_s = base.f_s * out.spacing.value;
   out.partials.f_dv = base.f_dv * out.relative_speed.value;
   out.partials.f_v = base.f_v;
@@ -299,15 +329,18 @@ AttackedEquilibrium FindAttackedEquilibrium(const CarFollowingLaw& law, const Se
               FormatNumber(g2 ? EvalOrThrow(*g2, 0.0) : 0.0) + ")";
     return eq;
   }
+  // At equilibrium dv = 0: a cooperative law's beacon says v_l = v (falsified by g3).
+  const Expression* g3 = attack != nullptr && attack->g3() ? &*attack->g3() : nullptr;
+  const double beacon_vl = PerceivedMeasurement(g3, type, v);
   const SpacingFunction h = [&](double s) {
     if (general) {
       const Observation p = perceived_at(s);
       if (!std::isfinite(p.s) || !std::isfinite(p.dv)) return kNaN;
-      return law.Accel(p);
+      return AttackedLawValue(law, p, beacon_vl);
     }
     const double ps = PerceivedMeasurement(g1, type, s);
     if (!std::isfinite(ps)) return kNaN;
-    return law.Accel({ps, eq.perceived_relative_speed, v, true});
+    return AttackedLawValue(law, {ps, eq.perceived_relative_speed, v, true}, beacon_vl);
   };
   eq.roots = FindSpacingRoots(h, s_lo, s_hi, samples);
   const std::string domain = "[" + FormatShort(s_lo) + ", " + FormatShort(s_hi) + "] m";

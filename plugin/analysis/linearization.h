@@ -10,6 +10,7 @@
 #include "model/idm.h"
 #include "model/observation.h"
 #include "model/ovrv.h"
+#include "model/partials.h"
 
 namespace accattack {
 
@@ -32,10 +33,19 @@ RdcPartials OvrvPartials(const OvrvParams& p);
 RdcPartials IdmPartials(const Observation& obs, const IdmParams& p);
 
 // Partials of one of the project's laws at an observation with a leader: closed forms for OVRV,
-// IDM, ACC, CACC (radar only: its ACC fallback) and linear, in the mode active at `obs` with the
-// gap-law memory; central differences for an expression law. Throws InvalidInput for a law it
-// does not know.
+// IDM, ACC, CACC and linear, in the mode active at `obs` with the gap-law memory; central
+// differences for an expression law. A cooperative law (CACC, an expression in vl/al) is taken
+// behind a leader whose beacon agrees with the radar, v_l = v + dv, so its f_vl folds into f_dv
+// and f_v. Throws InvalidInput for a law it does not know.
 RdcPartials LawPartials(const CarFollowingLaw& law, const Observation& obs);
+
+// A cooperative law's partials at a radar observation and a beacon leader speed vl [m/s]
+// (f_vl separate; al = 0). Throws InvalidInput for a law that reads no beacon.
+CfPartials CooperativeLawPartials(const CarFollowingLaw& law, const Observation& obs, double vl);
+
+// The law's acceleration at a perceived observation; a cooperative law also reads the beacon
+// leader speed vl (own acceleration 0, gap-law memory). Laws without V2V ignore vl.
+double AttackedLawValue(const CarFollowingLaw& law, const Observation& perceived, double vl);
 
 // d(perceived x)/d(true x) of one falsified measurement: 1 + g'(x) for additive attacks (seed
 // eq. 3.9), g(x) + x g'(x) for multiplicative ones (eq. 3.21); exactly 1 when g is absent.

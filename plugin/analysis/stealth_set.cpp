@@ -824,13 +824,21 @@ StealthSetCheck CheckStealthSet(const SensorAttack& attack, const StealthCheckOp
     out.g1 = ScanOverProfile(attack, Measurement::kSpacing, taus, opt);
     out.g2 = ScanOverProfile(attack, Measurement::kRelativeSpeed, taus, opt);
   }
-  for (const FunctionScan* scan : {&out.g1, &out.g2}) {
+  out.g3 = ScanAttackFunction(attack.g3() ? &*attack.g3() : nullptr, attack.type(), "g3", "vl",
+                              d.v_min, d.v_max, opt);
+  out.g4 = ScanAttackFunction(attack.g4() ? &*attack.g4() : nullptr, attack.type(), "g4", "al",
+                              -10.0, 10.0, opt);
+  std::vector<const FunctionScan*> scans = {&out.g1, &out.g2};
+  for (const FunctionScan* v2v : {&out.g3, &out.g4}) {
+    if (v2v->present) scans.push_back(v2v);
+  }
+  for (const FunctionScan* scan : scans) {
     out.violations.insert(out.violations.end(), scan->violations.begin(), scan->violations.end());
   }
   out.in_set = out.violations.empty();
   if (out.in_set) {
     std::string ranges;
-    for (const FunctionScan* scan : {&out.g1, &out.g2}) {
+    for (const FunctionScan* scan : scans) {
       if (!ranges.empty()) ranges += ", ";
       if (!scan->present) {
         ranges += scan->function + " absent";

@@ -126,11 +126,17 @@ struct StealthSetCheck {
   std::string set;  // "C" (additive, eq. 3.19) or "D" (multiplicative, eq. 3.24)
   FunctionScan g1;  // over every profile time: ranges of all slices, the worst violations
   FunctionScan g2;
+  // The V2V channel (issue 23): leaderSpeed g3(vl) over vl in [domain v_min, v_max] and
+  // leaderAccel g4(al) over al in [-10, 10] m/s^2, under the same conditions as g1, g2 (the
+  // extension of eq. 3.19 / 3.24 to the beacon's inputs, docs/laws.md "V2V"). Functions of their
+  // own field only, so one slice (the largest weight) stands for every profile time.
+  FunctionScan g3;
+  FunctionScan g4;
   // The profile times checked [s] (one, +inf, for an attack of the paper's form at every
   // instant) and how: "every profile time" or why one slice stands for all of them.
   std::vector<double> profile_times;
   std::string profile_note;
-  std::vector<StealthViolation> violations;  // g1's, then g2's
+  std::vector<StealthViolation> violations;  // g1's, g2's, then g3's and g4's
   bool in_set = false;
   // "stealthy: in C" or the violations' verdicts joined by "; ".
   std::string verdict;

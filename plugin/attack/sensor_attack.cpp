@@ -92,8 +92,7 @@ bool SensorAttack::Plain() const {
 }
 
 bool SensorAttack::TimeVarying() const {
-  return !profile_.Identity() || (g1_ && g1_->Uses("tau")) || (g2_ && g2_->Uses("tau")) ||
-         (g3_ && g3_->Uses("tau")) || (g4_ && g4_->Uses("tau"));
+  return !profile_.Identity() || (g1_ && g1_->Uses("tau")) || (g2_ && g2_->Uses("tau"));
 }
 
 std::vector<std::string> SensorAttack::OtherVariables(Measurement which) const {

@@ -93,8 +93,8 @@ class SensorAttack {
 
   // The second channel (issue 23, docs/laws.md "V2V"): the leader's beacon as a cooperative
   // law (CACC) receives it. g3 is a function of "vl" (the beacon's leader speed), g4 of "al"
-  // (its acceleration); each may read tau and is combined like g1, g2 (vl + g3 or vl g3) and
-  // weighted by the same time profile. An absent one leaves that field untouched.
+  // (its acceleration), each of its own field only, combined like g1, g2 (vl + g3 or vl g3)
+  // and weighted by the same time profile. An absent one leaves that field untouched.
   void SetV2v(std::optional<Expression> g3, std::optional<Expression> g4);
   const std::optional<Expression>& g3() const { return g3_; }
   const std::optional<Expression>& g4() const { return g4_; }

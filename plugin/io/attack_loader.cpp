@@ -56,7 +56,7 @@ constexpr long kMaxCount = 10000000;  // count= [vehicles]
 // speed and the time since onset.
 std::vector<std::string> ExtraVariables(const char* var) {
   const std::string v(var);
-  if (v == "vl" || v == "al") return {"tau"};  // the V2V beacon's fields (leaderSpeed, leaderAccel)
+  if (v == "vl" || v == "al") return {};  // leaderSpeed, leaderAccel: of their own field only
   return v == "s" ? std::vector<std::string>{"dv", "v", "tau"}
                   : std::vector<std::string>{"s", "v", "tau"};
 }

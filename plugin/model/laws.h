@@ -32,13 +32,16 @@ class SumoAccLaw final : public CarFollowingLaw {
 };
 
 // <controller model="CACC">: SUMO 1.15's MSCFModel_CACC (model/sumo_cacc.h). Accel(obs) is the
-// radar-only view (no beacon: the ACC fallback, own acceleration 0); Step reads the beacon,
-// the own acceleration and the hysteresis memory.
+// memoryless view the analysis uses: cooperative, behind a leader whose beacon agrees with the
+// radar (v_l = v + dv), own acceleration 0, gap-control memory; Step reads the beacon (none:
+// the ACC fallback), the own acceleration and the hysteresis memory.
 class SumoCaccLaw final : public CarFollowingLaw {
  public:
   explicit SumoCaccLaw(const SumoCaccParams& p) : p_(p) { p_.Validate(); }
   double Accel(const Observation& obs) const override {
-    return SumoCaccStep(obs, 0.0, V2vInput{}, SumoCaccState{true}, p_).accel;
+    return SumoCaccStep(obs, 0.0, V2vInput{obs.has_leader, obs.v + obs.dv, 0.0},
+                        SumoCaccState{true}, p_)
+        .accel;
   }
   double Step(const LawInput& in, LawMemory& memory) const override {
     const SumoCaccResult r =

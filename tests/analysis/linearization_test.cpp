@@ -149,6 +149,8 @@ TEST(Equilibrium, SeveralRootsAreAllReportedAndTheNearestIsChosen) {
 TEST(RdcPartials, Issue23LawsUseTheirClosedFormsAndMatchFiniteDifferencesUnderAttack) {
   const SumoAccLaw acc{SumoAccParams{}};
   const SumoCaccLaw cacc{SumoCaccParams{}};
+  const SensorAttack attack = MakeAttack(AttackType::kAdditive, "-0.2*s", "-0.3*dv");
+  const SensorAttack attack_dv = MakeAttack(AttackType::kAdditive, "", "-0.3*dv");
   const LinearLaw linear{LinearParams{}};
   ExpressionLawParams ep;
   ep.accel = "0.1*(s - 4 - 1.2*v) + 0.5*dv";
@@ -159,13 +161,25 @@ TEST(RdcPartials, Issue23LawsUseTheirClosedFormsAndMatchFiniteDifferencesUnderAt
   EXPECT_DOUBLE_EQ(pa.f_s, 0.04);
   EXPECT_DOUBLE_EQ(pa.f_dv, 0.8);
   EXPECT_DOUBLE_EQ(pa.f_v, -0.04);
-  // CACC without a beacon: speed control at this 2.9 s time gap, its ACC fallback at 1.4 s.
+  // CACC, cooperative behind a beacon that agrees with the radar (v_l = v + dv): speed control
+  // at this 2.9 s time gap; cooperative gap closing at 1.4 s (e = 27.5 - 20 = 7.5 m), where
+  // f_s = 0.005/0.1, f_vl = 0.05/0.1 folds into f_dv and f_v = -(0.005 + 0.05)/0.1 + f_vl.
   EXPECT_EQ(LawPartials(cacc, obs).f_dv, 0.0);
   EXPECT_DOUBLE_EQ(LawPartials(cacc, obs).f_v, -0.4);
-  EXPECT_DOUBLE_EQ(LawPartials(cacc, {30.0, -1.0, 20.0, true}).f_dv, 0.8);
+  const Observation close{30.0, -1.0, 20.0, true};
+  EXPECT_NEAR(LawPartials(cacc, close).f_s, 0.05, 1e-12);
+  EXPECT_NEAR(LawPartials(cacc, close).f_dv, 0.5, 1e-12);
+  EXPECT_NEAR(LawPartials(cacc, close).f_v, -0.05, 1e-12);
+  // A falsified beacon g3 = -0.5 vl scales f_vl by 1 + g3' = 0.5 (F_dv = f_vl P3', F_v = f_v +
+  // f_vl P3'); a radar attack on dv leaves the cooperative CACC's F_dv alone (it reads v_l).
+  SensorAttack v2v("b", AttackType::kAdditive, std::nullopt, std::nullopt, {0.0, 100.0}, {"v2"});
+  v2v.SetV2v(Expression::Compile("-0.5*vl", "vl"), std::nullopt);
+  const AttackedPartials av = AttackedLawPartials(cacc, &v2v, close);
+  EXPECT_NEAR(av.partials.f_dv, 0.25, 1e-9);
+  EXPECT_NEAR(av.partials.f_v, -0.55 + 0.25, 1e-9);
+  EXPECT_NEAR(AttackedLawPartials(cacc, &attack_dv, close).partials.f_dv, 0.5, 1e-9);
   EXPECT_DOUBLE_EQ(LawPartials(linear, obs).f_v, -0.02 * 1.71);
   EXPECT_NEAR(LawPartials(expression, obs).f_v, -0.12, 1e-10);
-  const SensorAttack attack = MakeAttack(AttackType::kAdditive, "-0.2*s", "-0.3*dv");
   for (const CarFollowingLaw* law : {static_cast<const CarFollowingLaw*>(&acc),
                                      static_cast<const CarFollowingLaw*>(&linear),
                                      static_cast<const CarFollowingLaw*>(&expression)}) {

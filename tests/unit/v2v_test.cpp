@@ -13,8 +13,8 @@ namespace {
 SensorAttack V2vAttack(AttackType type, const char* g3, const char* g4) {
   SensorAttack a("v", type, std::nullopt, std::nullopt, {0.0, 100.0}, {"p4"});
   std::optional<Expression> e3, e4;
-  if (g3) e3 = Expression::Compile(g3, "vl", {}, {"tau"});
-  if (g4) e4 = Expression::Compile(g4, "al", {}, {"tau"});
+  if (g3) e3 = Expression::Compile(g3, "vl");
+  if (g4) e4 = Expression::Compile(g4, "al");
   a.SetV2v(std::move(e3), std::move(e4));
   return a;
 }
@@ -29,7 +29,7 @@ TEST(V2v, AttackFalsifiesTheBeaconLikeTheRadar) {
   EXPECT_DOUBLE_EQ(mul.leader_speed, 22.0);
   EXPECT_DOUBLE_EQ(mul.leader_accel, -1.0);
   // A ramp weights it like the radar's (perceived = received + w (falsified - received)).
-  SensorAttack ramped = V2vAttack(AttackType::kAdditive, "tau", nullptr);
+  SensorAttack ramped = V2vAttack(AttackType::kAdditive, "1", nullptr);
   TimeProfile p;
   p.ramp_in_s = 4.0;
   ramped.SetProfile(p);
