@@ -15,6 +15,7 @@
 #include "io/run_dir.h"
 #include "report/figures.h"
 #include "report/report.h"
+#include "cli/reproduce_laws.h"
 #include "cli/reproduce_mitigation.h"
 #include "util/error.h"
 
@@ -182,6 +183,9 @@ int RunReproduce(const ReproduceArgs& args, const std::string& command_line) {
         RunMitigationCases(mitigate_experiment, r.cases, command_line),
         "experiment_mitigate.xml");
   }
+  // Laws (issue 23): with experiment_law_*.xml, each case under every law (kept in memory).
+  const std::vector<LawCase> laws = RunLawCases(r.scenario, r.cases, command_line);
+  if (!laws.empty()) detection += FormatLawSection(laws);
   const FigureFiles figs =
       DrawFigures(c.runs, c.stealthy_runs, MakeOutDir(r.out / "figures", OutKind::kFigures, rules));
   const fs::path report = r.out / "report.md";

@@ -247,4 +247,26 @@ std::string FormatMitigationSection(const std::vector<MitigationCase>& runs,
   return md.str();
 }
 
+std::string FormatLawSection(const std::vector<LawCase>& runs) {
+  std::ostringstream md;
+  md << "\n## Laws\n\nThe same cases with each law as the ACC vehicle's (the scenario's "
+        "experiment.xml and experiment_law_*.xml; only the controller differs). Stealth: "
+        "`check`'s verdict for the case's attack (set C, eq. 3.19; D, eq. 3.24). s_eq and string: "
+        "the attacked vehicle's equilibrium spacing at the reference speed and the string "
+        "stability criterion there (`check`; the nominal one for the baseline). Fuel per "
+        "distance over all vehicles.\n\n";
+  md << "| law | case | ASV [m/s] | mean fuel [L] | fuel [L/100 km] | collisions | stealth | "
+        "s_eq [m] | string-stable |\n";
+  md << "|---|---|---:|---:|---:|---|---|---:|---|\n";
+  for (const auto& r : runs) {
+    const MitigationCase m{r.name, "none", r.summary};
+    md << "| " << r.law << " | " << r.name << " | " << Fmt("%.4f", Metric(&m, "asv_mps")) << " | "
+       << Fmt("%.4f", Metric(&m, "fuel_mean_l")) << " | " << Fmt("%.3f", FuelPerDistance(&m))
+       << " | " << Collisions(r.summary) << " | " << r.stealth << " | "
+       << (std::isfinite(r.attacked_spacing_m) ? Fmt("%.2f", r.attacked_spacing_m) : "none")
+       << " | " << r.string_stable << " |\n";
+  }
+  return md.str();
+}
+
 }  // namespace accattack

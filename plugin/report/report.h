@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <map>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -63,5 +64,22 @@ struct MitigationCase {
 // mitigation ("-" where the attack did no damage).
 std::string FormatMitigationSection(const std::vector<MitigationCase>& runs,
                                     const std::string& experiment);
+
+// One run of the per-law table (issue 23): the law, the experiment that declares it, the case,
+// what `check` says of the case's attack under that law, and the run's summary.json.
+struct LawCase {
+  std::string law;         // controller model and id, "ACC (acc)"
+  std::string experiment;  // the experiment file's name
+  std::string name;        // the case
+  std::string stealth;     // "in C", "not in C", "-" (no attack)
+  double attacked_spacing_m = NAN;  // equilibrium spacing under the attack (nominal: none) [m]
+  std::string string_stable;         // "yes", "no", "-" (no equilibrium)
+  nlohmann::ordered_json summary;
+};
+
+// The per-law section of report.md: per law and case, ASV, mean fuel, fuel per distance,
+// collisions, the stealth verdict (set C / D) and the equilibrium and string stability that
+// `check` finds for the attacked vehicle under that law.
+std::string FormatLawSection(const std::vector<LawCase>& runs);
 
 }  // namespace accattack
