@@ -124,6 +124,28 @@ TEST(Reproduce, PaperFiguresAndReport) {
   const size_t at_none = mitigation.find("| case5 | none | ");
   EXPECT_NE(mitigation.substr(at_none, mitigation.find('\n', at_none) - at_none).find("v2->v1 @59.6 s"),
             std::string::npos);
+
+  // The per-law section (issue 23): every case under each law; a row is that law's run.
+  const size_t laws_at = report.find("## Laws");
+  ASSERT_NE(laws_at, std::string::npos);
+  const std::string laws = report.substr(laws_at);  // the last section
+  for (const char* law : {"OVRV (ovrv)", "ACC (acc)", "CACC (cacc)", "linear (linear)",
+                          "IDM (idm)", "expression (fvdm)"}) {
+    for (const char* c : cases) {
+      EXPECT_NE(laws.find(std::string("| ") + law + " | " + c + " | "), std::string::npos) << law << c;
+    }
+  }
+  const auto acc = RunCli("run " + Q(PaperDir() / "experiment_law_acc.xml") + " --attacks " +
+                          Q(PaperDir() / "attacks" / "case2.xml") + " --out " + Q(dir / "acc_case2"));
+  ASSERT_EQ(acc.exit_code, 0) << acc.output;
+  const auto sa = nlohmann::json::parse(ReadText(dir / "acc_case2" / "summary.json"));
+  const size_t acc_at = laws.find("| ACC (acc) | case2 | ");
+  const std::string acc_row = laws.substr(acc_at, laws.find('\n', acc_at) - acc_at);
+  EXPECT_NE(acc_row.find("| " + Fixed("%.4f", sa["asv_mps"].get<double>()) + " |"), std::string::npos)
+      << acc_row;
+  // check under SUMO's ACC: Case 2 in C; at equilibrium the perceived spacing
+  // 0.5 s + 0.4 sin(s) is the nominal 28.5 m, at s = 56.80 m.
+  EXPECT_NE(acc_row.find("| in C | 56.80 | no |"), std::string::npos) << acc_row;
 }
 
 TEST(Plot, AnyRunsGetTheSameFigures) {
