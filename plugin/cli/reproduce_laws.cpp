@@ -4,9 +4,8 @@
 #include <iostream>
 
 #include "check/check.h"
+#include "cli/reproduce_mitigation.h"
 #include "io/experiment.h"
-#include "session/run.h"
-#include "session/run_options.h"
 
 namespace accattack::cli {
 
@@ -70,10 +69,7 @@ std::vector<LawCase> RunLawCases(const fs::path& scenario, const std::vector<fs:
     }
   }
   for (size_t i = 0; i < exps.size(); ++i) {
-    RunOptions opt;  // in memory: no folder
-    opt.command_line = command_line;
-    opt.trajectories = TrajectoryFilter::kNone;
-    out[i].summary = RunExperiment(exps[i], EngineArgs{}, opt);
+    out[i].summary = RunInMemory(exps[i], command_line);
     Judge(exps[i], out[i]);
     std::cout << "ran " << out[i].name << " with " << out[i].law << " (" << out[i].experiment
               << ")\n";

@@ -10,6 +10,13 @@
 
 namespace accattack::cli {
 
+nlohmann::ordered_json RunInMemory(const Experiment& exp, const std::string& command_line) {
+  RunOptions opt;  // in memory: no folder, no trajectories
+  opt.command_line = command_line;
+  opt.trajectories = TrajectoryFilter::kNone;
+  return RunExperiment(exp, EngineArgs{}, opt);  // embedded SUMO
+}
+
 std::vector<MitigationCase> RunMitigationCases(const std::filesystem::path& experiment,
                                                const std::vector<std::filesystem::path>& cases,
                                                const std::string& command_line) {
@@ -39,10 +46,7 @@ std::vector<MitigationCase> RunMitigationCases(const std::filesystem::path& expe
     }
   }
   for (size_t i = 0; i < exps.size(); ++i) {
-    RunOptions opt;  // in memory: no folder
-    opt.command_line = command_line;
-    opt.trajectories = TrajectoryFilter::kNone;
-    out[i].summary = RunExperiment(exps[i], EngineArgs{}, opt);
+    out[i].summary = RunInMemory(exps[i], command_line);
     std::cout << "ran " << out[i].name << " with mitigation " << out[i].action << "\n";
   }
   return out;

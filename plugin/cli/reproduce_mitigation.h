@@ -4,9 +4,13 @@
 #include <string>
 #include <vector>
 
+#include "io/experiment.h"
 #include "report/report.h"
 
 namespace accattack::cli {
+
+// One run of `exp` on embedded SUMO kept in memory (no folder, no trajectories): its summary.
+nlohmann::ordered_json RunInMemory(const Experiment& exp, const std::string& command_line);
 
 // `reproduce`'s mitigation section (issue 22): every case of `cases` (attack files) run with
 // `experiment` (a scenario's experiment_mitigate.xml) once without its <mitigation> and once
