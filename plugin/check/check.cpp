@@ -586,6 +586,8 @@ nlohmann::ordered_json CheckReportToJson(const CheckReport& r) {
     e["vehicles"] = c.vehicles;
     e["g1"] = ScanJson(c.set.g1);
     e["g2"] = ScanJson(c.set.g2);
+    if (c.set.g3.present) e["g3"] = ScanJson(c.set.g3);  // V2V: leaderSpeed
+    if (c.set.g4.present) e["g4"] = ScanJson(c.set.g4);  // V2V: leaderAccel
     Json v = Json::array();
     for (const auto& x : c.set.violations) v.push_back(ViolationJson(x, c.type));
     e["violations"] = v;

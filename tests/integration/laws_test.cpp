@@ -8,6 +8,7 @@
 #include <map>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -154,6 +155,76 @@ TEST(Laws, PlatoonUnderV2vAndRadarAttacksIsEqualOnEveryEngine) {
   }
   EXPECT_NE(embedded["v2v"], embedded["baseline"]);
   EXPECT_NE(embedded["radar"], embedded["baseline"]);
+}
+
+// speed and position of every sample, in file order.
+std::vector<std::string> Motion(const std::filesystem::path& run) {
+  const auto t = ReadCsv(run / "trajectories.csv");
+  const size_t cs = t.Column("speed_mps"), cp = t.Column("pos_m");
+  std::vector<std::string> out;
+  for (const auto& row : t.rows) out.push_back(row[cs] + " " + row[cp]);
+  return out;
+}
+
+// A researcher's own CACC (an expression reading the beacon's acceleration) under an attack on
+// that acceleration: equal on every engine, and p4 closes in by ka 1.5 / ks = 6 m. SUMO's CACC
+// does not read it: the same attack leaves every speed and position as they were.
+TEST(Laws, BeaconAccelerationAttackMovesOnlyALawThatReadsIt) {
+  TempDir dir("platoon-accel");
+  std::string embedded;
+  for (const std::string e : {"sumo", "traci", "ode"}) {
+    const auto run = RunCli("run " + Q(PlatoonDir() / "experiment_expression.xml") + " --attacks " +
+                            Q(PlatoonDir() / "attacks" / "v2v_accel.xml") + " --engine " + e +
+                            " --no-progress --out " + Q(dir / e));
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+    const std::string traj = ReadText(dir / e / "trajectories.csv");
+    if (e == "sumo") embedded = traj;
+    EXPECT_EQ(traj, embedded) << e;
+  }
+  const auto t = ReadCsv(dir / "sumo" / "trajectories.csv");
+  double closest = 1e9;
+  for (const auto& row : t.rows) {
+    const double time = std::stod(row[t.Column("time")]);
+    if (row[t.Column("vehicle")] == "p4" && time >= 40 && time <= 100) {
+      closest = std::min(closest, std::stod(row[t.Column("spacing_m")]));
+    }
+  }
+  EXPECT_NEAR(closest, 11.50 - 6.0, 0.05);  // baseline: 11.50 m at the end of the braking
+  for (const std::string c : {"baseline", "v2v_accel"}) {
+    const auto run = RunCli("run " + Q(PlatoonDir() / "experiment.xml") + " --attacks " +
+                            Q(PlatoonDir() / "attacks" / (c + ".xml")) + " --no-progress --out " +
+                            Q(dir / ("cacc-" + c)));
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+  }
+  EXPECT_EQ(Motion(dir / "cacc-v2v_accel"), Motion(dir / "cacc-baseline"));
+}
+
+// `check` under each law: the paper's verdicts with witnesses, and V2V attacks judged on g3.
+TEST(Laws, CheckJudgesEveryLawAndTheBeacon) {
+  for (const std::string law : {"acc", "cacc", "linear", "idm", "expression"}) {
+    const auto r = RunCli("check " + Q(PaperDir() / "attacks" / "case5.xml") + " --experiment " +
+                          Q(PaperDir() / ("experiment_law_" + law + ".xml")) + " --json");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const auto j = nlohmann::json::parse(r.output.substr(r.output.find('{')));
+    const auto& a = j["attacks"][0];
+    EXPECT_FALSE(a["stealthy"].get<bool>()) << law;
+    ASSERT_FALSE(a["violations"].empty()) << law;
+    EXPECT_EQ(a["violations"][0]["function"], "g1") << law;
+    EXPECT_NEAR(a["violations"][0]["derivative"].get<double>(), 10.0, 1e-6) << law;
+  }
+  TempDir dir("laws-check");
+  WriteText(dir / "a.xml",
+            "<attacks>\n  <attack id=\"fast\" type=\"additive\" leaderSpeed=\"0.5*vl\" "
+            "vehicles=\"p4\" begin=\"40\" end=\"100\"/>\n</attacks>\n");
+  auto r = RunCli("check " + Q(dir / "a.xml") + " --experiment " + Q(PlatoonDir() / "experiment.xml"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("collision-prone: g3' = 0.5 > 0 at every vl"), std::string::npos) << r.output;
+  r = RunCli("check " + Q(PlatoonDir() / "attacks" / "v2v.xml") + " --experiment " +
+             Q(PlatoonDir() / "experiment.xml"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("in C (g1 absent, g2 absent, g3' in [0, 0])"), std::string::npos) << r.output;
+  // The falsified beacon's equilibrium: e = -0.05 * 2 / 0.45 m in collision avoidance.
+  EXPECT_NE(r.output.find("s_eq = 17.28 m (nominal 17.5 m)"), std::string::npos) << r.output;
 }
 
 // With the detectors: the falsified beacon reaches the cross-check (which alarms on p4 within
