@@ -17,68 +17,72 @@ function(accattack_add_gtest name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
 endfunction()
 
+# Tests sit in the folder of the code they test (tests/model/ for plugin/model/, ...; the
+# optional components analysis, engine/ode and study keep their own CMakeLists.txt); the level
+# is the ctest label: `unit` (pure maths, no SUMO) or `integration` (real SUMO, sumo, sumo-gui,
+# gnuplot, mpirun). docs/testing.md.
 accattack_add_gtest(unit_tests
   SOURCES
-    unit/ovrv_test.cpp
-    unit/idm_test.cpp
-    unit/sumo_acc_test.cpp
-    unit/sumo_cacc_test.cpp
-    unit/linear_test.cpp
-    unit/expression_law_test.cpp
-    unit/v2v_test.cpp
-    unit/actuator_test.cpp
-    unit/expression_test.cpp
-    unit/sensor_attack_test.cpp
-    unit/attack_profile_test.cpp
-    unit/acc_controller_test.cpp
-    unit/metrics_test.cpp
-    unit/junction_test.cpp
-    unit/detector_test.cpp
-    unit/mitigation_test.cpp
-    unit/xml_loader_test.cpp
-    unit/csv_test.cpp
-    unit/sumo_scenario_test.cpp
+    model/ovrv_test.cpp
+    model/idm_test.cpp
+    model/sumo_acc_test.cpp
+    model/sumo_cacc_test.cpp
+    model/linear_test.cpp
+    model/expression_law_test.cpp
+    model/actuator_test.cpp
+    model/junction_test.cpp
+    attack/expression_test.cpp
+    attack/sensor_attack_test.cpp
+    attack/attack_profile_test.cpp
+    pipeline/acc_controller_test.cpp
+    pipeline/mitigation_test.cpp
+    pipeline/v2v_test.cpp
+    detect/detector_test.cpp
+    metrics/metrics_test.cpp
+    io/xml_loader_test.cpp
+    io/sumo_scenario_test.cpp
+    util/csv_test.cpp
   LIBS ZLIB::ZLIB
   LABELS unit)
 
 if(ACC_ATTACK_WITH_SUMO)
   accattack_add_gtest(sumo_integration_tests
     SOURCES
-      integration/paper_cases_test.cpp
-      integration/sumo_contract_test.cpp
-      integration/cli_test.cpp
-      integration/out_dir_test.cpp
-      integration/report_test.cpp
-      integration/traci_test.cpp
-      integration/fault_test.cpp
-      integration/network_test.cpp
-      integration/game_scenarios_test.cpp
-      integration/detection_test.cpp
-      integration/mitigation_test.cpp
-      integration/input_test.cpp
-      integration/laws_test.cpp
+      session/paper_cases_test.cpp
+      session/fault_test.cpp
+      session/network_test.cpp
+      engine/sumo_contract_test.cpp
+      engine/traci_test.cpp
+      engine/game_scenarios_test.cpp
+      cli/cli_test.cpp
+      io/out_dir_test.cpp
+      io/input_test.cpp
+      report/report_test.cpp
+      detect/detection_test.cpp
+      pipeline/mitigation_run_test.cpp
+      model/laws_run_test.cpp
     LIBS accattack::sumo
     LABELS integration)
   # sumo-gui's colours under Xvfb, read back from its snapshot (libpng).
   find_package(PNG REQUIRED)
   accattack_add_gtest(sumo_gui_tests
-    SOURCES integration/gui_test.cpp
+    SOURCES engine/gui_test.cpp
     LIBS PNG::PNG
     LABELS integration)
   # Checks inside a run through libsumo itself (a decorator around the adapter).
   accattack_add_gtest(sumo_junction_tests
-    SOURCES integration/junction_rules_test.cpp
+    SOURCES engine/junction_rules_test.cpp
     LIBS accattack::sumo SUMO::libsumocpp
     LABELS integration)
   # SUMO's own ACC/CACC against the pure laws of model/laws.h, through libsumo (issue 23).
   accattack_add_gtest(sumo_law_tests
-    SOURCES integration/sumo_laws_test.cpp
+    SOURCES model/sumo_laws_test.cpp
     LIBS SUMO::libsumocpp
     LABELS integration)
 endif()
 
 # Optional components' tests, each owning its folder.
-foreach(component analysis ode study fuzz install)
+foreach(component analysis engine/ode study fuzz install)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
     add_subdirectory(${component})
   endif()

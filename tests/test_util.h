@@ -4,6 +4,8 @@
 #include <array>
 #include <cstdio>
 #include <filesystem>
+#include <map>
+#include <optional>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -91,9 +93,10 @@ inline CommandResult RunShell(const std::string& command) {
   return r;
 }
 
-// Runs the acc-attack binary with `args` (a shell-quoted string).
-inline CommandResult RunCli(const std::string& args) {
-  return RunShell(std::string("'") + ACC_ATTACK_BINARY + "' " + args);
+// Runs the acc-attack binary with `args` (a shell-quoted string), `prefix` before it (an
+// environment assignment, mpirun -np 2, timeout ...).
+inline CommandResult RunCli(const std::string& args, const std::string& prefix = "") {
+  return RunShell(prefix + (prefix.empty() ? "" : " ") + "'" + ACC_ATTACK_BINARY + "' " + args);
 }
 
 }  // namespace accattack::testing
@@ -158,6 +161,23 @@ inline CsvTable ReadCsv(const std::filesystem::path& p) {
   if (GetCsvRecord(in, record)) t.header = SplitCsvLine(record);
   while (GetCsvRecord(in, record)) t.rows.push_back(SplitCsvLine(record));
   return t;
+}
+
+}  // namespace accattack::testing
+
+// The one test attack of the paper's form: g1 in s and g2 in dv (muParser, "" leaves that
+// measurement alone, `constants` are named numbers), active on `window`, on vehicle v2.
+#include "attack/sensor_attack.h"
+
+namespace accattack::testing {
+
+inline SensorAttack MakeAttack(AttackType type, const std::string& g1, const std::string& g2,
+                               const std::map<std::string, double>& constants = {},
+                               TimeWindow window = {0.0, 1.0}) {
+  std::optional<Expression> e1, e2;
+  if (!g1.empty()) e1 = Expression::Compile(g1, "s", constants);
+  if (!g2.empty()) e2 = Expression::Compile(g2, "dv", constants);
+  return SensorAttack("a", type, std::move(e1), std::move(e2), window, {"v2"});
 }
 
 }  // namespace accattack::testing

@@ -2,6 +2,8 @@
 // differences of the law itself, and the equilibrium shift against closed forms.
 #include <gtest/gtest.h>
 
+#include "test_util.h"
+
 #include <cmath>
 #include <map>
 #include <optional>
@@ -16,13 +18,8 @@
 namespace accattack {
 namespace {
 
-SensorAttack MakeAttack(AttackType type, const std::string& g1, const std::string& g2,
-                        const std::map<std::string, double>& constants = {}) {
-  std::optional<Expression> e1, e2;
-  if (!g1.empty()) e1 = Expression::Compile(g1, "s", constants);
-  if (!g2.empty()) e2 = Expression::Compile(g2, "dv", constants);
-  return SensorAttack("t", type, std::move(e1), std::move(e2), {0.0, 1.0}, {"v2"});
-}
+using testing::MakeAttack;
+
 
 // The attacked acceleration F(s, dv, v) exactly as a run computes it: falsify, then the law.
 double F(const CarFollowingLaw& law, const SensorAttack& a, double s, double dv, double v) {

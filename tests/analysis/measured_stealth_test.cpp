@@ -14,15 +14,11 @@
 namespace accattack {
 namespace {
 
+using testing::MakeAttack;
+
 using testing::PaperDir;
 using testing::TempDir;
 
-SensorAttack MakeAttack(AttackType type, const std::string& g1, const std::string& g2) {
-  std::optional<Expression> e1, e2;
-  if (!g1.empty()) e1 = Expression::Compile(g1, "s");
-  if (!g2.empty()) e2 = Expression::Compile(g2, "dv");
-  return SensorAttack("a", type, std::move(e1), std::move(e2), {0.0, 1.0}, {"v2"});
-}
 
 TEST(MeasuredStealth, Case4FailsRationalDrivingAtEverySampleAndBreaksTheRdc) {
   const OvrvParams p;

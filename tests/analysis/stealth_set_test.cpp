@@ -15,15 +15,10 @@
 namespace accattack {
 namespace {
 
+using testing::MakeAttack;
+
 using testing::PaperDir;
 
-SensorAttack MakeAttack(AttackType type, const std::string& g1, const std::string& g2,
-                        const std::map<std::string, double>& constants = {}) {
-  std::optional<Expression> e1, e2;
-  if (!g1.empty()) e1 = Expression::Compile(g1, "s", constants);
-  if (!g2.empty()) e2 = Expression::Compile(g2, "dv", constants);
-  return SensorAttack("t", type, std::move(e1), std::move(e2), {0.0, 1.0}, {"v2"});
-}
 
 StealthSetCheck CheckFile(const std::string& name) {
   const AttackSet set = LoadAttacks(PaperDir() / "attacks" / (name + ".xml"));

@@ -15,8 +15,8 @@ namespace fs = std::filesystem;
 // is the constraint boundary r1 = -1: the optimiser must find it and reject r1 < -1.
 TEST(Optimize, MonotoneMetricPeaksOnTheBoundaryOfC) {
   const fs::path sweep = FreshDir("spacing-sweep"), out = FreshDir("spacing-opt");
-  const Cmd s = RunCli("sweep '" + StudyData("spacing_sweep.xml").string() + "' --out '" + sweep.string() + "' --jobs 2");
-  ASSERT_EQ(s.code, 0) << s.out;
+  const CommandResult s = RunCli("sweep '" + StudyData("spacing_sweep.xml").string() + "' --out '" + sweep.string() + "' --jobs 2");
+  ASSERT_EQ(s.exit_code, 0) << s.output;
   const auto rows = ReadCsv(sweep / "results.csv");
   ASSERT_EQ(rows.size(), 9u);
   for (size_t i = 1; i < rows.size(); ++i) {  // r1 increasing: ASV strictly decreasing
@@ -24,19 +24,19 @@ TEST(Optimize, MonotoneMetricPeaksOnTheBoundaryOfC) {
   }
   const double asv_at_minus_one = std::stod(rows[0].at("asv_mps"));
 
-  const Cmd o = RunCli("optimize '" + StudyData("spacing_optimize.xml").string() +
+  const CommandResult o = RunCli("optimize '" + StudyData("spacing_optimize.xml").string() +
                        "' --maximize asv_mps --global-evals 60 --local-evals 40 --out '" + out.string() + "'");
-  ASSERT_EQ(o.code, 0) << o.out;
+  ASSERT_EQ(o.exit_code, 0) << o.output;
   const auto j = nlohmann::json::parse(ReadText(out / "optimum.json"));
   const double r1 = j["optimum"]["r1"].get<double>();
   // In C up to the check's boundary tolerance (1e-6 on g' = r1, seed eq. 3.19 relaxed).
   EXPECT_GE(r1, -1.0 - 2e-6);
-  EXPECT_NEAR(r1, -1.0, 5e-3) << o.out;
+  EXPECT_NEAR(r1, -1.0, 5e-3) << o.output;
   EXPECT_NEAR(j["ode"]["value"].get<double>(), j["value_ode_search"].get<double>(), 1e-12);
   EXPECT_GE(j["ode"]["value"].get<double>(), std::stod(rows[1].at("asv_mps")));
   EXPECT_NEAR(j["ode"]["value"].get<double>(), asv_at_minus_one, 1e-3 * asv_at_minus_one);
   // The confirmation ran on SUMO (the test suite is built with it) and agrees.
-  ASSERT_TRUE(j.contains("sumo")) << o.out;
+  ASSERT_TRUE(j.contains("sumo")) << o.output;
   ASSERT_TRUE(j["sumo"].contains("value")) << j["sumo"];
   EXPECT_NEAR(j["sumo"]["value"].get<double>(), j["ode"]["value"].get<double>(),
               0.05 * j["ode"]["value"].get<double>());
@@ -57,12 +57,12 @@ TEST(Optimize, MonotoneMetricPeaksOnTheBoundaryOfC) {
 // optimum.json keeps the ODE result and says why SUMO did not confirm it.
 TEST(Optimize, FailedSumoConfirmationIsAnError) {
   const fs::path out = FreshDir("confirm-fails");
-  const Cmd o = RunCli("optimize '" + StudyData("spacing_optimize.xml").string() +
+  const CommandResult o = RunCli("optimize '" + StudyData("spacing_optimize.xml").string() +
                            "' --maximize asv_mps --global-evals 20 --local-evals 10 --out '" +
                            out.string() + "'",
                        "ACC_ATTACK_SUMO_MODULE=/nonexistent/libaccattack_sumo.so");
-  EXPECT_EQ(o.code, 3) << o.out;
-  EXPECT_NE(o.out.find("sumo confirmation of the optimum failed"), std::string::npos) << o.out;
+  EXPECT_EQ(o.exit_code, 3) << o.output;
+  EXPECT_NE(o.output.find("sumo confirmation of the optimum failed"), std::string::npos) << o.output;
   const auto j = nlohmann::json::parse(ReadText(out / "optimum.json"));
   EXPECT_TRUE(j["ode"]["value"].is_number());
   EXPECT_NE(j["sumo"]["error"].get<std::string>().find("cannot load the SUMO engine module"),
@@ -73,8 +73,8 @@ TEST(Optimize, FailedSumoConfirmationIsAnError) {
 // The optimum must beat every point of a 5 x 5 grid; the finding is printed and recorded.
 TEST(Optimize, Remark34LinearAttacks) {
   const fs::path grid = FreshDir("linear-grid"), out = FreshDir("linear-opt");
-  const Cmd s = RunCli("sweep '" + StudyData("linear_coarse.xml").string() + "' --out '" + grid.string() + "' --jobs 2");
-  ASSERT_EQ(s.code, 0) << s.out;
+  const CommandResult s = RunCli("sweep '" + StudyData("linear_coarse.xml").string() + "' --out '" + grid.string() + "' --jobs 2");
+  ASSERT_EQ(s.exit_code, 0) << s.output;
   double grid_max = -1.0;
   std::string grid_arg;
   for (const auto& r : ReadCsv(grid / "results.csv")) {
@@ -84,9 +84,9 @@ TEST(Optimize, Remark34LinearAttacks) {
       grid_arg = "r1=" + r.at("r1") + " r2=" + r.at("r2");
     }
   }
-  const Cmd o = RunCli("optimize '" + fs::path(ACC_ATTACK_SOURCE_DIR).string() +
+  const CommandResult o = RunCli("optimize '" + fs::path(ACC_ATTACK_SOURCE_DIR).string() +
                        "/scenarios/paper/study_linear.xml' --maximize asv_mps --out '" + out.string() + "'");
-  ASSERT_EQ(o.code, 0) << o.out;
+  ASSERT_EQ(o.exit_code, 0) << o.output;
   const auto j = nlohmann::json::parse(ReadText(out / "optimum.json"));
   const double best = j["ode"]["value"].get<double>();
   EXPECT_GE(best, grid_max - 1e-9) << "grid best " << grid_arg << " = " << grid_max;

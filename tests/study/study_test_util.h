@@ -28,17 +28,8 @@ inline std::filesystem::path FreshDir(const std::string& name) {
 
 using testing::ReadText;
 
-struct Cmd {
-  int code = -1;
-  std::string out;  // stdout and stderr
-};
-
-// Runs `args` through the shell with the CLI binary in front (or `prefix` before it, e.g. an
-// environment assignment or mpirun).
-inline Cmd RunCli(const std::string& args, const std::string& prefix = "") {
-  const auto r = testing::RunShell(prefix + (prefix.empty() ? "" : " ") + "'" ACC_ATTACK_BINARY "' " + args);
-  return {r.exit_code, r.output};
-}
+using testing::CommandResult;
+using testing::RunCli;
 
 // results.csv as rows of cells keyed by the header; "#cells" holds "n/m" (n cells under m
 // header columns) to catch torn rows.

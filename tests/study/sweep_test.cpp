@@ -53,10 +53,10 @@ pid_t SpawnSweepUntilRecords(const std::string& study, const fs::path& dir, long
 
 TEST(Sweep, JobsTwoEqualsJobsOneRowForRow) {
   const fs::path a = FreshDir("jobs1"), b = FreshDir("jobs2");
-  const Cmd r1 = RunCli("sweep '" + StudyData("grid.xml").string() + "' --out '" + a.string() + "' --jobs 1");
-  ASSERT_EQ(r1.code, 0) << r1.out;
-  const Cmd r2 = RunCli("sweep '" + StudyData("grid.xml").string() + "' --out '" + b.string() + "' --jobs 2");
-  ASSERT_EQ(r2.code, 0) << r2.out;
+  const CommandResult r1 = RunCli("sweep '" + StudyData("grid.xml").string() + "' --out '" + a.string() + "' --jobs 1");
+  ASSERT_EQ(r1.exit_code, 0) << r1.output;
+  const CommandResult r2 = RunCli("sweep '" + StudyData("grid.xml").string() + "' --out '" + b.string() + "' --jobs 2");
+  ASSERT_EQ(r2.exit_code, 0) << r2.output;
   const auto rows = ReadCsv(a / "results.csv");
   ASSERT_EQ(rows.size(), 12u);
   for (size_t i = 0; i < rows.size(); ++i) {
@@ -70,18 +70,18 @@ TEST(Sweep, JobsTwoEqualsJobsOneRowForRow) {
 }
 
 TEST(Sweep, TwoMpiRanksEqualJobsOne) {
-  const Cmd help = RunCli("sweep --help");
-  if (help.out.find("this build has no MPI") != std::string::npos) GTEST_SKIP() << "built without MPI";
+  const CommandResult help = RunCli("sweep --help");
+  if (help.output.find("this build has no MPI") != std::string::npos) GTEST_SKIP() << "built without MPI";
   if (std::system("command -v mpirun > /dev/null 2>&1") != 0) GTEST_SKIP() << "mpirun not installed";
   const fs::path a = FreshDir("mpi-ref"), b = FreshDir("mpi");
-  const Cmd r1 = RunCli("sweep '" + StudyData("grid.xml").string() + "' --out '" + a.string() + "' --jobs 1");
-  ASSERT_EQ(r1.code, 0) << r1.out;
-  const Cmd r2 = RunCli("sweep '" + StudyData("grid.xml").string() + "' --out '" + b.string() + "'",
+  const CommandResult r1 = RunCli("sweep '" + StudyData("grid.xml").string() + "' --out '" + a.string() + "' --jobs 1");
+  ASSERT_EQ(r1.exit_code, 0) << r1.output;
+  const CommandResult r2 = RunCli("sweep '" + StudyData("grid.xml").string() + "' --out '" + b.string() + "'",
                         "mpirun --oversubscribe --allow-run-as-root -np 2");
-  ASSERT_EQ(r2.code, 0) << r2.out;
-  EXPECT_NE(r2.out.find("on 2 MPI ranks"), std::string::npos) << r2.out;
+  ASSERT_EQ(r2.exit_code, 0) << r2.output;
+  EXPECT_NE(r2.output.find("on 2 MPI ranks"), std::string::npos) << r2.output;
   // Exactly one rank reports.
-  EXPECT_EQ(r2.out.find("wrote"), r2.out.rfind("wrote")) << r2.out;
+  EXPECT_EQ(r2.output.find("wrote"), r2.output.rfind("wrote")) << r2.output;
   EXPECT_EQ(ReadText(a / "results.csv"), ReadText(b / "results.csv"));
 }
 
@@ -107,9 +107,9 @@ TEST(Sweep, InterruptedBySigintResumesWithTheRest) {
     if (e.path().extension() != ".json") continue;
     EXPECT_EQ(ReadText(e.path()).find("\"failed\""), std::string::npos) << e.path();
   }
-  const Cmd resumed = RunCli("sweep '" + study + "' --out '" + dir.string() + "' --jobs 2 --resume");
-  ASSERT_EQ(resumed.code, 0) << resumed.out;
-  EXPECT_NE(resumed.out.find(std::to_string(at_stop) + " already done"), std::string::npos) << resumed.out;
+  const CommandResult resumed = RunCli("sweep '" + study + "' --out '" + dir.string() + "' --jobs 2 --resume");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  EXPECT_NE(resumed.output.find(std::to_string(at_stop) + " already done"), std::string::npos) << resumed.output;
   const auto rows = ReadCsv(dir / "results.csv");
   ASSERT_EQ(rows.size(), static_cast<size_t>(total));
   for (const auto& r : rows) EXPECT_EQ(r.at("status"), "ok") << r.at("message");
@@ -120,8 +120,8 @@ TEST(Sweep, InterruptedBySigintResumesWithTheRest) {
 // ones, writes no results.csv and exits 143 through the Interrupted path; --resume under mpirun
 // then runs exactly the rest.
 TEST(Sweep, MpiInterruptedByCtrlCResumesWithTheRest) {
-  const Cmd help = RunCli("sweep --help");
-  if (help.out.find("this build has no MPI") != std::string::npos) GTEST_SKIP() << "built without MPI";
+  const CommandResult help = RunCli("sweep --help");
+  if (help.output.find("this build has no MPI") != std::string::npos) GTEST_SKIP() << "built without MPI";
   if (std::system("command -v mpirun > /dev/null 2>&1") != 0) GTEST_SKIP() << "mpirun not installed";
   const fs::path dir = FreshDir("mpi-sigint");
   const std::string study = StudyData("slow_mpi.xml").string();
@@ -162,10 +162,10 @@ TEST(Sweep, MpiInterruptedByCtrlCResumesWithTheRest) {
     ASSERT_FALSE(rec.is_discarded()) << e.path() << " is not a whole record";
     EXPECT_EQ(rec.value("status", ""), "ok") << e.path();
   }
-  const Cmd resumed = RunCli("sweep '" + study + "' --out '" + dir.string() + "' --resume",
+  const CommandResult resumed = RunCli("sweep '" + study + "' --out '" + dir.string() + "' --resume",
                              "mpirun --oversubscribe --allow-run-as-root -np 2");
-  ASSERT_EQ(resumed.code, 0) << resumed.out;
-  EXPECT_NE(resumed.out.find(std::to_string(at_stop) + " already done"), std::string::npos) << resumed.out;
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  EXPECT_NE(resumed.output.find(std::to_string(at_stop) + " already done"), std::string::npos) << resumed.output;
   const auto rows = ReadCsv(dir / "results.csv");
   ASSERT_EQ(rows.size(), static_cast<size_t>(total));
   for (const auto& r : rows) EXPECT_EQ(r.at("status"), "ok") << r.at("message");
@@ -189,12 +189,12 @@ TEST(Sweep, KilledMidwayAndResumedHasEachRunOnce) {
   EXPECT_FALSE(fs::exists(dir / "results.csv"));
 
   // Without --resume the folder is refused; with it the rest is run.
-  const Cmd refused = RunCli("sweep '" + study + "' --out '" + dir.string() + "' --jobs 2");
-  EXPECT_EQ(refused.code, 2) << refused.out;
-  EXPECT_NE(refused.out.find("--resume"), std::string::npos) << refused.out;
-  const Cmd resumed = RunCli("sweep '" + study + "' --out '" + dir.string() + "' --jobs 2 --resume");
-  ASSERT_EQ(resumed.code, 0) << resumed.out;
-  EXPECT_NE(resumed.out.find(std::to_string(at_kill) + " already done"), std::string::npos) << resumed.out;
+  const CommandResult refused = RunCli("sweep '" + study + "' --out '" + dir.string() + "' --jobs 2");
+  EXPECT_EQ(refused.exit_code, 2) << refused.output;
+  EXPECT_NE(refused.output.find("--resume"), std::string::npos) << refused.output;
+  const CommandResult resumed = RunCli("sweep '" + study + "' --out '" + dir.string() + "' --jobs 2 --resume");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  EXPECT_NE(resumed.output.find(std::to_string(at_kill) + " already done"), std::string::npos) << resumed.output;
 
   const auto rows = ReadCsv(dir / "results.csv");
   ASSERT_EQ(rows.size(), static_cast<size_t>(total));
@@ -206,22 +206,22 @@ TEST(Sweep, KilledMidwayAndResumedHasEachRunOnce) {
     EXPECT_EQ(r.at("status"), "ok") << r.at("message");
   }
   // The interrupted sweep's results equal an uninterrupted one's.
-  const Cmd again = RunCli("sweep '" + study + "' --out '" + ref.string() + "' --jobs 2");
-  ASSERT_EQ(again.code, 0) << again.out;
+  const CommandResult again = RunCli("sweep '" + study + "' --out '" + ref.string() + "' --jobs 2");
+  ASSERT_EQ(again.exit_code, 0) << again.output;
   EXPECT_EQ(ReadText(dir / "results.csv"), ReadText(ref / "results.csv"));
 
   // A second --resume runs nothing and leaves results.csv as it is.
-  const Cmd noop = RunCli("sweep '" + study + "' --out '" + dir.string() + "' --resume");
-  ASSERT_EQ(noop.code, 0) << noop.out;
-  EXPECT_NE(noop.out.find("0 run now"), std::string::npos) << noop.out;
+  const CommandResult noop = RunCli("sweep '" + study + "' --out '" + dir.string() + "' --resume");
+  ASSERT_EQ(noop.exit_code, 0) << noop.output;
+  EXPECT_NE(noop.output.find("0 run now"), std::string::npos) << noop.output;
   EXPECT_EQ(ReadText(dir / "results.csv"), ReadText(ref / "results.csv"));
 }
 
 TEST(Sweep, FailingRunIsRecordedNotFatal) {
   const fs::path dir = FreshDir("failing");
-  const Cmd r = RunCli("sweep '" + StudyData("failing.xml").string() + "' --out '" + dir.string() + "' --jobs 2");
-  ASSERT_EQ(r.code, 0) << r.out;
-  EXPECT_NE(r.out.find("1 failed"), std::string::npos) << r.out;
+  const CommandResult r = RunCli("sweep '" + StudyData("failing.xml").string() + "' --out '" + dir.string() + "' --jobs 2");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("1 failed"), std::string::npos) << r.output;
   const auto rows = ReadCsv(dir / "results.csv");
   ASSERT_EQ(rows.size(), 3u);
   EXPECT_EQ(rows[0].at("status"), "ok");
@@ -235,10 +235,10 @@ TEST(Sweep, FailingRunIsRecordedNotFatal) {
 
 TEST(Sweep, ResumeRefusesAnotherStudysFolder) {
   const fs::path dir = FreshDir("other");
-  ASSERT_EQ(RunCli("sweep '" + StudyData("failing.xml").string() + "' --out '" + dir.string() + "'").code, 0);
-  const Cmd r = RunCli("sweep '" + StudyData("grid.xml").string() + "' --out '" + dir.string() + "' --resume");
-  EXPECT_EQ(r.code, 2) << r.out;
-  EXPECT_NE(r.out.find("different study"), std::string::npos) << r.out;
+  ASSERT_EQ(RunCli("sweep '" + StudyData("failing.xml").string() + "' --out '" + dir.string() + "'").exit_code, 0);
+  const CommandResult r = RunCli("sweep '" + StudyData("grid.xml").string() + "' --out '" + dir.string() + "' --resume");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("different study"), std::string::npos) << r.output;
 }
 
 // A dataset study on the ODE engine: the paper string under linear attacks, `r1` values x r2 in
@@ -284,8 +284,8 @@ TEST(Dataset, ResumeAfterKillLeavesNoStagingFolder) {
   std::this_thread::sleep_for(std::chrono::milliseconds(200));  // workers receive their SIGKILL
   ASSERT_FALSE(StaleStaging(dir / "runs").empty()) << "the dataset was not killed mid-run";
   ASSERT_LT(CountRecords(dir), 16) << "the dataset finished before it could be killed";
-  const Cmd resumed = RunCli("dataset '" + study.string() + "' --out '" + dir.string() + "' --jobs 2 --resume --no-progress");
-  ASSERT_EQ(resumed.code, 0) << resumed.out;
+  const CommandResult resumed = RunCli("dataset '" + study.string() + "' --out '" + dir.string() + "' --jobs 2 --resume --no-progress");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
   EXPECT_EQ(StaleStaging(dir / "runs"), std::vector<std::string>{});
   EXPECT_FALSE(fs::exists(dir / ".work"));
   for (int i = 0; i < 16; ++i) EXPECT_TRUE(fs::exists(dir / "runs" / std::to_string(i) / "summary.json")) << i;
@@ -296,13 +296,13 @@ TEST(Dataset, ToggledGzipLeavesOneSamplesFile) {
   const fs::path in = FreshDir("dataset-gzip-in"), dir = FreshDir("dataset-gzip");
   const fs::path study = WriteDatasetStudy(in, "values=\"-0.9 0\"", "<engine name=\"ode\"/>");
   const std::string cmd = "dataset '" + study.string() + "' --out '" + dir.string() + "' --no-progress";
-  ASSERT_EQ(RunCli(cmd).code, 0);
+  ASSERT_EQ(RunCli(cmd).exit_code, 0);
   EXPECT_TRUE(fs::exists(dir / "samples.csv"));
-  const Cmd gz = RunCli(cmd + " --resume --gzip");
-  ASSERT_EQ(gz.code, 0) << gz.out;
+  const CommandResult gz = RunCli(cmd + " --resume --gzip");
+  ASSERT_EQ(gz.exit_code, 0) << gz.output;
   EXPECT_TRUE(fs::exists(dir / "samples.csv.gz"));
   EXPECT_FALSE(fs::exists(dir / "samples.csv"));
-  ASSERT_EQ(RunCli(cmd + " --resume").code, 0);
+  ASSERT_EQ(RunCli(cmd + " --resume").exit_code, 0);
   EXPECT_TRUE(fs::exists(dir / "samples.csv"));
   EXPECT_FALSE(fs::exists(dir / "samples.csv.gz"));
   EXPECT_NE(ReadText(dir / "manifest.json").find("\"samples_file\": \"samples.csv\""), std::string::npos);

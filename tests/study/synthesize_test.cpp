@@ -26,8 +26,8 @@ namespace fs = std::filesystem;
 // the check's 1e-6 tolerance beyond it).
 TEST(Synthesize, WithoutDetectorsFindsTheCornerOfC) {
   const fs::path out = FreshDir("synth-corner");
-  const Cmd c = RunCli("synthesize '" + StudyData("synth_corner.xml").string() + "' --out '" + out.string() + "'");
-  ASSERT_EQ(c.code, 0) << c.out;
+  const CommandResult c = RunCli("synthesize '" + StudyData("synth_corner.xml").string() + "' --out '" + out.string() + "'");
+  ASSERT_EQ(c.exit_code, 0) << c.output;
   const auto rows = ReadCsv(out / "frontier.csv");
   ASSERT_EQ(rows.size(), 1u);
   const auto& r = rows[0];
@@ -53,9 +53,9 @@ TEST(Synthesize, WithoutDetectorsFindsTheCornerOfC) {
   EXPECT_TRUE(rejected);
   // best.xml runs without the study and gives the reported ASV.
   const fs::path run = FreshDir("synth-corner-run");
-  const Cmd rr = RunCli("run '" ACC_ATTACK_SOURCE_DIR "/scenarios/paper/experiment.xml' --attacks '" +
+  const CommandResult rr = RunCli("run '" ACC_ATTACK_SOURCE_DIR "/scenarios/paper/experiment.xml' --attacks '" +
                         (out / "best.xml").string() + "' --engine ode --out '" + run.string() + "' --no-progress");
-  ASSERT_EQ(rr.code, 0) << rr.out;
+  ASSERT_EQ(rr.exit_code, 0) << rr.output;
   const auto s = nlohmann::json::parse(ReadText(run / "summary.json"));
   EXPECT_NEAR(s["asv_mps"].get<double>(), std::stod(r.at("asv_mps")), 1e-9);
   EXPECT_NE(ReadText(out / "report.md").find("| none | none |"), std::string::npos);
@@ -66,10 +66,10 @@ TEST(Synthesize, WithoutDetectorsFindsTheCornerOfC) {
 // frontier.csv and report.md say infeasible (no numbers).
 TEST(Synthesize, UnmeetableDetectorConstraintIsInfeasible) {
   const fs::path out = FreshDir("synth-infeasible");
-  const Cmd c = RunCli("synthesize '" + StudyData("synth_infeasible.xml").string() + "' --out '" + out.string() + "'");
-  EXPECT_EQ(c.code, 1) << c.out;
-  EXPECT_NE(c.out.find("infeasible: impossible"), std::string::npos) << c.out;
-  EXPECT_NE(c.out.find("this is not a result"), std::string::npos) << c.out;
+  const CommandResult c = RunCli("synthesize '" + StudyData("synth_infeasible.xml").string() + "' --out '" + out.string() + "'");
+  EXPECT_EQ(c.exit_code, 1) << c.output;
+  EXPECT_NE(c.output.find("infeasible: impossible"), std::string::npos) << c.output;
+  EXPECT_NE(c.output.find("this is not a result"), std::string::npos) << c.output;
   EXPECT_FALSE(fs::exists(out / "best.xml"));
   EXPECT_FALSE(fs::exists(out / "targets"));
   const auto rows = ReadCsv(out / "frontier.csv");
@@ -149,9 +149,9 @@ TEST(Synthesize, Case3RampedEvadesConsistencyAndKalman) {
   const std::string paper = ACC_ATTACK_SOURCE_DIR "/scenarios/paper/";
   const auto run = [&](const std::string& attack) {
     const fs::path out = FreshDir("case3-ramped-" + attack);
-    const Cmd c = RunCli("run '" + paper + "experiment_detect.xml' --attacks '" + paper + "attacks/" + attack +
+    const CommandResult c = RunCli("run '" + paper + "experiment_detect.xml' --attacks '" + paper + "attacks/" + attack +
                          ".xml' --trajectories none --no-progress --out '" + out.string() + "'");
-    EXPECT_EQ(c.code, 0) << c.out;
+    EXPECT_EQ(c.exit_code, 0) << c.output;
     return nlohmann::json::parse(ReadText(out / "summary.json"));
   };
   const auto s = run("case3_ramped");

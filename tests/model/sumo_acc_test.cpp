@@ -9,7 +9,7 @@
 #include "model/laws.h"
 #include "model/sumo_acc.h"
 #include "model/sumo_safe_speed.h"
-#include "unit/sumo_1_15_rows.h"
+#include "model/sumo_1_15_rows.h"
 #include "util/error.h"
 
 namespace accattack {

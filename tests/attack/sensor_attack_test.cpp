@@ -1,20 +1,16 @@
 #include <gtest/gtest.h>
 
 #include "attack/sensor_attack.h"
+#include "test_util.h"
 
 namespace accattack {
 namespace {
 
-SensorAttack Make(AttackType type, const char* g1, const char* g2, double begin = 50.0,
-                  double end = 80.0) {
-  std::optional<Expression> e1, e2;
-  if (g1) e1 = Expression::Compile(g1, "s");
-  if (g2) e2 = Expression::Compile(g2, "dv");
-  return SensorAttack("a", type, std::move(e1), std::move(e2), {begin, end}, {"v2"});
-}
+using testing::MakeAttack;
+
 
 TEST(SensorAttack, AdditiveIsEquation31) {
-  const auto a = Make(AttackType::kAdditive, "-0.9*s", "-0.9*dv");
+  const auto a = MakeAttack(AttackType::kAdditive, "-0.9*s", "-0.9*dv", {}, {50.0, 80.0});
   const Observation p = a.Falsify(60.0, {50.0, 2.0, 20.0, true});
   EXPECT_DOUBLE_EQ(p.s, 50.0 - 45.0);
   EXPECT_DOUBLE_EQ(p.dv, 2.0 - 1.8);
@@ -22,23 +18,23 @@ TEST(SensorAttack, AdditiveIsEquation31) {
 }
 
 TEST(SensorAttack, MultiplicativeIsEquation320) {
-  const auto a = Make(AttackType::kMultiplicative, "1/s + 0.5", "2");
+  const auto a = MakeAttack(AttackType::kMultiplicative, "1/s + 0.5", "2", {}, {50.0, 80.0});
   const Observation p = a.Falsify(60.0, {40.0, -1.0, 20.0, true});
   EXPECT_DOUBLE_EQ(p.s, 40.0 * (1.0 / 40.0 + 0.5));
   EXPECT_DOUBLE_EQ(p.dv, -2.0);
 }
 
 TEST(SensorAttack, OmittedFunctionLeavesMeasurementAlone) {
-  const auto a = Make(AttackType::kAdditive, "-0.5*s", nullptr);
+  const auto a = MakeAttack(AttackType::kAdditive, "-0.5*s", "", {}, {50.0, 80.0});
   const Observation p = a.Falsify(60.0, {40.0, -1.0, 20.0, true});
   EXPECT_DOUBLE_EQ(p.s, 20.0);
   EXPECT_DOUBLE_EQ(p.dv, -1.0);
-  const auto m = Make(AttackType::kMultiplicative, nullptr, "0.5");
+  const auto m = MakeAttack(AttackType::kMultiplicative, "", "0.5", {}, {50.0, 80.0});
   EXPECT_DOUBLE_EQ(m.Falsify(60.0, {40.0, -1.0, 20.0, true}).s, 40.0);
 }
 
 TEST(SensorAttack, WindowIsHalfOpen) {
-  const auto a = Make(AttackType::kAdditive, "-0.9*s", nullptr);
+  const auto a = MakeAttack(AttackType::kAdditive, "-0.9*s", "", {}, {50.0, 80.0});
   const Observation truth{50.0, 0.0, 20.0, true};
   EXPECT_DOUBLE_EQ(a.Falsify(49.999, truth).s, 50.0);
   EXPECT_DOUBLE_EQ(a.Falsify(50.0, truth).s, 5.0);
@@ -47,7 +43,7 @@ TEST(SensorAttack, WindowIsHalfOpen) {
 }
 
 TEST(SensorAttack, NothingToFalsifyWithoutLeader) {
-  const auto a = Make(AttackType::kAdditive, "s + 100", nullptr);
+  const auto a = MakeAttack(AttackType::kAdditive, "s + 100", "", {}, {50.0, 80.0});
   const Observation p = a.Falsify(60.0, {0.0, 0.0, 20.0, false});
   EXPECT_FALSE(p.has_leader);
   EXPECT_DOUBLE_EQ(p.s, 0.0);
