@@ -13,10 +13,10 @@ AccController::AccController(std::shared_ptr<const CarFollowingLaw> law, Actuato
 }
 
 void V2vLinkParams::Validate() const {
-  RequireIn("controller", "beaconRate", rate_hz, {0.0, 1000.0, true, false, "Hz"});
-  RequireIn("controller", "beaconLatency", latency_s, {0.0, 10.0, false, false, "s"});
-  RequireIn("controller", "beaconLoss", loss, {0.0, 1.0, false, true, ""});
-  RequireIn("controller", "beaconTimeout", timeout_s, {0.0, 60.0, true, false, "s"});
+  RequireIn("V2V", "beaconRate", rate_hz, {0.0, 1000.0, true, false, "Hz"});
+  RequireIn("V2V", "beaconLatency", latency_s, {0.0, 10.0, false, false, "s"});
+  RequireIn("V2V", "beaconLoss", loss, {0.0, 1.0, false, true, ""});
+  RequireIn("V2V", "beaconTimeout", timeout_s, {0.0, 60.0, true, false, "s"});
 }
 
 }  // namespace accattack
