@@ -69,7 +69,20 @@ double AttackedLawValue(const CarFollowingLaw& law, const Observation& perceived
   return law.Step({perceived, 0.0, V2vInput{perceived.has_leader, vl, 0.0}}, memory);
 }
 
-RdcPartials LawPartials(const CarFollowingLaw& law, const Observation& obs) {
+Observation AtModeBoundary(const CarFollowingLaw& law, Observation obs) {
+  if (!obs.has_leader) return obs;
+  double e = NAN;
+  if (const auto* acc = dynamic_cast<const SumoAccLaw*>(&law)) {
+    e = SumoAccSpacingError(obs.s, obs.v, acc->params());
+  } else if (const auto* cacc = dynamic_cast<const SumoCaccLaw*>(&law)) {
+    e = obs.s - cacc->params().min_gap - cacc->params().headway_s * obs.v;
+  }
+  if (std::isfinite(e) && std::abs(e) < kModeBoundaryTolerance) obs.s += 1e-9 - e;
+  return obs;
+}
+
+RdcPartials LawPartials(const CarFollowingLaw& law, const Observation& at) {
+  const Observation obs = AtModeBoundary(law, at);
   if (const auto* ovrv = dynamic_cast<const OvrvLaw*>(&law)) {
     if (!obs.has_leader) return {0.0, 0.0, -ovrv->params().cruise_gain};
     return OvrvPartials(ovrv->params());
@@ -207,7 +220,8 @@ AttackedPartials AttackedLawPartials(const CarFollowingLaw& law, const SensorAtt
     const Expression* g3 = attack != nullptr && attack->g3() ? &*attack->g3() : nullptr;
     const double vl = truth.v + truth.dv;
     const PerceivedSlope p3 = PerceivedMeasurementSlope(g3, type, vl, 0.0, 100.0, opt);
-    const CfPartials cf = CooperativeLawPartials(law, out.perceived, PerceivedMeasurement(g3, type, vl));
+    const CfPartials cf = CooperativeLawPartials(law, AtModeBoundary(law, out.perceived),
+                                                 PerceivedMeasurement(g3, type, vl));
     out.partials.f_s = cf.f_s * out.spacing.value;
     out.partials.f_dv = cf.f_dv * out.relative_speed.value + cf.f_vl * p3.value;
     out.partials.f_v = cf.f_v + cf.f_vl * p3.value;

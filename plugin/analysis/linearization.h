@@ -37,7 +37,16 @@ RdcPartials IdmPartials(const Observation& obs, const IdmParams& p);
 // differences for an expression law. A cooperative law (CACC, an expression in vl/al) is taken
 // behind a leader whose beacon agrees with the radar, v_l = v + dv, so its f_vl folds into f_dv
 // and f_v. Throws InvalidInput for a law it does not know.
+// At a spacing error within kModeBoundaryTolerance of 0 (every equilibrium of SUMO's ACC and
+// CACC lies on that mode boundary) the partials are those just above it, e = +1e-9 m: gap
+// closing for ACC, cooperative gap control for CACC, the branch a follower settling from a
+// larger gap stays in (docs/laws.md, "piecewise laws").
 RdcPartials LawPartials(const CarFollowingLaw& law, const Observation& obs);
+
+// The observation LawPartials linearises at: `obs` moved to e = +1e-9 m when a piecewise law's
+// spacing error is within kModeBoundaryTolerance of 0; otherwise `obs`.
+inline constexpr double kModeBoundaryTolerance = 1e-6;  // [m]
+Observation AtModeBoundary(const CarFollowingLaw& law, Observation obs);
 
 // A cooperative law's partials at a radar observation and a beacon leader speed vl [m/s]
 // (f_vl separate; al = 0). Throws InvalidInput for a law that reads no beacon.

@@ -5,6 +5,7 @@
 #include <memory>
 #include <sstream>
 
+#include "model/laws.h"
 #include "model/validate.h"
 #include "util/error.h"
 #include "util/version.h"
@@ -476,6 +477,45 @@ void CheckOptions::Validate() const {
   if (speed) RequireIn("check", "--speed", *speed, kSpeedRange);
 }
 
+namespace {
+
+// The mode a piecewise law (SUMO's ACC, CACC; docs/laws.md) is in at an observation, with the
+// gap-law memory (CACC cooperative, its beacon agreeing with the radar); "" for other laws.
+std::string LawMode(const CarFollowingLaw& law, const Observation& obs) {
+  static const char* const kAcc[] = {"speed control", "gap closing", "gap control",
+                                     "collision avoidance"};
+  static const char* const kCacc[] = {"speed control", "ACC fallback", "gap closing",
+                                      "gap control", "collision avoidance"};
+  if (const auto* acc = dynamic_cast<const SumoAccLaw*>(&law)) {
+    return kAcc[static_cast<int>(SumoAccStep(obs, SumoAccState{true}, acc->params()).mode)];
+  }
+  if (const auto* cacc = dynamic_cast<const SumoCaccLaw*>(&law)) {
+    const V2vInput beacon{true, obs.v + obs.dv, 0.0};
+    return kCacc[static_cast<int>(
+        SumoCaccStep(obs, 0.0, beacon, SumoCaccState{true}, cacc->params()).mode)];
+  }
+  return "";
+}
+
+// At the attacked equilibrium, a piecewise law fed the perceived state may be in another mode
+// than at the true state: then the attacked partials (eq. 3.9-3.10) are of another branch than
+// the law's own, which the single-law derivation of eq. 3.13-3.14 does not cover.
+void NoteModeSwitch(const CarFollowingLaw& law, const VehicleLinearisation& lin, AttackCheck& c) {
+  const AttackedEquilibrium& eq = lin.equilibrium;
+  if (!eq.exists) return;
+  const Observation truth{eq.spacing, 0.0, eq.speed, true};
+  const Observation perceived = AtModeBoundary(
+      law, {eq.perceived_spacing, eq.perceived_relative_speed, eq.speed, true});
+  const std::string own = LawMode(law, truth), fed = LawMode(law, perceived);
+  if (own.empty() || own == fed) return;
+  c.notes.push_back("mode switch: at the attacked equilibrium " + law.Name() + " drives in " +
+                    fed + " on the perceived state, but would be in " + own +
+                    " on the true one; its partials there are of another branch than the "
+                    "law's own (docs/laws.md, piecewise laws)");
+}
+
+}  // namespace
+
 CheckReport CheckAttacks(const AttackSet& attacks, const Experiment* exp, const CheckOptions& opt) {
   opt.Validate();
   CheckReport r;
@@ -545,6 +585,7 @@ CheckReport CheckAttacks(const AttackSet& attacks, const Experiment* exp, const 
     }
     c.stability.vehicle =
         LineariseVehicle(ctl.controller->law(), &a, r.speed, ctl.controller->sensor_range_m(), opt);
+    NoteModeSwitch(ctl.controller->law(), c.stability.vehicle, c);
     AnalyseStability(c.stability);
     if (exp) AnalyseMixedString(c.stability, vs, &a, r.speed, opt);
     r.attacks.push_back(std::move(c));

@@ -175,6 +175,13 @@ TEST(RdcPartials, Issue23LawsUseTheirClosedFormsAndMatchFiniteDifferencesUnderAt
   EXPECT_NEAR(av.partials.f_dv, 0.25, 1e-9);
   EXPECT_NEAR(av.partials.f_v, -0.55 + 0.25, 1e-9);
   EXPECT_NEAR(AttackedLawPartials(cacc, &attack_dv, close).partials.f_dv, 0.5, 1e-9);
+  // Every equilibrium of SUMO's ACC and CACC lies on the e = 0 mode boundary: a root a rounding
+  // below it is linearised just above it (ACC gap closing, CACC cooperative gap control), not in
+  // collision avoidance. ACC at 21 m/s: s_eq = 2.5 + 21 + 5 = 28.5 m.
+  const double below = std::nextafter(28.5, 0.0) - 1e-12;
+  EXPECT_DOUBLE_EQ(LawPartials(acc, {below, 0.0, 21.0, true}).f_s, 0.04);
+  EXPECT_DOUBLE_EQ(LawPartials(acc, {28.5 - 1e-3, 0.0, 21.0, true}).f_s, 0.8);  // truly below
+  EXPECT_NEAR(LawPartials(cacc, {2.5 + 21.0 - 1e-12, 0.0, 21.0, true}).f_s, 4.5, 1e-12);
   EXPECT_DOUBLE_EQ(LawPartials(linear, obs).f_v, -0.02 * 1.71);
   EXPECT_NEAR(LawPartials(expression, obs).f_v, -0.12, 1e-10);
   for (const CarFollowingLaw* law : {static_cast<const CarFollowingLaw*>(&acc),
