@@ -431,7 +431,8 @@ void RunSession::ShowMark(int slot, AccState& a, bool attack_active,
 // beacons, or a <profile beacons="true">), over the controller's link. A new leader is a new
 // link: nothing of the old one's carries over.
 V2vInput RunSession::Receive(AccState& a, const VehicleState& st) {
-  const std::string& leader = st.has_leader ? st.leader : std::string();
+  static const std::string kNoLeader;
+  const std::string& leader = st.has_leader ? st.leader : kNoLeader;  // no copy per step
   if (!a.link || leader != a.v2v_leader) {
     const V2vLinkParams& lp = a.controller->v2v();
     a.v2v_leader = leader;
