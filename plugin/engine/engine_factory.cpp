@@ -65,4 +65,17 @@ std::unique_ptr<Engine> MakeEngine(const Experiment& exp, const EngineArgs& a) {
 #endif
 }
 
+void PreloadEngine(const std::string& name) {
+#ifdef ACC_ATTACK_HAVE_SUMO
+  if (name != "sumo" && name != "traci") return;
+  try {
+    LoadSumoModule();
+  } catch (const SimulationError&) {
+    // MakeEngine throws the same message in each run that needs the module.
+  }
+#else
+  (void)name;
+#endif
+}
+
 }  // namespace accattack

@@ -23,6 +23,7 @@
 #include <mpi.h>
 #endif
 
+#include "engine/engine_factory.h"
 #include "io/run_dir.h"
 #include "util/csv.h"
 #include "util/error.h"
@@ -182,16 +183,18 @@ Json RunPoint(const Study& st, const StudyPoint& p, const SweepOptions& opt, con
   rec["run"] = p.index;
   rec["status"] = "ok";
   rec["message"] = "";
-  const fs::path dir = opt.keep_runs
-                           ? opt.out_dir / "runs" / std::to_string(p.index)
-                           : opt.out_dir / ".work" / (std::to_string(p.index) + "." + std::to_string(::getpid()));
   try {
     const Experiment exp = BuildExperiment(st, p);
     RunOptions ro;
-    ro.out_dir = dir;
+    // --keep-runs: the run's folder, out/runs/<n>/. Otherwise nothing of the run is kept but its
+    // record, so it runs in memory: no folder to stage, write, fsync and remove (issue 24).
+    if (opt.keep_runs) {
+      ro.out_dir = opt.out_dir / "runs" / std::to_string(p.index);
+    } else {
+      ro.trajectories = TrajectoryFilter::kNone;
+    }
     ro.force = opt.force;
     ro.command_line = opt.command_line;
-    if (!opt.keep_runs) ro.trajectories = TrajectoryFilter::kNone;
     ro.progress = false;
     const Json summary = run(exp, ro);
     rec["metrics"] = MetricsOfSummary(summary);
@@ -206,10 +209,6 @@ Json RunPoint(const Study& st, const StudyPoint& p, const SweepOptions& opt, con
   } catch (const std::exception& e) {
     rec["status"] = "failed";
     rec["message"] = std::string("error: ") + FirstLine(e.what());
-  }
-  if (!opt.keep_runs) {
-    std::error_code ec;
-    fs::remove_all(dir, ec);
   }
   rec["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return rec;
@@ -336,6 +335,9 @@ bool RecordFailed(const fs::path& out, long index) {
 // worker that dies before doing so gets a failed record written by the parent.
 void RunPool(const Study& st, const std::vector<StudyPoint>& points, const std::vector<long>& todo,
              const SweepOptions& opt, const RunFunction& run, Progress& progress) {
+  // The SUMO module once here, not once per worker: loading and relocating its ~230 libraries
+  // was about half of each worker's CPU time on the paper's string (perf, issue 24).
+  if (!todo.empty()) PreloadEngine(st.engine.name);
   std::map<pid_t, long> running;
   size_t next = 0;
   const pid_t parent = ::getpid();
@@ -399,8 +401,9 @@ void RunPool(const Study& st, const std::vector<StudyPoint>& points, const std::
   }
 }
 
-// What killed runs leave in out/runs/ (their StagedDir): "<n>.partial-<pid>", "<n>.old-<pid>".
-// Called before this sweep starts any worker.
+// What killed runs leave in out/runs/ (their StagedDir): "<n>.partial-<pid>", "<n>.old-<pid>";
+// and out/.work/, where runs without --keep-runs had their folders before issue 24. Called
+// before this sweep starts any worker.
 void RemoveStaleStaging(const fs::path& out) {
   std::error_code ec;
   std::vector<fs::path> stale;
@@ -411,7 +414,7 @@ void RemoveStaleStaging(const fs::path& out) {
     }
   }
   for (const auto& p : stale) fs::remove_all(p, ec);
-  fs::remove_all(out / ".work", ec);
+  fs::remove_all(out / ".work", ec);  // the run folders of sweeps by acc-attack before issue 24
 }
 
 // Checks/creates the output folder and returns the runs still to do (rank 0 only).
@@ -461,8 +464,6 @@ SweepReport RunSweepLocal(const Study& st, const SweepOptions& opt, const RunFun
   progress.Finish();
   report.ran = static_cast<long>(todo.size());
   report.failed = WriteResults(st, points, opt.out_dir, ReadRecords(opt.out_dir, report.total));
-  std::error_code ec;
-  fs::remove_all(opt.out_dir / ".work", ec);
   return report;
 }
 
@@ -524,8 +525,6 @@ void FinishOnRoot(const Study& st, const SweepOptions& opt, const std::vector<St
   }
   report.ran = ran;
   report.failed = WriteResults(st, points, opt.out_dir, ReadRecords(opt.out_dir, report.total));
-  std::error_code ec;
-  fs::remove_all(opt.out_dir / ".work", ec);
 }
 
 // This rank's share of the runs. Ctrl-C or SIGTERM to mpirun: it sends SIGTERM to every rank
