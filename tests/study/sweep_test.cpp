@@ -233,6 +233,21 @@ TEST(Sweep, FailingRunIsRecordedNotFatal) {
   EXPECT_FALSE(rows[2].at("asv_mps").empty());
 }
 
+// A failed run's message names no worker process or temporary folder (runs without --keep-runs
+// are kept in memory): results.csv is the same file for --jobs 1 and --jobs 2 (issue 24).
+TEST(Sweep, FailingRunHasTheSameRowForAnyJobs) {
+  const fs::path a = FreshDir("failing-jobs1"), b = FreshDir("failing-jobs2");
+  const std::string study = StudyData("failing.xml").string();
+  ASSERT_EQ(RunCli("sweep '" + study + "' --out '" + a.string() + "' --jobs 1").code, 0);
+  ASSERT_EQ(RunCli("sweep '" + study + "' --out '" + b.string() + "' --jobs 2").code, 0);
+  const auto rows = ReadCsv(a / "results.csv");
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_NE(rows[1].at("message").find("(no folder: the run was kept in memory)"), std::string::npos)
+      << rows[1].at("message");
+  EXPECT_EQ(ReadText(a / "results.csv"), ReadText(b / "results.csv"));
+  EXPECT_FALSE(fs::exists(a / ".work"));
+}
+
 TEST(Sweep, ResumeRefusesAnotherStudysFolder) {
   const fs::path dir = FreshDir("other");
   ASSERT_EQ(RunCli("sweep '" + StudyData("failing.xml").string() + "' --out '" + dir.string() + "'").code, 0);
