@@ -238,8 +238,8 @@ TEST(Sweep, FailingRunIsRecordedNotFatal) {
 TEST(Sweep, FailingRunHasTheSameRowForAnyJobs) {
   const fs::path a = FreshDir("failing-jobs1"), b = FreshDir("failing-jobs2");
   const std::string study = StudyData("failing.xml").string();
-  ASSERT_EQ(RunCli("sweep '" + study + "' --out '" + a.string() + "' --jobs 1").code, 0);
-  ASSERT_EQ(RunCli("sweep '" + study + "' --out '" + b.string() + "' --jobs 2").code, 0);
+  ASSERT_EQ(RunCli("sweep '" + study + "' --out '" + a.string() + "' --jobs 1").exit_code, 0);
+  ASSERT_EQ(RunCli("sweep '" + study + "' --out '" + b.string() + "' --jobs 2").exit_code, 0);
   const auto rows = ReadCsv(a / "results.csv");
   ASSERT_EQ(rows.size(), 3u);
   EXPECT_NE(rows[1].at("message").find("(no folder: the run was kept in memory)"), std::string::npos)
