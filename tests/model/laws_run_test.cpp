@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "model/side_by_side_routes.h"
 #include "test_util.h"
 
 namespace accattack {
@@ -31,22 +32,7 @@ using testing::WriteText;
 // drive issue 23's profile (25 -> 15 -> 25 m/s) as <profile>s. docs/laws.md, "Side by side".
 void WriteSideBySide(const std::filesystem::path& dir, const std::string& sumo_model,
                      const std::string& controller) {
-  const std::string common =
-      "length=\"5\" minGap=\"2.5\" maxSpeed=\"30\" accel=\"3\" decel=\"5\" emergencyDecel=\"9\" "
-      "speedFactor=\"1\" speedDev=\"0\" tau=\"1\" collisionMinGapFactor=\"0\"";
-  std::string r = "<routes>\n";
-  r += "  <vType id=\"sumo\" carFollowModel=\"" + sumo_model + "\" " + common + "/>\n";
-  r += "  <vType id=\"ours\" carFollowModel=\"Krauss\" sigma=\"0\" " + common + "/>\n";
-  r += "  <route id=\"r\" edges=\"road\"/>\n";
-  for (const auto& [prefix, type, front] :
-       {std::tuple{"a", "sumo", 2000.0}, std::tuple{"b", "ours", 5000.0}}) {
-    for (int i = 0; i <= 3; ++i) {
-      r += "  <vehicle id=\"" + std::string(prefix) + std::to_string(i) + "\" type=\"" + type +
-           "\" route=\"r\" depart=\"0\" departPos=\"" + std::to_string(front - i * 45.0) +
-           "\" departSpeed=\"25\"/>\n";
-    }
-  }
-  WriteText(dir / "r.rou.xml", r + "</routes>\n");
+  WriteText(dir / "r.rou.xml", testing::SideBySideRoutes(sumo_model));
   WriteText(dir / "s.sumocfg",
             "<configuration><input><net-file value=\"" + (PaperDir() / "paper.net.xml").string() +
                 "\"/><route-files value=\"r.rou.xml\"/></input></configuration>\n");

@@ -16,6 +16,7 @@
 
 #include "model/laws.h"
 #include "model/sumo_safe_speed.h"
+#include "model/side_by_side_routes.h"
 #include "test_util.h"
 
 namespace accattack {
@@ -49,25 +50,6 @@ double HardProfile(double t) {
 // followSpeed's override (model/sumo_safe_speed.h) as the supervisor stage, or none.
 enum class Override { kNone, kAcc, kCacc };
 
-std::string Routes(const std::string& sumo_model) {
-  const std::string common =
-      "length=\"5\" minGap=\"2.5\" maxSpeed=\"30\" accel=\"3\" decel=\"5\" emergencyDecel=\"9\" "
-      "speedFactor=\"1\" speedDev=\"0\" tau=\"1\" collisionMinGapFactor=\"0\"";
-  std::string r = "<routes>\n";
-  r += "  <vType id=\"sumo\" carFollowModel=\"" + sumo_model + "\" " + common + "/>\n";
-  r += "  <vType id=\"ours\" carFollowModel=\"Krauss\" sigma=\"0\" " + common + "/>\n";
-  r += "  <route id=\"r\" edges=\"road\"/>\n";
-  for (const auto& [prefix, type, front] :
-       {std::tuple{"a", "sumo", 2000.0}, std::tuple{"b", "ours", 5000.0}}) {
-    for (int i = 0; i <= kFollowers; ++i) {
-      const double pos = front - i * (40.0 + kLength);
-      r += "  <vehicle id=\"" + std::string(prefix) + std::to_string(i) + "\" type=\"" + type +
-           "\" route=\"r\" depart=\"0\" departPos=\"" + std::to_string(pos) +
-           "\" departSpeed=\"25\"/>\n";
-    }
-  }
-  return r + "</routes>\n";
-}
 
 // Runs both strings for 120 s; returns the largest |v_A - v_B| over followers and steps.
 double MaxSpeedDifference(const std::string& sumo_model, const CarFollowingLaw& law,
@@ -79,7 +61,7 @@ double MaxSpeedDifference(const std::string& sumo_model, const CarFollowingLaw& 
   safe.headway_s = kTau;
   safe.step_s = kDt;
   TempDir dir("sumo-laws");
-  WriteText(dir / "r.rou.xml", Routes(sumo_model));
+  WriteText(dir / "r.rou.xml", testing::SideBySideRoutes(sumo_model));
   libsumo::Simulation::start({"sumo", "-n", (SourceDir() / "scenarios/paper/paper.net.xml").string(),
                               "-r", (dir / "r.rou.xml").string(), "--step-length", "0.1",
                               "--collision.action", "warn", "--no-step-log", "true"});
