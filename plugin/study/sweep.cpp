@@ -21,6 +21,8 @@
 #define OMPI_SKIP_MPICXX 1
 #define MPICH_SKIP_MPICXX 1
 #include <mpi.h>
+
+#include "study/mpi_gather.h"
 #endif
 
 #include "engine/engine_factory.h"
@@ -492,24 +494,9 @@ std::vector<long> DealOutRuns(const Study& st, const SweepOptions& opt, int rank
 
 // Every rank sends its records (one JSON per line) to rank 0; rank 0 gets them all.
 std::string GatherRecords(const SweepOptions& opt, const std::vector<long>& mine, int rank, int size) {
-  std::string lines;
-  for (long index : mine) {
-    std::ifstream in(RecordPath(opt.out_dir, index));
-    std::string line;
-    if (std::getline(in, line)) lines += line + "\n";
-  }
-  const int len = static_cast<int>(lines.size());
-  std::vector<int> lens(static_cast<size_t>(size));
-  MPI_Gather(&len, 1, MPI_INT, lens.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
-  std::vector<int> displs(static_cast<size_t>(size), 0);
-  std::string all;
-  if (rank == 0) {
-    for (int r = 1; r < size; ++r) displs[r] = displs[r - 1] + lens[r - 1];
-    all.resize(static_cast<size_t>(displs[size - 1] + lens[size - 1]));
-  }
-  MPI_Gatherv(lines.data(), len, MPI_CHAR, all.data(), lens.data(), displs.data(), MPI_CHAR, 0,
-              MPI_COMM_WORLD);
-  return all;
+  std::vector<fs::path> records;
+  for (long index : mine) records.push_back(RecordPath(opt.out_dir, index));
+  return GatherFirstLinesOnRoot(records, rank, size);
 }
 
 // Rank 0 writes the gathered records its file system does not hold yet (a run folder that is

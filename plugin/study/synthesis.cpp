@@ -18,6 +18,8 @@
 #define OMPI_SKIP_MPICXX 1
 #define MPICH_SKIP_MPICXX 1
 #include <mpi.h>
+
+#include "study/mpi_gather.h"
 #endif
 
 #include "analysis/stealth_set.h"
@@ -908,23 +910,9 @@ std::vector<Job> BroadcastJobs(const Context& ctx, int rank, const std::vector<T
 // returns them on rank 0.
 std::string GatherRecordLines(int rank, int size, const std::vector<Job>& mine,
                               const std::vector<TargetResult>& targets, const SynthesisOptions& opt) {
-  std::string lines;
-  for (const Job& j : mine) {
-    std::ifstream in(RecordPath(opt.out_dir, targets[j.target].target.id, j.start));
-    std::string line;
-    if (std::getline(in, line)) lines += line + "\n";
-  }
-  const int len = static_cast<int>(lines.size());
-  std::vector<int> lens(static_cast<size_t>(size));
-  MPI_Gather(&len, 1, MPI_INT, lens.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
-  std::vector<int> displs(static_cast<size_t>(size), 0);
-  std::string all;
-  if (rank == 0) {
-    for (int r = 1; r < size; ++r) displs[r] = displs[r - 1] + lens[r - 1];
-    all.resize(static_cast<size_t>(displs[size - 1] + lens[size - 1]));
-  }
-  MPI_Gatherv(lines.data(), len, MPI_CHAR, all.data(), lens.data(), displs.data(), MPI_CHAR, 0, MPI_COMM_WORLD);
-  return all;
+  std::vector<fs::path> records;
+  for (const Job& j : mine) records.push_back(RecordPath(opt.out_dir, targets[j.target].target.id, j.start));
+  return GatherFirstLinesOnRoot(records, rank, size);
 }
 
 // Writes the gathered records rank 0 does not have yet.
