@@ -16,6 +16,8 @@ add_library(accattack_core SHARED
   model/sumo_cacc.cpp
   model/sumo_safe_speed.cpp
   model/linear.cpp
+  model/plexe_acc.cpp
+  model/ploeg.cpp
   model/car_following.cpp
   model/law_registry.cpp
   model/actuator.cpp

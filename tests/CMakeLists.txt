@@ -29,6 +29,8 @@ accattack_add_gtest(unit_tests
     model/sumo_acc_test.cpp
     model/sumo_cacc_test.cpp
     model/linear_test.cpp
+    model/ploeg_test.cpp
+    model/plexe_acc_test.cpp
     model/expression_law_test.cpp
     model/actuator_test.cpp
     model/junction_test.cpp
@@ -85,7 +87,7 @@ if(ACC_ATTACK_WITH_SUMO)
     LABELS integration)
   # SUMO's own ACC/CACC against the pure laws of model/laws/, through libsumo (issue 23).
   accattack_add_gtest(sumo_law_tests
-    SOURCES model/sumo_laws_test.cpp
+    SOURCES model/sumo_laws_test.cpp model/plexe_laws_test.cpp
     LIBS SUMO::libsumocpp
     LABELS integration)
 endif()

@@ -6,6 +6,8 @@
 #include "model/laws/idm_law.h"
 #include "model/laws/linear_law.h"
 #include "model/laws/ovrv_law.h"
+#include "model/laws/plexe_acc_law.h"
+#include "model/laws/ploeg_law.h"
 #include "model/laws/sumo_acc_law.h"
 #include "model/laws/sumo_cacc_law.h"
 #include "util/error.h"
@@ -26,7 +28,7 @@ namespace {
 std::deque<LawEntry>& Entries() {  // a deque: FindLaw's pointers survive RegisterLaw
   static std::deque<LawEntry> entries = {
       OvrvLawEntry(), IdmLawEntry(), SumoAccLawEntry(), SumoCaccLawEntry(), LinearLawEntry(),
-      ExpressionLawEntry(),
+      ExpressionLawEntry(), PlexeAccLawEntry(), PloegLawEntry(),
   };
   return entries;
 }

@@ -192,10 +192,11 @@ TEST(OpenLaw, AnUnknownModelListsEveryRegisteredLaw) {
     FAIL() << "model=\"PID\" was accepted";
   } catch (const InvalidInput& e) {
     EXPECT_EQ(std::string(e.what()),
-              (dir / "pid.xml").string() + ":3: <controller> attribute model=\"PID\": expected "
-                                           "OVRV, IDM, ACC, CACC, linear, expression or test-gap");
+              (dir / "pid.xml").string() +
+                  ":3: <controller> attribute model=\"PID\": expected OVRV, IDM, ACC, CACC, "
+                  "linear, expression, PlexeACC, Ploeg or test-gap");
   }
-  EXPECT_EQ(LawNamesText(), "OVRV, IDM, ACC, CACC, linear, expression or test-gap");
+  EXPECT_EQ(LawNamesText(), "OVRV, IDM, ACC, CACC, linear, expression, PlexeACC, Ploeg or test-gap");
 }
 
 TEST(OpenLaw, RegisteringATakenNameIsRefused) {

@@ -376,6 +376,40 @@ TEST(Laws, BeaconAccelerationAttackMovesOnlyALawThatReadsIt) {
   EXPECT_EQ(Motion(dir / "cacc-v2v_accel"), Motion(dir / "cacc-baseline"));
 }
 
+// Plexe's Ploeg (issue 32) through the run pipeline on the platoon: equal on every engine; it
+// reads the beacon's acceleration only, so a falsified beacon speed (attacks/v2v.xml) leaves
+// every speed and position as they were, and a falsified acceleration (+1.5 m/s^2 on p4,
+// attacks/v2v_accel.xml) closes p4 in by 1.5 / kp = 7.5 m at steady state (u' = 0, a = 0,
+// dv = 0: kp de + 1.5 = 0), 20 s after the leader's last change (the spacing error's
+// dynamics s^2 + kd s + kp decays at 0.35 /s).
+TEST(Laws, PloegPlatoonIsEqualOnEveryEngineAndReadsOnlyTheBeaconsAcceleration) {
+  TempDir dir("platoon-ploeg");
+  std::map<std::string, std::string> embedded;
+  for (const std::string c : {"baseline", "v2v", "v2v_accel"}) {
+    for (const std::string e : {"sumo", "traci", "ode"}) {
+      const auto run = RunCli("run " + Q(PlatoonDir() / "experiment_ploeg.xml") + " --attacks " +
+                              Q(PlatoonDir() / "attacks" / (c + ".xml")) + " --engine " + e +
+                              " --no-progress --out " + Q(dir / (c + "-" + e)));
+      ASSERT_EQ(run.exit_code, 0) << run.output;
+      const std::string traj = ReadText(dir / (c + "-" + e) / "trajectories.csv");
+      if (e == "sumo") {
+        embedded[c] = traj;
+      } else {
+        EXPECT_EQ(traj, embedded[c]) << c << " on " << e;
+      }
+    }
+    EXPECT_EQ(Summary(dir / (c + "-sumo"))["collisions"].size(), 0u) << c;
+  }
+  EXPECT_EQ(Motion(dir / "v2v-sumo"), Motion(dir / "baseline-sumo"));
+  const auto attacked = SpacingOfP4(dir / "v2v_accel-sumo", 40.0, 100.0);
+  const auto baseline = SpacingOfP4(dir / "baseline-sumo", 40.0, 100.0);
+  ASSERT_EQ(attacked.size(), 601u);
+  ASSERT_EQ(baseline.size(), 601u);
+  // Ploeg's equilibrium at 25 m/s: minGap 2.5 + 2 + 0.5 * 25 = 17 m.
+  EXPECT_NEAR(baseline.at(999), 17.0, 0.01);
+  EXPECT_NEAR(attacked.at(999) - baseline.at(999), -1.5 / 0.2, 0.01);
+}
+
 // `check` under each law: the paper's verdicts with witnesses, and V2V attacks judged on g3.
 TEST(Laws, CheckJudgesEveryLawAndTheBeacon) {
   for (const std::string law : {"acc", "cacc", "linear", "idm", "expression"}) {
