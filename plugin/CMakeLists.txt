@@ -35,9 +35,11 @@ add_library(accattack_core SHARED
   pipeline/dead_reckoning.cpp
   pipeline/mitigation.cpp
   metrics/metrics.cpp
+  metrics/safety.cpp
   io/xml_file.cpp
   io/attack_loader.cpp
   io/sumo_scenario.cpp
+  io/ssm_output.cpp
   io/controller_loader.cpp
   io/experiment.cpp
   io/run_dir.cpp
@@ -48,6 +50,7 @@ add_library(accattack_core SHARED
   session/run_options.cpp
   session/recorder.cpp
   session/summary.cpp
+  session/safety_summary.cpp
   session/run_session.cpp
   session/acc_stage.cpp
   session/staged_output.cpp

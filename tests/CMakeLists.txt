@@ -40,6 +40,7 @@ accattack_add_gtest(unit_tests
     pipeline/v2v_test.cpp
     detect/detector_test.cpp
     metrics/metrics_test.cpp
+    metrics/safety_test.cpp
     io/xml_loader_test.cpp
     io/sumo_scenario_test.cpp
     util/csv_test.cpp
@@ -66,6 +67,7 @@ if(ACC_ATTACK_WITH_SUMO)
       pipeline/mitigation_run_test.cpp
       channel/v2v_channel_run_test.cpp
       model/laws_run_test.cpp
+      session/safety_run_test.cpp
     LIBS accattack::sumo
     LABELS integration)
   # sumo-gui's colours under Xvfb, read back from its snapshot (libpng).

@@ -110,6 +110,8 @@ struct StartDeparture {
 struct EngineReport {
   std::string transport;  // SUMO: "embedded" or "traci"
   std::map<std::string, long> detector_vehicles;  // induction loop -> distinct vehicles
+  // SUMO with <safety>: the output file of its SSM device, complete after Close (empty: none).
+  std::filesystem::path ssm_file;
 };
 
 // What a controlled vehicle is doing, for an engine that shows it (sumo-gui colours it,

@@ -309,6 +309,22 @@ void ReadNoise(ExperimentFile& f) {
   }
 }
 
+// <safety ttc drac pet range/>: SafetyThresholds::Validate() holds the ranges; the defaults are
+// SUMO's SSM device's.
+void ReadSafety(ExperimentFile& f) {
+  const pugi::xml_node node = f.Single("safety", false);
+  if (!node) return;
+  ElementReader r(f.xml, node, {"ttc", "drac", "pet", "range"});
+  RejectUnknownChildren(f.xml, node, {});
+  SafetyThresholds s;
+  s.ttc_s = r.Double("ttc", s.ttc_s, kSafetyTtcRange);
+  s.drac_mps2 = r.Double("drac", s.drac_mps2, kSafetyDracRange);
+  s.pet_s = r.Double("pet", s.pet_s, kSafetyPetRange);
+  s.range_m = r.Double("range", s.range_m, kSafetyRangeRange);
+  s.where = r.Where();
+  f.exp.safety = std::move(s);
+}
+
 // The attributes a detector of this type allows (an unknown type fails with all of them).
 ElementReader DetectorReader(const XmlFile& xml, pugi::xml_node node, DetectorType& type) {
   try {
@@ -589,7 +605,7 @@ Experiment LoadExperiment(const std::filesystem::path& file,
   ElementReader(xml, root, {});
   RejectUnknownChildren(xml, root,
                         {"sumo", "controller", "acc", "profile", "attacks", "metrics", "output",
-                         "fuel", "noise", "detector", "mitigation"});
+                         "fuel", "noise", "detector", "mitigation", "safety"});
   Experiment exp;
   exp.file = file;
   ExperimentFile f{xml, root, constants, exp, {}};
@@ -601,6 +617,7 @@ Experiment LoadExperiment(const std::filesystem::path& file,
   ReadOutput(f);
   ReadFuel(f);
   ReadNoise(f);
+  ReadSafety(f);
   for (const pugi::xml_node& node : root.children("detector")) ReadDetector(f, node);
   ReadMitigation(f);
   ReadAttacks(f, attacks_override);

@@ -14,6 +14,7 @@
 #include "io/attack_loader.h"
 #include "io/sumo_scenario.h"
 #include "metrics/metrics.h"
+#include "metrics/safety.h"
 #include "model/acc_controller.h"
 #include "model/validate.h"
 
@@ -131,6 +132,9 @@ struct Experiment {
   // <mitigation>: what an alarm of the named detectors switches an ACC vehicle to
   // (pipeline/mitigation.h, docs/mitigation.md). Absent: no decision but the own law.
   std::optional<MitigationSpec> mitigation;
+  // <safety ttc drac pet range>: surrogate safety measures on every ACC vehicle (summary.json
+  // "safety", trajectories.csv ttc_s) and, on SUMO, its SSM device (docs/metrics.md).
+  std::optional<SafetyThresholds> safety;
   std::vector<VehicleMention> mentions;  // every vehicle id named, for the scenario check
   std::vector<VehicleMention> vtypes_named;  // every vType named (<acc vType/setType>)
   // Vehicle ids named that the scenario reader could not confirm because a SUMO file could not

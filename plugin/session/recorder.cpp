@@ -40,11 +40,13 @@ void AppendPair(std::string& line, const Observation* o) {
 }  // namespace
 
 RunRecorder::RunRecorder(const std::filesystem::path& csv_path, FuelEnvelope fuel_envelope,
-                         const std::vector<std::string>& alarm_columns, bool fallback_column)
+                         const std::vector<std::string>& alarm_columns, bool fallback_column,
+                         std::optional<SafetyThresholds> safety)
     : csv_path_(csv_path),
       fuel_envelope_(fuel_envelope),
       alarm_columns_(alarm_columns.size()),
-      fallback_column_(fallback_column) {
+      fallback_column_(fallback_column),
+      safety_(std::move(safety)) {
   if (csv_path_.empty()) return;
   csv_.open(csv_path, std::ios::binary | std::ios::trunc);
   if (!csv_) throw SimulationError("cannot write " + csv_path.string());
@@ -53,6 +55,7 @@ RunRecorder::RunRecorder(const std::filesystem::path& csv_path, FuelEnvelope fue
           "law_rel_speed_mps,beacon_speed_mps,beacon_accel_mps2,beacon_age_s";
   for (const auto& id : alarm_columns) csv_ << ',' << CsvField("alarm_" + id);
   if (fallback_column_) csv_ << ",fallback";
+  if (safety_) csv_ << ",ttc_s";
   csv_ << '\n';
 }
 
@@ -128,6 +131,10 @@ void RunRecorder::Aggregate(const TrajectoryRow& row, VehicleRecord& r) {
     st.mitigation->Add(*row.mitigation, row.t, row.control->attack_active, row.control->truth);
   }
   st.supervised = st.supervised || row.supervised;
+  if (safety_) {
+    if (!st.safety) st.safety.emplace();
+    st.safety->Add(row.t, row.truth, &row.control->perceived, *safety_);
+  }
 }
 
 void RunRecorder::Record(const TrajectoryRow& row, VehicleRecord& r, bool write_row,
@@ -183,6 +190,11 @@ void RunRecorder::WriteRow(const TrajectoryRow& row, const std::vector<std::uint
   if (fallback_column_) {
     line_ += ',';
     if (row.mitigation != nullptr) line_ += row.mitigation->fallback ? '1' : '0';
+  }
+  if (safety_) {  // the true TTC of an ACC row, empty when not closing within the range
+    line_ += ',';
+    const double ttc = row.control ? TimeToCollision(row.truth, safety_->range_m) : NAN;
+    if (!std::isnan(ttc)) AppendNumber(line_, ttc);
   }
   line_ += '\n';
   csv_ << line_;

@@ -14,6 +14,7 @@
 #include "analysis/measured_stealth.h"
 #include "detect/detection.h"
 #include "metrics/metrics.h"
+#include "metrics/safety.h"
 #include "metrics/trajectory.h"
 #include "model/acc_controller.h"
 #include "model/observation.h"
@@ -75,6 +76,7 @@ struct AccStats {
   const AccController* controller = nullptr;  // as assigned at departure
   const SensorAttack* attack = nullptr;
   std::optional<MitigationStats> mitigation;  // <mitigation>: switches, time in fallback
+  std::optional<SafetyTally> safety;  // <safety>: TTC, TET, TIT, DRAC (metrics/safety.h)
 };
 
 // Per vehicle aggregates over its whole life, kept for every vehicle (also those whose rows
@@ -115,11 +117,14 @@ class RunRecorder {
  public:
   // Fuel is integrated with speeds and accelerations clamped into `fuel_envelope`.
   // `alarm_columns`: detector ids, one column alarm_<id> each (1/0 on ACC rows).
-  // `fallback_column`: a column `fallback` (1/0 on ACC rows: in a mitigation's fallback). An
-  // empty `csv_path` writes no file (the run is kept in memory).
+  // `fallback_column`: a column `fallback` (1/0 on ACC rows: in a mitigation's fallback).
+  // `safety` (<safety>): each ACC vehicle's safety measures and a last column `ttc_s` (its true
+  // TTC, empty when not closing within the range). An empty `csv_path` writes no file (the run
+  // is kept in memory).
   explicit RunRecorder(const std::filesystem::path& csv_path, FuelEnvelope fuel_envelope = {},
                        const std::vector<std::string>& alarm_columns = {},
-                       bool fallback_column = false);
+                       bool fallback_column = false,
+                       std::optional<SafetyThresholds> safety = std::nullopt);
 
   // Keep full in-memory series (for ASV) only for these vehicles (none: an empty list);
   // default: every vehicle.
@@ -151,6 +156,7 @@ class RunRecorder {
   const std::map<std::string, VehicleRecord>& vehicles() const { return finished_; }
   long rows() const { return rows_; }
   const FuelEnvelope& fuel_envelope() const { return fuel_envelope_; }
+  const std::optional<SafetyThresholds>& safety() const { return safety_; }
   // Samples whose speed or acceleration lay outside the fuel envelope, over all vehicles.
   long fuel_extrapolated_samples() const { return fuel_extrapolated_; }
   // Speed statistics over all recorded vehicle-samples.
@@ -173,6 +179,7 @@ class RunRecorder {
   long rows_ = 0;
   size_t alarm_columns_ = 0;
   bool fallback_column_ = false;
+  std::optional<SafetyThresholds> safety_;
   std::string line_;
   bool keep_all_series_ = true;
   std::vector<std::string> keep_series_;

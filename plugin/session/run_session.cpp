@@ -6,9 +6,11 @@
 #include <set>
 
 #include "io/out_dir.h"
+#include "io/ssm_output.h"
 #include "session/progress_sink.h"
 #include "session/summary_sink.h"
 #include "util/error.h"
+#include "util/file_status.h"
 #include "util/interrupt.h"
 
 namespace accattack {
@@ -113,7 +115,7 @@ void RunSession::Start() {
   std::vector<std::string> alarm_columns;
   for (const auto& d : exp_.detectors) alarm_columns.push_back(d.id);
   rec_ = std::make_unique<RunRecorder>(output_.TrajectoriesPath(), exp_.fuel, alarm_columns,
-                                       exp_.mitigation.has_value());
+                                       exp_.mitigation.has_value(), exp_.safety);
   stages_.Open(*rec_);
   // Full speed series only for the ASV vehicles (memory stays flat in run length otherwise).
   rec_->KeepSeriesOnlyFor(exp_.metrics ? exp_.metrics->asv_vehicles : std::vector<std::string>{});
@@ -221,8 +223,19 @@ nlohmann::ordered_json RunSession::Finish() {
   });
   stages_.FinishAll();
   rec_->Close();
+  RunInfo info = Info(report);
+  if (!report.ssm_file.empty()) {  // SUMO's SSM device wrote it at Close
+    // SUMO opens the file when it builds the first device: none if no ACC vehicle departed.
+    info.ssm_conflicts = Guarded([&] {
+      return PathExists(report.ssm_file) ? ReadSsmOutput(report.ssm_file)
+                                         : std::vector<SsmConflict>{};
+    });
+    if (output_.staged() && PathExists(report.ssm_file)) {
+      info.ssm_file = "sumo/" + report.ssm_file.filename().string();
+    }
+  }
   const nlohmann::ordered_json summary =
-      BuildRunSummary(exp_, *rec_, Info(report), stages_.detection(), plan_.step);
+      BuildRunSummary(exp_, *rec_, info, stages_.detection(), plan_.step);
   for (const auto& sink : sinks_) sink->OnFinish(summary, *rec_);
   return summary;
 }

@@ -213,6 +213,7 @@ nlohmann::ordered_json BuildRunSummary(const Experiment& exp, const RunRecorder&
   }
   if (detection != nullptr) summary["detection"] = detection->ToJson();
   if (exp.mitigation) summary["mitigation"] = MitigationSummary(exp, rec);
+  if (exp.safety) summary["safety"] = SafetySummary(*exp.safety, rec, info);
   if (info.engine == "ode") summary["step_length_s"] = step_s;  // the sampling step
   return summary;
 }

@@ -6,6 +6,7 @@
 
 #include "detect/detection.h"
 #include "io/experiment.h"
+#include "io/ssm_output.h"
 #include "session/recorder.h"
 
 namespace accattack {
@@ -22,6 +23,10 @@ struct RunInfo {
   long invalid_samples_dropped = 0;
   // Vehicles named in the experiment or attack file that never departed.
   std::vector<VehicleMention> never_departed;
+  // <safety> on SUMO: the conflicts of its SSM device (none: no device, e.g. the ODE engine or
+  // a TraCI run attached to a running SUMO) and its file in the run folder ("" when none).
+  std::optional<std::vector<SsmConflict>> ssm_conflicts;
+  std::string ssm_file;
 };
 
 // summary.json of a finished run: metrics (pure functions of the recorded trajectory) plus
@@ -42,6 +47,12 @@ nlohmann::ordered_json BuildRunSummary(const Experiment& exp, const RunRecorder&
 // off), switches back, first switch and time in fallback; each switched vehicle's own; the
 // fusion action's dead-reckoning drift against the truth.
 nlohmann::ordered_json MitigationSummary(const Experiment& exp, const RunRecorder& rec);
+
+// summary.json "safety" of a run with <safety> (docs/metrics.md#safety-measures): the
+// thresholds, each ACC vehicle's min TTC (true and perceived), TET, TIT and max DRAC, the
+// aggregates over the ACC vehicles, and SUMO's SSM conflicts (null without its device).
+nlohmann::ordered_json SafetySummary(const SafetyThresholds& th, const RunRecorder& rec,
+                                     const RunInfo& info);
 
 // vehicles.csv: one row per vehicle (type, ACC/attacked, depart, arrival, travel time, fuel,
 // distance, time loss).

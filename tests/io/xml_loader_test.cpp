@@ -162,7 +162,7 @@ TEST(ExperimentLoader, RejectsWhatItDoesNotUnderstand) {
   EXPECT_EQ(ExperimentError(std::string(g).replace(g.find("<acc "), 5, "<acd ")),
             "e.xml:4: unknown element <acd> in <experiment> (allowed: <sumo>, <controller>, "
             "<acc>, <profile>, <attacks>, <metrics>, <output>, <fuel>, <noise>, <detector>, "
-            "<mitigation>)");
+            "<mitigation>, <safety>)");
   std::string e = ExperimentError(std::string(g).replace(g.find("k1="), 3, "kk="));
   EXPECT_NE(e.find("e.xml:3: <controller> unknown attribute 'kk'"), std::string::npos) << e;
   e = ExperimentError(std::string(g).replace(g.find("k2=\"0.13\""), 9, "k2=\"-1\""));
@@ -476,6 +476,36 @@ TEST(OwnFiles, ReadsAtMost64MiB) {
 
 // Issue 19: every numeric attribute has a documented range; outside it the loader refuses
 // with file:line, the value and the range instead of running something else.
+// Issue 31: <safety ttc drac pet range/>, strict like the other elements; SUMO's SSM defaults.
+TEST(ExperimentLoader, Safety) {
+  TempDir dir("safety");
+  std::string xml = WithLine(R"(<safety range="100"/>)");
+  const std::string cfg = (PaperDir() / "paper.sumocfg").string();
+  xml.replace(xml.find("@CFG@"), 5, cfg);
+  WriteText(dir / "e.xml", xml);
+  const Experiment exp = LoadExperiment(dir / "e.xml");
+  ASSERT_TRUE(exp.safety.has_value());
+  EXPECT_EQ(exp.safety->ttc_s, 3.0);  // SUMO's DEFAULT_THRESHOLD_TTC
+  EXPECT_EQ(exp.safety->drac_mps2, 3.0);
+  EXPECT_EQ(exp.safety->pet_s, 2.0);
+  EXPECT_EQ(exp.safety->range_m, 100.0);
+  EXPECT_FALSE(LoadExperiment(PaperDir() / "experiment.xml").safety.has_value());
+  const std::vector<std::pair<std::string, std::string>> refused = {
+      {R"(<safety ttc="0"/>)", "e.xml:7: <safety> ttc=0, expected > 0 and <= 100 [s]"},
+      {R"(<safety drac="-1"/>)", "e.xml:7: <safety> drac=-1, expected > 0 and <= 20 [m/s^2]"},
+      {R"(<safety pet="1e308"/>)", "e.xml:7: <safety> pet=1e+308, expected > 0 and <= 100 [s]"},
+      {R"(<safety range="0"/>)", "e.xml:7: <safety> range=0, expected > 0 and <= 10000 [m]"},
+      {R"(<safety ttc="nan"/>)", "e.xml:7: <safety> attribute ttc=\"nan\" is not a finite number"},
+  };
+  for (const auto& [line, expected] : refused) EXPECT_EQ(ExperimentError(WithLine(line)), expected);
+  std::string e = ExperimentError(WithLine(R"(<safety mttc="3"/>)"));
+  EXPECT_NE(e.find("e.xml:7: <safety> unknown attribute 'mttc'"), std::string::npos) << e;
+  e = ExperimentError(WithLine("<safety/>\n<safety/>"));
+  EXPECT_NE(e.find("e.xml:8: second <safety> element; only one is allowed"), std::string::npos) << e;
+  e = ExperimentError(WithLine("<safety><x/></safety>"));
+  EXPECT_NE(e.find("e.xml:7: unknown element <x> in <safety>"), std::string::npos) << e;
+}
+
 TEST(ExperimentLoader, RefusesValuesOutsideTheirRanges) {
   const std::string g = kGood;
   const auto replaced = [&](const std::string& from, const std::string& to) {

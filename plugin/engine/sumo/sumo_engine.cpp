@@ -89,6 +89,36 @@ std::vector<std::string> SumoEngine::StartArguments(const std::filesystem::path&
   if (!exp_.sumo_additional.empty()) {
     args.insert(args.end(), {"--additional-files", JoinComma(additional_files_)});
   }
+  const std::vector<std::string> ssm = SsmArguments(sumo_outputs);
+  args.insert(args.end(), ssm.begin(), ssm.end());
+  return args;
+}
+
+// <safety>: SUMO's SSM device (MSDevice_SSM) on the ACC vehicles, with the experiment's
+// thresholds and range; its output goes to DIR/sumo/ssm.xml. A device on an ACC vehicle also
+// tracks the vehicle behind it (SUMO's encounter type 3, FOLLOWING_LEADER). ACC vehicles named
+// by id are equipped by name; with a rule by vType or share (decided at departure) every
+// vehicle carries one (docs/metrics.md#sumos-ssm-device).
+std::vector<std::string> SumoEngine::SsmArguments(const std::filesystem::path& sumo_outputs) const {
+  if (!exp_.safety || exp_.acc.empty()) return {};
+  const SafetyThresholds& th = *exp_.safety;
+  const std::filesystem::path file = sumo_outputs / "ssm.xml";
+  std::string ids;
+  bool by_id = !exp_.acc.empty();
+  for (const auto& a : exp_.acc) {
+    by_id = by_id && !a.vehicles.empty();
+    for (const auto& v : a.vehicles) ids += (ids.empty() ? "" : ",") + v;
+  }
+  std::vector<std::string> args{"--device.ssm.measures", "TTC DRAC PET",
+                                "--device.ssm.thresholds",
+                                Num(th.ttc_s) + " " + Num(th.drac_mps2) + " " + Num(th.pet_s),
+                                "--device.ssm.range", Num(th.range_m),
+                                "--device.ssm.file", std::filesystem::absolute(file).string()};
+  if (by_id) {
+    args.insert(args.end(), {"--device.ssm.explicit", ids});
+  } else {
+    args.insert(args.end(), {"--device.ssm.probability", "1"});
+  }
   return args;
 }
 
@@ -99,6 +129,7 @@ void SumoEngine::Start(const std::filesystem::path& sumo_outputs, double end) {
     if (opt_.client_order) sumo_->SetOrder(*opt_.client_order);
   } else {
     sumo_->Start(StartArguments(sumo_outputs, end));
+    if (exp_.safety && !exp_.acc.empty()) ssm_file_ = sumo_outputs / "ssm.xml";
   }
   started_ = true;
   CheckVehicleTypes();
@@ -269,6 +300,7 @@ EngineReport SumoEngine::Report() {
   for (size_t i = 0; i < loops_.size(); ++i) {
     r.detector_vehicles[loops_[i]] = static_cast<long>(loop_vehicles_[i].size());
   }
+  r.ssm_file = ssm_file_;
   return r;
 }
 

@@ -80,6 +80,7 @@ class SumoEngine final : public Engine {
   void ResolveLeaders(const std::vector<SlotRead>& requests, std::vector<VehicleState>& states);
   void ReadControl(int slot, unsigned what, VehicleState& s);
   std::vector<std::string> StartArguments(const std::filesystem::path& sumo_outputs, double end) const;
+  std::vector<std::string> SsmArguments(const std::filesystem::path& sumo_outputs) const;
   void CheckVehicleTypes();
 
   const Experiment& exp_;
@@ -89,6 +90,7 @@ class SumoEngine final : public Engine {
   double estimate_ = 1.0;
   std::string output_prefix_;  // the scenario's own output-prefix
   std::vector<std::filesystem::path> additional_files_;
+  std::filesystem::path ssm_file_;  // <safety>: SUMO's SSM output (empty: no device)
   double leader_range_ = 0.0;
   bool started_ = false;
   bool traffic_lights_ = true;  // the network has some (else no next signal is asked for)
