@@ -147,6 +147,7 @@ class SafetyRuns : public ::testing::Test {
     for (const char* c : {"case3", "case5"}) {
       for (const char* e : {"ode", "sumo"}) runs_[std::string(c) + "/" + e] = RunCase(*dir_, exp, c, e);
     }
+    runs_["case5/traci"] = RunCase(*dir_, exp, "case5", "traci");
   }
   static void TearDownTestSuite() {
     runs_.clear();
@@ -174,6 +175,16 @@ TEST_F(SafetyRuns, Case5ClosesToContactWhileV2PerceivesAMargin) {
   }
 }
 
+// TraCI runs the same as embedded: the same rows, the same measures, the same SSM conflicts (its
+// device lists are comma-separated because libtraci starts sumo through a command line).
+TEST_F(SafetyRuns, TraciEqualsEmbedded) {
+  const SafetyRun& a = runs_.at("case5/sumo");
+  const SafetyRun& b = runs_.at("case5/traci");
+  EXPECT_EQ(a.summary["safety"], b.summary["safety"]);
+  EXPECT_EQ(testing::ReadText(a.dir / "trajectories.csv"), testing::ReadText(b.dir / "trajectories.csv"));
+  EXPECT_EQ(b.summary["safety"]["ssm"]["conflicts"].size(), 2u);  // v2 behind v1, v3 behind v2
+}
+
 // The columns and the summary block appear only with <safety>: the paper experiment without it
 // writes neither (the byte-identical outputs are checked by tools/compare-runs.sh).
 TEST_F(SafetyRuns, WithoutSafetyThereIsNoColumnAndNoBlock) {
@@ -195,7 +206,9 @@ TEST_F(SafetyRuns, WithoutSafetyThereIsNoColumnAndNoBlock) {
 // 10 s (more encounters become conflicts). SUMO writes an encounter's extremes over the whole
 // encounter; ours are over the whole run, so where ours lie below the threshold the minimum over
 // SUMO's conflicts of the pair is ours. Tolerance: docs/metrics.md#sumos-ssm-device.
-constexpr double kSsmTolerance = 0.01;
+// SUMO writes the values with 2 decimals (its --precision default): half a unit of the last
+// digit, and the times of the extremes are the same steps.
+constexpr double kSsmTolerance = 0.005 + 1e-9;
 
 double SsmExtreme(const Json& conflicts, const std::string& ego, const std::string& foe,
                   const char* key, bool min) {
@@ -211,7 +224,7 @@ double SsmExtreme(const Json& conflicts, const std::string& ego, const std::stri
 TEST(SafetySsm, SumosDeviceAgreesWithOurMeasuresOnThePaperCases) {
   testing::TempDir dir("ssm");
   const auto exp = SafetyExperiment(dir, "10");
-  long compared = 0;
+  long compared = 0, compared_drac = 0;
   for (const char* c : {"case1", "case2", "case3", "case4", "case5", "case6"}) {
     const SafetyRun r = RunCase(dir, exp, c, "sumo");
     const Json& safety = r.summary["safety"];
@@ -231,10 +244,28 @@ TEST(SafetySsm, SumosDeviceAgreesWithOurMeasuresOnThePaperCases) {
         ++compared;
       } else {
         EXPECT_TRUE(std::isnan(sumo_min)) << c << " v2/" << foe << ": " << sumo_min;
+        continue;
       }
+      // After a collision (collision.action warn) the two overlap and may pass through each
+      // other; SUMO's encounter then takes the other as the follower, ours keeps the leader:
+      // DRAC is compared for pairs that never collided (Cases 4 and 5: v3 behind v2).
+      bool collided = false;
+      for (const auto& k : r.summary["collisions"]) {
+        const std::string follower = foe == std::string("v1") ? "v2" : "v3";
+        const std::string leader = foe == std::string("v1") ? "v1" : "v2";
+        collided = collided || (k["collider"] == follower && k["victim"] == leader);
+      }
+      if (collided) continue;
+      EXPECT_NEAR(SsmExtreme(conflicts, "v2", foe, "max_drac_mps2", false), ours->max_drac,
+                  kSsmTolerance)
+          << c << " v2/" << foe;
+      ++compared_drac;
     }
   }
-  EXPECT_GE(compared, 3);  // the test compares something
+  // Measured: TTC on 5 pairs (Case 4 v3 1.90 s, Case 5 v3 1.84 s; 0 at the collisions of Cases
+  // 5 and 6), DRAC on 2 (Case 4 v3 1.11, Case 5 v3 1.76 m/s^2); the rest never came below 10 s.
+  EXPECT_EQ(compared, 5);
+  EXPECT_EQ(compared_drac, 2);
 }
 
 }  // namespace

@@ -109,9 +109,10 @@ std::vector<std::string> SumoEngine::SsmArguments(const std::filesystem::path& s
     by_id = by_id && !a.vehicles.empty();
     for (const auto& v : a.vehicles) ids += (ids.empty() ? "" : ",") + v;
   }
-  std::vector<std::string> args{"--device.ssm.measures", "TTC DRAC PET",
+  // Lists comma-separated: libtraci starts sumo through a command line split at blanks.
+  std::vector<std::string> args{"--device.ssm.measures", "TTC,DRAC,PET",
                                 "--device.ssm.thresholds",
-                                Num(th.ttc_s) + " " + Num(th.drac_mps2) + " " + Num(th.pet_s),
+                                Num(th.ttc_s) + "," + Num(th.drac_mps2) + "," + Num(th.pet_s),
                                 "--device.ssm.range", Num(th.range_m),
                                 "--device.ssm.file", std::filesystem::absolute(file).string()};
   if (by_id) {
