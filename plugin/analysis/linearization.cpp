@@ -34,7 +34,11 @@ CfPartials CooperativeLawPartials(const CarFollowingLaw& law, const Observation&
 double AttackedLawValue(const CarFollowingLaw& law, const Observation& perceived, double vl,
                         double al) {
   if (!law.UsesV2v()) return law.Accel(perceived);
-  return law.Step({perceived, 0.0, V2vInput{perceived.has_leader, vl, al}}, nullptr);
+  // A law that reads its platoon leader's beacon (PATH, Flatbed) gets the one of a string
+  // cruising at the vehicle's own speed (the equilibria check looks for), not attacked.
+  const V2vInput head{perceived.has_leader && law.ReadsBeaconsOf(LinkTopology::kPlatoonLeader),
+                      perceived.v, 0.0};
+  return law.Step({perceived, 0.0, V2vInput{perceived.has_leader, vl, al}, head}, nullptr);
 }
 
 Observation AtModeBoundary(const CarFollowingLaw& law, Observation obs) {

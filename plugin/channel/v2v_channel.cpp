@@ -33,18 +33,28 @@ int V2vChannel::AddLink(int receiver, LinkSpec spec) {
 }
 
 int V2vChannel::AddLawLink(int receiver, const V2vLinkParams& p, std::uint64_t key,
-                           decltype(LinkSpec::decorate) decorate) {
+                           decltype(LinkSpec::decorate) decorate, LinkTopology topology) {
   LinkSpec spec;
   spec.decorate = std::move(decorate);
   spec.kind = LinkSpec::Kind::kLaw;
+  spec.topology = topology;
   spec.rate_hz = p.rate_hz;
   spec.latency_s = p.latency_s;
   spec.loss = p.loss;
   spec.timeout_s = p.timeout_s;
   spec.key = key;
   const int i = AddLink(receiver, std::move(spec));
-  receivers_[static_cast<size_t>(receiver)].law = i;
+  if (topology == LinkTopology::kPredecessor) receivers_[static_cast<size_t>(receiver)].law = i;
   return i;
+}
+
+bool V2vChannel::HasLawLink(int receiver, LinkTopology topology) const {
+  const auto i = static_cast<size_t>(receiver);
+  if (i >= receivers_.size()) return false;
+  for (const Link& l : receivers_[i].links) {
+    if (l.spec.kind == LinkSpec::Kind::kLaw && l.spec.topology == topology) return true;
+  }
+  return false;
 }
 
 int V2vChannel::law_link(int receiver) const {
@@ -61,11 +71,18 @@ const LinkSpec& V2vChannel::Spec(int receiver, int link) const {
   return receivers_.at(static_cast<size_t>(receiver)).links.at(static_cast<size_t>(link)).spec;
 }
 
-void V2vChannel::Step(int receiver, long k, double t, double dt, const Heard& ahead) {
+void V2vChannel::Step(int receiver, long k, double t, double dt, const Heard& ahead,
+                      const Heard* head) {
   Receiver& r = receivers_[static_cast<size_t>(receiver)];
-  for (size_t i = 0; i < r.links.size(); ++i) StepLink(r, i, k, t, dt, ahead);
+  const Heard none;
+  for (size_t i = 0; i < r.links.size(); ++i) {
+    const bool leader_link = r.links[i].spec.kind == LinkSpec::Kind::kLaw &&
+                             r.links[i].spec.topology == LinkTopology::kPlatoonLeader;
+    StepLink(r, i, k, t, dt, leader_link ? (head != nullptr ? *head : none) : ahead);
+  }
 }
 
+// `ahead`: the sender this link hears (its topology's).
 void V2vChannel::StepLink(Receiver& r, size_t i, long k, double t, double dt, const Heard& ahead) {
   Link& l = r.links[i];
   std::vector<Beacon>& arrived = r.received[i].arrived;
@@ -77,9 +94,10 @@ void V2vChannel::StepLink(Receiver& r, size_t i, long k, double t, double dt, co
     return;
   }
   // A law's link: a new sender is a new link, nothing of the old one's carries over.
-  if (!l.stage || l.epoch != r.epoch) {
+  Source& src = r.sources[Index(l.spec.topology)];
+  if (!l.stage || l.epoch != src.epoch) {
     l.stage = Start(l.spec);  // noise_mps is 0 on a law's link
-    l.epoch = r.epoch;
+    l.epoch = src.epoch;
     l.newest.reset();
   }
   arrived = l.stage->Update(k, t, dt, ahead.cooperative, ahead.speed_mps, l.spec.key,
@@ -92,7 +110,7 @@ void V2vChannel::StepLink(Receiver& r, size_t i, long k, double t, double dt, co
     in.leader_accel = l.newest->leader_accel_mps2;
     in.age_s = static_cast<double>(k - l.newest->sent_k) * dt;
   }
-  r.law_in = in;
+  src.law_in = in;
 }
 
 void V2vChannel::ApplyValueAttack(int receiver, const SensorAttack& attack,

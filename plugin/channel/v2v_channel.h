@@ -15,10 +15,6 @@ namespace accattack {
 class SensorAttack;
 struct AttackClock;
 
-// Who a link hears. kPredecessor: the vehicle ahead (the receiver's leader). A topology that
-// asks for the platoon leader or any other sender resolves another slot for the same link.
-enum class LinkTopology { kPredecessor };
-
 // One link's declaration (receiver's side).
 struct LinkSpec {
   // kLaw: a cooperative law's link (<controller beaconRate ...>, model/v2v.h): hears only a
@@ -50,13 +46,14 @@ struct ReceivedBeacons {
   double noise_mps = 0.0;  // the link's beacon noise (the fusion's sigma)
 };
 
-// What the receiver's engine state says of the vehicle ahead at one step (its sender under
-// LinkTopology::kPredecessor).
+// What the receiver's engine state says of one sender at one step: the vehicle ahead (its
+// sender under LinkTopology::kPredecessor) or its platoon leader (kPlatoonLeader).
 struct Heard {
-  int sender = -1;            // its slot (-1: no vehicle ahead in range, or not one of the run's)
-  bool in_range = false;      // a vehicle ahead in the receiver's range (an observer link hears it)
+  int sender = -1;            // its slot (-1: none in range, or not one of the run's)
+  bool in_range = false;      // the vehicle ahead is in the receiver's range (observer links)
   bool cooperative = false;   // it is present, valid and sends beacons (a law link hears it)
-  double speed_mps = 0.0;     // its speed, as the engine reports the receiver's leader [m/s]
+  double speed_mps = 0.0;     // its speed (of the vehicle ahead: as the engine reports the
+                              // receiver's leader) [m/s]
   double accel_mps2 = 0.0;    // its realised acceleration (0 at its first sample) [m/s^2]
   double own_speed_mps = 0.0;  // the receiver's speed [m/s]
 };
@@ -72,32 +69,39 @@ class V2vChannel {
   void Open(int receiver);
   // Declares a link to `receiver`; returns its index in Received(receiver).
   int AddLink(int receiver, LinkSpec spec);
-  // Its cooperative law's link, declared at most once per departure, first (link 0 then);
-  // `decorate`: a message attack on it (LinkSpec::decorate).
+  // Its cooperative law's link of `topology`, declared at most once per topology and departure,
+  // the predecessor's first (link 0 then); `decorate`: a message attack on it (LinkSpec::decorate).
   int AddLawLink(int receiver, const V2vLinkParams& p, std::uint64_t key,
-                 decltype(LinkSpec::decorate) decorate = {});
-  int law_link(int receiver) const;  // -1: the receiver's law reads no beacons
+                 decltype(LinkSpec::decorate) decorate = {},
+                 LinkTopology topology = LinkTopology::kPredecessor);
+  int law_link(int receiver) const;  // its predecessor law link; -1: the law reads no beacons
   bool Listens(int receiver) const;  // it has a link
   const LinkSpec& Spec(int receiver, int link) const;
 
-  // The sender's slot for this step (-1: none), from the engine's leader slot and the
-  // sender's identity (the session's departure number, which tells the occupants of a
-  // recycled slot apart; none: no leader). A new identity restarts a kLaw link.
-  int SenderSlot(int receiver, std::optional<int> leader_slot,
-                 std::optional<std::uint64_t> sender_identity) {
-    Receiver& r = receivers_[static_cast<size_t>(receiver)];
-    if (r.epoch == 0 || sender_identity != r.sender_identity) {
-      r.sender_identity = sender_identity;
-      r.sender = sender_identity ? leader_slot.value_or(-1) : -1;
-      ++r.epoch;
+  // The sender's slot for this step (-1: none) of the receiver's law links of `topology`, from
+  // the engine's slot of that sender (the receiver's leader; its platoon leader) and the
+  // sender's identity (the session's departure number, which tells the occupants of a recycled
+  // slot apart; none: no such sender). A new identity restarts the kLaw links of `topology`.
+  int SenderSlot(int receiver, std::optional<int> sender_slot,
+                 std::optional<std::uint64_t> sender_identity,
+                 LinkTopology topology = LinkTopology::kPredecessor) {
+    Source& src = receivers_[static_cast<size_t>(receiver)].sources[Index(topology)];
+    if (src.epoch == 0 || sender_identity != src.identity) {
+      src.identity = sender_identity;
+      src.sender = sender_identity ? sender_slot.value_or(-1) : -1;
+      ++src.epoch;
     }
-    return r.sender;
+    return src.sender;
   }
+  // Whether the receiver's law has a link of `topology` (AddLawLink).
+  bool HasLawLink(int receiver, LinkTopology topology) const;
 
-  // One step k at time t [s] of every link of `receiver`, its predecessor as `ahead` says.
-  void Step(int receiver, long k, double t, double dt, const Heard& ahead);
+  // One step k at time t [s] of every link of `receiver`: its predecessor as `ahead` says, its
+  // platoon leader as `head` says (read by its kPlatoonLeader law link only; null: none).
+  void Step(int receiver, long k, double t, double dt, const Heard& ahead,
+            const Heard* head = nullptr);
   // The receiver's V2V value attack (leaderSpeed / leaderAccel, active at `clock`) on the
-  // beacons that arrived on its law's link at this step (a non-finite result keeps the true
+  // beacons that arrived on its law's predecessor link at this step (not its platoon leader's) (a non-finite result keeps the true
   // value, as the vehicle pipeline does for the law's beacon).
   void ApplyValueAttack(int receiver, const SensorAttack& attack, const AttackClock& clock);
 
@@ -105,10 +109,11 @@ class V2vChannel {
   const std::vector<ReceivedBeacons>& Received(int receiver) const {
     return receivers_[static_cast<size_t>(receiver)].received;
   }
-  // What its law is fed before the attack stage: the newest beacon of its current sender
-  // while at most timeout_s old (vehicle_pipeline's Perceive falsifies it, also between samples).
-  const V2vInput& LawInput(int receiver) const {
-    return receivers_[static_cast<size_t>(receiver)].law_in;
+  // What its law is fed from `topology`'s sender before the attack stage: the newest beacon of
+  // the current sender while at most timeout_s old (received = false without a link of that
+  // topology). vehicle_pipeline's Perceive falsifies the predecessor's, also between samples.
+  const V2vInput& LawInput(int receiver, LinkTopology topology = LinkTopology::kPredecessor) const {
+    return receivers_[static_cast<size_t>(receiver)].sources[Index(topology)].law_in;
   }
 
  private:
@@ -118,16 +123,23 @@ class V2vChannel {
     long epoch = 0;                    // the sender epoch it was started for
     std::optional<Beacon> newest;      // kLaw: the newest beacon of the current sender
   };
-  struct Receiver {
-    std::vector<Link> links;
-    std::vector<ReceivedBeacons> received;
-    int law = -1;
-    std::optional<std::uint64_t> sender_identity;
+  // One sender the receiver's law links hear (per LinkTopology): its identity and slot, the
+  // epoch (a new identity starts a new one: the law's link of that topology restarts), and
+  // what the law is fed from it.
+  struct Source {
+    std::optional<std::uint64_t> identity;
     int sender = -1;
     long epoch = 0;
     V2vInput law_in;
   };
-  void StepLink(Receiver& r, size_t i, long k, double t, double dt, const Heard& ahead);
+  struct Receiver {
+    std::vector<Link> links;
+    std::vector<ReceivedBeacons> received;
+    int law = -1;  // the predecessor law link
+    Source sources[2];  // by Index(LinkTopology)
+  };
+  static size_t Index(LinkTopology t) { return t == LinkTopology::kPredecessor ? 0u : 1u; }
+  void StepLink(Receiver& r, size_t i, long k, double t, double dt, const Heard& heard);
   static std::unique_ptr<LinkStage> Start(const LinkSpec& spec);
   std::vector<Receiver> receivers_;
 };

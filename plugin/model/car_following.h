@@ -12,9 +12,15 @@ namespace accattack {
 
 // Everything a law may read in one control step besides its parameters and its memory.
 struct LawInput {
+  LawInput() = default;
+  LawInput(const Observation& o, double a, const V2vInput& b = {}, const V2vInput& head = {})
+      : obs(o), own_accel(a), v2v(b), platoon_leader(head) {}
   Observation obs;         // radar (true or falsified)
   double own_accel = 0.0;  // own realised acceleration over the last step [m/s^2]
   V2vInput v2v;            // the leader's beacon (cooperative laws)
+  // The platoon leader's beacon, for a law that reads it (ReadsBeaconsOf(kPlatoonLeader));
+  // not received otherwise.
+  V2vInput platoon_leader;
 };
 
 // What a law remembers from one step to the next, one per controlled vehicle and owned by it
@@ -66,6 +72,12 @@ class CarFollowingLaw {
   }
   // True for laws that read in.v2v (CACC-like): the pipeline must then feed beacons.
   virtual bool UsesV2v() const { return false; }
+  // The V2V topology the law reads: whose beacons it needs a link to (the run session declares
+  // one per topology in the V2V channel). The predecessor's for every law that UsesV2v; a law
+  // that also reads its platoon leader's (in.platoon_leader: PATH, Flatbed) says so here.
+  virtual bool ReadsBeaconsOf(LinkTopology topology) const {
+    return topology == LinkTopology::kPredecessor && UsesV2v();
+  }
   // The step length a discrete-time law's gains are for [s] (SUMO's CACC: per-step gains);
   // 0 for a continuous-time law. A run must step at it (the run session refuses otherwise).
   virtual double StepLength() const { return 0.0; }

@@ -2,6 +2,12 @@
 
 namespace accattack {
 
+// Whose beacons a cooperative law's link hears (CarFollowingLaw::BeaconTopology, the V2V
+// channel's LinkSpec::topology). kPredecessor: the vehicle ahead (the receiver's leader).
+// kPlatoonLeader: the head of the receiver's platoon, the first vehicle of the unbroken string
+// of beacon senders ahead of it (docs/laws.md, "The platoon leader"); Plexe's leader data.
+enum class LinkTopology { kPredecessor, kPlatoonLeader };
+
 // What a vehicle's law receives from its leader over V2V in one step (true or falsified
 // beacon): the newest beacon of its link in the V2V channel (channel/v2v_channel.h,
 // V2vChannel::LawInput), falsified by the attack stage.

@@ -62,7 +62,8 @@ ControlStep Control(const Perception& p, const Decision& d, double dt, LawState*
   if (d.accel) {
     out.accel_law = *d.accel;
   } else {
-    out.accel_law = d.controller->law().Step({d.input, own_accel, p.v2v_perceived}, state);
+    out.accel_law =
+        d.controller->law().Step({d.input, own_accel, p.v2v_perceived, p.platoon_leader}, state);
   }
   out.nonfinite_accel = !std::isfinite(out.accel_law);
   double accel = out.nonfinite_accel ? 0.0 : out.accel_law;  // NaN/inf never reach the plant
@@ -101,6 +102,12 @@ std::string NonFiniteAccelError(double t, const std::string& vehicle, const CarF
     msg += b.received ? ", beacon leader speed " + num(b.leader_speed) +
                             " m/s and acceleration " + num(b.leader_accel) + " m/s^2"
                       : std::string(", no beacon");
+  }
+  if (law.ReadsBeaconsOf(LinkTopology::kPlatoonLeader)) {
+    const V2vInput& b = c.platoon_leader;
+    msg += b.received ? ", platoon leader's beacon speed " + num(b.leader_speed) +
+                            " m/s and acceleration " + num(b.leader_accel) + " m/s^2"
+                      : std::string(", no platoon leader's beacon");
   }
   if (c.attack_active) {
     msg += " (under attack; true s = " + num(c.truth.s) + " m, dv = " + num(c.truth.dv) + " m/s)";

@@ -30,6 +30,9 @@ struct Perception {
   // law will be fed it (falsified by an active leaderSpeed/leaderAccel attack).
   V2vInput v2v;
   V2vInput v2v_perceived;
+  // The platoon leader's beacon as received (a law that reads it: CarFollowingLaw::
+  // ReadsBeaconsOf); the run session sets it from the V2V channel. No value attack falsifies it.
+  V2vInput platoon_leader;
 };
 
 // Sensor and attack stages. `attack` (may be null) is applied when `attack_on`, at `clock` of

@@ -163,6 +163,10 @@ void VehicleStages::AssignAcc(Slot& s, int slot, const AccAssignment& rule, std:
   if (a.controller->law().UsesV2v()) {
     channel_.AddLawLink(slot, a.controller->v2v(), a.noise_key ^ 0x5632u);
   }
+  if (a.controller->law().ReadsBeaconsOf(LinkTopology::kPlatoonLeader)) {
+    channel_.AddLawLink(slot, a.controller->v2v(), a.noise_key ^ 0x504cu, {},
+                        LinkTopology::kPlatoonLeader);
+  }
   if (detection_) a.detectors.emplace(detection_->NewBank(s.id, &channel_, slot));
   if (exp_.mitigation) {
     FusionSigmas sigmas = fusion_sigmas_;  // the beacons' noise: that of the link fusion reads
@@ -322,8 +326,9 @@ void VehicleStages::DriveAcc(int slot, TrajectoryRow& row, const VehicleState& s
   const AttackClock clock = on ? a.activation->Clock(t_) : AttackClock{};
   const NoiseDraw noise = exp_.noise.enabled() ? exp_.noise.Draw(a.noise_key, k_) : NoiseDraw{};
   if (channel_.Listens(slot)) Receive(slot, st);
-  const Perception p = Perceive(*a.controller, row.truth, noise, a.attack, on,
-                                a.offsets ? &*a.offsets : nullptr, clock, channel_.LawInput(slot));
+  Perception p = Perceive(*a.controller, row.truth, noise, a.attack, on,
+                          a.offsets ? &*a.offsets : nullptr, clock, channel_.LawInput(slot));
+  p.platoon_leader = channel_.LawInput(slot, LinkTopology::kPlatoonLeader);
   // What the vehicle received: the same V2V value attack on the beacons that arrived.
   if (on && !a.offsets) channel_.ApplyValueAttack(slot, *a.attack, clock);
   a.offsets.reset();
@@ -374,7 +379,8 @@ void VehicleStages::Command(int slot, AccState& a, TrajectoryRow& row, const Veh
 
 // The V2V stage (channel/v2v_channel.h): this receiver's links hear its current leader (a
 // cooperative law's link only a vehicle that sends beacons: a law that reads them, or a
-// <profile beacons="true">). A new leader (another departure, or none) restarts a law's link.
+// <profile beacons="true">) and, for a law that reads it, its platoon leader. A new sender
+// (another departure, or none) restarts a law's link of that topology.
 void VehicleStages::Receive(int slot, const VehicleState& st) {
   Heard ahead;
   ahead.sender = channel_.SenderSlot(slot, st.leader, LeaderOf(st));
@@ -388,7 +394,52 @@ void VehicleStages::Receive(int slot, const VehicleState& st) {
     // Its realised acceleration, 0 where the engine's figure is not one (first sample).
     ahead.accel_mps2 = k_ > l.depart_k ? ls.accel : 0.0;
   }
-  channel_.Step(slot, k_, t_, step_, ahead);
+  if (!channel_.HasLawLink(slot, LinkTopology::kPlatoonLeader)) {
+    channel_.Step(slot, k_, t_, step_, ahead);
+    return;
+  }
+  const std::optional<int> head_slot = PlatoonLeaderOf(slot);
+  std::optional<std::uint64_t> identity;
+  if (head_slot) identity = slots_[static_cast<size_t>(*head_slot)].departure;
+  Heard head;
+  head.sender = channel_.SenderSlot(slot, head_slot, identity, LinkTopology::kPlatoonLeader);
+  head.own_speed_mps = st.speed;
+  if (head.sender >= 0) {
+    const Slot& l = slots_[static_cast<size_t>(head.sender)];
+    const VehicleState& ls = states_[static_cast<size_t>(head.sender)];
+    head.in_range = true;
+    head.cooperative = true;  // the chain holds only beacon senders with a usable state
+    head.speed_mps = ls.speed;
+    head.accel_mps2 = k_ > l.depart_k ? ls.accel : 0.0;
+  }
+  channel_.Step(slot, k_, t_, step_, ahead, &head);
+}
+
+// A slot's vehicle sends beacons and has a usable state this step.
+bool VehicleStages::SendsNow(int slot) const {
+  const Slot& l = slots_[static_cast<size_t>(slot)];
+  const VehicleState& ls = states_[static_cast<size_t>(slot)];
+  return l.sends_beacons && ls.present && ls.valid;
+}
+
+// The platoon leader of `slot` at this step: the first vehicle of the unbroken string of
+// beacon senders ahead of it. From its leader (within its range), go on to each one's own
+// leader while that one is an ACC vehicle (the session reads its leader) whose leader sends
+// beacons; the last reached. None when its leader sends no beacons (or it has none). A string
+// that closes on itself (a ring) ends where it would revisit a vehicle.
+std::optional<int> VehicleStages::PlatoonLeaderOf(int slot) const {
+  const VehicleState& st = states_[static_cast<size_t>(slot)];
+  if (!st.has_leader || !st.leader || !SendsNow(*st.leader)) return std::nullopt;
+  int head = *st.leader;
+  for (size_t hops = 0; hops < slots_.size(); ++hops) {
+    const VehicleState& hs = states_[static_cast<size_t>(head)];
+    if (slots_[static_cast<size_t>(head)].driver != Driver::kAcc || !hs.has_leader ||
+        !hs.leader || *hs.leader == slot || !SendsNow(*hs.leader)) {
+      break;
+    }
+    head = *hs.leader;
+  }
+  return head;
 }
 
 const std::vector<std::uint8_t>* VehicleStages::Detect(int slot, Slot& s, const TrajectoryRow& row,
@@ -426,8 +477,9 @@ double VehicleStages::Accel(int slot, double t, double schedule_t, const Observa
   if (on && a.activation && std::isfinite(a.activation->onset())) {
     clock = {std::max(0.0, t - a.activation->onset()), std::max(0.0, a.activation->off_at() - t)};
   }
-  const Perception p =
+  Perception p =
       Perceive(*a.controller, truth, {}, a.attack, on, nullptr, clock, channel_.LawInput(slot));
+  p.platoon_leader = channel_.LawInput(slot, LinkTopology::kPlatoonLeader);
   // A stage of the integrator: the law's memory moves at samples only.
   if (a.law_state) a.stage_state->CopyFrom(*a.law_state);
   const Decision d = Decide(*a.controller, p);

@@ -124,6 +124,8 @@ class VehicleStages final : public StageLaw {
   void Teleported(int slot);
   void Leave(int slot, bool arrived);
   unsigned AccReads(const Slot& s) const;
+  bool SendsNow(int slot) const;
+  std::optional<int> PlatoonLeaderOf(int slot) const;
   void ActOn(int slot, bool apply, bool write_step);
   bool CheckEmergencyDecel(const Slot& s, const TrajectoryRow& row, const VehicleState& st) const;
   void UpdateLeaderFacts(AccState& a, const VehicleState& st);

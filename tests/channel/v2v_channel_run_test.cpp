@@ -7,14 +7,20 @@
 // crosscheck whose own link differs from the law's is refused at load, naming both.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
+#include "engine/engine_factory.h"
 #include "io/experiment.h"
+#include "model/law_registry.h"
 #include "session/run_options.h"
+#include "session/run_session.h"
 #include "sumo_test_util.h"
 #include "test_util.h"
 #include "util/error.h"
@@ -118,6 +124,113 @@ TEST(V2vChannelRun, LawCrosscheckAndFusionReadTheSameReceivedBeaconsAtEveryStep)
   std::cout << rows << " rows, " << arrivals << " arrivals (" << share << " of " << with_leader
             << " steps with a leader), the law fed " << law_fed << " times, " << switched
             << " held across p4's attack switch\n";
+}
+
+
+// A law only this test knows that reads its platoon leader's beacon and copies its
+// acceleration: a = a_L (0 without the beacon). Every follower then drives the platoon leader's
+// speed one step late, v(k + 1) = v_L(k) from equal speeds (the beacon of step k carries the
+// leader's realised acceleration of the step to k), whatever the vehicles between them do; a
+// law fed its predecessor's beacon would lag one step per vehicle.
+class HeadCopyLaw final : public CarFollowingLaw {
+ public:
+  double Accel(const Observation& obs) const override {
+    (void)obs;
+    return 0.0;
+  }
+  double Step(const LawInput& in, LawState* state) const override {
+    (void)state;
+    return in.platoon_leader.received ? in.platoon_leader.leader_accel : 0.0;
+  }
+  bool UsesV2v() const override { return true; }
+  bool ReadsBeaconsOf(LinkTopology topology) const override {
+    (void)topology;
+    return true;
+  }
+  double EquilibriumSpacing(double v) const override { return 10.0 + v; }
+  std::string Name() const override { return "test-head-copy"; }
+};
+
+// The platoon with p1, p2, p4-p7 copying their platoon leader's acceleration and p3 on
+// PlexeACC (it sends no beacons): p0 heads p1 and p2's platoon; p4 has none (its predecessor
+// sends none); p4 heads p5-p7's. p0's speed is a sinusoid.
+std::string HeadCopyXml() {
+  return "<experiment>\n"
+         "  <sumo config=\"" + (Platoon() / "platoon.sumocfg").string() +
+         "\" step-length=\"0.1\" end=\"30\"/>\n"
+         "  <controller id=\"copy\" model=\"test-head-copy\" accelMax=\"3\" decelMax=\"9\" "
+         "speedMax=\"30\" sensorRange=\"250\"/>\n"
+         "  <controller id=\"acc\" model=\"PlexeACC\" accelMax=\"3\" decelMax=\"9\" "
+         "speedMax=\"30\" sensorRange=\"250\" accHeadwayTime=\"0.8\"/>\n"
+         "  <acc vehicles=\"p1 p2 p4 p5 p6 p7\" controller=\"copy\"/>\n"
+         "  <acc vehicles=\"p3\" controller=\"acc\"/>\n"
+         "  <profile vehicles=\"p0\" beacons=\"true\" speed=\"25 + 2 * sin(0.5 * t)\"/>\n"
+         "</experiment>\n";
+}
+
+TEST(V2vChannelRun, PlatoonLeaderLinkHearsTheHeadOfTheStringOfBeaconSendersOnEveryEngine) {
+  static const bool registered = [] {
+    LawEntry e;
+    e.name = "test-head-copy";
+    e.v2v_link = true;
+    e.read = [](const LawAttributes&) -> std::shared_ptr<const CarFollowingLaw> {
+      return std::make_shared<HeadCopyLaw>();
+    };
+    RegisterLaw(std::move(e));
+    return true;
+  }();
+  (void)registered;
+  TempDir dir("channel-head");
+  const auto file = dir.path() / "e.xml";
+  WriteText(file, HeadCopyXml());
+  const Experiment exp = LoadExperiment(file);
+  const std::map<std::string, std::string> head = {{"p1", "p0"}, {"p2", "p0"}, {"p5", "p4"},
+                                                   {"p6", "p4"}, {"p7", "p4"}};
+  for (const EngineKind kind : {EngineKind::kSumo, EngineKind::kTraci, EngineKind::kOde}) {
+    std::map<std::string, std::vector<double>> speed;  // per vehicle, per step
+    long fed = 0, unfed = 0;
+    RunOptions opt;
+    opt.on_row = [&](const TrajectoryRow& r, long k) {
+      std::vector<double>& v = speed[std::string(r.vehicle)];
+      ASSERT_EQ(v.size(), static_cast<size_t>(k)) << r.vehicle;
+      v.push_back(r.speed);
+      if (!r.control || r.vehicle == "p3") return;
+      const V2vInput& b = r.control->platoon_leader;
+      if (r.vehicle == "p4") {
+        EXPECT_FALSE(b.received) << "p4 at k " << k;  // p3 sends no beacons
+        ++unfed;
+        return;
+      }
+      ASSERT_TRUE(b.received) << r.vehicle << " at k " << k;
+      ++fed;
+      // The platoon leader's speed of this step (sent now, no latency).
+      EXPECT_EQ(b.leader_speed, speed.at(head.at(std::string(r.vehicle))).at(static_cast<size_t>(k)))
+          << r.vehicle << " at k " << k;
+    };
+    EngineArgs args;
+    args.engine = kind;
+    const std::unique_ptr<Engine> engine = MakeEngine(exp, args);
+    RunSession session(exp, opt, *engine);
+    const auto summary = session.Run();
+    EXPECT_TRUE(summary["collisions"].empty()) << ToString(kind);
+    EXPECT_EQ(fed, 5 * 301) << ToString(kind);
+    EXPECT_EQ(unfed, 301) << ToString(kind);
+    // Each follower drives its platoon leader's speed one step late, with every vehicle between
+    // them (p3 and p4 differ from p0: the chain restarted at p4).
+    double p4_off = 0.0;
+    for (const auto& [follower, leader] : head) {
+      const std::vector<double>& v = speed.at(follower);
+      const std::vector<double>& l = speed.at(leader);
+      ASSERT_EQ(v.size(), 301u);  // t = 0 .. 30 s
+      for (size_t k = 1; k < v.size(); ++k) {
+        EXPECT_NEAR(v[k], l[k - 1], 1e-9) << follower << " at k " << k << " on " << ToString(kind);
+      }
+    }
+    for (size_t k = 1; k < 301; ++k) {
+      p4_off = std::max(p4_off, std::abs(speed.at("p4")[k] - speed.at("p0")[k - 1]));
+    }
+    EXPECT_GT(p4_off, 0.5) << "p4 drives at 25 m/s without a platoon leader";
+  }
 }
 
 TEST(V2vChannelRun, CrosscheckLinkThatDiffersFromTheLawsIsRefusedNamingBoth) {
