@@ -5,6 +5,7 @@
 #include "model/laws/expression_law.h"
 #include "model/laws/idm_law.h"
 #include "model/laws/linear_law.h"
+#include "model/laws/path_law.h"
 #include "model/laws/ovrv_law.h"
 #include "model/laws/plexe_acc_law.h"
 #include "model/laws/ploeg_law.h"
@@ -28,7 +29,7 @@ namespace {
 std::deque<LawEntry>& Entries() {  // a deque: FindLaw's pointers survive RegisterLaw
   static std::deque<LawEntry> entries = {
       OvrvLawEntry(), IdmLawEntry(), SumoAccLawEntry(), SumoCaccLawEntry(), LinearLawEntry(),
-      ExpressionLawEntry(), PlexeAccLawEntry(), PloegLawEntry(),
+      ExpressionLawEntry(), PlexeAccLawEntry(), PloegLawEntry(), PathLawEntry(),
   };
   return entries;
 }

@@ -410,6 +410,48 @@ TEST(Laws, PloegPlatoonIsEqualOnEveryEngineAndReadsOnlyTheBeaconsAcceleration) {
   EXPECT_NEAR(attacked.at(999) - baseline.at(999), -1.5 / 0.2, 0.01);
 }
 
+// PATH's CACC (issue 32) through the run pipeline on the platoon: equal on every engine, no
+// collision, every follower at PATH's constant spacing minGap + 5 = 7.5 m after the leader's
+// last change (the spacing error's dynamics s^2 + 0.4 s + 0.04: a double root at -0.2 /s, so
+// 1e-3 of the 13 m start is left after 50 s). It reads its platoon leader's (p0's) beacons:
+// with p0 sending none, p1 has neither beacon and falls back to Plexe's ACC, minGap + 2 +
+// 1.5 v = 42 m at 25 m/s, and p1 (the first beacon sender) heads p2-p7's platoon: they keep
+// PATH's 7.5 m.
+TEST(Laws, PathPlatoonIsEqualOnEveryEngineAndFallsBackWithoutThePlatoonLeader) {
+  TempDir dir("platoon-path");
+  std::string embedded;
+  for (const std::string e : {"sumo", "traci", "ode"}) {
+    const auto run = RunCli("run " + Q(PlatoonDir() / "experiment_path.xml") + " --engine " + e +
+                            " --no-progress --out " + Q(dir / e));
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+    const std::string traj = ReadText(dir / e / "trajectories.csv");
+    if (e == "sumo") {
+      embedded = traj;
+    } else {
+      EXPECT_EQ(traj, embedded) << "on " << e;
+    }
+  }
+  EXPECT_EQ(Summary(dir / "sumo")["collisions"].size(), 0u);
+  const auto spacing = SpacingOfP4(dir / "sumo", 100.0, 150.0);
+  ASSERT_EQ(spacing.size(), 501u);
+  EXPECT_NEAR(spacing.rbegin()->second, 7.5, 0.01);
+  std::string xml = ReadText(PlatoonDir() / "experiment_path.xml");
+  xml.replace(xml.find("beacons=\"true\""), 15, "beacons=\"false\"");
+  xml.replace(xml.find("platoon.sumocfg"), 15, (PlatoonDir() / "platoon.sumocfg").string());
+  xml.replace(xml.find("attacks/baseline.xml"), 20, (PlatoonDir() / "attacks/baseline.xml").string());
+  WriteText(dir / "silent.xml", xml);
+  const auto run = RunCli("run " + Q(dir / "silent.xml") + " --no-progress --out " + Q(dir / "silent"));
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_EQ(Summary(dir / "silent")["collisions"].size(), 0u);
+  const auto t = ReadCsv(dir / "silent" / "trajectories.csv");
+  std::map<std::string, double> last;  // each follower's spacing at the end
+  for (const auto& row : t.rows) {
+    if (row[t.Column("vehicle")] != "p0") last[row[t.Column("vehicle")]] = std::stod(row[t.Column("spacing_m")]);
+  }
+  EXPECT_NEAR(last.at("p1"), 2.5 + 2.0 + 1.5 * 25.0, 0.5);
+  for (const char* v : {"p2", "p3", "p4", "p5", "p6", "p7"}) EXPECT_NEAR(last.at(v), 7.5, 0.01) << v;
+}
+
 // `check` under each law: the paper's verdicts with witnesses, and V2V attacks judged on g3.
 TEST(Laws, CheckJudgesEveryLawAndTheBeacon) {
   for (const std::string law : {"acc", "cacc", "linear", "idm", "expression"}) {

@@ -21,6 +21,7 @@
 #include <tuple>
 #include <vector>
 
+#include "model/laws/path_law.h"
 #include "model/laws/plexe_acc_law.h"
 #include "model/laws/ploeg_law.h"
 #include "test_util.h"
@@ -52,6 +53,9 @@ struct Platoon {
   double tau_engine = 0.0;       // vType tauEngine [s] (0: no lag; SUMO's default is 0.5)
   double cc_desired_speed = 36;  // carFollowModel.ccds [m/s]
   bool beacons = true;           // platoon b's law receives its predecessor's beacons
+  // Platoon b's law receives the platoon leader's (b0's) beacons; false: its predecessor's in
+  // their place (a negative control for a law that reads the platoon leader).
+  bool leader_beacons = true;
 };
 
 std::string Routes(const Platoon& o) {
@@ -109,16 +113,19 @@ void SetUpCcPlatoon(const Platoon& o) {
   }
 }
 
-// Feeds a_i its predecessor's state of the last step: speed, acceleration, x, y, time,
-// controller acceleration, vx, vy, angle (MSCFModel_CC::setParameter, "ccpsa").
+// Feeds a_i its predecessor's and its platoon leader's (a0's) state of the last step: speed,
+// acceleration, x, y, time, controller acceleration, vx, vy, angle (MSCFModel_CC::setParameter,
+// "ccpsa" and "cclsa"; Ploeg and the ACC read no leader data).
 void FeedPredecessors(double t) {
+  const auto data = [t](const std::string& id) {
+    const double v = libsumo::Vehicle::getSpeed(id);
+    const double a = libsumo::Vehicle::getAcceleration(id);
+    return Num(v) + ":" + Num(a) + ":0:0:" + Num(t) + ":" + Num(a) + ":0:0:0";
+  };
+  const std::string leader = data("a0");
   for (int i = 1; i <= kFollowers; ++i) {
-    const std::string pred = Id("a", i - 1);
-    const double v = libsumo::Vehicle::getSpeed(pred);
-    const double a = libsumo::Vehicle::getAcceleration(pred);
-    libsumo::Vehicle::setParameter(Id("a", i), "carFollowModel.ccpsa",
-                                   Num(v) + ":" + Num(a) + ":0:0:" + Num(t) + ":" + Num(a) +
-                                       ":0:0:0");
+    libsumo::Vehicle::setParameter(Id("a", i), "carFollowModel.ccpsa", data(Id("a", i - 1)));
+    libsumo::Vehicle::setParameter(Id("a", i), "carFollowModel.cclsa", leader);
   }
 }
 
@@ -149,7 +156,11 @@ Outcome RunPlatoons(const Platoon& o, const CarFollowingLaw& law) {
       // The beacon: the predecessor's speed and realised acceleration of the last step.
       const V2vInput beacon =
           o.beacons ? V2vInput{true, vl, libsumo::Vehicle::getAcceleration(pred), 0.0} : V2vInput{};
-      const LawInput in{{s, vl - v, v, true}, libsumo::Vehicle::getAcceleration(id), beacon};
+      const std::string head = o.leader_beacons ? "b0" : pred;
+      const V2vInput head_beacon{o.beacons, libsumo::Vehicle::getSpeed(head),
+                                 libsumo::Vehicle::getAcceleration(head), 0.0};
+      const LawInput in{
+          {s, vl - v, v, true}, libsumo::Vehicle::getAcceleration(id), beacon, head_beacon};
       const double u = law.Step(in, memory[static_cast<size_t>(i)].get());
       if (u > kAccel) ++out.above_accel;
       if (u < -kDecel) ++out.below_decel;
@@ -226,6 +237,25 @@ TEST(PlexeLaws, PlexeAccDrivesLikeSumosCcModelOnASinusoidAndAHardBrake) {
   const Outcome off = RunPlatoons(o, PlexeAccLaw(no_standstill));
   Print("PlexeACC without the 2 m", off);
   EXPECT_GT(off.worst, 0.05);
+}
+
+// PATH (Plexe::CACC, ccac 2) with MSCFModel_CC's defaults: C1 0.5, xi 1, omegaN 0.2, 5 m.
+TEST(PlexeLaws, PathDrivesLikeSumosCcModelOnASinusoidAndAHardBrake) {
+  PathParams p;
+  p.acc.min_gap = kMinGap;
+  const PathLaw law(p);
+  Platoon o;
+  o.controller = 2;
+  o.spacing = law.EquilibriumSpacing(kV0);
+  const Outcome r = RunPlatoons(o, law);
+  Print("PATH", r);
+  EXPECT_LT(r.worst, 0.05);
+  EXPECT_LT(r.lowest, 5.5);
+  // Negative control: the predecessor's beacon in place of the platoon leader's.
+  o.leader_beacons = false;
+  const Outcome pred = RunPlatoons(o, law);
+  Print("PATH with the predecessor as its platoon leader", pred);
+  EXPECT_GT(pred.worst, 0.05);
 }
 
 }  // namespace
