@@ -31,6 +31,7 @@ accattack_add_gtest(unit_tests
     model/linear_test.cpp
     model/ploeg_test.cpp
     model/path_test.cpp
+    model/flatbed_test.cpp
     model/plexe_acc_test.cpp
     model/expression_law_test.cpp
     model/actuator_test.cpp

@@ -33,6 +33,7 @@ Common ReadCommon(const ElementReader& r) {
   c.limits.accel_max = r.Double("accelMax", c.limits.accel_max);
   c.limits.decel_max = r.Double("decelMax", c.limits.decel_max);
   c.limits.speed_max = r.Double("speedMax", c.limits.speed_max);
+  c.limits.lag_s = r.Double("actuatorLag", c.limits.lag_s);
   c.range = r.Double("sensorRange", c.range, kSensorRangeRange);
   return c;
 }
@@ -41,7 +42,8 @@ Common ReadCommon(const ElementReader& r) {
 // beacons) and the law's own (model/law_registry.h).
 const char* const kCommonAttributes[] = {"id",         "model",       "accelMax",
                                          "decelMax",   "speedMax",    "sensorRange",
-                                         "supervisor", "beyondEmergencyDecel", "nonFiniteAccel"};
+                                         "supervisor", "beyondEmergencyDecel", "nonFiniteAccel",
+                                         "actuatorLag"};
 const char* const kV2vLinkAttributes[] = {"beaconRate", "beaconLatency", "beaconLoss",
                                           "beaconTimeout"};
 

@@ -3,6 +3,7 @@
 #include <deque>
 
 #include "model/laws/expression_law.h"
+#include "model/laws/flatbed_law.h"
 #include "model/laws/idm_law.h"
 #include "model/laws/linear_law.h"
 #include "model/laws/path_law.h"
@@ -30,6 +31,7 @@ std::deque<LawEntry>& Entries() {  // a deque: FindLaw's pointers survive Regist
   static std::deque<LawEntry> entries = {
       OvrvLawEntry(), IdmLawEntry(), SumoAccLawEntry(), SumoCaccLawEntry(), LinearLawEntry(),
       ExpressionLawEntry(), PlexeAccLawEntry(), PloegLawEntry(), PathLawEntry(),
+      FlatbedLawEntry(),
   };
   return entries;
 }

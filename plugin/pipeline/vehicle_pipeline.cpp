@@ -74,6 +74,7 @@ ControlStep Control(const Perception& p, const Decision& d, double dt, LawState*
       accel = (cap - p.truth.v) / dt;
     }
   }
+  if (in_run && lim.lag_s > 0.0) accel = LaggedAccel(accel, own_accel, p.truth.v, dt, lim);  // the engine
   out.accel_applied = SaturateAccel(accel, lim);
   out.next_speed = NextSpeed(p.truth.v, accel, dt, lim);
   if (facts != nullptr && dt == 0.0) {  // an integrator's stage: the same floor, as a rate

@@ -77,6 +77,12 @@ void RunSession::CheckStepLaws() const {
                          "speed once per step, which an engine integrating between samples "
                          "cannot apply (use the ODE engine's euler integrator or SUMO)");
     }
+    if (spec.controller->limits().lag_s > 0.0 && !engine_.ObeysCommands()) {
+      throw InvalidInput(spec.where + ": controller '" + id + "' has actuatorLag=\"" +
+                         Num(spec.controller->limits().lag_s) + "\": the engine lag is applied "
+                         "once per step, which an engine integrating between samples cannot "
+                         "apply (use the ODE engine's euler integrator or SUMO)");
+    }
     if (law_step > 0.0 && std::abs(law_step - plan_.step) > 1e-9 * law_step) {
       throw InvalidInput(spec.where + ": controller '" + id + "' (" + spec.model +
                          ") has per-step gains for step-length " + Num(law_step) +

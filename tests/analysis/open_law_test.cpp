@@ -181,7 +181,7 @@ TEST(OpenLaw, ARegisteredLawsAttributesAreCheckedAsTheLoadersOwn) {
   EXPECT_NE(unknown.find(where + "unknown attribute 'ks' (allowed: id, model, accelMax, "),
             std::string::npos)
       << unknown;
-  EXPECT_NE(unknown.find("nonFiniteAccel, k1, k2, eta, tau)"), std::string::npos) << unknown;
+  EXPECT_NE(unknown.find("nonFiniteAccel, actuatorLag, k1, k2, eta, tau)"), std::string::npos) << unknown;
 }
 
 TEST(OpenLaw, AnUnknownModelListsEveryRegisteredLaw) {
@@ -194,10 +194,10 @@ TEST(OpenLaw, AnUnknownModelListsEveryRegisteredLaw) {
     EXPECT_EQ(std::string(e.what()),
               (dir / "pid.xml").string() +
                   ":3: <controller> attribute model=\"PID\": expected OVRV, IDM, ACC, CACC, "
-                  "linear, expression, PlexeACC, Ploeg, PATH or test-gap");
+                  "linear, expression, PlexeACC, Ploeg, PATH, Flatbed or test-gap");
   }
-  EXPECT_EQ(LawNamesText(), "OVRV, IDM, ACC, CACC, linear, expression, PlexeACC, Ploeg, PATH or "
-            "test-gap");
+  EXPECT_EQ(LawNamesText(), "OVRV, IDM, ACC, CACC, linear, expression, PlexeACC, Ploeg, PATH, "
+            "Flatbed or test-gap");
 }
 
 TEST(OpenLaw, RegisteringATakenNameIsRefused) {

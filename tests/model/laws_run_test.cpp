@@ -452,6 +452,56 @@ TEST(Laws, PathPlatoonIsEqualOnEveryEngineAndFallsBackWithoutThePlatoonLeader) {
   for (const char* v : {"p2", "p3", "p4", "p5", "p6", "p7"}) EXPECT_NEAR(last.at(v), 7.5, 0.01) << v;
 }
 
+// Flatbed (issue 32) behind actuatorLag 0.5 s through the run pipeline on the platoon: equal on
+// embedded SUMO, TraCI and the ODE engine's euler, no collision, every follower at the
+// constant spacing minGap + 5 = 7.5 m at the end; without the lag the controller is unstable
+// at 0.1 s steps (u_k = -2.4 a_{k-1} + ...): p4 drives a limit cycle between its actuator's
+// bounds (3 and -9 m/s^2 in 1317 of its 1501 steps on this machine) and never settles. An integrating engine
+// (rk4) cannot apply a per-step lag: refused, naming the controller.
+TEST(Laws, FlatbedPlatoonWithActuatorLagIsEqualOnEveryEngine) {
+  TempDir dir("platoon-flatbed");
+  std::string embedded;
+  for (const std::string e : {"sumo", "traci", "ode --integrator euler"}) {
+    const std::string out = e.substr(0, e.find(' '));
+    const auto run = RunCli("run " + Q(PlatoonDir() / "experiment_flatbed.xml") + " --engine " + e +
+                            " --no-progress --out " + Q(dir / out));
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+    const std::string traj = ReadText(dir / out / "trajectories.csv");
+    if (out == "sumo") {
+      embedded = traj;
+    } else {
+      EXPECT_EQ(traj, embedded) << "on " << e;
+    }
+  }
+  EXPECT_EQ(Summary(dir / "sumo")["collisions"].size(), 0u);
+  const auto spacing = SpacingOfP4(dir / "sumo", 100.0, 150.0);
+  ASSERT_EQ(spacing.size(), 501u);
+  EXPECT_NEAR(spacing.rbegin()->second, 7.5, 0.01);
+  std::string xml = ReadText(PlatoonDir() / "experiment_flatbed.xml");
+  xml.replace(xml.find("platoon.sumocfg"), 15, (PlatoonDir() / "platoon.sumocfg").string());
+  xml.replace(xml.find("attacks/baseline.xml"), 20, (PlatoonDir() / "attacks/baseline.xml").string());
+  WriteText(dir / "lagged.xml", xml);
+  xml.replace(xml.find(" actuatorLag=\"0.5\""), 18, "");
+  WriteText(dir / "unlagged.xml", xml);
+  auto run = RunCli("run " + Q(dir / "unlagged.xml") + " --no-progress --out " + Q(dir / "unlagged"));
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const auto t = ReadCsv(dir / "unlagged" / "trajectories.csv");
+  long saturated = 0;
+  for (const auto& row : t.rows) {
+    const double a = std::stod(row[t.Column("accel_mps2")]);
+    if (row[t.Column("vehicle")] == "p4" && (std::abs(a - 3.0) < 1e-6 || std::abs(a + 9.0) < 1e-6)) {
+      ++saturated;
+    }
+  }
+  EXPECT_GT(saturated, 1000);
+  EXPECT_GT(std::abs(SpacingOfP4(dir / "unlagged", 149.9, 149.9).begin()->second - 7.5), 1.0);
+  run = RunCli("run " + Q(dir / "lagged.xml") + " --engine ode --integrator rk4 --no-progress --out " +
+               Q(dir / "rk4"));
+  EXPECT_NE(run.exit_code, 0);
+  EXPECT_NE(run.output.find("controller 'flatbed' has actuatorLag=\"0.5\""), std::string::npos)
+      << run.output;
+}
+
 // `check` under each law: the paper's verdicts with witnesses, and V2V attacks judged on g3.
 TEST(Laws, CheckJudgesEveryLawAndTheBeacon) {
   for (const std::string law : {"acc", "cacc", "linear", "idm", "expression"}) {

@@ -21,6 +21,8 @@
 #include <tuple>
 #include <vector>
 
+#include "model/actuator.h"
+#include "model/laws/flatbed_law.h"
 #include "model/laws/path_law.h"
 #include "model/laws/plexe_acc_law.h"
 #include "model/laws/ploeg_law.h"
@@ -51,6 +53,7 @@ struct Platoon {
   int controller = 4;            // Plexe::ACTIVE_CONTROLLER: 1 ACC, 4 PLOEG
   double spacing = 0.0;          // bumper to bumper at departure [m] (the law's equilibrium)
   double tau_engine = 0.0;       // vType tauEngine [s] (0: no lag; SUMO's default is 0.5)
+  double actuator_lag = 0.0;     // platoon b's actuatorLag [s] (model/actuator.h; 0: none)
   double cc_desired_speed = 36;  // carFollowModel.ccds [m/s]
   bool beacons = true;           // platoon b's law receives its predecessor's beacons
   // Platoon b's law receives the platoon leader's (b0's) beacons; false: its predecessor's in
@@ -164,9 +167,15 @@ Outcome RunPlatoons(const Platoon& o, const CarFollowingLaw& law) {
       const double u = law.Step(in, memory[static_cast<size_t>(i)].get());
       if (u > kAccel) ++out.above_accel;
       if (u < -kDecel) ++out.below_decel;
-      // The actuator stage: SUMO's CC caps the next speed at v + accel dt (maxNextSpeed) and
-      // its engine clamps the acceleration to [-decel, accel]; then max(0, v + a dt).
-      const double a = std::clamp(u, -kDecel, kAccel);
+      // The actuator stage (model/actuator.h, as the pipeline runs it): SUMO's CC caps the next
+      // speed at v + accel dt (maxNextSpeed), its engine lags and clamps the acceleration to
+      // [-decel, accel]; then max(0, v + a dt).
+      ActuatorLimits lim;
+      lim.accel_max = kAccel;
+      lim.decel_max = kDecel;
+      lim.speed_max = 50.0;
+      lim.lag_s = o.actuator_lag;
+      const double a = LaggedAccel(u, libsumo::Vehicle::getAcceleration(id), v, kDt, lim);
       libsumo::Vehicle::setSpeed(id, std::max(0.0, v + kDt * a));
     }
     libsumo::Simulation::step();
@@ -216,6 +225,15 @@ TEST(PlexeLaws, PloegDrivesLikeSumosCcModelOnASinusoidAndAHardBrake) {
   const Outcome lag = RunPlatoons(o, law);
   Print("Ploeg against SUMO with tauEngine 0.5", lag);
   EXPECT_GT(lag.worst, 0.05);
+  // With actuatorLag="0.5" the actuator stage is SUMO's engine, but behind the lag Ploeg's
+  // commands exceed accel (and, where the followers stop, -v / dt): there SUMO's memory keeps
+  // the capped command (finalizeSpeed: controllerAcceleration), the law its own, and the two
+  // platoons part (a measured difference, docs/laws.md, not an agreement).
+  o.actuator_lag = 0.5;
+  const Outcome lagged = RunPlatoons(o, law);
+  Print("Ploeg with actuatorLag 0.5 against SUMO with tauEngine 0.5", lagged);
+  EXPECT_GT(lagged.above_accel, 0);
+  EXPECT_LT(lagged.worst, lag.worst);
 }
 
 TEST(PlexeLaws, PlexeAccDrivesLikeSumosCcModelOnASinusoidAndAHardBrake) {
@@ -255,6 +273,34 @@ TEST(PlexeLaws, PathDrivesLikeSumosCcModelOnASinusoidAndAHardBrake) {
   o.leader_beacons = false;
   const Outcome pred = RunPlatoons(o, law);
   Print("PATH with the predecessor as its platoon leader", pred);
+  EXPECT_GT(pred.worst, 0.05);
+}
+
+// Flatbed (Plexe::FLATBED, ccac 6) with MSCFModel_CC's defaults: ka 2.4, kv 0.6, kp 12, h 4,
+// d 5, behind SUMO's default engine lag (tauEngine 0.5 s; the law with actuatorLag 0.5). Without
+// a lag the controller is unstable at 0.1 s steps (u_k = -2.4 a_{k-1} + ...: |-2.4| > 1), a
+// limit cycle between the actuator's bounds in which the two platoons part.
+TEST(PlexeLaws, FlatbedDrivesLikeSumosCcModelOnASinusoidAndAHardBrake) {
+  FlatbedParams p;
+  p.acc.min_gap = kMinGap;
+  const FlatbedLaw law(p);
+  Platoon o;
+  o.controller = 6;
+  o.spacing = law.EquilibriumSpacing(kV0);
+  o.tau_engine = 0.5;
+  o.actuator_lag = 0.5;
+  const Outcome r = RunPlatoons(o, law);
+  Print("Flatbed (lag 0.5)", r);
+  EXPECT_LT(r.worst, 0.05);
+  EXPECT_LT(r.lowest, 5.5);
+  o.tau_engine = o.actuator_lag = 0.0;
+  const Outcome unlagged = RunPlatoons(o, law);
+  Print("Flatbed without a lag", unlagged);
+  EXPECT_GT(unlagged.above_accel, 100);  // the limit cycle
+  o.tau_engine = o.actuator_lag = 0.5;
+  o.leader_beacons = false;
+  const Outcome pred = RunPlatoons(o, law);
+  Print("Flatbed with the predecessor as its platoon leader", pred);
   EXPECT_GT(pred.worst, 0.05);
 }
 
