@@ -172,5 +172,27 @@ TEST(AccController, LeaderBeyondSensorRangeMeansCruiseControl) {
   EXPECT_DOUBLE_EQ(st.accel_law, 0.4 * (30.0 - 21.0));
 }
 
+
+// actuatorLag in the actuator stage of a vehicle's step (facts and dt > 0): the law's command
+// lagged with the realised acceleration of the last step, alpha = 0.1 / 0.6; an integrator's
+// stage (dt = 0) and a controller without a lag get the saturated command.
+TEST(AccController, ActuatorLagLagsTheCommandInARunOnly) {
+  ActuatorLimits lim;
+  lim.accel_max = 3.0;
+  lim.decel_max = 9.0;
+  lim.lag_s = 0.5;
+  const AccController c(std::make_shared<OvrvLaw>(OvrvParams{}), lim, 200.0);
+  const Observation free{0.0, 0.0, 20.0, false};  // OVRV's cruise: 0.4 (30 - 20) = 4 -> 3
+  const Perception p = Perceive(c, free, {}, nullptr, false);
+  const VehicleFacts facts;
+  const ControlStep step = Control(p, Decide(c, p), 0.1, nullptr, -3.0, &facts);
+  EXPECT_NEAR(step.accel_law, 4.0, 1e-12);
+  EXPECT_NEAR(step.accel_applied, 3.0 / 6.0 - 3.0 * 5.0 / 6.0, 1e-12);  // -2
+  EXPECT_NEAR(step.next_speed, 20.0 - 0.2, 1e-12);
+  EXPECT_NEAR(Control(p, Decide(c, p), 0.0, nullptr, -3.0, &facts).accel_applied, 3.0, 1e-12);
+  const ControlStep plain = Control(p, Decide(Paper(), p), 0.1, nullptr, -3.0, &facts);
+  EXPECT_NEAR(plain.accel_applied, 1.4, 1e-12);  // the paper's accelMax, no lag
+}
+
 }  // namespace
 }  // namespace accattack
