@@ -31,7 +31,7 @@ const AccController* Experiment::ControllerFor(const std::string& vehicle) const
   return nullptr;
 }
 
-bool AccAssignment::Selects(const std::string& id, const std::string& type) const {
+bool VehicleSelector::Selects(const std::string& id, const std::string& type) const {
   if (!vehicles.empty()) return std::find(vehicles.begin(), vehicles.end(), id) != vehicles.end();
   if (!vtype.empty()) return vtype == type;
   return share && UniformFromId(static_cast<std::uint64_t>(seed), id) < *share;
@@ -51,6 +51,17 @@ TrajectoryFilter ParseTrajectoryFilter(const std::string& text) {
   if (text == "attacked") return TrajectoryFilter::kAttacked;
   if (text == "none") return TrajectoryFilter::kNone;
   throw InvalidInput("trajectories=\"" + text + "\": expected all, acc, attacked or none");
+}
+
+const ProbeSpec* Experiment::ProbeFor(const std::string& vehicle, const std::string& vtype) const {
+  for (const auto& p : probes) {
+    if (p.select.Selects(vehicle, vtype)) return &p;
+  }
+  return nullptr;
+}
+
+double ProbeSpec::SpeedAfter(double v_at_mps, double elapsed_s) const {
+  return std::min(v_at_mps, std::max(until_mps, v_at_mps - decel_mps2 * elapsed_s));
 }
 
 const SpeedProfile* Experiment::ProfileFor(const std::string& vehicle) const {
@@ -175,6 +186,32 @@ void ReadControllers(ExperimentFile& f) {
   }
 }
 
+// The selector of <acc> and <probe>: exactly one of vehicles="ids", vType="type",
+// share="fraction" (with an optional seed).
+VehicleSelector ReadSelector(ExperimentFile& f, const ElementReader& r) {
+  VehicleSelector sel;
+  const int selectors = r.Has("vehicles") + r.Has("vType") + r.Has("share");
+  if (selectors != 1) {
+    r.Fail("needs exactly one of vehicles=\"ids\", vType=\"type\", share=\"fraction\" (has " +
+           std::to_string(selectors) + ")");
+  }
+  if (r.Has("vehicles")) {
+    sel.vehicles = r.IdList("vehicles");
+  } else if (r.Has("vType")) {
+    sel.vtype = r.String("vType");
+    if (sel.vtype.empty()) r.Fail("vType=\"\" names no vehicle type");
+    f.exp.vtypes_named.push_back({sel.vtype, r.Where()});
+  } else {
+    sel.share = r.Double("share");
+    if (!(*sel.share >= 0.0 && *sel.share <= 1.0)) {
+      r.Fail("share=" + FormatNumber(*sel.share) + ", expected a fraction in [0, 1]");
+    }
+  }
+  if (r.Has("seed") && !sel.share) r.Fail("seed is only meaningful with share");
+  sel.seed = r.Integer("seed", 0);
+  return sel;
+}
+
 // <acc vehicles|vType|share [seed] [setType] controller/>
 void ReadAcc(ExperimentFile& f, pugi::xml_node node) {
   Experiment& exp = f.exp;
@@ -183,26 +220,8 @@ void ReadAcc(ExperimentFile& f, pugi::xml_node node) {
   AccAssignment a;
   a.controller = r.String("controller");
   a.where = r.Where();
-  const int selectors = r.Has("vehicles") + r.Has("vType") + r.Has("share");
-  if (selectors != 1) {
-    r.Fail("needs exactly one of vehicles=\"ids\", vType=\"type\", share=\"fraction\" (has " +
-           std::to_string(selectors) + ")");
-  }
-  if (r.Has("vehicles")) {
-    a.vehicles = r.IdList("vehicles");
-    for (const auto& v : a.vehicles) f.Claim(r, v);
-  } else if (r.Has("vType")) {
-    a.vtype = r.String("vType");
-    if (a.vtype.empty()) r.Fail("vType=\"\" names no vehicle type");
-    exp.vtypes_named.push_back({a.vtype, a.where});
-  } else {
-    a.share = r.Double("share");
-    if (!(*a.share >= 0.0 && *a.share <= 1.0)) {
-      r.Fail("share=" + FormatNumber(*a.share) + ", expected a fraction in [0, 1]");
-    }
-  }
-  if (r.Has("seed") && !a.share) r.Fail("seed is only meaningful with share");
-  a.seed = r.Integer("seed", 0);
+  static_cast<VehicleSelector&>(a) = ReadSelector(f, r);
+  for (const auto& v : a.vehicles) f.Claim(r, v);
   if (auto t = r.OptionalString("setType")) {
     a.set_type = *t;
     exp.vtypes_named.push_back({a.set_type, a.where});
@@ -211,6 +230,30 @@ void ReadAcc(ExperimentFile& f, pugi::xml_node node) {
     r.Fail("controller=\"" + a.controller + "\" is not defined by a <controller> element");
   }
   exp.acc.push_back(std::move(a));
+}
+
+// <probe vehicles|vType|share [seed] at decel [until]/>: a vehicle named by id is named by one
+// <probe> only; the probe starts within the run.
+void ReadProbe(ExperimentFile& f, pugi::xml_node node) {
+  Experiment& exp = f.exp;
+  ElementReader r(f.xml, node, {"vehicles", "vType", "share", "seed", "at", "decel", "until"});
+  RejectUnknownChildren(f.xml, node, {});
+  ProbeSpec p;
+  p.where = r.Where();
+  p.select = ReadSelector(f, r);
+  for (const auto& v : p.select.vehicles) {
+    for (const auto& other : exp.probes) {
+      const auto& ids = other.select.vehicles;
+      if (std::find(ids.begin(), ids.end(), v) != ids.end()) {
+        r.Fail("vehicle '" + v + "' is already probed (" + other.where + ")");
+      }
+    }
+    exp.mentions.push_back({v, p.where});
+  }
+  p.at_s = r.Double("at", ValueRange{0.0, exp.end, false, true, "s"});
+  p.decel_mps2 = r.Double("decel", kProbeDecelRange);
+  p.until_mps = r.Double("until", 0.0, kSpeedRange);
+  exp.probes.push_back(std::move(p));
 }
 
 // <profile vehicles speed [beacons]/>
@@ -605,7 +648,7 @@ Experiment LoadExperiment(const std::filesystem::path& file,
   ElementReader(xml, root, {});
   RejectUnknownChildren(xml, root,
                         {"sumo", "controller", "acc", "profile", "attacks", "metrics", "output",
-                         "fuel", "noise", "detector", "mitigation", "safety"});
+                         "fuel", "noise", "detector", "mitigation", "safety", "probe"});
   Experiment exp;
   exp.file = file;
   ExperimentFile f{xml, root, constants, exp, {}};
@@ -613,6 +656,7 @@ Experiment LoadExperiment(const std::filesystem::path& file,
   ReadControllers(f);
   for (const pugi::xml_node& node : root.children("acc")) ReadAcc(f, node);
   for (const pugi::xml_node& node : root.children("profile")) ReadProfile(f, node);
+  for (const pugi::xml_node& node : root.children("probe")) ReadProbe(f, node);
   ReadMetrics(f);
   ReadOutput(f);
   ReadFuel(f);

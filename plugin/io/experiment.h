@@ -52,22 +52,45 @@ struct ControllerSpec {
   std::string where;
 };
 
-// <acc .../>: which vehicles a controller drives. Exactly one selector:
+// Which vehicles an element (<acc>, <probe>) selects. Exactly one selector:
 //   vehicles="id ..."  by id;  vType="t"  every vehicle of that vType;
 //   share="0.2" seed="7"  a seeded share of all departures (the draw depends on seed and id).
-// setType="t" switches a selected vehicle to vType t at departure.
-struct AccAssignment {
+struct VehicleSelector {
   std::vector<std::string> vehicles;
   std::string vtype;
   std::optional<double> share;  // [0, 1]: the share selector
   long seed = 0;
+
+  // Does it select the vehicle `id` whose vType (at departure) is `vtype`?
+  bool Selects(const std::string& id, const std::string& vtype) const;
+};
+
+// <acc .../>: which vehicles a controller drives (a VehicleSelector).
+// setType="t" switches a selected vehicle to vType t at departure.
+struct AccAssignment : VehicleSelector {
   std::string set_type;
   std::string controller;
   std::string where;
-
-  // Does this rule select the vehicle `id` whose vType (at departure) is `vtype`?
-  bool Selects(const std::string& id, const std::string& vtype) const;
 };
+
+// <probe vehicles|vType|share [seed] at decel [until]/>: the emergency-brake probe
+// (docs/experiments.md#probe). From the first sample at or after `at` the selected vehicles
+// (whatever drives them: a profile, an ACC controller or SUMO's own model) brake at constant
+// deceleration `decel` down to `until`, then hold that speed to the end of the run.
+struct ProbeSpec {
+  VehicleSelector select;
+  double at_s = 0.0;        // [s], in [0, end)
+  double decel_mps2 = 0.0;  // [m/s^2], in (0, 100]
+  double until_mps = 0.0;   // [m/s], >= 0 (default 0: standstill)
+  std::string where;
+
+  // The speed [m/s] `elapsed_s` seconds after the probe took hold of a vehicle that drove
+  // v_at_mps then: min(v_at, max(until, v_at - decel * elapsed)). A vehicle already at or below
+  // `until` keeps its speed.
+  double SpeedAfter(double v_at_mps, double elapsed_s) const;
+};
+// <probe decel> [m/s^2]: beyond any tyre's grip (about 10 m/s^2 on dry asphalt), with room.
+inline constexpr ValueRange kProbeDecelRange{0.0, 100.0, true, false, "m/s^2"};
 
 // <output trajectories="all|acc|attacked|none" period="0.1"/>: what trajectories.csv holds.
 enum class TrajectoryFilter { kAll, kAcc, kAttacked, kNone };
@@ -120,6 +143,8 @@ struct Experiment {
   std::map<std::string, ControllerSpec> controllers;
   std::vector<AccAssignment> acc;
   std::vector<SpeedProfile> profiles;
+  // <probe>s: emergency brakes of chosen vehicles (the first that selects a vehicle applies).
+  std::vector<ProbeSpec> probes;
   AttackSet attacks;
   std::optional<MetricsSpec> metrics;
   OutputSpec output;
@@ -151,6 +176,8 @@ struct Experiment {
   // The first <acc> rule selecting this vehicle, or null.
   const AccAssignment* AccRuleFor(const std::string& vehicle, const std::string& vtype) const;
   const SpeedProfile* ProfileFor(const std::string& vehicle) const;
+  // The first <probe> selecting this vehicle (its vType at departure), or null.
+  const ProbeSpec* ProbeFor(const std::string& vehicle, const std::string& vtype) const;
 };
 
 // Loads an experiment file. `attacks_override` replaces the file named by <attacks>.

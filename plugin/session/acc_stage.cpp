@@ -82,10 +82,12 @@ void VehicleStages::ApplyEvents(long k, double t, const EngineEvents& ev) {
 // A teleported vehicle leaves control: the engine moves it, not the pipeline.
 void VehicleStages::Teleported(int slot) {
   Slot& s = slots_[static_cast<size_t>(slot)];
-  if (s.driver != Driver::kHuman) engine_.Release(slot);
+  if (s.driver != Driver::kHuman || s.probe_v_at) engine_.Release(slot);
   s.driver = Driver::kHuman;
   s.acc = AccState{};
   s.profile = nullptr;
+  s.probe = nullptr;
+  s.probe_v_at.reset();
   s.sends_beacons = false;
   s.record.agg.teleported = true;
   if (s.record.acc && s.record.acc->mitigation) s.record.acc->mitigation->Close(t_);
@@ -120,6 +122,7 @@ void VehicleStages::Depart(const std::string& id) {
     s.driver = Driver::kProfile;
     s.sends_beacons = s.profile->beacons;
   }
+  s.probe = exp_.ProbeFor(id, type);  // its vType after an <acc setType>
   // Rows of trajectories.csv need place and leader.
   if (plan_.filter != TrajectoryFilter::kNone) {
     if (s.driver == Driver::kAcc || plan_.filter == TrajectoryFilter::kAll) what |= kReadPlace | kReadLeader;
@@ -264,12 +267,14 @@ void VehicleStages::ActOn(int slot, bool apply, bool write_step) {
   row.accel = agg.samples == 0 || agg.restart ? 0.0 : st.accel;
   row.truth = st.Truth();
   const std::vector<std::uint8_t>* alarms = nullptr;
+  const bool probed = apply && ProbeHolds(s);  // the probe commands it, not its driver
   if (s.driver == Driver::kAcc) {
     row.beyond_emergency_decel = CheckEmergencyDecel(s, row, st);
-    DriveAcc(slot, row, st, apply, alarms);
+    DriveAcc(slot, row, st, apply && !probed, alarms);
   } else if (s.driver == Driver::kProfile) {
-    DriveProfile(slot, apply);
+    DriveProfile(slot, apply && !probed);
   }
+  if (probed) Probe(slot, st);
   agg.time_loss_s = st.time_loss;
   if (row.accel < -s.decel - 1e-9) ++agg.hard_braking_steps;
   bool write = write_step;
@@ -415,6 +420,21 @@ void VehicleStages::DriveProfile(int slot, bool apply) {
   if (!apply) return;
   const double v = slots_[static_cast<size_t>(slot)].profile->SpeedAt(t_ + step_);
   engine_.Command(slot, {v, false});
+}
+
+// From the first sample at or after `at`: v(t_k+1) = min(v_a, max(until, v_a - decel (k+1-k_a) dt))
+// with v_a its speed at that sample k_a, computed from the anchor (no drift by summation). An
+// ACC vehicle's pipeline still senses, detects and records; its command is this one.
+void VehicleStages::Probe(int slot, const VehicleState& st) {
+  Slot& s = slots_[static_cast<size_t>(slot)];
+  if (!s.probe_v_at) {
+    s.probe_v_at = st.speed;
+    s.probe_k = k_;
+  }
+  const double v =
+      s.probe->SpeedAfter(*s.probe_v_at, static_cast<double>(k_ + 1 - s.probe_k) * step_);
+  engine_.Command(slot, {v, false});
+  if (s.driver == Driver::kAcc) s.acc.commanded = v;
 }
 
 double VehicleStages::Accel(int slot, double t, double schedule_t, const Observation& truth) const {

@@ -107,6 +107,11 @@ class VehicleStages final : public StageLaw {
     AccState acc;                           // kAcc
     const SpeedProfile* profile = nullptr;  // kProfile
     double decel = 0.0;                     // vType decel [m/s^2] (hard braking beyond it)
+    // <probe>: its emergency brake (null: none), chosen at departure; the speed it drove at the
+    // sample the probe took hold and that sample (none: not yet).
+    const ProbeSpec* probe = nullptr;
+    std::optional<double> probe_v_at;
+    long probe_k = 0;
     bool sends_beacons = false;  // its followers' cooperative laws receive its state (V2V)
     long depart_k = 0;           // the step it departed at (its first sample has no accel)
     VehicleRecord record;
@@ -138,6 +143,12 @@ class VehicleStages final : public StageLaw {
   Decision Mitigate(Slot& s, const Perception& p, TrajectoryRow& row,
                     const std::vector<std::uint8_t>* alarms);
   void DriveProfile(int slot, bool apply);
+  // The probe stage (docs/experiments.md#probe): does it hold the vehicle at this sample, and
+  // its command (in place of its driver's).
+  bool ProbeHolds(const Slot& s) const {
+    return s.probe != nullptr && t_ >= s.probe->at_s - 1e-9 * step_;
+  }
+  void Probe(int slot, const VehicleState& st);
 
   const Experiment& exp_;
   const RunPlan& plan_;

@@ -61,6 +61,7 @@ RunSession::RunSession(const Experiment& exp, const RunOptions& opt, Engine& eng
   stages_.PlanAttacks(plan_.end);
   output_.CheckFits(plan_.filter, engine_.VehicleEstimate(), plan_.steps, plan_.period_steps);
   CheckProfiles();
+  CheckProbes();
   stages_.CheckMitigation();
   CheckStepLaws();
 }
@@ -92,6 +93,14 @@ void RunSession::CheckProfiles() const {
   for (const auto& p : exp_.profiles) {
     for (long k = 1; k <= plan_.steps + 1; k += stride) p.SpeedAt(static_cast<double>(k) * plan_.step);
   }
+}
+
+// The probe commands speeds once per step: an engine integrating between samples cannot apply it.
+void RunSession::CheckProbes() const {
+  if (exp_.probes.empty() || engine_.ObeysCommands()) return;
+  throw InvalidInput(exp_.probes.front().where + ": <probe> commands the vehicle's speed every "
+                     "step, which an engine integrating between samples cannot apply (use the "
+                     "ODE engine's euler integrator or SUMO)");
 }
 
 template <class F>

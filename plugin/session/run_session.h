@@ -76,6 +76,7 @@ class RunSession final {
 
  private:
   void CheckProfiles() const;
+  void CheckProbes() const;
   void CheckStepLaws() const;
   template <class F>
   auto Guarded(F&& f) -> decltype(f());

@@ -112,6 +112,15 @@ OdeEngine::OdeEngine(const Experiment& exp, OdeOptions opt)
   type_.resize(n);
   for (size_t i = 0; i < n; ++i) type_[i] = sc_.vehicles[i].type;
   commanded_.assign(n, 0.0);
+  // A human is driven by its IDM until commanded (a <probe>): NaN = not commanded.
+  for (size_t i = 0; i < n; ++i) {
+    if (sc_.vehicles[i].kind == DriverKind::kHuman) commanded_[i] = NAN;
+  }
+}
+
+void OdeEngine::Release(int slot) {
+  const size_t i = static_cast<size_t>(VehicleOf(slot));
+  if (sc_.vehicles[i].kind == DriverKind::kHuman) commanded_[i] = NAN;
 }
 
 OdeEngine::~OdeEngine() = default;

@@ -89,7 +89,7 @@ class OdeEngine final : public Engine {
   void SetType(int slot, const std::string& type) override;
   VehicleLimits Limits(int slot) override;
   void Leave(int slot) override;
-  void Release(int slot) override { (void)slot; }
+  void Release(int slot) override;
   void Read(const std::vector<SlotRead>& requests, std::vector<VehicleState>& states) override;
   void Command(int slot, const SpeedCommand& command) override;
   void SetStageLaw(const StageLaw* law) override { law_ = law; }

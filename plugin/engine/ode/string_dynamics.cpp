@@ -59,7 +59,7 @@ void StringDynamics::SumoStep(double dt, const OdeState& y, const std::vector<do
   for (Eigen::Index i = 0; i < n_; ++i) {
     const OdeVehicle& veh = sc_.vehicles[i];
     double v_next = 0.0;
-    if (veh.kind == DriverKind::kHuman) {
+    if (veh.kind == DriverKind::kHuman && std::isnan(commanded[static_cast<size_t>(i)])) {
       v_next = StepAccVehicle(*veh.controller, dt, Observe(i, y), nullptr, false).next_speed;
     } else {
       v_next = commanded[static_cast<size_t>(i)];  // as the SUMO engine imposes it

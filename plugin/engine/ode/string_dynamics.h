@@ -38,7 +38,7 @@ class StringDynamics {
   // SUMO's update over [t, t + dt] (SUMO-NOTES): every vehicle reacts to the state at t
   // (leaders' speeds of the previous step): an ACC or profile vehicle i gets the speed the
   // session commanded, commanded[i] (its pipeline's next speed, or v(t + dt)), a human IDM's
-  // next speed (clip(v + sat(a) dt, 0, vmax) with SUMO's IDM braking bound and maxSpeed), then
+  // (commanded[i] NaN; a human the session commands, under a <probe>, takes commanded[i]) next speed (clip(v + sat(a) dt, 0, vmax) with SUMO's IDM braking bound and maxSpeed), then
   // x_{k+1} = x_k + v_{k+1} dt (semi-implicit Euler). One SUMO rule beyond the laws is mirrored
   // here and only here: a next speed below 1e-4 * dt m/s (SUMO's NUMERICAL_EPS_SPEED, 1e-5 m/s
   // at 0.1 s) becomes 0, for every vehicle.
