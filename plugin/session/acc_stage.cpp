@@ -269,7 +269,8 @@ void VehicleStages::ActOn(int slot, bool apply, bool write_step) {
   const std::vector<std::uint8_t>* alarms = nullptr;
   const bool probed = apply && ProbeHolds(s);  // the probe commands it, not its driver
   if (s.driver == Driver::kAcc) {
-    row.beyond_emergency_decel = CheckEmergencyDecel(s, row, st);
+    // A step the probe commanded is the probe's braking, not the controller's (not checked).
+    row.beyond_emergency_decel = !s.probe_v_at && CheckEmergencyDecel(s, row, st);
     DriveAcc(slot, row, st, apply && !probed, alarms);
   } else if (s.driver == Driver::kProfile) {
     DriveProfile(slot, apply && !probed);

@@ -36,7 +36,7 @@ std::filesystem::path ProbeExperiment(const testing::TempDir& dir, const std::st
   return path;
 }
 
-std::filesystem::path Run(const testing::TempDir& dir, const std::filesystem::path& exp,
+std::filesystem::path RunProbe(const testing::TempDir& dir, const std::filesystem::path& exp,
                           const std::string& engine, const std::string& attack = "baseline") {
   const auto out = dir / (exp.stem().string() + "-" + engine + "-" + attack);
   const auto res = testing::RunCli("run " + testing::Q(exp) + " --attacks " +
@@ -84,9 +84,9 @@ long ExpectProbe(const std::vector<std::pair<double, double>>& s, double at, dou
 TEST(ProbeRun, LeaderBrakesAtDecelOnEveryEngineAndTraciEqualsEmbedded) {
   testing::TempDir dir("probe-leader");
   const auto exp = ProbeExperiment(dir, "leader", "<probe vehicles=\"v1\" at=\"150\" decel=\"8\"/>");
-  const auto sumo = Run(dir, exp, "sumo");
-  const auto traci = Run(dir, exp, "traci");
-  const auto ode = Run(dir, exp, "ode");
+  const auto sumo = RunProbe(dir, exp, "sumo");
+  const auto traci = RunProbe(dir, exp, "traci");
+  const auto ode = RunProbe(dir, exp, "ode");
   for (const auto& run : {sumo, traci, ode}) {
     const auto v1 = Speeds(run, "v1");
     for (const auto& [t, v] : v1) {
@@ -99,18 +99,20 @@ TEST(ProbeRun, LeaderBrakesAtDecelOnEveryEngineAndTraciEqualsEmbedded) {
 }
 
 // A human IDM vehicle (v5) down to until="5" at 3 m/s^2 from 120.05 s (not a sample: the first
-// sample after it, 120.1 s) on SUMO and ODE; an ACC vehicle chosen by vType (v2, vType "acc")
-// at 4 m/s^2 from 100 s, its pipeline's command replaced.
+// sample after it, 120.1 s); in another run an ACC vehicle chosen by vType (v2, vType "acc") at
+// 4 m/s^2 from 100 s, beyond its vType's emergencyDecel 2.5 (its pipeline's command replaced),
+// on SUMO and ODE.
 TEST(ProbeRun, HumanAndAccVehiclesBrakeUnderTheProbe) {
   testing::TempDir dir("probe-human");
-  const auto exp = ProbeExperiment(dir, "human",
-                                   "<probe vehicles=\"v5\" at=\"120.05\" decel=\"3\" until=\"5\"/>\n"
-                                   "<probe vType=\"acc\" at=\"100\" decel=\"4\"/>");
+  const auto human = ProbeExperiment(dir, "human",
+                                     "<probe vehicles=\"v5\" at=\"120.05\" decel=\"3\" until=\"5\"/>");
+  const auto acc = ProbeExperiment(dir, "acc", "<probe vType=\"acc\" at=\"100\" decel=\"4\"/>");
   for (const std::string engine : {"sumo", "ode"}) {
-    const auto run = Run(dir, exp, engine);
     // 21 -> 5 at 0.3 m/s per step: 53 steps of 0.3 (to 5.1), one to 5.
-    EXPECT_EQ(ExpectProbe(Speeds(run, "v5"), 120.1, 3.0, 5.0), 54) << engine;
-    EXPECT_EQ(ExpectProbe(Speeds(run, "v2"), 100.0, 4.0, 0.0), 53) << engine;  // 21 / 0.4 = 52.5
+    EXPECT_EQ(ExpectProbe(Speeds(RunProbe(dir, human, engine), "v5"), 120.1, 3.0, 5.0), 54) << engine;
+    const auto acc_run = RunProbe(dir, acc, engine);
+    EXPECT_EQ(ExpectProbe(Speeds(acc_run, "v2"), 100.0, 4.0, 0.0), 53) << engine;  // 21 / 0.4 = 52.5
+    EXPECT_EQ(ExpectProbe(Speeds(acc_run, "v1"), 100.0, 0.0, 0.0), 0) << engine;  // not probed
   }
 }
 
@@ -121,8 +123,8 @@ TEST(ProbeRun, AProbeSelectingNoVehicleChangesNothing) {
   const auto plain = ProbeExperiment(dir, "plain", "");
   const auto none = ProbeExperiment(dir, "none", "<probe share=\"0\" at=\"50\" decel=\"8\"/>");
   for (const std::string engine : {"sumo", "ode"}) {
-    EXPECT_EQ(testing::ReadText(Run(dir, plain, engine, "case5") / "trajectories.csv"),
-              testing::ReadText(Run(dir, none, engine, "case5") / "trajectories.csv"))
+    EXPECT_EQ(testing::ReadText(RunProbe(dir, plain, engine, "case5") / "trajectories.csv"),
+              testing::ReadText(RunProbe(dir, none, engine, "case5") / "trajectories.csv"))
         << engine;
   }
 }
