@@ -63,6 +63,7 @@ add_library(accattack_core SHARED
   report/run_data.cpp
   report/figures.cpp
   report/report.cpp
+  report/safety_section.cpp
   report/roc.cpp
 )
 # One file pair per law (docs/extending.md "Adding a law"): a new law's source is picked up here.
@@ -115,7 +116,7 @@ endif()
 # The CLI's sources; optional components append their subcommands to this list.
 set(ACC_ATTACK_CLI_SOURCES cli/main.cpp cli/engine_options.cpp cli/run_command.cpp cli/table_command.cpp
     cli/plot_command.cpp cli/reproduce_command.cpp cli/reproduce_mitigation.cpp cli/reproduce_laws.cpp
-    cli/roc_command.cpp)
+    cli/reproduce_safety.cpp cli/roc_command.cpp)
 
 # Optional components, each owning its folder and CMakeLists.txt. A component adds its
 # library sources with target_sources(accattack_core ...) or its own target, and CLI sources

@@ -17,6 +17,7 @@
 #include "report/report.h"
 #include "cli/reproduce_laws.h"
 #include "cli/reproduce_mitigation.h"
+#include "cli/reproduce_safety.h"
 #include "util/error.h"
 #include "util/file_status.h"
 
@@ -96,7 +97,7 @@ Reproduction LoadReproduction(const ReproduceArgs& args) {
 // Checks every folder the command will write, before the first run, and makes the report's.
 OutDirRules PrepareOutDirs(const Reproduction& r, bool force) {
   OutDirRules rules{{r.experiment, r.scenario / "experiment_detect.xml",
-                     r.scenario / "experiment_mitigate.xml"},
+                     r.scenario / "experiment_mitigate.xml", r.scenario / "experiment_brake.xml"},
                     force};
   for (const auto& e : r.exps) {
     for (const auto& f : ExperimentInputs(e)) rules.inputs.push_back(f);
@@ -183,6 +184,15 @@ int RunReproduce(const ReproduceArgs& args, const std::string& command_line) {
     detection += FormatMitigationSection(
         RunMitigationCases(mitigate_experiment, r.cases, command_line),
         "experiment_mitigate.xml");
+  }
+  // Safety (issue 31): with an experiment_brake.xml, each case without and with its
+  // emergency-brake probe (kept in memory).
+  const fs::path brake_experiment = r.scenario / "experiment_brake.xml";
+  if (IsRegularFile(brake_experiment)) {
+    std::string probe;
+    const std::vector<SafetyCase> safety =
+        RunSafetyCases(brake_experiment, r.cases, command_line, probe);
+    detection += FormatSafetySection(safety, "experiment_brake.xml", probe);
   }
   // Laws (issue 23): with experiment_law_*.xml, each case under every law (kept in memory).
   const std::vector<LawCase> laws = RunLawCases(r.scenario, r.cases, command_line);

@@ -65,6 +65,23 @@ struct MitigationCase {
 std::string FormatMitigationSection(const std::vector<MitigationCase>& runs,
                                     const std::string& experiment);
 
+// One run of the safety table (issue 31): the case, the probe ("none": the same experiment
+// without its <probe>), the instant the probe brakes [s] (the detector cut-off, also for the run
+// without it) and the run's summary.json (with its "safety" block).
+struct SafetyCase {
+  std::string name;
+  std::string probe;
+  double brake_at_s = NAN;
+  nlohmann::ordered_json summary;
+};
+
+// The safety section of report.md: per case, without and with the emergency-brake probe, the
+// collisions (the first one), min TTC, TET and max DRAC of the ACC vehicles (summary.json
+// "safety"), and each detector's first alarm before the brake ("none": no alarm before it),
+// from the runs of `experiment`; `probe` says what the probe does.
+std::string FormatSafetySection(const std::vector<SafetyCase>& runs, const std::string& experiment,
+                                const std::string& probe);
+
 // One run of the per-law table (issue 23): the law, the experiment that declares it, the case,
 // what `check` says of the case's attack under that law, and the run's summary.json.
 struct LawCase {

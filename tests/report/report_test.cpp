@@ -125,6 +125,46 @@ TEST(Reproduce, PaperFiguresAndReport) {
   EXPECT_NE(mitigation.substr(at_none, mitigation.find('\n', at_none) - at_none).find("v2->v1 @59.6 s"),
             std::string::npos);
 
+  // The safety section (issue 31): every case, case3_ramped and offset_shrink without and with
+  // experiment_brake.xml's probe (v1 at 8 m/s^2 from 150 s to 10 m/s); a row is that run's
+  // summary. The attack-free string survives the brake; under the gap-shrinking offset, which no
+  // detector sees before the brake, v2 hits v1.
+  const size_t safety_at = report.find("## Safety");
+  ASSERT_NE(safety_at, std::string::npos);
+  ASSERT_LT(safety_at, report.find("## Laws"));
+  const std::string safety = report.substr(safety_at, report.find("## Laws") - safety_at);
+  EXPECT_NE(safety.find("v1 brakes at 8 m/s² from 150 s to 10 m/s"), std::string::npos) << safety;
+  for (const char* c : {"baseline", "case1", "case2", "case3", "case4", "case5", "case6",
+                        "case3_ramped", "offset_shrink"}) {
+    for (const char* p : {"none", "brake"}) {
+      EXPECT_NE(safety.find(std::string("| ") + c + " | " + p + " | "), std::string::npos) << c << " " << p;
+    }
+  }
+  const auto safety_row = [&](const std::string& start) {
+    const size_t a = safety.find(start);
+    return a == std::string::npos ? std::string() : safety.substr(a, safety.find('\n', a) - a);
+  };
+  for (const char* c : {"baseline", "offset_shrink"}) {
+    const auto brake = RunCli("run " + Q(PaperDir() / "experiment_brake.xml") + " --attacks " +
+                              Q(PaperDir() / "attacks" / (std::string(c) + ".xml")) + " --out " +
+                              Q(dir / (std::string(c) + "_brake")));
+    ASSERT_EQ(brake.exit_code, 0) << brake.output;
+    const auto sb = nlohmann::json::parse(ReadText(dir / (std::string(c) + "_brake") / "summary.json"));
+    const std::string row = safety_row(std::string("| ") + c + " | brake | ");
+    const auto& net = sb["safety"]["network"];
+    EXPECT_NE(row.find("| " + Fixed("%.3f", net["min_ttc_s"].get<double>()) + " | " +
+                       Fixed("%.1f", net["tet_s"].get<double>()) + " | " +
+                       Fixed("%.3f", net["max_drac_mps2"].get<double>()) + " |"),
+              std::string::npos)
+        << row;
+    EXPECT_NE(row.find("| none | none | none | none |"), std::string::npos) << row;  // no alarm before 150 s
+  }
+  // Regression pins (SUMO 1.15, docs/metrics.md#safety-under-an-emergency-brake): no collision
+  // and min TTC 4.268 s attack-free; v2 hits v1 9.1 s after the brake starts under the offset.
+  EXPECT_NE(safety_row("| baseline | brake | ").find("| baseline | brake | none | 4.268 |"), std::string::npos);
+  EXPECT_NE(safety_row("| offset_shrink | brake | ").find("| 1 (v2->v1 @159.1 s) | 0.000 |"), std::string::npos);
+  EXPECT_NE(safety_row("| offset_shrink | none | ").find("| offset_shrink | none | none |"), std::string::npos);
+
   // The per-law section (issue 23): every case under each law; a row is that law's run.
   const size_t laws_at = report.find("## Laws");
   ASSERT_NE(laws_at, std::string::npos);
