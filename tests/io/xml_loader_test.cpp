@@ -162,7 +162,7 @@ TEST(ExperimentLoader, RejectsWhatItDoesNotUnderstand) {
   EXPECT_EQ(ExperimentError(std::string(g).replace(g.find("<acc "), 5, "<acd ")),
             "e.xml:4: unknown element <acd> in <experiment> (allowed: <sumo>, <controller>, "
             "<acc>, <profile>, <attacks>, <metrics>, <output>, <fuel>, <noise>, <detector>, "
-            "<mitigation>, <safety>)");
+            "<mitigation>, <safety>, <probe>)");
   std::string e = ExperimentError(std::string(g).replace(g.find("k1="), 3, "kk="));
   EXPECT_NE(e.find("e.xml:3: <controller> unknown attribute 'kk'"), std::string::npos) << e;
   e = ExperimentError(std::string(g).replace(g.find("k2=\"0.13\""), 9, "k2=\"-1\""));
