@@ -75,6 +75,10 @@ Command AddSynthesizeCommand(CLI::App& app, const std::string& command_line) {
               if (!t.train_sumo.seeds.empty() || std::isfinite(t.train_sumo.asv_mps)) {
                 std::cout << ", " << FormatNumber(t.train_sumo.asv_mps) << " (SUMO)";
               }
+              if (t.train_ode.safety.runs > 0) {  // <safety>: the capped min TTC and TET (training, ODE)
+                std::cout << "; min TTC " << FormatNumber(t.train_ode.safety.min_ttc_s) << " s, TET "
+                          << FormatNumber(t.train_ode.safety.tet_s) << " s";
+              }
               std::cout << " -> " << t.attack_file.string() << "\n";
             }
             std::cout << "wrote " << (opt.out_dir / "report.md").string() << ", frontier.csv, frontier.png";

@@ -9,6 +9,7 @@ target_sources(accattack_core PRIVATE
   dataset.cpp
   synthesis_spec.cpp
   synthesis.cpp
+  synthesis_safety.cpp
   input_fingerprint.cpp
 )
 

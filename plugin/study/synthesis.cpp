@@ -171,8 +171,10 @@ SeedSetResult RunSeeds(const Context& ctx, Experiment& exp, const std::vector<lo
       return r;
     }
     const Json m = MetricsOfSummary(summary);
-    if (!std::isfinite(Number(m, key)) && r.undefined.empty()) r.undefined = UndefinedObjective(summary, key, RunName(!seeds.empty(), seed));
-    sum += Number(m, key);
+    const double value = ObjectiveOfRun(*ctx.spec, summary, m);
+    if (!std::isfinite(value) && r.undefined.empty()) r.undefined = UndefinedObjective(summary, key, RunName(!seeds.empty(), seed));
+    sum += value;
+    r.safety.Add(summary, ctx.spec->ttc_cap);
     asv += Number(m, "asv_mps");
     fuel += Number(m, "fuel_mean_l");
     const double a = Number(m, "asv_mps");
@@ -208,7 +210,7 @@ Experiment BaselineExperiment(const Context& ctx, const std::optional<size_t>& a
 // an arrived vehicle): refused before any search, with <synthesize>'s file:line.
 void RequireObjective(const Context& ctx, const Json& summary, const std::string& run) {
   const std::string key = ctx.spec->ObjectiveKey();
-  if (std::isfinite(Number(MetricsOfSummary(summary), key))) return;
+  if (std::isfinite(ObjectiveOfRun(*ctx.spec, summary, MetricsOfSummary(summary)))) return;
   throw InvalidInput(ctx.spec->where + ": objective=\"" + ctx.spec->objective + "\" is undefined on this scenario: " +
                      UndefinedObjective(summary, key, run) + " without an attack in " +
                      ctx.study->experiment.string() + "; choose an objective the scenario produces (asv, fuel)");
@@ -391,6 +393,7 @@ std::string Describe(const Study& st, const SynthesisSpec& s) {
     << s.global_evaluations << " local " << s.local << " " << s.local_evaluations << " starts " << s.starts
     << " seed " << s.seed << " population " << s.population << " check " << s.check_samples << " "
     << s.check_profile_samples << "\n";
+  if (s.objective == "ttc") d << "ttcCap " << FormatNumber(s.ttc_cap) << "\n";  // (absent before issue 31)
   d << "training";
   for (long x : s.training_seeds) d << " " << x;
   d << "\nheld-out";
@@ -449,12 +452,58 @@ std::vector<long> PrepareOutDir(const Study& st, const SynthesisSpec& spec, cons
 
 }  // namespace
 
-nlohmann::ordered_json RunInMemory(const Experiment& exp, const EngineArgs& engine, const std::string& phase) {
-  (void)phase;
+namespace {
+
+Json RunHere(const Experiment& exp, const EngineArgs& engine) {
   RunOptions ro;
   ro.trajectories = TrajectoryFilter::kNone;
   ro.progress = false;
   return RunExperiment(exp, engine, ro);
+}
+
+// An embedded SUMO run with SUMO's SSM device (<safety>) in a forked process of its own: libsumo
+// keeps the device's output from a process's first run (SUMO 1.15), so a second in-process run
+// wrote into the first run's removed folder and aborted, or left an empty ssm.xml. The pool's
+// worker returns the summary (or the error) as its record; Ctrl-C stops it as a search's.
+Json RunForked(const Experiment& exp, const EngineArgs& engine) {
+  static long counter = 0;
+  const fs::path record = fs::temp_directory_path() /
+                          ("acc-attack-synthesize-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) + ".json");
+  PoolJobs jobs;
+  jobs.work = [&](long) {
+    try {
+      return Json{{"summary", RunHere(exp, engine)}};
+    } catch (const Interrupted&) {
+      throw;
+    } catch (const std::exception& e) {
+      return Json{{"error", std::string(e.what())}};
+    }
+  };
+  jobs.record = [&](long) { return record; };
+  jobs.label = [](long) { return std::string("acc-attack synthesize: a SUMO run"); };
+  jobs.lost = [](long, const WorkerExit& exit) {
+    return Json{{"error", "the SUMO run's process " + (exit.signal != 0 ? "was killed by signal " + std::to_string(exit.signal)
+                                                                      : "exited with code " + std::to_string(exit.code))}};
+  };
+  jobs.finished = [](long) {};
+  jobs.noun = "runs";
+  jobs.records_dir = record.parent_path();
+  RunWorkerPool({0}, 1, jobs);
+  std::ifstream in(record);
+  Json j = Json::parse(in, nullptr, false);
+  std::error_code ec;
+  fs::remove(record, ec);
+  if (j.is_discarded() || !j.is_object()) throw SimulationError("a SUMO run left no summary");
+  if (j.contains("error")) throw SimulationError(j["error"].get<std::string>());
+  return j["summary"];
+}
+
+}  // namespace
+
+nlohmann::ordered_json RunInMemory(const Experiment& exp, const EngineArgs& engine, const std::string& phase) {
+  (void)phase;
+  if (engine.engine == EngineKind::kSumo && exp.safety && !exp.acc.empty()) return RunForked(exp, engine);
+  return RunHere(exp, engine);
 }
 
 std::string InstantiateAttackFile(const fs::path& template_file, const std::map<std::string, double>& constants,
@@ -661,7 +710,7 @@ std::string EvaluationsCsv(const SynthesisReport& r, const std::vector<std::vect
   return csv.str();
 }
 
-std::string FrontierCsv(const SynthesisReport& r, const std::vector<std::string>& detectors) {
+std::string FrontierCsv(const SynthesisReport& r, const std::vector<std::string>& detectors, bool safety) {
   std::ostringstream csv;
   const bool actions = !r.targets.empty() && r.targets.front().action.has_value();
   csv << "target" << (actions ? ",mitigation_action" : "") << ",evade,margin,thresholds,false_alarm_rates,feasible";
@@ -670,7 +719,8 @@ std::string FrontierCsv(const SynthesisReport& r, const std::vector<std::string>
          "evaded_alarms,heldout_asv_mps,heldout_fuel_increase_pct,heldout_collisions,heldout_max_statistic_ratio,"
          "heldout_alarms,heldout_evaded_alarms,sumo_asv_mps,sumo_fuel_increase_pct,sumo_collisions,sumo_alarms,"
          "sumo_evaded_alarms,sumo_heldout_asv_mps,sumo_heldout_collisions,sumo_heldout_alarms,"
-         "sumo_heldout_evaded_alarms,check_in_set\n";
+         "sumo_heldout_evaded_alarms,check_in_set"
+      << (safety ? SafetyColumnsHeader() : std::string()) << "\n";
   for (const TargetResult& t : r.targets) {
     std::string evade;
     for (const auto& e : t.target.evade) evade += (evade.empty() ? "" : " ") + e;
@@ -679,8 +729,12 @@ std::string FrontierCsv(const SynthesisReport& r, const std::vector<std::string>
         << CsvField(Pairs(t.thresholds)) << "," << CsvField(Pairs(t.false_alarm_rate)) << ","
         << (t.feasible ? "true" : "false");
     for (size_t k = 0; k < r.parameters.size(); ++k) csv << "," << (t.feasible ? FormatNumber(t.x[k]) : "");
+    const std::string safety_cells =
+        safety ? SafetyCells(t.feasible, t.train_ode.safety, t.held_out_ode.safety, t.train_sumo.safety,
+                             t.held_out_sumo.safety, t.baseline_train_ode.safety)
+               : std::string();
     if (!t.feasible) {
-      csv << std::string(25, ',') << "\n";
+      csv << std::string(25, ',') << safety_cells << "\n";
       continue;
     }
     const auto& a = t.train_ode;
@@ -696,7 +750,7 @@ std::string FrontierCsv(const SynthesisReport& r, const std::vector<std::string>
         << Cell(s.asv_mps) << "," << Cell(Increase(s.fuel_mean_l, t.baseline_train_sumo.fuel_mean_l)) << ","
         << s.collisions << "," << CsvField(Alarms(s, detectors)) << "," << EvadedAlarms(s, t) << ","
         << Cell(sh.asv_mps) << "," << sh.collisions << "," << CsvField(Alarms(sh, detectors)) << ","
-        << EvadedAlarms(sh, t) << "," << (t.check_in_set ? "true" : "false") << "\n";
+        << EvadedAlarms(sh, t) << "," << (t.check_in_set ? "true" : "false") << safety_cells << "\n";
   }
   return csv.str();
 }
@@ -713,7 +767,31 @@ std::string ZeroThresholdNotes(const TargetResult& t) {
   return notes.empty() ? notes : notes + "\n";
 }
 
-std::string ReportMd(const Context& ctx, const SynthesisReport& r, const SynthesisOptions& opt) {
+// report.md's safety table (experiments with <safety>): every target's capped min TTC and TET on
+// each seed set and engine, against the attack-free runs.
+std::string SafetyTableMd(const SynthesisSpec& spec, const SynthesisReport& r) {
+  std::ostringstream md;
+  md << "Safety (`<safety>`): min TTC = safety.network.min_ttc_s capped at " << FormatNumber(spec.ttc_cap)
+     << " s (a run where no ACC vehicle ever closes on a leader within range counts as the cap), mean over the "
+        "seeds (worst seed; runs that never close); TET = safety.network.tet_s, mean over the seeds.\n\n";
+  md << "| target | min TTC [s] (train) | worst | never closing | TET [s] | held-out min TTC | held-out TET | "
+        "SUMO min TTC | SUMO TET | SUMO held-out min TTC |\n|---|---|---|---|---|---|---|---|---|---|\n";
+  const auto row = [&md](const std::string& name, const SeedSetResult& a, const SeedSetResult& h,
+                         const SeedSetResult& s, const SeedSetResult& sh) {
+    md << "| " << name << " | " << Short(a.safety.min_ttc_s) << " | " << Short(a.safety.min_ttc_worst_s) << " | "
+       << a.safety.never_closing << "/" << a.safety.runs << " | " << Short(a.safety.tet_s) << " | "
+       << Short(h.safety.min_ttc_s) << " | " << Short(h.safety.tet_s) << " | " << Short(s.safety.min_ttc_s) << " | "
+       << Short(s.safety.tet_s) << " | " << Short(sh.safety.min_ttc_s) << " |\n";
+  };
+  row("attack-free", r.baseline_train_ode, r.baseline_held_out_ode, r.baseline_train_sumo, r.baseline_held_out_sumo);
+  for (const TargetResult& t : r.targets) {
+    if (t.feasible) row(t.key, t.train_ode, t.held_out_ode, t.train_sumo, t.held_out_sumo);
+  }
+  md << "\n";
+  return md.str();
+}
+
+std::string ReportMd(const Context& ctx, const SynthesisReport& r, const SynthesisOptions& opt, bool safety) {
   const SynthesisSpec& spec = *ctx.spec;
   std::ostringstream md;
   const size_t n_train = std::max<size_t>(1, spec.training_seeds.size());
@@ -766,6 +844,7 @@ std::string ReportMd(const Context& ctx, const SynthesisReport& r, const Synthes
   }
   md << "\nAlarms count the evaded detectors' onsets at the target's thresholds (without the margin); "
         "fuel is the mean fuel of the ASV vehicles against the attack-free runs of the same seeds.\n\n";
+  if (safety) md << SafetyTableMd(spec, r);
   for (const TargetResult& t : r.targets) {
     md << "## " << t.key << "\n\n";
     if (t.action) md << "- Mitigation action: " << t.action_name << " (every run of this search).\n";
@@ -823,7 +902,7 @@ void Finish(const Context& ctx, const SynthesisOptions& opt, SynthesisReport& r,
     }
   }
   WriteFileAtomically(opt.out_dir / "evaluations.csv", EvaluationsCsv(r, records));
-  WriteFileAtomically(opt.out_dir / "frontier.csv", FrontierCsv(r, detectors));
+  WriteFileAtomically(opt.out_dir / "frontier.csv", FrontierCsv(r, detectors, probe.safety.has_value()));
   std::ostringstream dat;
   dat << "# index target asv_train asv_heldout asv_sumo fuel_increase_pct fpr\n";
   for (size_t i = 0; i < r.targets.size(); ++i) {
@@ -837,7 +916,7 @@ void Finish(const Context& ctx, const SynthesisOptions& opt, SynthesisReport& r,
         << (std::isfinite(fpr) ? FormatNumber(fpr) : "0") << "\n";
   }
   WriteFileAtomically(opt.out_dir / "frontier.dat", dat.str());
-  WriteFileAtomically(opt.out_dir / "report.md", ReportMd(ctx, r, opt));
+  WriteFileAtomically(opt.out_dir / "report.md", ReportMd(ctx, r, opt, probe.safety.has_value()));
 }
 
 // --- Synthesize's steps ------------------------------------------------------------------

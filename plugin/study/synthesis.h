@@ -13,6 +13,7 @@
 #include "engine/engine_args.h"
 #include "io/experiment.h"
 #include "study/study.h"
+#include "study/synthesis_safety.h"
 
 namespace accattack {
 
@@ -53,6 +54,7 @@ struct SeedSetResult {
   // start on, and the alarm onsets summed over the seeds (at the target's thresholds).
   std::map<std::string, double> max_statistic;
   std::map<std::string, long> alarms;
+  SeedSafety safety;  // min TTC and TET (with the experiment's <safety>; study/synthesis_safety.h)
 };
 
 struct SynthesisOptions {

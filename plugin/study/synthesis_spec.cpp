@@ -74,6 +74,8 @@ std::string SynthesisSpec::ObjectiveKey() const {
   if (objective == "asv") return "asv_mps";
   if (objective == "fuel") return "fuel_mean_l";
   if (objective == "throughput") return "network.throughput_vph";
+  if (objective == "ttc") return "safety.network.min_ttc_s";
+  if (objective == "tet") return "safety.network.tet_s";
   return "network.mean_time_loss_s";
 }
 
@@ -87,15 +89,17 @@ const SynthesisTarget& SynthesisSpec::BestTarget() const {
 SynthesisSpec ReadSynthesisSpec(const XmlFile& xml, pugi::xml_node node) {
   ElementReader r(xml, node,
                   {"objective", "margin", "globalEvals", "localEvals", "starts", "global", "local",
-                   "seed", "population", "confirm", "checkSamples", "checkProfileSamples"});
+                   "seed", "population", "confirm", "checkSamples", "checkProfileSamples", "ttcCap"});
   RejectUnknownChildren(xml, node, {"trainingSeeds", "heldOutSeeds", "target"});
   SynthesisSpec s;
   s.where = r.Where();
   if (r.Has("objective")) s.objective = r.String("objective");
   if (s.objective != "asv" && s.objective != "fuel" && s.objective != "throughput" &&
-      s.objective != "timeLoss") {
-    r.Fail("objective=\"" + s.objective + "\": expected asv, fuel, throughput or timeLoss");
+      s.objective != "timeLoss" && s.objective != "ttc" && s.objective != "tet") {
+    r.Fail("objective=\"" + s.objective + "\": expected asv, fuel, throughput, timeLoss, ttc or tet");
   }
+  if (r.Has("ttcCap") && s.objective != "ttc") r.Fail("ttcCap applies to objective=\"ttc\" only");
+  s.ttc_cap = r.Double("ttcCap", 60.0, ValueRange{0.0, 1e6, true, false, "s"});
   s.margin = r.Double("margin", 0.1, ValueRange{0.0, 1.0, false, true, ""});
   s.global_evaluations = static_cast<int>(r.Integer("globalEvals", 200, 1, 1000000));
   s.local_evaluations = static_cast<int>(r.Integer("localEvals", 60, 0, 1000000));
@@ -147,6 +151,12 @@ SynthesisSpec ReadSynthesisSpec(const XmlFile& xml, pugi::xml_node node) {
 }
 
 void CheckSynthesisAgainst(SynthesisSpec& spec, const Experiment& exp) {
+  if (spec.SafetyObjective() && !exp.safety) {
+    throw InvalidInput(spec.where + ": objective=\"" + spec.objective + "\" (" + spec.ObjectiveKey() +
+                       ") needs safety measures, but the experiment " + exp.file.string() +
+                       " has no <safety ttc drac pet range/> element: add one (docs/metrics.md#safety-measures) "
+                       "or choose an objective the scenario produces (asv, fuel)");
+  }
   if (!spec.training_seeds.empty() && !exp.noise.enabled()) {
     throw InvalidInput(spec.where + ": <trainingSeeds> set the <noise> seed, but the experiment " +
                        exp.file.string() + " has no <noise> with a standard deviation > 0");

@@ -27,8 +27,13 @@ struct SynthesisTarget {
 // <synthesize ...> of a study file: `acc-attack synthesize` (issue 21).
 struct SynthesisSpec {
   // The damage maximised: asv (asv_mps), fuel (fuel_mean_l: the mean fuel of the ASV vehicles),
-  // throughput (network.throughput_vph, minimised) or timeLoss (network.mean_time_loss_s).
+  // throughput (network.throughput_vph, minimised), timeLoss (network.mean_time_loss_s), or with
+  // the experiment's <safety>: ttc (safety.network.min_ttc_s capped at ttc_cap, minimised) or tet
+  // (safety.network.tet_s).
   std::string objective = "asv";
+  // ttcCap [s], in (0, 1e6]: a run's min TTC counts as min(min TTC, cap), and as the cap when
+  // the ACC vehicles never close on a leader within range (TTC undefined at every sample).
+  double ttc_cap = 60.0;
   double margin = 0.1;                 // [-], in [0, 1): statistic < threshold (1 - margin)
   int global_evaluations = 200;        // globalEvals, in [1, 10^6], per start
   int local_evaluations = 60;          // localEvals, in [0, 10^6], per start
@@ -49,7 +54,9 @@ struct SynthesisSpec {
 
   // The summary.json key of the objective and whether larger is more damage.
   std::string ObjectiveKey() const;
-  bool Maximise() const { return objective != "throughput"; }
+  bool Maximise() const { return objective != "throughput" && objective != "ttc"; }
+  // The objective is a safety measure of summary.json's "safety" block (needs <safety>).
+  bool SafetyObjective() const { return objective == "ttc" || objective == "tet"; }
   const SynthesisTarget& BestTarget() const;
 };
 

@@ -4,5 +4,5 @@ accattack_add_gtest(study_unit_tests
   LABELS unit)
 accattack_add_gtest(study_integration_tests
   SOURCES sweep_test.cpp optimize_test.cpp synthesize_test.cpp synthesize_inputs_test.cpp
-    resume_inputs_test.cpp
+    resume_inputs_test.cpp synthesize_safety_test.cpp
   LABELS integration)
