@@ -200,6 +200,27 @@ SeedSetResult RunSeeds(const Context& ctx, Experiment& exp, const std::vector<lo
   return r;
 }
 
+// RunSeeds, and for brakeCollision twice: up to the brake (the constraints: detectors, collisions)
+// and with the probe (the damage: objective, safety measures, ASV, and brake_collisions).
+SeedSetResult RunSeedsFor(const Context& ctx, Experiment& exp, const std::vector<long>& seeds,
+                          const EngineArgs& engine, const std::string& phase,
+                          const std::map<std::string, double>& thresholds) {
+  if (!ctx.spec->UnderBrake()) return RunSeeds(ctx, exp, seeds, engine, phase, thresholds);
+  SeedSetResult before;
+  {
+    const UntilBrake until(exp);
+    before = RunSeeds(ctx, exp, seeds, engine, phase, thresholds);
+  }
+  SeedSetResult r = RunSeeds(ctx, exp, seeds, engine, phase, thresholds);
+  if (r.error.empty()) r.error = before.error;
+  r.brake_collisions = r.collisions;
+  r.collisions = before.collisions;
+  r.max_statistic = before.max_statistic;
+  r.alarms = before.alarms;
+  r.fraction_in_set_min = before.fraction_in_set_min;
+  return r;
+}
+
 Experiment BaselineExperiment(const Context& ctx, const std::optional<size_t>& action = std::nullopt) {
   Experiment exp = BuildExperiment(*ctx.study, PointOf(ctx, ctx.lo, action));
   exp.attacks = AttackSet{};
@@ -221,6 +242,8 @@ void RequireObjective(const Context& ctx, const Json& summary, const std::string
 std::map<std::string, std::vector<double>> BaselineStatistics(const Context& ctx, const std::optional<size_t>& action) {
   std::map<std::string, std::vector<double>> out;
   Experiment exp = BaselineExperiment(ctx, action);
+  std::optional<UntilBrake> until;
+  if (ctx.spec->UnderBrake()) until.emplace(exp);  // the statistics before the brake
   if (ctx.spec->training_seeds.empty()) RequireObjective(ctx, (*ctx.run)(exp, ctx.search_engine, "baseline"), RunName(false, 0));
   for (long seed : ctx.spec->training_seeds) {
     exp.noise.seed = seed;
@@ -273,7 +296,7 @@ void EvaluatePoint(const Context& ctx, const TargetResult& t, Evaluation& e) {
   }
   std::string verdict;
   const bool in_set = InSet(exp, ctx.search_check, e.violation, verdict);
-  const SeedSetResult r = RunSeeds(ctx, exp, ctx.spec->training_seeds, ctx.search_engine, "search", t.thresholds);
+  const SeedSetResult r = RunSeedsFor(ctx, exp, ctx.spec->training_seeds, ctx.search_engine, "search", t.thresholds);
   if (!r.error.empty()) {
     e.violation = std::max(e.violation, 1.0);
     e.note = "run failed: " + r.error;
@@ -393,7 +416,7 @@ std::string Describe(const Study& st, const SynthesisSpec& s) {
     << s.global_evaluations << " local " << s.local << " " << s.local_evaluations << " starts " << s.starts
     << " seed " << s.seed << " population " << s.population << " check " << s.check_samples << " "
     << s.check_profile_samples << "\n";
-  if (s.objective == "ttc") d << "ttcCap " << FormatNumber(s.ttc_cap) << "\n";  // (absent before issue 31)
+  if (s.objective == "ttc" || s.UnderBrake()) d << "ttcCap " << FormatNumber(s.ttc_cap) << "\n";  // (issue 31)
   d << "training";
   for (long x : s.training_seeds) d << " " << x;
   d << "\nheld-out";
@@ -641,15 +664,15 @@ void Validate(const Context& ctx, const fs::path& file, TargetResult& t) {
     t.law_scan = text.substr(at, text.find('\n', at) - at);
   }
   const SynthesisSpec& spec = *ctx.spec;
-  t.train_ode = RunSeeds(ctx, exp, spec.training_seeds, ctx.search_engine, "validate", t.thresholds);
+  t.train_ode = RunSeedsFor(ctx, exp, spec.training_seeds, ctx.search_engine, "validate", t.thresholds);
   if (!spec.held_out_seeds.empty()) {
-    t.held_out_ode = RunSeeds(ctx, exp, spec.held_out_seeds, ctx.search_engine, "validate", t.thresholds);
+    t.held_out_ode = RunSeedsFor(ctx, exp, spec.held_out_seeds, ctx.search_engine, "validate", t.thresholds);
   }
   if (!spec.confirm_sumo) return;
   const EngineArgs& sumo = ctx.confirm_engine;
-  t.train_sumo = RunSeeds(ctx, exp, spec.training_seeds, sumo, "confirm", t.thresholds);
+  t.train_sumo = RunSeedsFor(ctx, exp, spec.training_seeds, sumo, "confirm", t.thresholds);
   if (!spec.held_out_seeds.empty()) {
-    t.held_out_sumo = RunSeeds(ctx, exp, spec.held_out_seeds, sumo, "confirm", t.thresholds);
+    t.held_out_sumo = RunSeedsFor(ctx, exp, spec.held_out_seeds, sumo, "confirm", t.thresholds);
   }
 }
 
@@ -657,14 +680,14 @@ void Validate(const Context& ctx, const fs::path& file, TargetResult& t) {
 void BaselinesAt(const Context& ctx, const std::optional<size_t>& action, TargetResult& b) {
   const SynthesisSpec& spec = *ctx.spec;
   Experiment exp = BaselineExperiment(ctx, action);
-  b.baseline_train_ode = RunSeeds(ctx, exp, spec.training_seeds, ctx.search_engine, "baseline", {});
+  b.baseline_train_ode = RunSeedsFor(ctx, exp, spec.training_seeds, ctx.search_engine, "baseline", {});
   if (!spec.held_out_seeds.empty()) {
-    b.baseline_held_out_ode = RunSeeds(ctx, exp, spec.held_out_seeds, ctx.search_engine, "validate", {});
+    b.baseline_held_out_ode = RunSeedsFor(ctx, exp, spec.held_out_seeds, ctx.search_engine, "validate", {});
   }
   if (!spec.confirm_sumo) return;
-  b.baseline_train_sumo = RunSeeds(ctx, exp, spec.training_seeds, ctx.confirm_engine, "confirm", {});
+  b.baseline_train_sumo = RunSeedsFor(ctx, exp, spec.training_seeds, ctx.confirm_engine, "confirm", {});
   if (!spec.held_out_seeds.empty()) {
-    b.baseline_held_out_sumo = RunSeeds(ctx, exp, spec.held_out_seeds, ctx.confirm_engine, "confirm", {});
+    b.baseline_held_out_sumo = RunSeedsFor(ctx, exp, spec.held_out_seeds, ctx.confirm_engine, "confirm", {});
   }
 }
 
@@ -710,7 +733,19 @@ std::string EvaluationsCsv(const SynthesisReport& r, const std::vector<std::vect
   return csv.str();
 }
 
-std::string FrontierCsv(const SynthesisReport& r, const std::vector<std::string>& detectors, bool safety) {
+// brakeCollision's cells of one frontier row: the brake time and the collisions under the brake.
+std::string BrakeCells(const TargetResult& t, double brake_at) {
+  if (!t.feasible) return std::string(6, ',');
+  return "," + FormatNumber(brake_at) + "," + std::to_string(t.train_ode.brake_collisions) + "," +
+         (t.held_out_ode.seeds.empty() ? "" : std::to_string(t.held_out_ode.brake_collisions)) + "," +
+         (t.train_sumo.safety.runs == 0 ? "" : std::to_string(t.train_sumo.brake_collisions)) + "," +
+         (t.held_out_sumo.safety.runs == 0 ? "" : std::to_string(t.held_out_sumo.brake_collisions)) + "," +
+         std::to_string(t.baseline_train_ode.brake_collisions);
+}
+
+std::string FrontierCsv(const SynthesisReport& r, const std::vector<std::string>& detectors, bool safety,
+                        double brake_at) {
+  const bool brake = std::isfinite(brake_at);
   std::ostringstream csv;
   const bool actions = !r.targets.empty() && r.targets.front().action.has_value();
   csv << "target" << (actions ? ",mitigation_action" : "") << ",evade,margin,thresholds,false_alarm_rates,feasible";
@@ -720,7 +755,9 @@ std::string FrontierCsv(const SynthesisReport& r, const std::vector<std::string>
          "heldout_alarms,heldout_evaded_alarms,sumo_asv_mps,sumo_fuel_increase_pct,sumo_collisions,sumo_alarms,"
          "sumo_evaded_alarms,sumo_heldout_asv_mps,sumo_heldout_collisions,sumo_heldout_alarms,"
          "sumo_heldout_evaded_alarms,check_in_set"
-      << (safety ? SafetyColumnsHeader() : std::string()) << "\n";
+      << (safety ? SafetyColumnsHeader() : std::string())
+      << (brake ? ",brake_at_s,brake_collisions,heldout_brake_collisions,sumo_brake_collisions,"
+                  "sumo_heldout_brake_collisions,baseline_brake_collisions" : "") << "\n";
   for (const TargetResult& t : r.targets) {
     std::string evade;
     for (const auto& e : t.target.evade) evade += (evade.empty() ? "" : " ") + e;
@@ -733,8 +770,9 @@ std::string FrontierCsv(const SynthesisReport& r, const std::vector<std::string>
         safety ? SafetyCells(t.feasible, t.train_ode.safety, t.held_out_ode.safety, t.train_sumo.safety,
                              t.held_out_sumo.safety, t.baseline_train_ode.safety)
                : std::string();
+    const std::string brake_cells = brake ? BrakeCells(t, brake_at) : std::string();
     if (!t.feasible) {
-      csv << std::string(25, ',') << safety_cells << "\n";
+      csv << std::string(25, ',') << safety_cells << brake_cells << "\n";
       continue;
     }
     const auto& a = t.train_ode;
@@ -750,7 +788,7 @@ std::string FrontierCsv(const SynthesisReport& r, const std::vector<std::string>
         << Cell(s.asv_mps) << "," << Cell(Increase(s.fuel_mean_l, t.baseline_train_sumo.fuel_mean_l)) << ","
         << s.collisions << "," << CsvField(Alarms(s, detectors)) << "," << EvadedAlarms(s, t) << ","
         << Cell(sh.asv_mps) << "," << sh.collisions << "," << CsvField(Alarms(sh, detectors)) << ","
-        << EvadedAlarms(sh, t) << "," << (t.check_in_set ? "true" : "false") << safety_cells << "\n";
+        << EvadedAlarms(sh, t) << "," << (t.check_in_set ? "true" : "false") << safety_cells << brake_cells << "\n";
   }
   return csv.str();
 }
@@ -769,6 +807,26 @@ std::string ZeroThresholdNotes(const TargetResult& t) {
 
 // report.md's safety table (experiments with <safety>): every target's capped min TTC and TET on
 // each seed set and engine, against the attack-free runs.
+// brakeCollision's lines of report.md: the brake and the collisions under it, per seed set.
+std::string BrakeLinesMd(const SynthesisReport& r, double brake_at) {
+  std::ostringstream md;
+  md << "brakeCollision: the brake (the earliest `<probe at>`) at " << FormatNumber(brake_at)
+     << " s. A run's value is 0 when the run with the probe has a collision, else its capped min TTC; the "
+        "detectors, the collision constraint and the in-set fraction are those of the same run up to the brake.\n\n"
+        "| | collisions under the brake (train ODE / held-out ODE / SUMO / SUMO held-out) |\n|---|---|\n";
+  const auto row = [&md](const std::string& name, const SeedSetResult& a, const SeedSetResult& h,
+                         const SeedSetResult& s, const SeedSetResult& sh) {
+    md << "| " << name << " | " << a.brake_collisions << " / " << h.brake_collisions << " / " << s.brake_collisions
+       << " / " << sh.brake_collisions << " |\n";
+  };
+  row("attack-free", r.baseline_train_ode, r.baseline_held_out_ode, r.baseline_train_sumo, r.baseline_held_out_sumo);
+  for (const TargetResult& t : r.targets) {
+    if (t.feasible) row(t.key, t.train_ode, t.held_out_ode, t.train_sumo, t.held_out_sumo);
+  }
+  md << "\n";
+  return md.str();
+}
+
 std::string SafetyTableMd(const SynthesisSpec& spec, const SynthesisReport& r) {
   std::ostringstream md;
   md << "Safety (`<safety>`): min TTC = safety.network.min_ttc_s capped at " << FormatNumber(spec.ttc_cap)
@@ -791,7 +849,8 @@ std::string SafetyTableMd(const SynthesisSpec& spec, const SynthesisReport& r) {
   return md.str();
 }
 
-std::string ReportMd(const Context& ctx, const SynthesisReport& r, const SynthesisOptions& opt, bool safety) {
+std::string ReportMd(const Context& ctx, const SynthesisReport& r, const SynthesisOptions& opt, bool safety,
+                     double brake_at) {
   const SynthesisSpec& spec = *ctx.spec;
   std::ostringstream md;
   const size_t n_train = std::max<size_t>(1, spec.training_seeds.size());
@@ -845,6 +904,7 @@ std::string ReportMd(const Context& ctx, const SynthesisReport& r, const Synthes
   md << "\nAlarms count the evaded detectors' onsets at the target's thresholds (without the margin); "
         "fuel is the mean fuel of the ASV vehicles against the attack-free runs of the same seeds.\n\n";
   if (safety) md << SafetyTableMd(spec, r);
+  if (std::isfinite(brake_at)) md << BrakeLinesMd(r, brake_at);
   for (const TargetResult& t : r.targets) {
     md << "## " << t.key << "\n\n";
     if (t.action) md << "- Mitigation action: " << t.action_name << " (every run of this search).\n";
@@ -873,6 +933,7 @@ void Finish(const Context& ctx, const SynthesisOptions& opt, SynthesisReport& r,
             const std::vector<std::vector<Json>>& records) {
   Baselines(ctx, r);
   const Experiment probe = BaselineExperiment(ctx);
+  const double brake_at = ctx.spec->UnderBrake() ? BrakeTime(probe) : kNaN;
   std::vector<std::string> detectors;
   for (const auto& d : probe.detectors) detectors.push_back(d.id);
   for (size_t i = 0; i < r.targets.size(); ++i) {
@@ -902,7 +963,7 @@ void Finish(const Context& ctx, const SynthesisOptions& opt, SynthesisReport& r,
     }
   }
   WriteFileAtomically(opt.out_dir / "evaluations.csv", EvaluationsCsv(r, records));
-  WriteFileAtomically(opt.out_dir / "frontier.csv", FrontierCsv(r, detectors, probe.safety.has_value()));
+  WriteFileAtomically(opt.out_dir / "frontier.csv", FrontierCsv(r, detectors, probe.safety.has_value(), brake_at));
   std::ostringstream dat;
   dat << "# index target asv_train asv_heldout asv_sumo fuel_increase_pct fpr\n";
   for (size_t i = 0; i < r.targets.size(); ++i) {
@@ -916,7 +977,7 @@ void Finish(const Context& ctx, const SynthesisOptions& opt, SynthesisReport& r,
         << (std::isfinite(fpr) ? FormatNumber(fpr) : "0") << "\n";
   }
   WriteFileAtomically(opt.out_dir / "frontier.dat", dat.str());
-  WriteFileAtomically(opt.out_dir / "report.md", ReportMd(ctx, r, opt, probe.safety.has_value()));
+  WriteFileAtomically(opt.out_dir / "report.md", ReportMd(ctx, r, opt, probe.safety.has_value(), brake_at));
 }
 
 // --- Synthesize's steps ------------------------------------------------------------------

@@ -55,6 +55,9 @@ struct SeedSetResult {
   std::map<std::string, double> max_statistic;
   std::map<std::string, long> alarms;
   SeedSafety safety;  // min TTC and TET (with the experiment's <safety>; study/synthesis_safety.h)
+  // brakeCollision: collisions in the runs with the probe (`collisions`, `max_statistic` and
+  // `alarms` are then those of the runs up to the brake).
+  long brake_collisions = 0;
 };
 
 struct SynthesisOptions {

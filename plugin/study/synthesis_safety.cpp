@@ -39,7 +39,34 @@ double TetOfRun(const Json& summary) {
   return (*n)["tet_s"].get<double>();
 }
 
+double BrakeTime(const Experiment& exp) {
+  double at = exp.end;
+  for (const auto& p : exp.probes) at = std::min(at, p.at_s);
+  return at;
+}
+
+UntilBrake::UntilBrake(Experiment& exp) : exp_(exp), probes_(exp.probes), end_(exp.end), metrics_(exp.metrics) {
+  const double at = BrakeTime(exp);
+  exp.probes.clear();
+  exp.end = std::max(at, exp.step_length);
+  if (exp.metrics) {  // the ASV window within the shortened run (its ASV is not used)
+    exp.metrics->asv_end = std::min(exp.metrics->asv_end, exp.end);
+    if (exp.metrics->asv_begin >= exp.metrics->asv_end) exp.metrics->asv_begin = 0.0;
+  }
+}
+
+UntilBrake::~UntilBrake() {
+  exp_.probes = probes_;
+  exp_.end = end_;
+  exp_.metrics = metrics_;
+}
+
 double ObjectiveOfRun(const SynthesisSpec& spec, const Json& summary, const Json& metrics) {
+  if (spec.UnderBrake()) {  // a collision is TTC 0 (contact), the smallest value there is
+    const bool collided = summary.contains("collisions") && summary["collisions"].is_array() &&
+                          !summary["collisions"].empty() && SafetyNetwork(summary);
+    return collided ? 0.0 : CappedMinTtc(summary, spec.ttc_cap);
+  }
   if (spec.objective == "ttc") return CappedMinTtc(summary, spec.ttc_cap);
   if (spec.objective == "tet") return TetOfRun(summary);
   const std::string key = spec.ObjectiveKey();

@@ -5,9 +5,31 @@
 
 #include <nlohmann/json.hpp>
 
+#include "io/experiment.h"
+
 namespace accattack {
 
 struct SynthesisSpec;
+
+// brakeCollision: the brake time (the earliest <probe at>).
+double BrakeTime(const Experiment& exp);
+
+// While it lives, `exp` is the experiment up to the brake: no probe, the run ending at the brake
+// (its detectors, collisions and stealth are those of the run with the probe before the brake:
+// the probe changes nothing earlier); restored at the end of its scope.
+class UntilBrake {
+ public:
+  explicit UntilBrake(Experiment& exp);
+  ~UntilBrake();
+  UntilBrake(const UntilBrake&) = delete;
+  UntilBrake& operator=(const UntilBrake&) = delete;
+
+ private:
+  Experiment& exp_;
+  std::vector<ProbeSpec> probes_;
+  double end_;
+  std::optional<MetricsSpec> metrics_;
+};
 
 // The safety measures of `acc-attack synthesize` (issue 31, docs/synthesis.md "Safety
 // objectives"): what the searches minimise or maximise with objective="ttc" / "tet", and what
@@ -23,7 +45,8 @@ double CappedMinTtc(const nlohmann::ordered_json& summary, double cap);
 // safety.network.tet_s of one run; NaN when the summary has no "safety" block.
 double TetOfRun(const nlohmann::ordered_json& summary);
 
-// The objective's value of one run: the capped min TTC (ttc), the TET (tet), else the number at
+// The objective's value of one run: the capped min TTC (ttc; brakeCollision: 0 when the run has a
+// collision, the run being the one with the probe), the TET (tet), else the number at
 // the objective's key in the run's metrics (sweep's MetricsOfSummary); NaN when undefined.
 double ObjectiveOfRun(const SynthesisSpec& spec, const nlohmann::ordered_json& summary,
                       const nlohmann::ordered_json& metrics);

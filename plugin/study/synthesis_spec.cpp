@@ -74,7 +74,7 @@ std::string SynthesisSpec::ObjectiveKey() const {
   if (objective == "asv") return "asv_mps";
   if (objective == "fuel") return "fuel_mean_l";
   if (objective == "throughput") return "network.throughput_vph";
-  if (objective == "ttc") return "safety.network.min_ttc_s";
+  if (objective == "ttc" || objective == "brakeCollision") return "safety.network.min_ttc_s";
   if (objective == "tet") return "safety.network.tet_s";
   return "network.mean_time_loss_s";
 }
@@ -95,10 +95,12 @@ SynthesisSpec ReadSynthesisSpec(const XmlFile& xml, pugi::xml_node node) {
   s.where = r.Where();
   if (r.Has("objective")) s.objective = r.String("objective");
   if (s.objective != "asv" && s.objective != "fuel" && s.objective != "throughput" &&
-      s.objective != "timeLoss" && s.objective != "ttc" && s.objective != "tet") {
-    r.Fail("objective=\"" + s.objective + "\": expected asv, fuel, throughput, timeLoss, ttc or tet");
+      s.objective != "timeLoss" && s.objective != "ttc" && s.objective != "tet" && s.objective != "brakeCollision") {
+    r.Fail("objective=\"" + s.objective + "\": expected asv, fuel, throughput, timeLoss, ttc, tet or brakeCollision");
   }
-  if (r.Has("ttcCap") && s.objective != "ttc") r.Fail("ttcCap applies to objective=\"ttc\" only");
+  if (r.Has("ttcCap") && s.objective != "ttc" && !s.UnderBrake()) {
+    r.Fail("ttcCap applies to objective=\"ttc\" or \"brakeCollision\" only");
+  }
   s.ttc_cap = r.Double("ttcCap", 60.0, ValueRange{0.0, 1e6, true, false, "s"});
   s.margin = r.Double("margin", 0.1, ValueRange{0.0, 1.0, false, true, ""});
   s.global_evaluations = static_cast<int>(r.Integer("globalEvals", 200, 1, 1000000));
@@ -156,6 +158,10 @@ void CheckSynthesisAgainst(SynthesisSpec& spec, const Experiment& exp) {
                        ") needs safety measures, but the experiment " + exp.file.string() +
                        " has no <safety ttc drac pet range/> element: add one (docs/metrics.md#safety-measures) "
                        "or choose an objective the scenario produces (asv, fuel)");
+  }
+  if (spec.UnderBrake() && exp.probes.empty()) {
+    throw InvalidInput(spec.where + ": objective=\"brakeCollision\" needs an emergency brake, but the experiment " +
+                       exp.file.string() + " has no <probe vehicles at decel/> element (docs/experiments.md#probe)");
   }
   if (!spec.training_seeds.empty() && !exp.noise.enabled()) {
     throw InvalidInput(spec.where + ": <trainingSeeds> set the <noise> seed, but the experiment " +

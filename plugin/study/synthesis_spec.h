@@ -29,7 +29,9 @@ struct SynthesisSpec {
   // The damage maximised: asv (asv_mps), fuel (fuel_mean_l: the mean fuel of the ASV vehicles),
   // throughput (network.throughput_vph, minimised), timeLoss (network.mean_time_loss_s), or with
   // the experiment's <safety>: ttc (safety.network.min_ttc_s capped at ttc_cap, minimised) or tet
-  // (safety.network.tet_s).
+  // (safety.network.tet_s), or with <safety> and a <probe>: brakeCollision (the capped min TTC of
+  // the run with the probe, 0 with a collision, minimised; detectors and collisions are
+  // constrained on the run up to the brake).
   std::string objective = "asv";
   // ttcCap [s], in (0, 1e6]: a run's min TTC counts as min(min TTC, cap), and as the cap when
   // the ACC vehicles never close on a leader within range (TTC undefined at every sample).
@@ -54,9 +56,11 @@ struct SynthesisSpec {
 
   // The summary.json key of the objective and whether larger is more damage.
   std::string ObjectiveKey() const;
-  bool Maximise() const { return objective != "throughput" && objective != "ttc"; }
+  bool Maximise() const { return objective != "throughput" && objective != "ttc" && objective != "brakeCollision"; }
   // The objective is a safety measure of summary.json's "safety" block (needs <safety>).
-  bool SafetyObjective() const { return objective == "ttc" || objective == "tet"; }
+  bool SafetyObjective() const { return objective == "ttc" || objective == "tet" || UnderBrake(); }
+  // brakeCollision: every seed is run twice, up to the brake (constraints) and with it (damage).
+  bool UnderBrake() const { return objective == "brakeCollision"; }
   const SynthesisTarget& BestTarget() const;
 };
 

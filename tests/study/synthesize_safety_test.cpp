@@ -1,6 +1,7 @@
 // acc-attack synthesize with the safety objectives of issue 31 (docs/synthesis.md "Safety
-// objectives"): ttc (the true min TTC, capped, minimised) and tet (time below the TTC threshold,
-// maximised). Each objective is checked against independent `acc-attack run`s of the written
+// objectives"): ttc (the true min TTC, capped, minimised), tet (time below the TTC threshold,
+// maximised) and brakeCollision (a collision under the emergency-brake probe with no alarm of the
+// evaded detectors before the brake). Each objective is checked against independent `acc-attack run`s of the written
 // best.xml, on ODE and on embedded SUMO; ttc without <safety> is refused before any run.
 #include <gtest/gtest.h>
 
@@ -145,7 +146,8 @@ TEST(SynthesizeSafety, TtcWithoutSafetyIsRefused) {
   testing::WriteText(study, text);
   const CommandResult cap = Synthesize(study, out);
   EXPECT_EQ(cap.exit_code, 2) << cap.output;
-  EXPECT_NE(cap.output.find("ttcCap applies to objective=\"ttc\" only"), std::string::npos) << cap.output;
+  EXPECT_NE(cap.output.find("ttcCap applies to objective=\"ttc\" or \"brakeCollision\" only"), std::string::npos)
+      << cap.output;
   EXPECT_FALSE(fs::exists(out));
 }
 
@@ -160,6 +162,70 @@ TEST(SynthesizeSafety, ConfirmationOnSumoWithSsmRunsTwiceInOneCommand) {
   ASSERT_FALSE(r.at("sumo_asv_mps").empty());
   EXPECT_NEAR(std::stod(r.at("sumo_asv_mps")), std::stod(r.at("asv_mps")), 1e-6);
   EXPECT_FALSE(r.at("sumo_min_ttc_s").empty());
+}
+
+// experiment_brake.xml with its noise seed set, paths made absolute, and optionally without <probe>.
+fs::path BrakeExperiment(int seed, bool probe) {
+  const fs::path exp = FreshDir("synth-brake-exp-" + std::to_string(seed) + (probe ? "" : "-np")) / "experiment.xml";
+  fs::create_directories(exp.parent_path());
+  std::string text = ReadText(kSource + "/scenarios/paper/experiment_brake.xml");
+  for (const char* f : {"paper.sumocfg", "attacks/baseline.xml"}) {
+    text.replace(text.find(std::string("\"") + f), std::string(f).size() + 1, "\"" + kSource + "/scenarios/paper/" + f);
+  }
+  text.replace(text.find("seed=\"1\""), 8, "seed=\"" + std::to_string(seed) + "\"");
+  if (!probe) text.erase(text.find("<probe"), text.find("/>", text.find("<probe")) + 2 - text.find("<probe"));
+  testing::WriteText(exp, text);
+  return exp;
+}
+
+// brakeCollision: the attack found collides under the brake on every training and held-out seed
+// (ODE and SUMO) with zero alarms of the evaded detectors before the brake, while the
+// attack-free string survives the brake. Independent runs of best.xml: with the probe each seed
+// has a collision after 150 s (objective 0 = TTC 0); each evaded detector's first alarm is
+// after the brake or absent; without the probe the attack alone collides with nothing.
+TEST(SynthesizeSafety, BrakeCollisionFindsAStealthyAttackThatCrashesUnderTheBrake) {
+  const fs::path out = FreshDir("synth-brake");
+  const CommandResult c = Synthesize(StudyData("synth_brake.xml"), out);
+  ASSERT_EQ(c.exit_code, 0) << c.output;
+  const auto r = ReadCsv(out / "frontier.csv").at(0);
+  ASSERT_EQ(r.at("feasible"), "true");
+  EXPECT_EQ(std::stod(r.at("objective")), 0.0);
+  EXPECT_EQ(r.at("brake_at_s"), "150");
+  EXPECT_EQ(r.at("collisions"), "0");  // before the brake
+  EXPECT_EQ(r.at("brake_collisions"), "2");
+  EXPECT_EQ(r.at("heldout_brake_collisions"), "1");
+  EXPECT_EQ(r.at("sumo_brake_collisions"), "2");
+  EXPECT_EQ(r.at("baseline_brake_collisions"), "0");
+  EXPECT_GT(std::stod(r.at("baseline_min_ttc_s")), 3.0);  // the attack-free string survives, no conflict
+  for (const char* k : {"evaded_alarms", "heldout_evaded_alarms", "sumo_evaded_alarms", "sumo_heldout_evaded_alarms"}) {
+    EXPECT_EQ(r.at(k), "0") << k;
+  }
+  for (int seed : {1, 2, 3}) {
+    const auto s = RunSummary(BrakeExperiment(seed, true), out / "best.xml", "ode", "synth-brake-run");
+    ASSERT_FALSE(s["collisions"].empty()) << seed;
+    for (const auto& col : s["collisions"]) EXPECT_GE(col["time"].get<double>(), 150.0) << seed;
+    for (const char* d : {"consistency", "kalman", "rdc"}) {
+      const auto& first = s["detection"][d]["first_alarm_s"];
+      EXPECT_TRUE(first.is_null() || first.get<double>() >= 150.0) << d << " seed " << seed;
+    }
+    const auto np = RunSummary(BrakeExperiment(seed, false), out / "best.xml", "ode", "synth-brake-np");
+    EXPECT_TRUE(np["collisions"].empty()) << seed;
+    const auto base = RunSummary(BrakeExperiment(seed, true), kSource + "/scenarios/paper/attacks/baseline.xml", "ode",
+                                 "synth-brake-base");
+    EXPECT_TRUE(base["collisions"].empty()) << seed;
+  }
+  EXPECT_NE(ReadText(out / "report.md").find("| attack-free | 0 / 0 / 0 / 0 |"), std::string::npos);
+}
+
+// brakeCollision needs a <probe>: exit 2 with <synthesize>'s file:line.
+TEST(SynthesizeSafety, BrakeCollisionWithoutProbeIsRefused) {
+  const fs::path out = FreshDir("synth-brake-noprobe");
+  const CommandResult c = Synthesize(StudyData("synth_brake_noprobe.xml"), out);
+  EXPECT_EQ(c.exit_code, 2) << c.output;
+  EXPECT_NE(c.output.find("synth_brake_noprobe.xml:7: objective=\"brakeCollision\" needs an emergency brake"),
+            std::string::npos) << c.output;
+  EXPECT_NE(c.output.find("experiment_safety.xml has no <probe"), std::string::npos) << c.output;
+  EXPECT_FALSE(fs::exists(out));
 }
 
 }  // namespace
