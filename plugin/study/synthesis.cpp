@@ -511,7 +511,12 @@ Json RunForked(const Experiment& exp, const EngineArgs& engine) {
   jobs.finished = [](long) {};
   jobs.noun = "runs";
   jobs.records_dir = record.parent_path();
-  RunWorkerPool({0}, 1, jobs);
+  try {
+    RunWorkerPool({0}, 1, jobs);
+  } catch (const Interrupted& e) {  // not the pool's "recorded in /tmp": this run leaves nothing to resume
+    throw Interrupted(e.signal_number(), "a SUMO run after the searches was stopped; the finished searches stay "
+                                         "recorded (continue with --resume)");
+  }
   std::ifstream in(record);
   Json j = Json::parse(in, nullptr, false);
   std::error_code ec;
