@@ -80,7 +80,7 @@ TEST(StudyLoader, SynthesizeIsReadStrictly) {
   const std::string t = "    <target id=\"a\" evade=\"kalman\"/>\n";
   EXPECT_NE(error("s1.xml", "  <synthesize budget=\"3\">\n" + t + "  </synthesize>\n").find(":4: <synthesize> unknown attribute 'budget'"), std::string::npos);
   EXPECT_NE(error("s2.xml", "  <synthesize objective=\"speed\">\n" + t + "  </synthesize>\n")
-                .find("expected asv, fuel, throughput or timeLoss"),
+                .find("expected asv, fuel, throughput, timeLoss, ttc, tet or brakeCollision"),
             std::string::npos);
   // The whole message: file:line, the element, the value and the violated range.
   EXPECT_NE(error("s3.xml", "  <synthesize margin=\"1\">\n" + t + "  </synthesize>\n")
