@@ -13,6 +13,7 @@
 #include "engine/engine_args.h"
 #include "io/experiment.h"
 #include "study/study.h"
+#include "study/synthesis_safety.h"
 
 namespace accattack {
 
@@ -53,6 +54,10 @@ struct SeedSetResult {
   // start on, and the alarm onsets summed over the seeds (at the target's thresholds).
   std::map<std::string, double> max_statistic;
   std::map<std::string, long> alarms;
+  SeedSafety safety;  // min TTC and TET (with the experiment's <safety>; study/synthesis_safety.h)
+  // brakeCollision: collisions in the runs with the probe (`collisions`, `max_statistic` and
+  // `alarms` are then those of the runs up to the brake).
+  long brake_collisions = 0;
 };
 
 struct SynthesisOptions {
