@@ -68,6 +68,7 @@ if(ACC_ATTACK_WITH_SUMO)
       channel/v2v_channel_run_test.cpp
       model/laws_run_test.cpp
       session/safety_run_test.cpp
+      session/network_safety_test.cpp
     LIBS accattack::sumo
     LABELS integration)
   # sumo-gui's colours under Xvfb, read back from its snapshot (libpng).

@@ -310,11 +310,11 @@ void ReadNoise(ExperimentFile& f) {
 }
 
 // <safety ttc drac pet range/>: SafetyThresholds::Validate() holds the ranges; the defaults are
-// SUMO's SSM device's.
+// SUMO's SSM device's. ssm="false" keeps SUMO's SSM device off (docs/metrics.md).
 void ReadSafety(ExperimentFile& f) {
   const pugi::xml_node node = f.Single("safety", false);
   if (!node) return;
-  ElementReader r(f.xml, node, {"ttc", "drac", "pet", "range"});
+  ElementReader r(f.xml, node, {"ttc", "drac", "pet", "range", "ssm"});
   RejectUnknownChildren(f.xml, node, {});
   SafetyThresholds s;
   s.ttc_s = r.Double("ttc", s.ttc_s, kSafetyTtcRange);
@@ -322,6 +322,10 @@ void ReadSafety(ExperimentFile& f) {
   s.pet_s = r.Double("pet", s.pet_s, kSafetyPetRange);
   s.range_m = r.Double("range", s.range_m, kSafetyRangeRange);
   s.where = r.Where();
+  if (const auto ssm = r.OptionalString("ssm")) {
+    if (*ssm != "true" && *ssm != "false") r.Fail("ssm=\"" + *ssm + "\": expected true or false");
+    f.exp.safety_ssm = *ssm == "true";
+  }
   f.exp.safety = std::move(s);
 }
 

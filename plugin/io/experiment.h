@@ -135,6 +135,10 @@ struct Experiment {
   // <safety ttc drac pet range>: surrogate safety measures on every ACC vehicle (summary.json
   // "safety", trajectories.csv ttc_s) and, on SUMO, its SSM device (docs/metrics.md).
   std::optional<SafetyThresholds> safety;
+  // <safety ssm>: SUMO's SSM device on SUMO runs with <safety> (false: acc-attack's own measures
+  // only, no sumo/ssm.xml). Absent: on when every <acc> names its vehicles by id, off with a
+  // vType or share rule (the device would go on every vehicle; docs/metrics.md).
+  std::optional<bool> safety_ssm;
   std::vector<VehicleMention> mentions;  // every vehicle id named, for the scenario check
   std::vector<VehicleMention> vtypes_named;  // every vType named (<acc vType/setType>)
   // Vehicle ids named that the scenario reader could not confirm because a SUMO file could not

@@ -1,4 +1,6 @@
 #include <cmath>
+#include <string>
+#include <unordered_map>
 
 #include "session/summary.h"
 
@@ -15,9 +17,11 @@ Json Time(double t) { return std::isfinite(t) ? Json(std::round(t * 1e9) / 1e9) 
 double MinOf(double a, double b) { return std::isnan(a) || b < a ? b : a; }
 double MaxOf(double a, double b) { return std::isnan(a) || b > a ? b : a; }
 
-long ConflictsOf(const std::vector<SsmConflict>& conflicts, const std::string& ego) {
-  long n = 0;
-  for (const auto& c : conflicts) n += c.ego == ego;
+// Conflicts per ego vehicle, counted once (a lookup per ACC vehicle: linear in the file, not
+// vehicles x conflicts, at thousands of vehicles).
+std::unordered_map<std::string, long> ConflictsByEgo(const std::vector<SsmConflict>& conflicts) {
+  std::unordered_map<std::string, long> n;
+  for (const auto& c : conflicts) ++n[c.ego];
   return n;
 }
 
@@ -47,7 +51,10 @@ nlohmann::ordered_json SafetySummary(const SafetyThresholds& th, const RunRecord
                                      const RunInfo& info) {
   Json vehicles = Json::object();
   long acc = 0, below = 0;
+  long acc_conflicts = 0;
   double min_ttc = NAN, min_perceived = NAN, max_drac = NAN, tet = 0.0, tit = 0.0;
+  const auto by_ego = info.ssm_conflicts ? ConflictsByEgo(*info.ssm_conflicts)
+                                         : std::unordered_map<std::string, long>{};
   for (const auto& [id, r] : rec.vehicles()) {
     if (!r.acc || !r.acc->safety) continue;
     const SafetyTally& s = *r.acc->safety;
@@ -67,7 +74,12 @@ nlohmann::ordered_json SafetySummary(const SafetyThresholds& th, const RunRecord
               {"tit_s2", s.tit_s2},
               {"max_drac_mps2", Value(s.max_drac_mps2)},
               {"max_drac_time_s", Time(s.max_drac_time_s)}};
-    if (info.ssm_conflicts) v["ssm_conflicts"] = ConflictsOf(*info.ssm_conflicts, id);
+    if (info.ssm_conflicts) {
+      const auto it = by_ego.find(id);
+      const long n = it == by_ego.end() ? 0 : it->second;
+      v["ssm_conflicts"] = n;
+      acc_conflicts += n;
+    }
     vehicles[id] = std::move(v);
   }
   Json network = {{"acc_vehicles", acc},
@@ -77,9 +89,7 @@ nlohmann::ordered_json SafetySummary(const SafetyThresholds& th, const RunRecord
                   {"tet_s", tet},
                   {"tit_s2", tit},
                   {"max_drac_mps2", Value(max_drac)},
-                  {"ssm_conflicts", info.ssm_conflicts
-                                        ? Json(static_cast<long>(info.ssm_conflicts->size()))
-                                        : Json(nullptr)}};
+                  {"ssm_conflicts", info.ssm_conflicts ? Json(acc_conflicts) : Json(nullptr)}};
   return {{"thresholds",
            {{"ttc_s", th.ttc_s}, {"drac_mps2", th.drac_mps2}, {"pet_s", th.pet_s},
             {"range_m", th.range_m}}},

@@ -94,19 +94,29 @@ std::vector<std::string> SumoEngine::StartArguments(const std::filesystem::path&
   return args;
 }
 
+bool SumoEngine::AccByIdOnly() const {
+  bool by_id = !exp_.acc.empty();
+  for (const auto& a : exp_.acc) by_id = by_id && !a.vehicles.empty();
+  return by_id;
+}
+
+bool SumoEngine::SsmDevice() const {
+  return exp_.safety && !exp_.acc.empty() && exp_.safety_ssm.value_or(AccByIdOnly());
+}
+
 // <safety>: SUMO's SSM device (MSDevice_SSM) on the ACC vehicles, with the experiment's
 // thresholds and range; its output goes to DIR/sumo/ssm.xml. A device on an ACC vehicle also
 // tracks the vehicle behind it (SUMO's encounter type 3, FOLLOWING_LEADER). ACC vehicles named
-// by id are equipped by name; with a rule by vType or share (decided at departure) every
-// vehicle carries one (docs/metrics.md#sumos-ssm-device).
+// by id are equipped by name; with a rule by vType or share (decided at departure, after SUMO
+// has built the vehicle's devices) only ssm="true" turns it on, and then every vehicle carries
+// one: SUMO 1.15 assigns devices by name, by probability or by a vType/vehicle parameter of the
+// scenario's own files (docs/metrics.md#sumos-ssm-device).
 std::vector<std::string> SumoEngine::SsmArguments(const std::filesystem::path& sumo_outputs) const {
-  if (!exp_.safety || exp_.acc.empty()) return {};
+  if (!SsmDevice()) return {};
   const SafetyThresholds& th = *exp_.safety;
   const std::filesystem::path file = sumo_outputs / "ssm.xml";
   std::string ids;
-  bool by_id = !exp_.acc.empty();
   for (const auto& a : exp_.acc) {
-    by_id = by_id && !a.vehicles.empty();
     for (const auto& v : a.vehicles) ids += (ids.empty() ? "" : ",") + v;
   }
   // Lists comma-separated: libtraci starts sumo through a command line split at blanks.
@@ -115,7 +125,7 @@ std::vector<std::string> SumoEngine::SsmArguments(const std::filesystem::path& s
                                 Num(th.ttc_s) + "," + Num(th.drac_mps2) + "," + Num(th.pet_s),
                                 "--device.ssm.range", Num(th.range_m),
                                 "--device.ssm.file", std::filesystem::absolute(file).string()};
-  if (by_id) {
+  if (AccByIdOnly()) {
     args.insert(args.end(), {"--device.ssm.explicit", ids});
   } else {
     args.insert(args.end(), {"--device.ssm.probability", "1"});
@@ -130,7 +140,7 @@ void SumoEngine::Start(const std::filesystem::path& sumo_outputs, double end) {
     if (opt_.client_order) sumo_->SetOrder(*opt_.client_order);
   } else {
     sumo_->Start(StartArguments(sumo_outputs, end));
-    if (exp_.safety && !exp_.acc.empty()) ssm_file_ = sumo_outputs / "ssm.xml";
+    if (SsmDevice()) ssm_file_ = sumo_outputs / "ssm.xml";
   }
   started_ = true;
   CheckVehicleTypes();

@@ -81,6 +81,10 @@ class SumoEngine final : public Engine {
   void ReadControl(int slot, unsigned what, VehicleState& s);
   std::vector<std::string> StartArguments(const std::filesystem::path& sumo_outputs, double end) const;
   std::vector<std::string> SsmArguments(const std::filesystem::path& sumo_outputs) const;
+  // SUMO's SSM device goes on: <safety> with ssm="true", or without ssm when every <acc> names
+  // its vehicles by id (docs/metrics.md#sumos-ssm-device).
+  bool SsmDevice() const;
+  bool AccByIdOnly() const;  // every <acc> rule names its vehicles by id
   void CheckVehicleTypes();
 
   const Experiment& exp_;
