@@ -102,13 +102,57 @@ def _attacks_arg(attacks):
     return [a._as_dict() for a in items]
 
 
+# The keys of summary.json "safety": "vehicles" (one object per ACC vehicle) and "ssm"
+# "conflicts" (SUMO's SSM device), in the order acc-attack writes them (docs/metrics.md).
+_SAFETY_COLUMNS = ["min_ttc_s", "min_ttc_time_s", "min_perceived_ttc_s", "min_perceived_ttc_time_s",
+                   "tet_s", "perceived_tet_s", "tit_s2", "max_drac_mps2", "max_drac_time_s"]
+_SSM_COLUMNS = ["ego", "foe", "begin_s", "end_s", "min_ttc_s", "min_ttc_time_s", "min_ttc_type",
+                "max_drac_mps2", "max_drac_time_s", "pet_s", "pet_time_s"]
+
+
+def _frame(rows, columns, dtypes):
+    import pandas as pd
+    df = pd.DataFrame([[r.get(c) for c in columns] for r in rows], columns=columns)
+    return df.astype({c: t for c, t in dtypes.items() if c in df.columns})
+
+
 class Run:
     """A finished run: .summary (summary.json as a dict), .trajectories and .vehicles (pandas
     DataFrames of trajectories.csv and vehicles.csv), .out (the run folder, or None when the
-    run was written to a temporary folder that is gone)."""
+    run was written to a temporary folder that is gone). With <safety>: .safety (the measures
+    per ACC vehicle) and .ssm_conflicts (SUMO's SSM device's conflicts) as DataFrames."""
 
     def __init__(self, summary, trajectories, vehicles, out):
         self.summary, self.trajectories, self.vehicles, self.out = summary, trajectories, vehicles, out
+
+    @property
+    def safety(self):
+        """summary.json "safety" "vehicles" as a DataFrame: one row per ACC vehicle (column
+        vehicle), min_ttc_s ... max_drac_time_s (NaN where summary.json has null) and, when SUMO's
+        SSM device ran, ssm_conflicts. None without <safety>."""
+        block = self.summary.get("safety")
+        if block is None:
+            return None
+        items = sorted(block["vehicles"].items())
+        columns = ["vehicle"] + _SAFETY_COLUMNS + (["ssm_conflicts"] if block["ssm"] is not None else [])
+        rows = [dict(v, vehicle=k) for k, v in items]
+        return _frame(rows, columns, dict({c: "float64" for c in _SAFETY_COLUMNS},
+                                          vehicle="str", ssm_conflicts="int64"))
+
+    @property
+    def ssm_conflicts(self):
+        """summary.json "safety" "ssm" "conflicts" (SUMO's sumo/ssm.xml as acc-attack read it) as
+        a DataFrame, one row per conflict in the file's order: ego, foe, begin_s, end_s,
+        min_ttc_s, min_ttc_time_s, min_ttc_type (SUMO's encounter type, NaN with no TTC),
+        max_drac_mps2, max_drac_time_s, pet_s, pet_time_s. Empty when SUMO found none; None when
+        its device did not run (no <safety>, ssm="false", a share or vType rule without
+        ssm="true", the ODE engine, --connect)."""
+        block = self.summary.get("safety")
+        if block is None or block["ssm"] is None:
+            return None
+        numbers = [c for c in _SSM_COLUMNS if c not in ("ego", "foe")]
+        return _frame(block["ssm"]["conflicts"], _SSM_COLUMNS,
+                      dict({c: "float64" for c in numbers}, ego="str", foe="str"))
 
     def __repr__(self):
         return "Run(engine=%r, asv_mps=%r, collisions=%d, out=%r)" % (

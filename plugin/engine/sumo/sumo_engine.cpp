@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <utility>
 
 #include "util/error.h"
 
@@ -37,6 +39,42 @@ std::string OutputPrefixInto(const std::filesystem::path& dir, const std::string
   std::string prefix;
   for (int i = 0; i < 64; ++i) prefix += "../";
   return prefix + rel + "/" + config_prefix;
+}
+
+constexpr const char* kSsmFile = "ssm.xml";  // <safety>: SUMO's SSM output, in DIR/sumo/
+
+// The name SUMO writes the SSM output under in this run. SUMO 1.15 keeps process-wide state
+// of its SSM device across embedded runs (Python runs several in one process): the names it has
+// written a header to (a second run writing the same name got no <SSMLog> root), and an earlier
+// file name, which later runs open again, empty, under their own output prefix (an absolute
+// name there aborted the process: the first run's folder was gone). So each run with the
+// device writes a name of its own (ssm.xml, then ssm.2.xml, ...), renamed to ssm.xml when SUMO
+// has closed it, and after a run with the device every embedded run removes the empty SSM
+// files SUMO opened in its folder (empty: not even SUMO's header; SsmStrays).
+struct SsmNames {
+  std::string name;  // this run's (empty: no device)
+  bool strays = false;  // an earlier run of the process had the device
+};
+SsmNames SsmNamesOfThisRun(bool device) {
+  static int runs = 0;  // the counterpart of SUMO's own static state
+  SsmNames n{std::string(), runs > 0};
+  if (!device) return n;
+  ++runs;
+  n.name = runs == 1 ? std::string(kSsmFile) : "ssm." + std::to_string(runs) + ".xml";
+  return n;
+}
+
+// Removes the empty files "<prefix>ssm*.xml" next to `file` (<prefix>ssm.xml in DIR/sumo/).
+void RemoveSsmStrays(const std::filesystem::path& file) {
+  const std::string stem = file.filename().string().substr(0, file.filename().string().size() - 4);
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(file.parent_path(), ec)) {
+    const std::string n = e.path().filename().string();
+    if (n.rfind(stem, 0) == 0 && n.size() >= 4 && n.compare(n.size() - 4, 4, ".xml") == 0 &&
+        e.is_regular_file(ec) && e.file_size(ec) == 0) {
+      std::filesystem::remove(e.path(), ec);
+    }
+  }
 }
 
 std::string JoinComma(const std::vector<std::filesystem::path>& files) {
@@ -89,7 +127,7 @@ std::vector<std::string> SumoEngine::StartArguments(const std::filesystem::path&
   if (!exp_.sumo_additional.empty()) {
     args.insert(args.end(), {"--additional-files", JoinComma(additional_files_)});
   }
-  const std::vector<std::string> ssm = SsmArguments(sumo_outputs);
+  const std::vector<std::string> ssm = SsmArguments();
   args.insert(args.end(), ssm.begin(), ssm.end());
   return args;
 }
@@ -111,10 +149,13 @@ bool SumoEngine::SsmDevice() const {
 // has built the vehicle's devices) only ssm="true" turns it on, and then every vehicle carries
 // one: SUMO 1.15 assigns devices by name, by probability or by a vType/vehicle parameter of the
 // scenario's own files (docs/metrics.md#sumos-ssm-device).
-std::vector<std::string> SumoEngine::SsmArguments(const std::filesystem::path& sumo_outputs) const {
+// The file is named without a folder: SUMO puts its --output-prefix (DIR/sumo/ and the
+// scenario's own prefix) before it, as before every output. An absolute name broke the second
+// embedded run of a process (Python): SUMO 1.15 aborted on a name made of the first run's
+// folder and the second run's prefix.
+std::vector<std::string> SumoEngine::SsmArguments() const {
   if (!SsmDevice()) return {};
   const SafetyThresholds& th = *exp_.safety;
-  const std::filesystem::path file = sumo_outputs / "ssm.xml";
   std::string ids;
   for (const auto& a : exp_.acc) {
     for (const auto& v : a.vehicles) ids += (ids.empty() ? "" : ",") + v;
@@ -124,7 +165,7 @@ std::vector<std::string> SumoEngine::SsmArguments(const std::filesystem::path& s
                                 "--device.ssm.thresholds",
                                 Num(th.ttc_s) + "," + Num(th.drac_mps2) + "," + Num(th.pet_s),
                                 "--device.ssm.range", Num(th.range_m),
-                                "--device.ssm.file", std::filesystem::absolute(file).string()};
+                                "--device.ssm.file", ssm_name_};
   if (AccByIdOnly()) {
     args.insert(args.end(), {"--device.ssm.explicit", ids});
   } else {
@@ -139,8 +180,14 @@ void SumoEngine::Start(const std::filesystem::path& sumo_outputs, double end) {
     sumo_->Connect(opt_.connect->first, opt_.connect->second);
     if (opt_.client_order) sumo_->SetOrder(*opt_.client_order);
   } else {
+    const SsmNames names = SsmNamesOfThisRun(SsmDevice());
+    if (names.strays) ssm_strays_ = sumo_outputs / (output_prefix_ + kSsmFile);
+    if (!names.name.empty()) {
+      ssm_name_ = names.name;
+      ssm_written_ = sumo_outputs / (output_prefix_ + ssm_name_);
+      ssm_file_ = sumo_outputs / (output_prefix_ + kSsmFile);
+    }
     sumo_->Start(StartArguments(sumo_outputs, end));
-    if (SsmDevice()) ssm_file_ = sumo_outputs / "ssm.xml";
   }
   started_ = true;
   CheckVehicleTypes();
@@ -303,6 +350,14 @@ void SumoEngine::Command(int slot, const SpeedCommand& command) {
 void SumoEngine::Close() {
   if (started_) sumo_->Close();
   started_ = false;
+  // SUMO has closed its SSM output (docs/metrics.md#sumos-ssm-device): the empty files SUMO
+  // opened under earlier runs' names go; this run's name becomes ssm.xml.
+  if (!ssm_strays_.empty()) RemoveSsmStrays(ssm_strays_);
+  if (!ssm_written_.empty() && ssm_written_ != ssm_file_ && std::filesystem::exists(ssm_written_)) {
+    std::filesystem::rename(ssm_written_, ssm_file_);
+  }
+  ssm_written_.clear();
+  ssm_strays_.clear();
 }
 
 EngineReport SumoEngine::Report() {

@@ -80,7 +80,7 @@ class SumoEngine final : public Engine {
   void ResolveLeaders(const std::vector<SlotRead>& requests, std::vector<VehicleState>& states);
   void ReadControl(int slot, unsigned what, VehicleState& s);
   std::vector<std::string> StartArguments(const std::filesystem::path& sumo_outputs, double end) const;
-  std::vector<std::string> SsmArguments(const std::filesystem::path& sumo_outputs) const;
+  std::vector<std::string> SsmArguments() const;
   // SUMO's SSM device goes on: <safety> with ssm="true", or without ssm when every <acc> names
   // its vehicles by id (docs/metrics.md#sumos-ssm-device).
   bool SsmDevice() const;
@@ -95,6 +95,9 @@ class SumoEngine final : public Engine {
   std::string output_prefix_;  // the scenario's own output-prefix
   std::vector<std::filesystem::path> additional_files_;
   std::filesystem::path ssm_file_;  // <safety>: SUMO's SSM output (empty: no device)
+  std::string ssm_name_;             // the name SUMO writes it under in this run
+  std::filesystem::path ssm_written_;  // that file, renamed to ssm_file_ at Close
+  std::filesystem::path ssm_strays_;   // where SUMO may open earlier runs' names, empty
   double leader_range_ = 0.0;
   bool started_ = false;
   bool traffic_lights_ = true;  // the network has some (else no next signal is asked for)
