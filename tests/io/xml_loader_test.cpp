@@ -504,6 +504,16 @@ TEST(ExperimentLoader, Safety) {
   EXPECT_NE(e.find("e.xml:8: second <safety> element; only one is allowed"), std::string::npos) << e;
   e = ExperimentError(WithLine("<safety><x/></safety>"));
   EXPECT_NE(e.find("e.xml:7: unknown element <x> in <safety>"), std::string::npos) << e;
+  // ssm: SUMO's SSM device on or off (absent: decided by the <acc> rules, docs/metrics.md).
+  EXPECT_FALSE(exp.safety_ssm.has_value());
+  for (const char* v : {"true", "false"}) {
+    std::string x = WithLine(std::string("<safety ssm=\"") + v + "\"/>");
+    x.replace(x.find("@CFG@"), 5, cfg);
+    WriteText(dir / "s.xml", x);
+    EXPECT_EQ(LoadExperiment(dir / "s.xml").safety_ssm, std::optional<bool>(v[0] == 't')) << v;
+  }
+  EXPECT_EQ(ExperimentError(WithLine(R"(<safety ssm="1"/>)")),
+            "e.xml:7: <safety> ssm=\"1\": expected true or false");
 }
 
 TEST(ExperimentLoader, RefusesValuesOutsideTheirRanges) {
