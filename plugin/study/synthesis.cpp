@@ -484,53 +484,12 @@ Json RunHere(const Experiment& exp, const EngineArgs& engine) {
   return RunExperiment(exp, engine, ro);
 }
 
-// An embedded SUMO run with SUMO's SSM device (<safety>) in a forked process of its own: libsumo
-// keeps the device's output from a process's first run (SUMO 1.15), so a second in-process run
-// wrote into the first run's removed folder and aborted, or left an empty ssm.xml. The pool's
-// worker returns the summary (or the error) as its record; Ctrl-C stops it as a search's.
-Json RunForked(const Experiment& exp, const EngineArgs& engine) {
-  static long counter = 0;
-  const fs::path record = fs::temp_directory_path() /
-                          ("acc-attack-synthesize-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) + ".json");
-  PoolJobs jobs;
-  jobs.work = [&](long) {
-    try {
-      return Json{{"summary", RunHere(exp, engine)}};
-    } catch (const Interrupted&) {
-      throw;
-    } catch (const std::exception& e) {
-      return Json{{"error", std::string(e.what())}};
-    }
-  };
-  jobs.record = [&](long) { return record; };
-  jobs.label = [](long) { return std::string("acc-attack synthesize: a SUMO run"); };
-  jobs.lost = [](long, const WorkerExit& exit) {
-    return Json{{"error", "the SUMO run's process " + (exit.signal != 0 ? "was killed by signal " + std::to_string(exit.signal)
-                                                                      : "exited with code " + std::to_string(exit.code))}};
-  };
-  jobs.finished = [](long) {};
-  jobs.noun = "runs";
-  jobs.records_dir = record.parent_path();
-  try {
-    RunWorkerPool({0}, 1, jobs);
-  } catch (const Interrupted& e) {  // not the pool's "recorded in /tmp": this run leaves nothing to resume
-    throw Interrupted(e.signal_number(), "a SUMO run after the searches was stopped; the finished searches stay "
-                                         "recorded (continue with --resume)");
-  }
-  std::ifstream in(record);
-  Json j = Json::parse(in, nullptr, false);
-  std::error_code ec;
-  fs::remove(record, ec);
-  if (j.is_discarded() || !j.is_object()) throw SimulationError("a SUMO run left no summary");
-  if (j.contains("error")) throw SimulationError(j["error"].get<std::string>());
-  return j["summary"];
-}
-
 }  // namespace
 
 nlohmann::ordered_json RunInMemory(const Experiment& exp, const EngineArgs& engine, const std::string& phase) {
   (void)phase;
-  if (engine.engine == EngineKind::kSumo && exp.safety && !exp.acc.empty()) return RunForked(exp, engine);
+  // Several SUMO runs with the SSM device in one process: the engine gives each its own file
+  // (docs/metrics.md, "Several embedded runs in one process").
   return RunHere(exp, engine);
 }
 
