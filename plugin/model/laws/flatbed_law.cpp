@@ -72,11 +72,7 @@ LawEntry FlatbedLawEntry() {
     p.kp = r.Double("flatbedKp", p.kp);
     p.h = r.Double("flatbedH", p.h);
     p.d = r.Double("flatbedD", p.d);
-    p.acc.min_gap = r.Double("minGap", p.acc.min_gap);
-    p.acc.headway_s = r.Double("accHeadwayTime", p.acc.headway_s);
-    p.acc.lambda = r.Double("lambda", p.acc.lambda);
-    p.acc.standstill_gap = r.Double("standstillGap", p.acc.standstill_gap);
-    p.acc.cc = ReadPlexeCcParams(r);
+    p.acc = ReadPlexeAccParams(r);
     return std::make_shared<FlatbedLaw>(p);
   };
   return e;

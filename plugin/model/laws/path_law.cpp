@@ -98,11 +98,7 @@ LawEntry PathLawEntry() {
     p.xi = r.Double("xi", p.xi);
     p.omega_n = r.Double("omegaN", p.omega_n);
     p.spacing = r.Double("constSpacing", p.spacing);
-    p.acc.min_gap = r.Double("minGap", p.acc.min_gap);
-    p.acc.headway_s = r.Double("accHeadwayTime", p.acc.headway_s);
-    p.acc.lambda = r.Double("lambda", p.acc.lambda);
-    p.acc.standstill_gap = r.Double("standstillGap", p.acc.standstill_gap);
-    p.acc.cc = ReadPlexeCcParams(r);
+    p.acc = ReadPlexeAccParams(r);
     return std::make_shared<PathLaw>(p);
   };
   return e;

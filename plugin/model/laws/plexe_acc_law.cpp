@@ -27,19 +27,23 @@ PlexeCcParams ReadPlexeCcParams(const LawAttributes& r) {
   return c;
 }
 
+PlexeAccParams ReadPlexeAccParams(const LawAttributes& r) {
+  PlexeAccParams p;
+  p.headway_s = r.Double("accHeadwayTime", p.headway_s);
+  p.lambda = r.Double("lambda", p.lambda);
+  p.standstill_gap = r.Double("standstillGap", p.standstill_gap);
+  p.min_gap = r.Double("minGap", p.min_gap);
+  p.cc = ReadPlexeCcParams(r);
+  return p;
+}
+
 LawEntry PlexeAccLawEntry() {
   LawEntry e;
   e.name = "PlexeACC";
   e.attributes = {"accHeadwayTime", "lambda", "standstillGap", "minGap",
                   "ccDesiredSpeed", "kp",     "ccAccel",       "ccDecel"};
   e.read = [](const LawAttributes& r) -> std::shared_ptr<const CarFollowingLaw> {
-    PlexeAccParams p;
-    p.headway_s = r.Double("accHeadwayTime", p.headway_s);
-    p.lambda = r.Double("lambda", p.lambda);
-    p.standstill_gap = r.Double("standstillGap", p.standstill_gap);
-    p.min_gap = r.Double("minGap", p.min_gap);
-    p.cc = ReadPlexeCcParams(r);
-    return std::make_shared<PlexeAccLaw>(p);
+    return std::make_shared<PlexeAccLaw>(ReadPlexeAccParams(r));
   };
   return e;
 }

@@ -36,6 +36,9 @@ class PlexeAccLaw final : public CarFollowingLaw {
 // The cruise-control attributes Plexe's laws share (ccDesiredSpeed: default the controller's
 // speedMax; kp, ccAccel, ccDecel: MSCFModel_CC's vType defaults).
 PlexeCcParams ReadPlexeCcParams(const LawAttributes& r);
+// Plexe's ACC as PlexeACC reads it (accHeadwayTime, lambda, standstillGap, minGap and the
+// cruise control's), also the fallback of PATH and Flatbed.
+PlexeAccParams ReadPlexeAccParams(const LawAttributes& r);
 
 // model="PlexeACC": accHeadwayTime, lambda, standstillGap, minGap and the cruise control's.
 LawEntry PlexeAccLawEntry();
