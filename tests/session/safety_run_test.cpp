@@ -224,12 +224,31 @@ double SsmExtreme(const Json& conflicts, const std::string& ego, const std::stri
 TEST(SafetySsm, SumosDeviceAgreesWithOurMeasuresOnThePaperCases) {
   testing::TempDir dir("ssm");
   const auto exp = SafetyExperiment(dir, "10");
-  long compared = 0, compared_drac = 0;
+  long compared = 0, compared_drac = 0, compared_ode = 0;
   for (const char* c : {"case1", "case2", "case3", "case4", "case5", "case6"}) {
     const SafetyRun r = RunCase(dir, exp, c, "sumo");
     const Json& safety = r.summary["safety"];
     const Json& conflicts = safety["ssm"]["conflicts"];
     ASSERT_TRUE(conflicts.is_array()) << c;
+    // The ODE engine computes the same measures itself: on the paper string they agree with
+    // SUMO's SSM device as the SUMO run's do (v2 behind v1; DRAC only before any collision).
+    const SafetyRun ode = RunCase(dir, exp, c, "ode");
+    const Json& ode_v2 = ode.summary["safety"]["vehicles"]["v2"];
+    const double sumo_v2_ttc = SsmExtreme(conflicts, "v2", "v1", "min_ttc_s", true);
+    const Json& sumo_v2 = safety["vehicles"]["v2"];
+    for (const char* key : {"min_ttc_s", "tet_s", "tit_s2", "max_drac_mps2"}) {
+      ASSERT_EQ(ode_v2[key].is_null(), sumo_v2[key].is_null()) << c << " " << key;
+      if (!ode_v2[key].is_null()) {
+        const double x = sumo_v2[key].get<double>();
+        EXPECT_NEAR(ode_v2[key].get<double>(), x, 1e-6 * std::max(1.0, std::fabs(x))) << c << " " << key;
+      }
+    }
+    if (!ode_v2["min_ttc_s"].is_null() && ode_v2["min_ttc_s"].get<double>() < 10.0) {
+      EXPECT_NEAR(sumo_v2_ttc, ode_v2["min_ttc_s"].get<double>(), kSsmTolerance) << c << " ode";
+      ++compared_ode;
+    } else {
+      EXPECT_TRUE(std::isnan(sumo_v2_ttc)) << c << " ode: SUMO " << sumo_v2_ttc;
+    }
     long as_ego = 0;
     for (const auto& k : conflicts) as_ego += k["ego"] == "v2";
     EXPECT_EQ(safety["vehicles"]["v2"]["ssm_conflicts"], as_ego) << c;
@@ -266,6 +285,7 @@ TEST(SafetySsm, SumosDeviceAgreesWithOurMeasuresOnThePaperCases) {
   // 5 and 6), DRAC on 2 (Case 4 v3 1.11, Case 5 v3 1.76 m/s^2); the rest never came below 10 s.
   EXPECT_EQ(compared, 5);
   EXPECT_EQ(compared_drac, 2);
+  EXPECT_EQ(compared_ode, 2);  // Cases 5 and 6: v2's TTC 0 at its collision with v1
 }
 
 }  // namespace
