@@ -286,24 +286,34 @@ TEST(Laws, IntegratorStagesBrakeNoHarderThanTheEmergencyDecel) {
   }
 }
 
+// Runs `experiment` (with `attacks` unless empty) on each engine ("sumo" first; an engine may
+// carry options, e.g. "ode --integrator euler") into <out_prefix><engine's first word>, and
+// expects every trajectories.csv to equal embedded SUMO's, which it returns through `sumo`.
+void RunOnEveryEngine(const std::filesystem::path& experiment, const std::filesystem::path& attacks,
+                      const std::string& out_prefix, std::string& sumo,
+                      const std::vector<std::string>& engines = {"sumo", "traci", "ode"}) {
+  for (const std::string& e : engines) {
+    const std::filesystem::path out = out_prefix + e.substr(0, e.find(' '));
+    const auto run = RunCli("run " + Q(experiment) + (attacks.empty() ? "" : " --attacks " + Q(attacks)) +
+                            " --engine " + e + " --no-progress --out " + Q(out));
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+    const std::string traj = ReadText(out / "trajectories.csv");
+    if (e == "sumo") {
+      sumo = traj;
+    } else {
+      EXPECT_EQ(traj, sumo) << experiment << " on " << e;
+    }
+  }
+}
+
 // The same V2V and radar attacks give byte-identical trajectories on embedded SUMO, over TraCI
 // and on the ODE engine (Euler at SUMO's step), and each attack changes the platoon.
 TEST(Laws, PlatoonUnderV2vAndRadarAttacksIsEqualOnEveryEngine) {
   TempDir dir("platoon");
   std::map<std::string, std::string> embedded;
   for (const std::string c : {"baseline", "v2v", "radar"}) {
-    for (const std::string e : {"sumo", "traci", "ode"}) {
-      const auto run = RunCli("run " + Q(PlatoonDir() / "experiment.xml") + " --attacks " +
-                              Q(PlatoonDir() / "attacks" / (c + ".xml")) + " --engine " + e +
-                              " --no-progress --out " + Q(dir / (c + "-" + e)));
-      ASSERT_EQ(run.exit_code, 0) << run.output;
-      const std::string traj = ReadText(dir / (c + "-" + e) / "trajectories.csv");
-      if (e == "sumo") {
-        embedded[c] = traj;
-      } else {
-        EXPECT_EQ(traj, embedded[c]) << c << " on " << e;
-      }
-    }
+    ASSERT_NO_FATAL_FAILURE(RunOnEveryEngine(PlatoonDir() / "experiment.xml", PlatoonDir() / "attacks" / (c + ".xml"),
+                                             (dir / (c + "-")).string(), embedded[c]));
     EXPECT_EQ(Summary(dir / (c + "-sumo"))["collisions"].size(), 0u) << c;
   }
   EXPECT_NE(embedded["v2v"], embedded["baseline"]);
@@ -340,18 +350,8 @@ std::map<long, double> SpacingOfP4(const std::filesystem::path& run, double from
 TEST(Laws, BeaconAccelerationAttackMovesOnlyALawThatReadsIt) {
   TempDir dir("platoon-accel");
   std::string embedded;
-  for (const std::string e : {"sumo", "traci", "ode"}) {
-    const auto run = RunCli("run " + Q(PlatoonDir() / "experiment_expression.xml") + " --attacks " +
-                            Q(PlatoonDir() / "attacks" / "v2v_accel.xml") + " --engine " + e +
-                            " --no-progress --out " + Q(dir / e));
-    ASSERT_EQ(run.exit_code, 0) << run.output;
-    const std::string traj = ReadText(dir / e / "trajectories.csv");
-    if (e == "sumo") {
-      embedded = traj;
-    } else {
-      EXPECT_EQ(traj, embedded) << e;
-    }
-  }
+  ASSERT_NO_FATAL_FAILURE(RunOnEveryEngine(PlatoonDir() / "experiment_expression.xml",
+                                           PlatoonDir() / "attacks" / "v2v_accel.xml", (dir / "").string(), embedded));
   const auto base_run = RunCli("run " + Q(PlatoonDir() / "experiment_expression.xml") + " --attacks " +
                                Q(PlatoonDir() / "attacks" / "baseline.xml") + " --no-progress --out " +
                                Q(dir / "expression-baseline"));
@@ -386,18 +386,9 @@ TEST(Laws, PloegPlatoonIsEqualOnEveryEngineAndReadsOnlyTheBeaconsAcceleration) {
   TempDir dir("platoon-ploeg");
   std::map<std::string, std::string> embedded;
   for (const std::string c : {"baseline", "v2v", "v2v_accel"}) {
-    for (const std::string e : {"sumo", "traci", "ode"}) {
-      const auto run = RunCli("run " + Q(PlatoonDir() / "experiment_ploeg.xml") + " --attacks " +
-                              Q(PlatoonDir() / "attacks" / (c + ".xml")) + " --engine " + e +
-                              " --no-progress --out " + Q(dir / (c + "-" + e)));
-      ASSERT_EQ(run.exit_code, 0) << run.output;
-      const std::string traj = ReadText(dir / (c + "-" + e) / "trajectories.csv");
-      if (e == "sumo") {
-        embedded[c] = traj;
-      } else {
-        EXPECT_EQ(traj, embedded[c]) << c << " on " << e;
-      }
-    }
+    ASSERT_NO_FATAL_FAILURE(RunOnEveryEngine(PlatoonDir() / "experiment_ploeg.xml",
+                                             PlatoonDir() / "attacks" / (c + ".xml"), (dir / (c + "-")).string(),
+                                             embedded[c]));
     EXPECT_EQ(Summary(dir / (c + "-sumo"))["collisions"].size(), 0u) << c;
   }
   EXPECT_EQ(Motion(dir / "v2v-sumo"), Motion(dir / "baseline-sumo"));
@@ -420,17 +411,7 @@ TEST(Laws, PloegPlatoonIsEqualOnEveryEngineAndReadsOnlyTheBeaconsAcceleration) {
 TEST(Laws, PathPlatoonIsEqualOnEveryEngineAndFallsBackWithoutThePlatoonLeader) {
   TempDir dir("platoon-path");
   std::string embedded;
-  for (const std::string e : {"sumo", "traci", "ode"}) {
-    const auto run = RunCli("run " + Q(PlatoonDir() / "experiment_path.xml") + " --engine " + e +
-                            " --no-progress --out " + Q(dir / e));
-    ASSERT_EQ(run.exit_code, 0) << run.output;
-    const std::string traj = ReadText(dir / e / "trajectories.csv");
-    if (e == "sumo") {
-      embedded = traj;
-    } else {
-      EXPECT_EQ(traj, embedded) << "on " << e;
-    }
-  }
+  ASSERT_NO_FATAL_FAILURE(RunOnEveryEngine(PlatoonDir() / "experiment_path.xml", {}, (dir / "").string(), embedded));
   EXPECT_EQ(Summary(dir / "sumo")["collisions"].size(), 0u);
   const auto spacing = SpacingOfP4(dir / "sumo", 100.0, 150.0);
   ASSERT_EQ(spacing.size(), 501u);
@@ -461,18 +442,8 @@ TEST(Laws, PathPlatoonIsEqualOnEveryEngineAndFallsBackWithoutThePlatoonLeader) {
 TEST(Laws, FlatbedPlatoonWithActuatorLagIsEqualOnEveryEngine) {
   TempDir dir("platoon-flatbed");
   std::string embedded;
-  for (const std::string e : {"sumo", "traci", "ode --integrator euler"}) {
-    const std::string out = e.substr(0, e.find(' '));
-    const auto run = RunCli("run " + Q(PlatoonDir() / "experiment_flatbed.xml") + " --engine " + e +
-                            " --no-progress --out " + Q(dir / out));
-    ASSERT_EQ(run.exit_code, 0) << run.output;
-    const std::string traj = ReadText(dir / out / "trajectories.csv");
-    if (out == "sumo") {
-      embedded = traj;
-    } else {
-      EXPECT_EQ(traj, embedded) << "on " << e;
-    }
-  }
+  ASSERT_NO_FATAL_FAILURE(RunOnEveryEngine(PlatoonDir() / "experiment_flatbed.xml", {}, (dir / "").string(), embedded,
+                                           {"sumo", "traci", "ode --integrator euler"}));
   EXPECT_EQ(Summary(dir / "sumo")["collisions"].size(), 0u);
   const auto spacing = SpacingOfP4(dir / "sumo", 100.0, 150.0);
   ASSERT_EQ(spacing.size(), 501u);
