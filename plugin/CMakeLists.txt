@@ -25,6 +25,7 @@ add_library(accattack_core SHARED
   model/junction.cpp
   channel/beacon.cpp
   channel/v2v_channel.cpp
+  channel/message_stage.cpp
   detect/detector.cpp
   detect/detection.cpp
   attack/profile.cpp

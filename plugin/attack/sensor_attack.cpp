@@ -259,7 +259,7 @@ std::optional<Expression> SensorAttack::Effective(Measurement which, const Attac
 
 std::string SensorAttack::Describe() const {
   // A V2V attack names only the functions it has ("leaderSpeed = vl+2", not "g1 = none, ...").
-  const bool v2v_only = FalsifiesV2v() && !g1_ && !g2_ && !consistent_;
+  const bool v2v_only = (FalsifiesV2v() || message_) && !g1_ && !g2_ && !consistent_;
   std::string out;
   if (!v2v_only) {
     out = "g1 = " + (g1_ ? g1_->text() : std::string("none"));
@@ -267,6 +267,13 @@ std::string SensorAttack::Describe() const {
   }
   if (g3_) out += (out.empty() ? "" : ", ") + std::string("leaderSpeed = ") + g3_->text();
   if (g4_) out += (out.empty() ? "" : ", ") + std::string("leaderAccel = ") + g4_->text();
+  if (message_) {
+    out += (out.empty() ? "" : ", ") + std::string("message = ") + ToString(message_->kind);
+    if (message_->kind == MessageAttack::Kind::kDelay) {
+      out += " " + FormatNumber(message_->delay_s) + " s";
+      if (message_->delay_rate > 0.0) out += " + " + FormatNumber(message_->delay_rate) + " tau";
+    }
+  }
   if (!profile_.Identity()) out += ", " + profile_.Describe();
   return out;
 }

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "attack/expression.h"
+#include "attack/message_attack.h"
 #include "attack/profile.h"
 #include "model/observation.h"
 #include "model/v2v.h"
@@ -108,6 +109,10 @@ class SensorAttack {
   const std::optional<Expression>& g4() const { return g4_; }
   bool FalsifiesRadar() const { return g1_.has_value() || g2_.has_value() || consistent_; }
   bool FalsifiesV2v() const { return g3_.has_value() || g4_.has_value(); }
+  // A message attack on the receiver's law links (delay, ...: attack/message_attack.h), applied
+  // by the channel stage (channel/message_stage.h); none: the beacons pass as the radio sends.
+  void SetMessage(std::optional<MessageAttack> m) { message_ = m; }
+  const std::optional<MessageAttack>& message() const { return message_; }
   // The falsified beacon, unconditionally (a beacon not received passes through), at `clock`.
   V2vInput ApplyV2v(const V2vInput& received, const AttackClock& clock = AttackClock{}) const;
   // g3 (leader_speed) or g4 at `clock` in the paper's form, as Effective does for g1, g2: G = w g
@@ -174,6 +179,7 @@ class SensorAttack {
   std::optional<Expression> g2_;
   std::optional<Expression> g3_;  // leaderSpeed (V2V)
   std::optional<Expression> g4_;  // leaderAccel (V2V)
+  std::optional<MessageAttack> message_;
   TimeWindow window_;
   std::vector<std::string> vehicles_;
   AttackTargets targets_ = ListedTargets{};

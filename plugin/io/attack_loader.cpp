@@ -51,6 +51,7 @@ namespace {
 // (tests/fuzz/regressions/attacks/random_tiny_mean.xml).
 constexpr ValueRange kMeanRange{1e-3, kMaxTime_s, false, false, "s"};
 constexpr long kMaxCount = 10000000;  // count= [vehicles]
+constexpr ValueRange kDelayRange{0.0, kMaxTime_s, false, false, "s"};  // messageDelay= (>= 0)
 
 // The variables an attack function may read besides its own: the other measurement, own
 // speed and the time since onset.
@@ -184,7 +185,9 @@ AttackDomain ReadDomain(const ElementReader& r) {
   return d;
 }
 
-AttackType ReadType(const ElementReader& r) {
+// type: required unless the attack is a message attack alone (then it combines nothing).
+AttackType ReadType(const ElementReader& r, bool message_only) {
+  if (message_only && !r.Has("type")) return AttackType::kAdditive;
   const std::string type_text = r.String("type");
   if (type_text == "additive") return AttackType::kAdditive;
   if (type_text == "multiplicative") return AttackType::kMultiplicative;
@@ -231,6 +234,45 @@ void RequireFiniteTable(const ElementReader& r, const std::optional<Expression>&
            " = " + FormatNumber(x) + " (continued linearly beyond its end knots), expected finite "
            "over " + g->variable() + " in [" + FormatNumber(lo) + ", " + FormatNumber(hi) + "]");
   }
+}
+
+// message="delay" messageDelay messageDelayRate messageFrom: the message attack on the
+// receiver's law links (attack/message_attack.h); none without message=.
+std::optional<MessageAttack> ReadMessage(const ElementReader& r) {
+  if (!r.Has("message")) {
+    for (const char* a : {"messageDelay", "messageDelayRate", "messageFrom"}) {
+      if (r.Has(a)) r.Fail(std::string(a) + " needs message=\"delay\"");
+    }
+    return std::nullopt;
+  }
+  MessageAttack m;
+  const std::string kind = r.String("message");
+  if (kind == "delay") {
+    m.kind = MessageAttack::Kind::kDelay;
+    if (!r.Has("messageDelay")) r.Fail("message=\"delay\" needs messageDelay [s]");
+    m.delay_s = r.Double("messageDelay", kDelayRange);
+    m.delay_rate = r.Double("messageDelayRate", 0.0);
+    if (!(m.delay_rate >= 0.0 && m.delay_rate < 1.0)) {
+      r.Fail("messageDelayRate=" + FormatNumber(m.delay_rate) +
+             ": expected a rate in [0, 1) [s/s] (the delay may not grow as fast as time)");
+    }
+    if (!(m.delay_s > 0.0 || m.delay_rate > 0.0)) {
+      r.Fail("message=\"delay\" with messageDelay=0 and no messageDelayRate delays nothing");
+    }
+  } else {
+    r.Fail("message=\"" + kind + "\": expected delay");
+  }
+  if (r.Has("messageFrom")) {
+    const std::string from = r.String("messageFrom");
+    if (from == "predecessor") {
+      m.from = MessageAttack::From::kPredecessor;
+    } else if (from == "platoonLeader") {
+      m.from = MessageAttack::From::kPlatoonLeader;
+    } else {
+      r.Fail("messageFrom=\"" + from + "\": expected predecessor or platoonLeader");
+    }
+  }
+  return m;
 }
 
 // The schedule kinds an <attack> uses (at most one besides the window).
@@ -346,11 +388,16 @@ void ReadAttack(const XmlFile& xml, pugi::xml_node node,
                   {"id", "type", "spacing", "relativeSpeed", "spacingTable", "relativeSpeedTable",
                    "leaderSpeed", "leaderAccel", "rampIn", "rampOut", "rampShape", "weight", "vehicles", "vType", "share",
                    "count", "seed", "begin", "end", "period", "duty", "meanOn", "meanOff",
-                   "triggerEdge", "triggerSpacingBelow", "triggerSpeedBelow", "duration"});
+                   "triggerEdge", "triggerSpacingBelow", "triggerSpeedBelow", "duration", "message",
+                   "messageDelay", "messageDelayRate", "messageFrom"});
   RejectUnknownChildren(xml, node, {});
   const std::string id = r.String("id");
   if (!ids.insert(id).second) r.Fail("duplicate attack id '" + id + "'");
-  const AttackType type = ReadType(r);
+  std::optional<MessageAttack> message = ReadMessage(r);
+  const bool message_only = message && !r.Has("spacing") && !r.Has("spacingTable") &&
+                            !r.Has("relativeSpeed") && !r.Has("relativeSpeedTable") &&
+                            !r.Has("leaderSpeed") && !r.Has("leaderAccel");
+  const AttackType type = ReadType(r, message_only);
   const bool consistent = r.OptionalString("relativeSpeed") == std::optional<std::string>("consistent");
   if (consistent && r.Has("relativeSpeedTable")) {
     r.Fail("relativeSpeed=\"consistent\" and relativeSpeedTable both give the relative speed: use one");
@@ -366,11 +413,15 @@ void ReadAttack(const XmlFile& xml, pugi::xml_node node,
   auto g4 = CompileAttr(r, "leaderAccel", "al", constants, code);
   RequireSomewhereFinite(r, g3, "leaderSpeed", 0.0, 50.0);
   RequireSomewhereFinite(r, g4, "leaderAccel", -10.0, 10.0);
-  if (!g1 && !g2 && !g3 && !g4) {
+  if (!g1 && !g2 && !g3 && !g4 && !message) {
     r.Fail("falsifies nothing: give spacing=\"g1(s)\", relativeSpeed=\"g2(dv)\", "
-           "leaderSpeed=\"g3(vl)\" and/or leaderAccel=\"g4(al)\"");
+           "leaderSpeed=\"g3(vl)\", leaderAccel=\"g4(al)\" and/or message=\"delay\"");
   }
   const TimeProfile profile = ReadProfile(r, constants);
+  if (message_only && !profile.Identity()) {
+    r.Fail("a message attack is on or off: rampIn, rampOut and weight weight value functions "
+           "(spacing, relativeSpeed, leaderSpeed, leaderAccel) only");
+  }
   ScheduleKinds kinds;
   AttackSchedule sched = ReadSchedule(r, kinds);
   const TimeWindow w = ReadWindow(r, kinds);
@@ -382,6 +433,7 @@ void ReadAttack(const XmlFile& xml, pugi::xml_node node,
   set.attacks.back()->SetTargets(tg);
   set.attacks.back()->SetSchedule(sched);
   set.attacks.back()->SetV2v(std::move(g3), std::move(g4));
+  set.attacks.back()->SetMessage(message);
   try {
     set.attacks.back()->SetProfile(profile);
     set.attacks.back()->SetConsistent(consistent);

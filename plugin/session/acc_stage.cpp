@@ -163,11 +163,14 @@ void VehicleStages::AssignAcc(Slot& s, int slot, const AccAssignment& rule, std:
   if (a.attack) a.activation.emplace(*a.attack, s.id, t_);
   // Its V2V links: its law's (keyed as ever), then its crosscheck detectors' observer links.
   channel_.Open(slot);
+  if (a.attack && a.attack->message()) a.message = std::make_shared<MessageSwitch>();
   if (a.controller->law().UsesV2v()) {
-    channel_.AddLawLink(slot, a.controller->v2v(), a.noise_key ^ 0x5632u);
+    channel_.AddLawLink(slot, a.controller->v2v(), a.noise_key ^ 0x5632u,
+                        MessageDecorator(a, LinkTopology::kPredecessor));
   }
   if (a.controller->law().ReadsBeaconsOf(LinkTopology::kPlatoonLeader)) {
-    channel_.AddLawLink(slot, a.controller->v2v(), a.noise_key ^ 0x504cu, {},
+    channel_.AddLawLink(slot, a.controller->v2v(), a.noise_key ^ 0x504cu,
+                        MessageDecorator(a, LinkTopology::kPlatoonLeader),
                         LinkTopology::kPlatoonLeader);
   }
   if (detection_) a.detectors.emplace(detection_->NewBank(s.id, &channel_, slot));
@@ -180,6 +183,22 @@ void VehicleStages::AssignAcc(Slot& s, int slot, const AccAssignment& rule, std:
     a.mitigation = std::make_unique<VehicleMitigation>(*exp_.mitigation, fallback_.at(a.controller),
                                                        sigmas, step_);
   }
+}
+
+// Its message attack as a stage of its law link of `topology` (channel/message_stage.h); none
+// when its attack has none or takes only the other topology's link (messageFrom).
+decltype(LinkSpec::decorate) VehicleStages::MessageDecorator(const AccState& a,
+                                                             LinkTopology topology) {
+  if (!a.message) return {};
+  const MessageAttack& m = *a.attack->message();
+  const MessageAttack::From only = topology == LinkTopology::kPredecessor
+                                       ? MessageAttack::From::kPredecessor
+                                       : MessageAttack::From::kPlatoonLeader;
+  if (m.from != MessageAttack::From::kEvery && m.from != only) return {};
+  return [m, on = std::shared_ptr<const MessageSwitch>(a.message)](std::unique_ptr<LinkStage> radio)
+             -> std::unique_ptr<LinkStage> {
+    return std::make_unique<MessageStage>(std::move(radio), m, on);
+  };
 }
 
 // The attack planned before the run for this departure, else the assigner's now.
@@ -331,6 +350,7 @@ void VehicleStages::DriveAcc(int slot, TrajectoryRow& row, const VehicleState& s
   const bool on = a.activation && a.activation->Update(t_, st.edge, row.truth);
   const AttackClock clock = on ? a.activation->Clock(t_) : AttackClock{};
   const NoiseDraw noise = exp_.noise.enabled() ? exp_.noise.Draw(a.noise_key, k_) : NoiseDraw{};
+  if (a.message) *a.message = {on && !a.offsets, on ? clock.since_onset : 0.0};
   if (channel_.Listens(slot)) Receive(slot, st);
   Perception p = Perceive(*a.controller, row.truth, noise, a.attack, on,
                           a.offsets ? &*a.offsets : nullptr, clock, channel_.LawInput(slot));

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "attack/activation.h"
+#include "channel/message_stage.h"
 #include "channel/v2v_channel.h"
 #include "detect/detection.h"
 #include "engine/engine.h"
@@ -73,6 +74,9 @@ class VehicleStages final : public StageLaw {
     const AccController* controller = nullptr;
     const SensorAttack* attack = nullptr;
     std::optional<AttackActivation> activation;
+    // Its message attack's switch (null: its attack has none), set each step before its links
+    // run; the MessageStage of each attacked law link reads it.
+    std::shared_ptr<MessageSwitch> message;
     bool supervised = false;        // supervisor="sumo"
     JunctionLimits junction;        // the vType's decel and emergencyDecel
     // The safe-speed and actuator stages' facts (its vType; its leader's decel, looked up when
@@ -126,6 +130,7 @@ class VehicleStages final : public StageLaw {
   void Depart(const std::string& id);
   void AssignAcc(Slot& s, int slot, const AccAssignment& rule, std::string& type);
   const SensorAttack* AttackFor(const Slot& s, const std::string& type);
+  static decltype(LinkSpec::decorate) MessageDecorator(const AccState& a, LinkTopology topology);
   void Teleported(int slot);
   void Leave(int slot, bool arrived);
   unsigned AccReads(const Slot& s) const;

@@ -1,0 +1,31 @@
+#pragma once
+
+#include <optional>
+
+namespace accattack {
+
+// A message attack (issue 32, docs/attacks.md "Message attacks"): what the attacked receiver's
+// law links deliver while its attack is on (the attack's window, schedule and vehicles; a
+// message attack is on or off, its time profile weights only value functions). The channel
+// stage (channel/message_stage.h) applies it to the beacons its radio delivered, so the law,
+// the detectors and the fusion read the same attacked beacons.
+struct MessageAttack {
+  enum class Kind {
+    kDelay,  // every beacon arrives delay_s + delay_rate tau later (tau: time since onset)
+  };
+  // Which of the receiver's law links it takes (LinkTopology); none: every one.
+  enum class From { kEvery, kPredecessor, kPlatoonLeader };
+  Kind kind = Kind::kDelay;
+  From from = From::kEvery;
+  double delay_s = 0.0;     // messageDelay [s], >= 0
+  double delay_rate = 0.0;  // messageDelayRate [s/s] in [0, 1): the delay grows by this per s
+};
+
+inline const char* ToString(MessageAttack::Kind kind) {
+  switch (kind) {
+    case MessageAttack::Kind::kDelay: return "delay";
+  }
+  return "?";
+}
+
+}  // namespace accattack

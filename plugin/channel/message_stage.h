@@ -1,0 +1,49 @@
+#pragma once
+
+#include <deque>
+#include <memory>
+#include <vector>
+
+#include "attack/message_attack.h"
+#include "channel/beacon.h"
+
+namespace accattack {
+
+// Whether the receiver's message attack is on at this step, and the time since its onset [s]:
+// set by the vehicle's attack stage before its links step (session/acc_stage.cpp), read by
+// every MessageStage of its links.
+struct MessageSwitch {
+  bool on = false;
+  double since_onset_s = 0.0;
+};
+
+// A message attack as a stage of a law link (LinkSpec::decorate): it wraps the link's radio and
+// changes what reaches the receiver while `on` says the attack is on. Off, and with nothing held
+// back, it passes the radio's beacons through unchanged.
+//   delay: a beacon the radio delivered at time a reaches the receiver at the first step t with
+//          t - a >= D(t), D = messageDelay + messageDelayRate tau (its stamps unchanged: its
+//          age grows by D); at the switch-off what is held back arrives at once.
+class MessageStage final : public LinkStage {
+ public:
+  MessageStage(std::unique_ptr<LinkStage> radio, const MessageAttack& attack,
+               std::shared_ptr<const MessageSwitch> on)
+      : radio_(std::move(radio)), attack_(attack), on_(std::move(on)) {}
+
+  const std::vector<Beacon>& Update(long k, double t, double dt, bool sends, double speed_mps,
+                                    std::uint64_t key, double accel_mps2) override;
+
+ private:
+  struct Held {
+    Beacon beacon;
+    double arrived_s;  // when the radio delivered it [s]
+  };
+  void Delay(const std::vector<Beacon>& radio, double t);
+
+  std::unique_ptr<LinkStage> radio_;
+  MessageAttack attack_;
+  std::shared_ptr<const MessageSwitch> on_;
+  std::deque<Held> held_;
+  std::vector<Beacon> out_;
+};
+
+}  // namespace accattack

@@ -1,0 +1,235 @@
+// Message attacks on the V2V channel (issue 32), on embedded SUMO, TraCI and the ODE engine:
+// the CACC platoon of scenarios/platoon with a 0.1 s beacon latency and p4 attacked from 40 s
+// to 100 s. What the law was fed (ControlStep::v2v_perceived: the trajectories' beacon_speed_mps
+// and beacon_age_s columns) and what the crosscheck detector read (Detector::BeaconsRead: the
+// beacons that arrived at the step) are compared with the sender p3's own speed samples. And
+// the attack file's refusals, each with file:line.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/engine_factory.h"
+#include "io/attack_loader.h"
+#include "io/experiment.h"
+#include "session/run_options.h"
+#include "session/run_session.h"
+#include "test_util.h"
+#include "util/error.h"
+
+namespace accattack {
+namespace {
+
+using testing::SourceDir;
+using testing::TempDir;
+using testing::WriteText;
+
+constexpr double kDt = 0.1;
+constexpr long kLatencySteps = 1;  // beaconLatency 0.1 s
+
+std::filesystem::path Platoon() { return SourceDir() / "scenarios" / "platoon"; }
+
+// The platoon of scenarios/platoon/experiment.xml with a 0.1 s law link, the crosscheck
+// detector and `attacks` (an attack file's path; empty: none).
+std::string PlatoonXml(const std::filesystem::path& attacks) {
+  return "<experiment>\n"
+         "  <sumo config=\"" + (Platoon() / "platoon.sumocfg").string() +
+         "\" step-length=\"0.1\" end=\"120\"/>\n"
+         "  <controller id=\"cacc\" model=\"CACC\" tau=\"0.6\" minGap=\"2.5\" length=\"5\" "
+         "tauCACCToACC=\"1.0\" accelMax=\"3\" decelMax=\"9\" speedMax=\"30\" sensorRange=\"250\" "
+         "beaconRate=\"10\" beaconLatency=\"0.1\" beaconLoss=\"0\"/>\n"
+         "  <acc vehicles=\"p1 p2 p3 p4 p5 p6 p7\" controller=\"cacc\"/>\n"
+         "  <profile vehicles=\"p0\" beacons=\"true\" "
+         "speed=\"25 - min(max(t - 30, 0), 10) + min(max(t - 70, 0), 10)\"/>\n" +
+         (attacks.empty() ? std::string() : "  <attacks file=\"" + attacks.string() + "\"/>\n") +
+         "  <detector id=\"crosscheck\" type=\"crosscheck\" threshold=\"10\"/>\n"
+         "</experiment>\n";
+}
+
+// One vehicle's step as the run saw it.
+struct Sample {
+  double speed = 0.0;
+  bool active = false;          // its attack was on
+  V2vInput fed;                 // what its law was fed
+  std::vector<Beacon> arrived;  // what its crosscheck detector read (arrived at this step)
+};
+using Trace = std::map<std::string, std::vector<Sample>>;
+
+Trace RunTrace(const Experiment& exp, EngineKind kind) {
+  Trace trace;
+  RunOptions opt;
+  opt.on_row = [&](const TrajectoryRow& r, long k) {
+    std::vector<Sample>& v = trace[std::string(r.vehicle)];
+    ASSERT_EQ(v.size(), static_cast<size_t>(k)) << r.vehicle;
+    Sample s;
+    s.speed = r.speed;
+    if (r.control) {
+      s.active = r.control->attack_active;
+      s.fed = r.control->v2v_perceived;
+      if (const std::vector<Beacon>* b = r.detectors->detectors[0]->BeaconsRead()) s.arrived = *b;
+    }
+    v.push_back(std::move(s));
+  };
+  EngineArgs args;
+  args.engine = kind;
+  const std::unique_ptr<Engine> engine = MakeEngine(exp, args);
+  RunSession session(exp, opt, *engine);
+  const auto summary = session.Run();
+  EXPECT_TRUE(summary["collisions"].empty()) << ToString(kind);
+  return trace;
+}
+
+Experiment PlatoonWith(const TempDir& dir, const std::string& attack) {
+  std::filesystem::path attacks;
+  if (!attack.empty()) {
+    attacks = dir.path() / "attacks.xml";
+    WriteText(attacks, "<attacks>\n  " + attack + "\n</attacks>\n");
+  }
+  const auto file = dir.path() / "e.xml";
+  WriteText(file, PlatoonXml(attacks));
+  return LoadExperiment(file);
+}
+
+constexpr EngineKind kEngines[] = {EngineKind::kSumo, EngineKind::kTraci, EngineKind::kOde};
+
+// delay T = 0.5 s: every beacon p4 receives in the window is the one it received T earlier
+// without the attack: at step k the newest is p3's speed of step k - 1 - 5, aged 0.6 s. In the
+// window's first T nothing arrives (the law holds the last beacon before it, sent at step 398,
+// older each step);
+// at its end the 5 beacons held back arrive at once with the fresh one. Outside the window p4
+// is fed exactly what the attack-free run feeds it.
+TEST(MessageAttackRun, DelayShiftsEveryReceivedBeaconByTExactlyOnEveryEngine) {
+  TempDir dir("msg-delay");
+  const Experiment base = PlatoonWith(dir, "");
+  TempDir dir2("msg-delay-attacked");
+  const Experiment exp = PlatoonWith(
+      dir2, R"(<attack id="d" message="delay" messageDelay="0.5" vehicles="p4" begin="40" end="100"/>)");
+  constexpr long kDelaySteps = 5, kOn = 400, kOff = 1000;
+  std::map<EngineKind, Trace> traces;
+  for (const EngineKind kind : kEngines) {
+    const Trace clean = RunTrace(base, kind);
+    const Trace t = RunTrace(exp, kind);
+    const std::vector<Sample>& p4 = t.at("p4");
+    const std::vector<Sample>& p3 = t.at("p3");
+    ASSERT_EQ(p4.size(), 1201u);
+    long checked = 0;
+    for (long k = 0; k < static_cast<long>(p4.size()); ++k) {
+      const Sample& s = p4[static_cast<size_t>(k)];
+      const std::string at = " at k " + std::to_string(k) + " on " + ToString(kind);
+      ASSERT_EQ(s.active, k >= kOn && k < kOff) << at;
+      if (k < kOn) {  // before the window: the attack-free run's beacons
+        const Sample& c = clean.at("p4")[static_cast<size_t>(k)];
+        ASSERT_EQ(s.fed.received, c.fed.received) << at;
+        EXPECT_EQ(s.fed.leader_speed, c.fed.leader_speed) << at;
+        EXPECT_EQ(s.fed.age_s, c.fed.age_s) << at;
+        continue;
+      }
+      ASSERT_TRUE(s.fed.received) << at;
+      // The sender's step of the newest beacon: delayed by T in the window (the one before the
+      // window held through its first T), on time again from the switch-off.
+      const long lag = k >= kOff ? kLatencySteps
+                                 : std::min(kLatencySteps + kDelaySteps, k - kOn + kLatencySteps + 1);
+      EXPECT_EQ(s.fed.leader_speed, p3[static_cast<size_t>(k - lag)].speed) << at;
+      EXPECT_NEAR(s.fed.age_s, static_cast<double>(lag) * kDt, 1e-9) << at;
+      // What the detector read at this step: one beacon sent `lag` steps ago, none in the
+      // window's first T, the held-back ones and the fresh one at the switch-off.
+      const size_t n = k == kOff ? kDelaySteps + 1 : (k < kOn + kDelaySteps ? 0 : 1);
+      ASSERT_EQ(s.arrived.size(), n) << at;
+      if (n > 0) {
+        EXPECT_EQ(s.arrived.back().sent_k, k - lag) << at;
+        EXPECT_EQ(s.arrived.back().leader_speed_mps, s.fed.leader_speed) << at;
+      }
+      ++checked;
+    }
+    EXPECT_EQ(checked, 1201 - kOn);
+    // The delayed beacons change p4's driving (the check above is not vacuous).
+    double off = 0.0;
+    for (size_t k = kOn; k < kOff; ++k) off = std::max(off, std::abs(p4[k].speed - clean.at("p4")[k].speed));
+    EXPECT_GT(off, 0.01) << ToString(kind);
+    traces[kind] = t;
+  }
+  // Equal results: TraCI's run is embedded SUMO's; the ODE engine's the same platoon.
+  for (const EngineKind kind : {EngineKind::kTraci, EngineKind::kOde}) {
+    double worst = 0.0;
+    for (const auto& [id, v] : traces.at(EngineKind::kSumo)) {
+      const std::vector<Sample>& w = traces.at(kind).at(id);
+      ASSERT_EQ(v.size(), w.size()) << id;
+      for (size_t k = 0; k < v.size(); ++k) worst = std::max(worst, std::abs(v[k].speed - w[k].speed));
+    }
+    std::cout << ToString(kind) << " vs sumo: largest speed difference " << std::scientific << worst << " m/s\n";
+    EXPECT_LT(worst, 1e-6) << ToString(kind);
+  }
+}
+
+// A growing delay D(t) = 0.2 + 0.5 tau from 40 s to 60 s: a beacon that reached the radio at
+// a arrives at the first step t with t - a >= D(t), in send order (ties at 0.1 s steps: 1e-6).
+// By 59.9 s those that reached it at a <= 0.5 t + 19.8 = 49.75 s arrived: 98 of them (a = 40.0
+// ... 49.7 s); at the switch-off the rest arrive at once and p4 is fed p3's speed 0.1 s ago.
+TEST(MessageAttackRun, GrowingDelayDeliversEachBeaconAtTheFirstStepItsAgeReachesTheDelay) {
+  TempDir dir("msg-grow");
+  const Experiment exp = PlatoonWith(
+      dir, R"(<attack id="d" message="delay" messageDelay="0.2" messageDelayRate="0.5" vehicles="p4" begin="40" end="60"/>)");
+  const auto delay = [](double at) { return 0.2 + 0.5 * (at - 40.0); };
+  for (const EngineKind kind : kEngines) {
+    const Trace trace = RunTrace(exp, kind);
+    const std::vector<Sample>& p4 = trace.at("p4");
+    long last_sent = -1, arrived = 0;
+    for (size_t k = 400; k < 600; ++k) {
+      const double t = static_cast<double>(k) * kDt;
+      for (const Beacon& b : p4[k].arrived) {
+        const double a = b.sent_s + kLatencySteps * kDt;  // when the radio delivered it
+        const std::string at = "k " + std::to_string(k) + " on " + ToString(kind);
+        EXPECT_GE(t - a, delay(t) - 1e-6) << at;
+        EXPECT_LT(t - kDt - a, delay(t - kDt) + 1e-6) << at;
+        EXPECT_GT(b.sent_k, last_sent) << at;
+        last_sent = b.sent_k;
+        ++arrived;
+      }
+    }
+    EXPECT_EQ(arrived, 98) << ToString(kind);
+    EXPECT_EQ(p4[600].arrived.size(), 600u - 399u - 98u) << ToString(kind);  // sent 497 ... 599
+    EXPECT_EQ(p4[600].fed.leader_speed, trace.at("p3")[599].speed) << ToString(kind);
+  }
+}
+
+// Each refusal names the file and line, the value and what was expected.
+TEST(MessageAttackLoad, RefusesBadMessageAttributesWithFileAndLine) {
+  TempDir dir("msg-load");
+  const auto file = dir.path() / "a.xml";
+  const auto refused = [&](const std::string& attack, const std::string& expected) {
+    WriteText(file, "<attacks>\n  " + attack + "\n</attacks>\n");
+    try {
+      (void)LoadAttacks(file);
+      ADD_FAILURE() << "accepted: " << attack;
+    } catch (const InvalidInput& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find("a.xml:2"), std::string::npos) << m;
+      EXPECT_NE(m.find(expected), std::string::npos) << m;
+    }
+  };
+  const std::string head = R"(<attack id="d" vehicles="p4" begin="40" end="100" )";
+  refused(head + R"(message="delay"/>)", "message=\"delay\" needs messageDelay");
+  refused(head + R"(message="stall" messageDelay="1"/>)", "message=\"stall\": expected delay");
+  refused(head + R"(messageDelay="1" leaderSpeed="2" type="additive"/>)", "messageDelay needs message=");
+  refused(head + R"(message="delay" messageDelay="-1"/>)", "messageDelay");
+  refused(head + R"(message="delay" messageDelay="0.5" messageDelayRate="1"/>)", "expected a rate in [0, 1)");
+  refused(head + R"(message="delay" messageDelay="0"/>)", "delays nothing");
+  refused(head + R"(message="delay" messageDelay="0.5" messageFrom="p3"/>)",
+          "messageFrom=\"p3\": expected predecessor or platoonLeader");
+  refused(head + R"(message="delay" messageDelay="0.5" rampIn="2"/>)", "a message attack is on or off");
+  refused(head + R"(message="delay" messageDelay="0.5" messageJitter="1"/>)", "messageJitter");
+  // A message attack alone needs no type; with a value function it does (as ever).
+  WriteText(file, "<attacks>\n  " + head + R"(message="delay" messageDelay="0.5"/>)" + "\n</attacks>\n");
+  const AttackSet set = LoadAttacks(file);
+  ASSERT_TRUE(set.attacks[0]->message());
+  EXPECT_EQ(set.attacks[0]->Describe(), "message = delay 0.5 s");
+  refused(head + R"(message="delay" messageDelay="0.5" leaderSpeed="2"/>)", "type");
+}
+
+}  // namespace
+}  // namespace accattack
