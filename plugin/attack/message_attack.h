@@ -12,6 +12,7 @@ namespace accattack {
 struct MessageAttack {
   enum class Kind {
     kDelay,  // every beacon arrives delay_s + delay_rate tau later (tau: time since onset)
+    kJam,    // each beacon is lost with probability loss (1: barrage, every one)
   };
   // Which of the receiver's law links it takes (LinkTopology); none: every one.
   enum class From { kEvery, kPredecessor, kPlatoonLeader };
@@ -19,11 +20,13 @@ struct MessageAttack {
   From from = From::kEvery;
   double delay_s = 0.0;     // messageDelay [s], >= 0
   double delay_rate = 0.0;  // messageDelayRate [s/s] in [0, 1): the delay grows by this per s
+  double loss = 1.0;        // jam: messageLoss in (0, 1]
 };
 
 inline const char* ToString(MessageAttack::Kind kind) {
   switch (kind) {
     case MessageAttack::Kind::kDelay: return "delay";
+    case MessageAttack::Kind::kJam: return "jam";
   }
   return "?";
 }

@@ -273,6 +273,11 @@ std::string SensorAttack::Describe() const {
       out += " " + FormatNumber(message_->delay_s) + " s";
       if (message_->delay_rate > 0.0) out += " + " + FormatNumber(message_->delay_rate) + " tau";
     }
+    if (message_->kind == MessageAttack::Kind::kJam && message_->loss < 1.0) {
+      out += " " + FormatNumber(message_->loss);
+    }
+    if (message_->from == MessageAttack::From::kPredecessor) out += " from predecessor";
+    if (message_->from == MessageAttack::From::kPlatoonLeader) out += " from platoonLeader";
   }
   if (!profile_.Identity()) out += ", " + profile_.Describe();
   return out;

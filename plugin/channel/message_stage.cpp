@@ -1,5 +1,7 @@
 #include "channel/message_stage.h"
 
+#include "util/seeded_hash.h"
+
 namespace accattack {
 
 const std::vector<Beacon>& MessageStage::Update(long k, double t, double dt, bool sends,
@@ -10,6 +12,9 @@ const std::vector<Beacon>& MessageStage::Update(long k, double t, double dt, boo
   switch (attack_.kind) {
     case MessageAttack::Kind::kDelay:
       Delay(radio, t);
+      break;
+    case MessageAttack::Kind::kJam:
+      Jam(radio, key);
       break;
   }
   return out_;
@@ -22,6 +27,14 @@ void MessageStage::Delay(const std::vector<Beacon>& radio, double t) {
   while (!held_.empty() && t - held_.front().arrived_s + 1e-9 >= delay) {
     out_.push_back(held_.front().beacon);
     held_.pop_front();
+  }
+}
+
+void MessageStage::Jam(const std::vector<Beacon>& radio, std::uint64_t key) {
+  for (const Beacon& b : radio) {
+    // Channel 9 of the link's key: independent of the radio's noise (7) and loss (8).
+    const bool lost = on_->on && (attack_.loss >= 1.0 || UniformDraw(key, b.sent_k, 9) < attack_.loss);
+    if (!lost) out_.push_back(b);
   }
 }
 

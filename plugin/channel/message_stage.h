@@ -23,6 +23,8 @@ struct MessageSwitch {
 //   delay: a beacon the radio delivered at time a reaches the receiver at the first step t with
 //          t - a >= D(t), D = messageDelay + messageDelayRate tau (its stamps unchanged: its
 //          age grows by D); at the switch-off what is held back arrives at once.
+//   jam:   each beacon the radio delivered is lost with probability messageLoss (1: every one),
+//          drawn per beacon from the link's key and its send step.
 class MessageStage final : public LinkStage {
  public:
   MessageStage(std::unique_ptr<LinkStage> radio, const MessageAttack& attack,
@@ -38,6 +40,7 @@ class MessageStage final : public LinkStage {
     double arrived_s;  // when the radio delivered it [s]
   };
   void Delay(const std::vector<Beacon>& radio, double t);
+  void Jam(const std::vector<Beacon>& radio, std::uint64_t key);
 
   std::unique_ptr<LinkStage> radio_;
   MessageAttack attack_;

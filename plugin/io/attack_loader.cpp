@@ -236,12 +236,12 @@ void RequireFiniteTable(const ElementReader& r, const std::optional<Expression>&
   }
 }
 
-// message="delay" messageDelay messageDelayRate messageFrom: the message attack on the
-// receiver's law links (attack/message_attack.h); none without message=.
+// message="delay" (messageDelay, messageDelayRate) or "jam" (messageLoss), and messageFrom: the
+// message attack on the receiver's law links (attack/message_attack.h); none without message=.
 std::optional<MessageAttack> ReadMessage(const ElementReader& r) {
   if (!r.Has("message")) {
-    for (const char* a : {"messageDelay", "messageDelayRate", "messageFrom"}) {
-      if (r.Has(a)) r.Fail(std::string(a) + " needs message=\"delay\"");
+    for (const char* a : {"messageDelay", "messageDelayRate", "messageLoss", "messageFrom"}) {
+      if (r.Has(a)) r.Fail(std::string(a) + " needs message=");
     }
     return std::nullopt;
   }
@@ -259,9 +259,21 @@ std::optional<MessageAttack> ReadMessage(const ElementReader& r) {
     if (!(m.delay_s > 0.0 || m.delay_rate > 0.0)) {
       r.Fail("message=\"delay\" with messageDelay=0 and no messageDelayRate delays nothing");
     }
+  } else if (kind == "jam") {
+    m.kind = MessageAttack::Kind::kJam;
+    m.loss = r.Double("messageLoss", 1.0);
+    if (!(m.loss > 0.0 && m.loss <= 1.0)) {
+      r.Fail("messageLoss=" + FormatNumber(m.loss) + ": expected a probability in (0, 1]");
+    }
   } else {
-    r.Fail("message=\"" + kind + "\": expected delay");
+    r.Fail("message=\"" + kind + "\": expected delay or jam");
   }
+  const auto only_for = [&](const char* attr, MessageAttack::Kind k, const char* name) {
+    if (r.Has(attr) && m.kind != k) r.Fail(std::string(attr) + " is for message=\"" + name + "\" only");
+  };
+  only_for("messageDelay", MessageAttack::Kind::kDelay, "delay");
+  only_for("messageDelayRate", MessageAttack::Kind::kDelay, "delay");
+  only_for("messageLoss", MessageAttack::Kind::kJam, "jam");
   if (r.Has("messageFrom")) {
     const std::string from = r.String("messageFrom");
     if (from == "predecessor") {
@@ -389,7 +401,7 @@ void ReadAttack(const XmlFile& xml, pugi::xml_node node,
                    "leaderSpeed", "leaderAccel", "rampIn", "rampOut", "rampShape", "weight", "vehicles", "vType", "share",
                    "count", "seed", "begin", "end", "period", "duty", "meanOn", "meanOff",
                    "triggerEdge", "triggerSpacingBelow", "triggerSpeedBelow", "duration", "message",
-                   "messageDelay", "messageDelayRate", "messageFrom"});
+                   "messageDelay", "messageDelayRate", "messageLoss", "messageFrom"});
   RejectUnknownChildren(xml, node, {});
   const std::string id = r.String("id");
   if (!ids.insert(id).second) r.Fail("duplicate attack id '" + id + "'");
@@ -415,7 +427,7 @@ void ReadAttack(const XmlFile& xml, pugi::xml_node node,
   RequireSomewhereFinite(r, g4, "leaderAccel", -10.0, 10.0);
   if (!g1 && !g2 && !g3 && !g4 && !message) {
     r.Fail("falsifies nothing: give spacing=\"g1(s)\", relativeSpeed=\"g2(dv)\", "
-           "leaderSpeed=\"g3(vl)\", leaderAccel=\"g4(al)\" and/or message=\"delay\"");
+           "leaderSpeed=\"g3(vl)\", leaderAccel=\"g4(al)\" and/or message=\"delay|jam\"");
   }
   const TimeProfile profile = ReadProfile(r, constants);
   if (message_only && !profile.Identity()) {

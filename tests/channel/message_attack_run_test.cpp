@@ -34,15 +34,25 @@ constexpr long kLatencySteps = 1;  // beaconLatency 0.1 s
 
 std::filesystem::path Platoon() { return SourceDir() / "scenarios" / "platoon"; }
 
-// The platoon of scenarios/platoon/experiment.xml with a 0.1 s law link, the crosscheck
-// detector and `attacks` (an attack file's path; empty: none).
-std::string PlatoonXml(const std::filesystem::path& attacks) {
+// SUMO's CACC of scenarios/platoon/experiment.xml with a 0.1 s law link.
+constexpr const char* kCacc =
+    "model=\"CACC\" tau=\"0.6\" minGap=\"2.5\" length=\"5\" tauCACCToACC=\"1.0\"";
+// experiment_expression.xml's law: a = ka al + kv dv + ks (s - s0 - h v), an ACC fallback.
+constexpr const char* kExpression =
+    "model=\"expression\" accel=\"ka*al + kv*dv + ks*(s - s0 - h*v)\" "
+    "fallback=\"ks*(s - s0 - 1.2*v) + kv*dv\" parameters=\"ka=0.8 kv=0.7 ks=0.2 s0=2.5 h=0.6\"";
+// experiment_path.xml's PATH (it reads its predecessor's and its platoon leader's beacons).
+constexpr const char* kPath =
+    "model=\"PATH\" c1=\"0.5\" xi=\"1\" omegaN=\"0.2\" constSpacing=\"5\" minGap=\"2.5\"";
+
+// The platoon of scenarios/platoon/experiment.xml with `law` on a 0.1 s law link (timeout 1 s),
+// the crosscheck detector and `attacks` (an attack file's path; empty: none).
+std::string PlatoonXml(const std::filesystem::path& attacks, const char* law = kCacc) {
   return "<experiment>\n"
          "  <sumo config=\"" + (Platoon() / "platoon.sumocfg").string() +
          "\" step-length=\"0.1\" end=\"120\"/>\n"
-         "  <controller id=\"cacc\" model=\"CACC\" tau=\"0.6\" minGap=\"2.5\" length=\"5\" "
-         "tauCACCToACC=\"1.0\" accelMax=\"3\" decelMax=\"9\" speedMax=\"30\" sensorRange=\"250\" "
-         "beaconRate=\"10\" beaconLatency=\"0.1\" beaconLoss=\"0\"/>\n"
+         "  <controller id=\"cacc\" " + law + " accelMax=\"3\" decelMax=\"9\" speedMax=\"30\" "
+         "sensorRange=\"250\" beaconRate=\"10\" beaconLatency=\"0.1\" beaconLoss=\"0\"/>\n"
          "  <acc vehicles=\"p1 p2 p3 p4 p5 p6 p7\" controller=\"cacc\"/>\n"
          "  <profile vehicles=\"p0\" beacons=\"true\" "
          "speed=\"25 - min(max(t - 30, 0), 10) + min(max(t - 70, 0), 10)\"/>\n" +
@@ -56,6 +66,9 @@ struct Sample {
   double speed = 0.0;
   bool active = false;          // its attack was on
   V2vInput fed;                 // what its law was fed
+  V2vInput head;                // what its law was fed from its platoon leader
+  Observation perceived;        // the radar's measurement as its law read it
+  double accel_law = 0.0;       // its law's acceleration
   std::vector<Beacon> arrived;  // what its crosscheck detector read (arrived at this step)
 };
 using Trace = std::map<std::string, std::vector<Sample>>;
@@ -71,6 +84,9 @@ Trace RunTrace(const Experiment& exp, EngineKind kind) {
     if (r.control) {
       s.active = r.control->attack_active;
       s.fed = r.control->v2v_perceived;
+      s.head = r.control->platoon_leader;
+      s.perceived = r.control->perceived;
+      s.accel_law = r.control->accel_law;
       if (const std::vector<Beacon>* b = r.detectors->detectors[0]->BeaconsRead()) s.arrived = *b;
     }
     v.push_back(std::move(s));
@@ -84,14 +100,14 @@ Trace RunTrace(const Experiment& exp, EngineKind kind) {
   return trace;
 }
 
-Experiment PlatoonWith(const TempDir& dir, const std::string& attack) {
+Experiment PlatoonWith(const TempDir& dir, const std::string& attack, const char* law = kCacc) {
   std::filesystem::path attacks;
   if (!attack.empty()) {
     attacks = dir.path() / "attacks.xml";
     WriteText(attacks, "<attacks>\n  " + attack + "\n</attacks>\n");
   }
   const auto file = dir.path() / "e.xml";
-  WriteText(file, PlatoonXml(attacks));
+  WriteText(file, PlatoonXml(attacks, law));
   return LoadExperiment(file);
 }
 
@@ -197,6 +213,94 @@ TEST(MessageAttackRun, GrowingDelayDeliversEachBeaconAtTheFirstStepItsAgeReaches
   }
 }
 
+// Barrage jamming of p4 from 40 s to 60 s under the expression law: no beacon arrives in the
+// window; the law holds the last one (sent at step 398) while it is at most beaconTimeout = 1 s
+// old (to step 408), then runs its fallback ks (s - s0 - 1.2 v) + kv dv; from 60 s every beacon
+// arrives again, 0.1 s old.
+TEST(MessageAttackRun, JamDeliversNoBeaconInTheWindowAndTheLawFallsBackAfterItsTimeout) {
+  TempDir dir("msg-jam");
+  const Experiment exp = PlatoonWith(
+      dir, R"(<attack id="j" message="jam" vehicles="p4" begin="40" end="60"/>)", kExpression);
+  for (const EngineKind kind : kEngines) {
+    const Trace trace = RunTrace(exp, kind);
+    const std::vector<Sample>& p4 = trace.at("p4");
+    const std::vector<Sample>& p3 = trace.at("p3");
+    long fallback = 0;
+    for (long k = 400; k < 700; ++k) {
+      const Sample& s = p4[static_cast<size_t>(k)];
+      const std::string at = " at k " + std::to_string(k) + " on " + ToString(kind);
+      const Observation& o = s.perceived;
+      if (k >= 600) {  // delivery resumes
+        ASSERT_EQ(s.arrived.size(), 1u) << at;
+        EXPECT_EQ(s.arrived[0].sent_k, k - kLatencySteps) << at;
+        ASSERT_TRUE(s.fed.received) << at;
+        EXPECT_EQ(s.fed.leader_speed, p3[static_cast<size_t>(k - kLatencySteps)].speed) << at;
+        continue;
+      }
+      EXPECT_TRUE(s.arrived.empty()) << at;
+      const double age = static_cast<double>(k - 398) * kDt;
+      ASSERT_EQ(s.fed.received, age <= 1.0 + 1e-9) << at;
+      if (s.fed.received) {
+        EXPECT_NEAR(s.fed.age_s, age, 1e-9) << at;
+        EXPECT_EQ(s.fed.leader_speed, p3[398].speed) << at;
+        EXPECT_NEAR(s.accel_law, 0.8 * s.fed.leader_accel + 0.7 * o.dv + 0.2 * (o.s - 2.5 - 0.6 * o.v), 1e-9) << at;
+      } else {
+        ++fallback;
+        EXPECT_NEAR(s.accel_law, 0.2 * (o.s - 2.5 - 1.2 * o.v) + 0.7 * o.dv, 1e-9) << at;
+      }
+    }
+    EXPECT_EQ(fallback, 600 - 409) << ToString(kind);
+  }
+}
+
+// messageLoss="0.5": each beacon p4's radio delivers in the window is lost with probability
+// 0.5, drawn from the link's key and the beacon's send step, so every engine loses the same
+// ones; outside the window none is lost.
+TEST(MessageAttackRun, JamWithALossRateLosesTheSameShareOfBeaconsOnEveryEngine) {
+  TempDir dir("msg-jam-rate");
+  const Experiment exp = PlatoonWith(
+      dir, R"(<attack id="j" message="jam" messageLoss="0.5" vehicles="p4" begin="40" end="100"/>)");
+  std::map<EngineKind, std::vector<long>> sent;  // the send steps of the beacons that arrived
+  for (const EngineKind kind : kEngines) {
+    const Trace trace = RunTrace(exp, kind);
+    const std::vector<Sample>& p4 = trace.at("p4");
+    for (size_t k = 1; k < p4.size(); ++k) {
+      const bool window = k >= 400 && k < 1000;
+      if (!window) {
+        EXPECT_EQ(p4[k].arrived.size(), 1u) << "k " << k << " on " << ToString(kind);
+        continue;
+      }
+      for (const Beacon& b : p4[k].arrived) sent[kind].push_back(b.sent_k);
+    }
+    const double share = static_cast<double>(sent[kind].size()) / 600.0;
+    std::cout << ToString(kind) << ": " << sent[kind].size() << " of 600 beacons arrived\n";
+    EXPECT_GT(share, 0.4) << ToString(kind);
+    EXPECT_LT(share, 0.6) << ToString(kind);
+  }
+  EXPECT_EQ(sent[EngineKind::kTraci], sent[EngineKind::kSumo]);
+  EXPECT_EQ(sent[EngineKind::kOde], sent[EngineKind::kSumo]);
+}
+
+// messageFrom="platoonLeader" (reactive jamming of one sender): PATH's p4 keeps its
+// predecessor's beacons and loses its platoon leader's (then falls back to Plexe's ACC).
+TEST(MessageAttackRun, JamFromOneSenderTakesOnlyThatLink) {
+  TempDir dir("msg-jam-from");
+  const Experiment exp = PlatoonWith(
+      dir, R"(<attack id="j" message="jam" messageFrom="platoonLeader" vehicles="p4" begin="40" end="60"/>)",
+      kPath);
+  for (const EngineKind kind : kEngines) {
+    const Trace trace = RunTrace(exp, kind);
+    const std::vector<Sample>& p4 = trace.at("p4");
+    for (size_t k = 400; k < 600; ++k) {
+      const std::string at = " at k " + std::to_string(k) + " on " + ToString(kind);
+      ASSERT_TRUE(p4[k].fed.received) << at;
+      EXPECT_NEAR(p4[k].fed.age_s, 0.1, 1e-9) << at;
+      EXPECT_EQ(p4[k].head.received, k <= 408) << at;
+    }
+    EXPECT_TRUE(p4[600].head.received) << ToString(kind);
+  }
+}
+
 // Each refusal names the file and line, the value and what was expected.
 TEST(MessageAttackLoad, RefusesBadMessageAttributesWithFileAndLine) {
   TempDir dir("msg-load");
@@ -214,7 +318,11 @@ TEST(MessageAttackLoad, RefusesBadMessageAttributesWithFileAndLine) {
   };
   const std::string head = R"(<attack id="d" vehicles="p4" begin="40" end="100" )";
   refused(head + R"(message="delay"/>)", "message=\"delay\" needs messageDelay");
-  refused(head + R"(message="stall" messageDelay="1"/>)", "message=\"stall\": expected delay");
+  refused(head + R"(message="stall" messageDelay="1"/>)", "message=\"stall\": expected delay or jam");
+  refused(head + R"(message="jam" messageLoss="0"/>)", "messageLoss=0: expected a probability in (0, 1]");
+  refused(head + R"(message="jam" messageLoss="1.5"/>)", "expected a probability in (0, 1]");
+  refused(head + R"(message="jam" messageDelay="1"/>)", "messageDelay is for message=\"delay\" only");
+  refused(head + R"(message="delay" messageDelay="1" messageLoss="0.5"/>)", "messageLoss is for message=\"jam\" only");
   refused(head + R"(messageDelay="1" leaderSpeed="2" type="additive"/>)", "messageDelay needs message=");
   refused(head + R"(message="delay" messageDelay="-1"/>)", "messageDelay");
   refused(head + R"(message="delay" messageDelay="0.5" messageDelayRate="1"/>)", "expected a rate in [0, 1)");
@@ -229,6 +337,8 @@ TEST(MessageAttackLoad, RefusesBadMessageAttributesWithFileAndLine) {
   ASSERT_TRUE(set.attacks[0]->message());
   EXPECT_EQ(set.attacks[0]->Describe(), "message = delay 0.5 s");
   refused(head + R"(message="delay" messageDelay="0.5" leaderSpeed="2"/>)", "type");
+  WriteText(file, "<attacks>\n  " + head + R"(message="jam" messageLoss="0.25" messageFrom="predecessor"/>)" + "\n</attacks>\n");
+  EXPECT_EQ(LoadAttacks(file).attacks[0]->Describe(), "message = jam 0.25 from predecessor");
 }
 
 }  // namespace
