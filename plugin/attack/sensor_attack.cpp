@@ -269,7 +269,7 @@ std::string SensorAttack::Describe() const {
   if (g4_) out += (out.empty() ? "" : ", ") + std::string("leaderAccel = ") + g4_->text();
   if (message_) {
     out += (out.empty() ? "" : ", ") + std::string("message = ") + ToString(message_->kind);
-    if (message_->kind == MessageAttack::Kind::kDelay) {
+    if (message_->kind == MessageAttack::Kind::kDelay || message_->kind == MessageAttack::Kind::kReplay) {
       out += " " + FormatNumber(message_->delay_s) + " s";
       if (message_->delay_rate > 0.0) out += " + " + FormatNumber(message_->delay_rate) + " tau";
     }

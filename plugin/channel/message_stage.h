@@ -2,6 +2,7 @@
 
 #include <deque>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "attack/message_attack.h"
@@ -25,6 +26,10 @@ struct MessageSwitch {
 //          age grows by D); at the switch-off what is held back arrives at once.
 //   jam:   each beacon the radio delivered is lost with probability messageLoss (1: every one),
 //          drawn per beacon from the link's key and its send step.
+//   freeze: each beacon the radio delivers carries the payload of the last one it delivered
+//          before the onset (none: the first after it), with its own stamps (as if fresh).
+//   replay: each beacon the radio delivers carries the payload of the newest one sent at
+//          least messageDelay earlier (none recorded yet: its own), with its own stamps.
 class MessageStage final : public LinkStage {
  public:
   MessageStage(std::unique_ptr<LinkStage> radio, const MessageAttack& attack,
@@ -41,11 +46,18 @@ class MessageStage final : public LinkStage {
   };
   void Delay(const std::vector<Beacon>& radio, double t);
   void Jam(const std::vector<Beacon>& radio, std::uint64_t key);
+  void Freeze(const std::vector<Beacon>& radio);
+  void Replay(const std::vector<Beacon>& radio);
+  // `b` with the payload of `source` (its speed and acceleration), b's stamps.
+  static Beacon Resent(const Beacon& b, const Beacon& source);
 
   std::unique_ptr<LinkStage> radio_;
   MessageAttack attack_;
   std::shared_ptr<const MessageSwitch> on_;
-  std::deque<Held> held_;
+  std::deque<Held> held_;        // delay: what the radio delivered, not yet passed on
+  std::optional<Beacon> last_;   // freeze: the last beacon delivered while off
+  std::optional<Beacon> frozen_;  // freeze: the payload repeated while on
+  std::deque<Beacon> history_;    // replay: the recording (the radio's beacons)
   std::vector<Beacon> out_;
 };
 

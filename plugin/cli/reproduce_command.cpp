@@ -51,10 +51,10 @@ std::string Describe(const AttackSet& set) {
   for (const auto& a : set.attacks) {
     if (ss.tellp() > 0) ss << "; ";
     ss << ToString(a->type()) << " ";
-    if (a->Plain() && !a->FalsifiesV2v()) {
+    if (a->Plain() && !a->FalsifiesV2v() && !a->message()) {
       ss << "g1 = " << (a->g1() ? a->g1()->text() : "none") << ", g2 = " << (a->g2() ? a->g2()->text() : "none");
     } else {
-      ss << a->Describe();  // a time profile, the consistent pair (issue 21) or V2V functions
+      ss << a->Describe();  // a profile, the consistent pair (issue 21), V2V, a message attack
     }
     ss << " on [" << a->window().begin << ", " << a->window().end << ") s";
   }

@@ -236,8 +236,8 @@ void RequireFiniteTable(const ElementReader& r, const std::optional<Expression>&
   }
 }
 
-// message="delay" (messageDelay, messageDelayRate) or "jam" (messageLoss), and messageFrom: the
-// message attack on the receiver's law links (attack/message_attack.h); none without message=.
+// message="delay" (messageDelay, messageDelayRate), "jam" (messageLoss), "freeze" or "replay"
+// (messageDelay), and messageFrom: the message attack on the receiver's law links (attack/message_attack.h); none without message=.
 std::optional<MessageAttack> ReadMessage(const ElementReader& r) {
   if (!r.Has("message")) {
     for (const char* a : {"messageDelay", "messageDelayRate", "messageLoss", "messageFrom"}) {
@@ -265,15 +265,22 @@ std::optional<MessageAttack> ReadMessage(const ElementReader& r) {
     if (!(m.loss > 0.0 && m.loss <= 1.0)) {
       r.Fail("messageLoss=" + FormatNumber(m.loss) + ": expected a probability in (0, 1]");
     }
+  } else if (kind == "freeze") {
+    m.kind = MessageAttack::Kind::kFreeze;
+  } else if (kind == "replay") {
+    m.kind = MessageAttack::Kind::kReplay;
+    if (!r.Has("messageDelay")) r.Fail("message=\"replay\" needs messageDelay [s] (the recording's age)");
+    m.delay_s = r.Double("messageDelay", kDurationRange);
   } else {
-    r.Fail("message=\"" + kind + "\": expected delay or jam");
+    r.Fail("message=\"" + kind + "\": expected delay, jam, freeze or replay");
   }
-  const auto only_for = [&](const char* attr, MessageAttack::Kind k, const char* name) {
-    if (r.Has(attr) && m.kind != k) r.Fail(std::string(attr) + " is for message=\"" + name + "\" only");
+  const auto only_for = [&](const char* attr, bool fits, const char* kinds) {
+    if (r.Has(attr) && !fits) r.Fail(std::string(attr) + " is for message=" + kinds + " only");
   };
-  only_for("messageDelay", MessageAttack::Kind::kDelay, "delay");
-  only_for("messageDelayRate", MessageAttack::Kind::kDelay, "delay");
-  only_for("messageLoss", MessageAttack::Kind::kJam, "jam");
+  using K = MessageAttack::Kind;
+  only_for("messageDelay", m.kind == K::kDelay || m.kind == K::kReplay, "\"delay\" or \"replay\"");
+  only_for("messageDelayRate", m.kind == K::kDelay, "\"delay\"");
+  only_for("messageLoss", m.kind == K::kJam, "\"jam\"");
   if (r.Has("messageFrom")) {
     const std::string from = r.String("messageFrom");
     if (from == "predecessor") {
@@ -427,7 +434,7 @@ void ReadAttack(const XmlFile& xml, pugi::xml_node node,
   RequireSomewhereFinite(r, g4, "leaderAccel", -10.0, 10.0);
   if (!g1 && !g2 && !g3 && !g4 && !message) {
     r.Fail("falsifies nothing: give spacing=\"g1(s)\", relativeSpeed=\"g2(dv)\", "
-           "leaderSpeed=\"g3(vl)\", leaderAccel=\"g4(al)\" and/or message=\"delay|jam\"");
+           "leaderSpeed=\"g3(vl)\", leaderAccel=\"g4(al)\" and/or message=\"delay|jam|freeze|replay\"");
   }
   const TimeProfile profile = ReadProfile(r, constants);
   if (message_only && !profile.Identity()) {

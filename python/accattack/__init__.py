@@ -49,6 +49,9 @@ class Attack:
     tau:w, w in [0, 1]). Targets: exactly one of vehicles (ids), vtype, share (+ seed), count.
     Window [begin, end) in s; schedules: period + duty, or mean_on + mean_off (+ seed), or a
     trigger (trigger_edge, trigger_spacing_below, trigger_speed_below) + duration.
+    Message attacks on the V2V channel: message "delay" (message_delay, message_delay_rate),
+    "jam" (message_loss), "freeze" or "replay" (message_delay), and message_from
+    ("predecessor" or "platoonLeader").
     Numbers are int or float (not bool, not str); count and seed are int.
     """
 
@@ -56,14 +59,16 @@ class Attack:
              "leader_speed", "leader_accel", "ramp_in", "ramp_out", "ramp_shape", "weight",
              "vehicles", "vtype", "share", "count", "seed", "begin", "end", "period", "duty",
              "mean_on", "mean_off", "trigger_edge", "trigger_spacing_below", "trigger_speed_below",
-             "duration")
+             "duration", "message", "message_delay", "message_delay_rate", "message_loss",
+             "message_from")
 
     def __init__(self, id, type="additive", *, spacing=None, relative_speed=None, spacing_table=None,
                  relative_speed_table=None, leader_speed=None, leader_accel=None, ramp_in=None,
                  ramp_out=None, ramp_shape=None, weight=None, vehicles=None, vtype=None, share=None,
                  count=None, seed=None, begin=0.0, end=None, period=None, duty=None, mean_on=None,
                  mean_off=None, trigger_edge=None, trigger_spacing_below=None,
-                 trigger_speed_below=None, duration=None):
+                 trigger_speed_below=None, duration=None, message=None, message_delay=None,
+                 message_delay_rate=None, message_loss=None, message_from=None):
         self.id, self.type = id, type
         self.spacing, self.relative_speed = spacing, relative_speed
         self.spacing_table, self.relative_speed_table = spacing_table, relative_speed_table
@@ -74,6 +79,8 @@ class Attack:
         self.period, self.duty, self.mean_on, self.mean_off = period, duty, mean_on, mean_off
         self.trigger_edge, self.duration = trigger_edge, duration
         self.trigger_spacing_below, self.trigger_speed_below = trigger_spacing_below, trigger_speed_below
+        self.message, self.message_delay, self.message_delay_rate = message, message_delay, message_delay_rate
+        self.message_loss, self.message_from = message_loss, message_from
 
     def _as_dict(self):
         return {k: getattr(self, k) for k in self._keys}

@@ -185,6 +185,11 @@ constexpr Keyword kKeywords[] = {
     {"trigger_spacing_below", "triggerSpacingBelow", Kind::kNumber},
     {"trigger_speed_below", "triggerSpeedBelow", Kind::kNumber},
     {"duration", "duration", Kind::kNumber},
+    {"message", "message", Kind::kText},
+    {"message_delay", "messageDelay", Kind::kNumber},
+    {"message_delay_rate", "messageDelayRate", Kind::kNumber},
+    {"message_loss", "messageLoss", Kind::kNumber},
+    {"message_from", "messageFrom", Kind::kText},
 };
 
 // The name the loader's messages give the Python attacks ("<name>:<line>: <attack> ...").

@@ -64,6 +64,7 @@ std::string PlatoonXml(const std::filesystem::path& attacks, const char* law = k
 // One vehicle's step as the run saw it.
 struct Sample {
   double speed = 0.0;
+  double accel = 0.0;           // its realised acceleration (what a beacon of it carries)
   bool active = false;          // its attack was on
   V2vInput fed;                 // what its law was fed
   V2vInput head;                // what its law was fed from its platoon leader
@@ -81,6 +82,7 @@ Trace RunTrace(const Experiment& exp, EngineKind kind) {
     ASSERT_EQ(v.size(), static_cast<size_t>(k)) << r.vehicle;
     Sample s;
     s.speed = r.speed;
+    s.accel = r.accel;
     if (r.control) {
       s.active = r.control->attack_active;
       s.fed = r.control->v2v_perceived;
@@ -301,6 +303,55 @@ TEST(MessageAttackRun, JamFromOneSenderTakesOnlyThatLink) {
   }
 }
 
+// freeze on p4 from 40 s to 60 s: every beacon p4 receives in the window carries the payload of
+// the last one before it (p3's speed and acceleration of step 398, latency 0.1 s) with fresh
+// stamps (0.1 s old), so the law never times out; from 60 s p3's own state again.
+TEST(MessageAttackRun, FreezeRepeatsTheLastBeaconBeforeTheWindowAtEveryStepAsIfFresh) {
+  TempDir dir("msg-freeze");
+  const Experiment exp =
+      PlatoonWith(dir, R"(<attack id="f" message="freeze" vehicles="p4" begin="40" end="60"/>)");
+  for (const EngineKind kind : kEngines) {
+    const Trace trace = RunTrace(exp, kind);
+    const std::vector<Sample>& p4 = trace.at("p4");
+    const std::vector<Sample>& p3 = trace.at("p3");
+    for (size_t k = 390; k < 700; ++k) {
+      const std::string at = " at k " + std::to_string(k) + " on " + ToString(kind);
+      const size_t source = k >= 400 && k < 600 ? 398 : k - 1;
+      ASSERT_EQ(p4[k].arrived.size(), 1u) << at;
+      EXPECT_EQ(p4[k].arrived[0].sent_k, static_cast<long>(k) - 1) << at;
+      EXPECT_EQ(p4[k].arrived[0].leader_speed_mps, p3[source].speed) << at;
+      EXPECT_EQ(p4[k].arrived[0].leader_accel_mps2, p3[source].accel) << at;
+      ASSERT_TRUE(p4[k].fed.received) << at;
+      EXPECT_NEAR(p4[k].fed.age_s, 0.1, 1e-9) << at;
+      EXPECT_EQ(p4[k].fed.leader_speed, p3[source].speed) << at;
+    }
+    EXPECT_GT(std::abs(p3[398].speed - p3[599].speed), 1.5) << "p3 brakes meanwhile";
+  }
+}
+
+// replay T = 2 s on p4 from 40 s to 100 s: every beacon p4 receives in the window carries p3's
+// state 2 s before it was sent (speed and acceleration of step k - 1 - 20), stamped fresh.
+TEST(MessageAttackRun, ReplayResendsTheSendersStateTSecondsEarlierAsFresh) {
+  TempDir dir("msg-replay");
+  const Experiment exp = PlatoonWith(
+      dir, R"(<attack id="r" message="replay" messageDelay="2" vehicles="p4" begin="40" end="100"/>)");
+  for (const EngineKind kind : kEngines) {
+    const Trace trace = RunTrace(exp, kind);
+    const std::vector<Sample>& p4 = trace.at("p4");
+    const std::vector<Sample>& p3 = trace.at("p3");
+    for (size_t k = 390; k < 1100; ++k) {
+      const std::string at = " at k " + std::to_string(k) + " on " + ToString(kind);
+      const size_t source = k >= 400 && k < 1000 ? k - 1 - 20 : k - 1;
+      ASSERT_EQ(p4[k].arrived.size(), 1u) << at;
+      EXPECT_EQ(p4[k].arrived[0].sent_k, static_cast<long>(k) - 1) << at;
+      EXPECT_EQ(p4[k].arrived[0].leader_speed_mps, p3[source].speed) << at;
+      EXPECT_EQ(p4[k].arrived[0].leader_accel_mps2, p3[source].accel) << at;
+      EXPECT_EQ(p4[k].fed.leader_speed, p3[source].speed) << at;
+      EXPECT_NEAR(p4[k].fed.age_s, 0.1, 1e-9) << at;
+    }
+  }
+}
+
 // Each refusal names the file and line, the value and what was expected.
 TEST(MessageAttackLoad, RefusesBadMessageAttributesWithFileAndLine) {
   TempDir dir("msg-load");
@@ -318,10 +369,13 @@ TEST(MessageAttackLoad, RefusesBadMessageAttributesWithFileAndLine) {
   };
   const std::string head = R"(<attack id="d" vehicles="p4" begin="40" end="100" )";
   refused(head + R"(message="delay"/>)", "message=\"delay\" needs messageDelay");
-  refused(head + R"(message="stall" messageDelay="1"/>)", "message=\"stall\": expected delay or jam");
+  refused(head + R"(message="stall" messageDelay="1"/>)", "message=\"stall\": expected delay, jam, freeze or replay");
+  refused(head + R"(message="replay"/>)", "message=\"replay\" needs messageDelay");
+  refused(head + R"(message="replay" messageDelay="0"/>)", "messageDelay");
+  refused(head + R"(message="freeze" messageLoss="1"/>)", "messageLoss is for message=\"jam\" only");
   refused(head + R"(message="jam" messageLoss="0"/>)", "messageLoss=0: expected a probability in (0, 1]");
   refused(head + R"(message="jam" messageLoss="1.5"/>)", "expected a probability in (0, 1]");
-  refused(head + R"(message="jam" messageDelay="1"/>)", "messageDelay is for message=\"delay\" only");
+  refused(head + R"(message="jam" messageDelay="1"/>)", "messageDelay is for message=\"delay\" or \"replay\" only");
   refused(head + R"(message="delay" messageDelay="1" messageLoss="0.5"/>)", "messageLoss is for message=\"jam\" only");
   refused(head + R"(messageDelay="1" leaderSpeed="2" type="additive"/>)", "messageDelay needs message=");
   refused(head + R"(message="delay" messageDelay="-1"/>)", "messageDelay");

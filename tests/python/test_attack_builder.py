@@ -63,6 +63,17 @@ CASES = [
      'triggerSpacingBelow="60" duration="10" spacing="-0.5*s" vehicles="v2" begin="50" end="80"'),
     ("trigger_speed_below", PAPER, dict(trigger_speed_below=22, duration=10, **RADAR, **WINDOW),
      'triggerSpeedBelow="22" duration="10" spacing="-0.5*s" vehicles="v2" begin="50" end="80"'),
+    # Message attacks on the V2V channel (issue 32).
+    ("message", PLATOON, dict(message="replay", message_delay=2, **V2V),
+     'message="replay" messageDelay="2" vehicles="p4" begin="40" end="100"'),
+    ("message_delay", PLATOON, dict(message="delay", message_delay=0.5, **V2V),
+     'message="delay" messageDelay="0.5" vehicles="p4" begin="40" end="100"'),
+    ("message_delay_rate", PLATOON, dict(message="delay", message_delay=0.2, message_delay_rate=0.1, **V2V),
+     'message="delay" messageDelay="0.2" messageDelayRate="0.1" vehicles="p4" begin="40" end="100"'),
+    ("message_loss", PLATOON, dict(message="jam", message_loss=0.5, **V2V),
+     'message="jam" messageLoss="0.5" vehicles="p4" begin="40" end="100"'),
+    ("message_from", PLATOON, dict(message="freeze", message_from="predecessor", **V2V),
+     'message="freeze" messageFrom="predecessor" vehicles="p4" begin="40" end="100"'),
 ]
 
 
@@ -94,7 +105,8 @@ def test_the_keywords_are_the_attack_files_attributes():
         "id", "type", "spacing", "relative_speed", "spacing_table", "relative_speed_table",
         "leader_speed", "leader_accel", "ramp_in", "ramp_out", "ramp_shape", "weight", "vehicles",
         "vtype", "share", "count", "seed", "begin", "end", "period", "duty", "mean_on", "mean_off",
-        "trigger_edge", "trigger_spacing_below", "trigger_speed_below", "duration"}
+        "trigger_edge", "trigger_spacing_below", "trigger_speed_below", "duration", "message",
+        "message_delay", "message_delay_rate", "message_loss", "message_from"}
     covered = set()
     for _, _, keywords, _ in CASES:
         covered |= set(keywords)
