@@ -2,6 +2,7 @@
 
 #include <deque>
 
+#include "model/laws/consensus_law.h"
 #include "model/laws/expression_law.h"
 #include "model/laws/flatbed_law.h"
 #include "model/laws/idm_law.h"
@@ -31,7 +32,7 @@ std::deque<LawEntry>& Entries() {  // a deque: FindLaw's pointers survive Regist
   static std::deque<LawEntry> entries = {
       OvrvLawEntry(), IdmLawEntry(), SumoAccLawEntry(), SumoCaccLawEntry(), LinearLawEntry(),
       ExpressionLawEntry(), PlexeAccLawEntry(), PloegLawEntry(), PathLawEntry(),
-      FlatbedLawEntry(),
+      FlatbedLawEntry(), ConsensusLawEntry(),
   };
   return entries;
 }

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "model/actuator.h"
+#include "model/laws/consensus_law.h"
 #include "model/laws/flatbed_law.h"
 #include "model/laws/path_law.h"
 #include "model/laws/plexe_acc_law.h"
@@ -113,12 +114,35 @@ void SetUpCcPlatoon(const Platoon& o) {
     // The predecessor's realised acceleration (what acc-attack's beacons carry), not its
     // controller's command.
     libsumo::Vehicle::setParameter(id, "carFollowModel.ccca", "0");
+    if (o.controller == 5) {
+      // Consensus: a_i is vehicle 1 of a platoon of two headed by its predecessor (the topology
+      // the law's predecessor link feeds; docs/laws.md, "Consensus").
+      libsumo::Vehicle::setParameter(id, "carFollowModel.ccps", "2");
+      libsumo::Vehicle::setParameter(id, "carFollowModel.ccvp", "1");
+    }
   }
 }
 
 // Feeds a_i its predecessor's and its platoon leader's (a0's) state of the last step: speed,
 // acceleration, x, y, time, controller acceleration, vx, vy, angle (MSCFModel_CC::setParameter,
 // "ccpsa" and "cclsa"; Ploeg and the ACC read no leader data).
+// Consensus' vehicle data (MSCFModel_CC::setParameter, "ccvd"): index, speed, acceleration, x,
+// y, time, length, controller acceleration, vx, vy, angle; a_i's vehicle 0 is its predecessor.
+void FeedConsensusData(double t) {
+  for (int i = 1; i <= kFollowers; ++i) {
+    const std::string pred = Id("a", i - 1);
+    const double v = libsumo::Vehicle::getSpeed(pred);
+    const double a = libsumo::Vehicle::getAcceleration(pred);
+    const libsumo::TraCIPosition x = libsumo::Vehicle::getPosition(pred);
+    const double heading = libsumo::Vehicle::getAngle(pred) * std::numbers::pi / 180.0;
+    libsumo::Vehicle::setParameter(
+        Id("a", i), "carFollowModel.ccvd",
+        "0:" + Num(v) + ":" + Num(a) + ":" + Num(x.x) + ":" + Num(x.y) + ":" + Num(t) + ":" +
+            Num(kLength) + ":" + Num(a) + ":" + Num(v * std::sin(heading)) + ":" +
+            Num(v * std::cos(heading)) + ":" + Num(libsumo::Vehicle::getAngle(pred)));
+  }
+}
+
 void FeedPredecessors(double t) {
   const auto data = [t](const std::string& id) {
     const double v = libsumo::Vehicle::getSpeed(id);
@@ -149,6 +173,7 @@ Outcome RunPlatoons(const Platoon& o, const CarFollowingLaw& law) {
   for (double t = kDt; t < kEnd; t += kDt) {
     for (const char* leader : {"a0", "b0"}) libsumo::Vehicle::setSpeed(leader, Profile(t));
     FeedPredecessors(libsumo::Simulation::getTime());
+    if (o.controller == 5) FeedConsensusData(libsumo::Simulation::getTime());
     for (int i = 1; i <= kFollowers; ++i) {
       const std::string id = Id("b", i);
       const std::string pred = Id("b", i - 1);
@@ -302,6 +327,35 @@ TEST(PlexeLaws, FlatbedDrivesLikeSumosCcModelOnASinusoidAndAHardBrake) {
   const Outcome pred = RunPlatoons(o, law);
   Print("Flatbed with the predecessor as its platoon leader", pred);
   EXPECT_GT(pred.worst, 0.05);
+}
+
+// Consensus (Plexe::CONSENSUS, ccac 5) with MSCFModel_CC's defaults for the vehicle behind the
+// platoon's head (b 1800, K 460, h 0.8, 15 m): each follower of platoon a runs it as vehicle 1
+// of a platoon of two headed by its predecessor, platoon b's law on its predecessor's beacon.
+TEST(PlexeLaws, ConsensusDrivesLikeSumosCcModelOnASinusoidAndAHardBrake) {
+  ConsensusParams p;
+  p.acc.min_gap = kMinGap;
+  p.step_s = kDt;
+  const ConsensusLaw law(p);
+  Platoon o;
+  o.controller = 5;
+  o.spacing = law.EquilibriumSpacing(kV0);
+  const Outcome r = RunPlatoons(o, law);
+  Print("Consensus", r);
+  EXPECT_LT(r.worst, 0.05);
+  EXPECT_LT(r.lowest, 5.5);
+  EXPECT_EQ(r.above_accel, 0);
+  // Negative control 1: without the one-step position prediction (dt = 0 in the law).
+  ConsensusParams unpredicted = p;
+  unpredicted.step_s = 1e-9;
+  const Outcome off = RunPlatoons(o, ConsensusLaw(unpredicted));
+  Print("Consensus without the one-step prediction", off);
+  EXPECT_GT(off.worst, 0.05);
+  // Negative control 2: without beacons (the documented fallback, Plexe's ACC).
+  o.beacons = false;
+  const Outcome blind = RunPlatoons(o, law);
+  Print("Consensus without beacons", blind);
+  EXPECT_GT(blind.worst, 0.05);
 }
 
 }  // namespace
