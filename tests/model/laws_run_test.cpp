@@ -433,6 +433,36 @@ TEST(Laws, PathPlatoonIsEqualOnEveryEngineAndFallsBackWithoutThePlatoonLeader) {
   for (const char* v : {"p2", "p3", "p4", "p5", "p6", "p7"}) EXPECT_NEAR(last.at(v), 7.5, 0.01) << v;
 }
 
+// Plexe's Consensus (issue 32) through the run pipeline on the platoon: equal on every engine,
+// no collision, every follower at the law's spacing 15 + 0.8 v = 35 m at 25 m/s after the
+// leader's last change (they start at 20.5 m and open up). It reads its predecessor's beacon:
+// with p0 sending none, p1 falls back to Plexe's ACC (minGap + 2 + 1.5 v = 42 m at 25 m/s)
+// while p2-p7 hear their beacon-sending predecessors and keep 35 m.
+TEST(Laws, ConsensusPlatoonIsEqualOnEveryEngineAndFallsBackWithoutBeacons) {
+  TempDir dir("platoon-consensus");
+  std::string embedded;
+  ASSERT_NO_FATAL_FAILURE(RunOnEveryEngine(PlatoonDir() / "experiment_consensus.xml", {}, (dir / "").string(), embedded));
+  EXPECT_EQ(Summary(dir / "sumo")["collisions"].size(), 0u);
+  const auto spacing = SpacingOfP4(dir / "sumo", 100.0, 150.0);
+  ASSERT_EQ(spacing.size(), 501u);
+  EXPECT_NEAR(spacing.rbegin()->second, 15.0 + 0.8 * 25.0, 0.01);
+  std::string xml = ReadText(PlatoonDir() / "experiment_consensus.xml");
+  xml.replace(xml.find("beacons=\"true\""), 15, "beacons=\"false\"");
+  xml.replace(xml.find("platoon.sumocfg"), 15, (PlatoonDir() / "platoon.sumocfg").string());
+  xml.replace(xml.find("attacks/baseline.xml"), 20, (PlatoonDir() / "attacks/baseline.xml").string());
+  WriteText(dir / "silent.xml", xml);
+  const auto run = RunCli("run " + Q(dir / "silent.xml") + " --no-progress --out " + Q(dir / "silent"));
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_EQ(Summary(dir / "silent")["collisions"].size(), 0u);
+  const auto t = ReadCsv(dir / "silent" / "trajectories.csv");
+  std::map<std::string, double> last;  // each follower's spacing at the end
+  for (const auto& row : t.rows) {
+    if (row[t.Column("vehicle")] != "p0") last[row[t.Column("vehicle")]] = std::stod(row[t.Column("spacing_m")]);
+  }
+  EXPECT_NEAR(last.at("p1"), 2.5 + 2.0 + 1.5 * 25.0, 0.5);
+  for (const char* v : {"p2", "p3", "p4", "p5", "p6", "p7"}) EXPECT_NEAR(last.at(v), 35.0, 0.01) << v;
+}
+
 // Flatbed (issue 32) behind actuatorLag 0.5 s through the run pipeline on the platoon: equal on
 // embedded SUMO, TraCI and the ODE engine's euler, no collision, every follower at the
 // constant spacing minGap + 5 = 7.5 m at the end; without the lag the controller is unstable
