@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "util/error.h"
 
@@ -66,15 +67,12 @@ std::vector<std::complex<double>> SortedEigenvalues(const Eigen::MatrixXd& a) {
   return out;
 }
 
-PeakGain MaxStringGain(const std::vector<RdcPartials>& followers, double omega_min,
-                       double omega_max, int points) {
-  const auto gain = [&](double omega) {
-    std::complex<double> g = 1.0;
-    for (const auto& f : followers) g *= SpeedTransfer(f, omega);
-    return std::abs(g);
-  };
+namespace {
+// max over omega of gain(omega): its value at 0, a logarithmic grid of `points` frequencies in
+// [omega_min, omega_max], refined by golden section around the grid's best.
+template <typename Gain>
+PeakGain PeakOver(const Gain& gain, double omega_min, double omega_max, int points) {
   PeakGain best{gain(0.0), 0.0};
-  if (followers.empty()) return best;
   points = std::max(points, 3);
   const double lmin = std::log(omega_min), lmax = std::log(omega_max);
   std::vector<double> g(static_cast<size_t>(points));
@@ -110,6 +108,53 @@ PeakGain MaxStringGain(const std::vector<RdcPartials>& followers, double omega_m
   if (g_refined >= g_grid && g_refined > best.gain) best = {g_refined, std::exp(refined)};
   if (g_grid > best.gain) best = {g_grid, omega_grid};
   return best;
+}
+
+std::complex<double> Evaluate(const std::vector<double>& c, std::complex<double> p) {
+  std::complex<double> y = 0.0;
+  for (double x : c) y = y * p + x;  // Horner, highest power first
+  return y;
+}
+}  // namespace
+
+PeakGain MaxStringGain(const std::vector<RdcPartials>& followers, double omega_min,
+                       double omega_max, int points) {
+  const auto gain = [&](double omega) {
+    std::complex<double> g = 1.0;
+    for (const auto& f : followers) g *= SpeedTransfer(f, omega);
+    return std::abs(g);
+  };
+  if (followers.empty()) return PeakGain{gain(0.0), 0.0};
+  return PeakOver(gain, omega_min, omega_max, points);
+}
+
+std::complex<double> TransferAt(const FollowerTransfer& t, double omega) {
+  const std::complex<double> p(0.0, omega);
+  return Evaluate(t.num, p) / Evaluate(t.den, p);
+}
+
+PeakGain TransferPeakGain(const FollowerTransfer& t, double omega_min, double omega_max,
+                          int points) {
+  return PeakOver([&](double omega) { return std::abs(TransferAt(t, omega)); }, omega_min,
+                  omega_max, points);
+}
+
+double MaxStringStableLag(const RdcPartials& f) {
+  const double c = StringStabilityCriterion(f);
+  if (c < 0.0) return std::numeric_limits<double>::quiet_NaN();
+  const double k = f.f_dv - f.f_v - std::sqrt(c);
+  return k > 0.0 ? 1.0 / (2.0 * k) : std::numeric_limits<double>::infinity();
+}
+
+std::vector<std::complex<double>> PolynomialRoots(const std::vector<double>& c) {
+  size_t first = 0;
+  while (first < c.size() && c[first] == 0.0) ++first;
+  const Eigen::Index n = static_cast<Eigen::Index>(c.size() - first) - 1;
+  if (n < 1) return {};
+  Eigen::MatrixXd companion = Eigen::MatrixXd::Zero(n, n);
+  for (Eigen::Index j = 0; j < n; ++j) companion(0, j) = -c[first + 1 + j] / c[first];
+  for (Eigen::Index i = 1; i < n; ++i) companion(i, i - 1) = 1.0;
+  return SortedEigenvalues(companion);
 }
 
 }  // namespace accattack

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "analysis/linearization.h"
+#include "model/string_transfer.h"
 
 namespace accattack {
 
@@ -38,5 +39,24 @@ std::vector<std::complex<double>> SortedEigenvalues(const Eigen::MatrixXd& a);
 // logarithmic grid of `points` frequencies in [omega_min, omega_max] refined by golden section.
 PeakGain MaxStringGain(const std::vector<RdcPartials>& followers, double omega_min = 1e-4,
                        double omega_max = 1e2, int points = 4001);
+
+// A platoon follower's transfer (model/string_transfer.h: the law's PlatoonTransfer, with the
+// engine lag in the plant) at p = j omega, and the max over omega of its modulus, found as
+// MaxStringGain does. A homogeneous platoon is string-stable iff its follower is stable (every
+// root of den in the open left half plane) and this peak is <= 1.
+std::complex<double> TransferAt(const FollowerTransfer& t, double omega);
+PeakGain TransferPeakGain(const FollowerTransfer& t, double omega_min = 1e-4,
+                          double omega_max = 1e2, int points = 4001);
+
+// The largest first-order engine lag tau [s] behind which a homogeneous string of the
+// memoryless law f (its transfer LaggedFollowerTransfer(GainsOf(f), tau)) keeps |H| <= 1:
+// expanding |H(j w)|^2 <= 1 gives C + (1 - 2 tau k) x + tau^2 x^2 >= 0 for x = w^2 >= 0, with
+// C = StringStabilityCriterion(f) and k = f_dv - f_v, so it holds iff C >= 0 and
+// tau <= 1 / (2 (k - sqrt(C))). NaN if C < 0 (unstable without a lag), +inf if k <= sqrt(C).
+double MaxStringStableLag(const RdcPartials& f);
+
+// Roots of the polynomial c (highest power first; leading zeros dropped), sorted as
+// SortedEigenvalues (the eigenvalues of its companion matrix).
+std::vector<std::complex<double>> PolynomialRoots(const std::vector<double>& c);
 
 }  // namespace accattack

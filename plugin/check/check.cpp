@@ -88,6 +88,43 @@ void AnalyseStability(StabilityAnalysis& st) {
   st.homogeneous_peak = HomogeneousPeakGain(f);
 }
 
+// The platoon block of `st` for `law` (lag_s its controller's actuatorLag); `attack` null for
+// the nominal analysis. Under an attack only a law whose transfer is its partials' is analysed
+// (from the attacked partials); the others' own transfer is the attack-free one.
+void AnalysePlatoon(StabilityAnalysis& st, const CarFollowingLaw& law, double lag_s,
+                    const SensorAttack* attack) {
+  if (!st.vehicle.available) return;
+  const AttackedEquilibrium& eq = st.vehicle.equilibrium;
+  const Observation at{eq.spacing, 0.0, eq.speed, true};
+  FollowerTransfer t = law.PlatoonTransfer(at, lag_s);
+  st.lag_s = lag_s;
+  st.platoon_shown = lag_s > 0.0 || t.model != "partials";
+  if (!st.platoon_shown) return;
+  if (attack != nullptr) {
+    if (t.model != "partials") {
+      st.platoon_note = "the law's own transfer (" + t.model + ") is the attack-free one";
+      return;
+    }
+    const RdcPartials& f = st.vehicle.partials.partials;
+    t = LaggedFollowerTransfer(GainsOf({f.f_s, f.f_dv, f.f_v, 0.0, 0.0}), lag_s, "partials");
+  }
+  if (t.model == "partials") {  // the closed form of a memoryless law behind a lag
+    const double tau_max = MaxStringStableLag(st.vehicle.partials.partials);
+    t.note = std::isnan(tau_max) ? "string-unstable at every actuatorLag (criterion < 0)"
+             : std::isinf(tau_max)
+                 ? "string-stable at every actuatorLag"
+                 : "string-stable iff actuatorLag <= " + FormatShort(tau_max) + " s";
+  }
+  st.platoon_transfer = t;
+  st.platoon_poles = PolynomialRoots(t.den);
+  st.platoon_local_stable =
+      !st.platoon_poles.empty() &&
+      std::all_of(st.platoon_poles.begin(), st.platoon_poles.end(),
+                  [](const auto& e) { return e.real() < -kStabilityTolerance; });
+  st.platoon_peak = TransferPeakGain(t);
+  st.platoon_string_stable = st.platoon_local_stable && st.platoon_peak.gain <= 1.0 + 1e-9;
+}
+
 void AnalyseMixedString(StabilityAnalysis& st, const VehicleString& vs, const SensorAttack* attack,
                         double v, const CheckOptions& opt) {
   if (!vs.problem.empty()) {
@@ -168,6 +205,25 @@ Json PartialsJson(const RdcPartials& f) {
   return {{"f_s", Num(f.f_s)}, {"f_dv", Num(f.f_dv)}, {"f_v", Num(f.f_v)}};
 }
 
+Json PlatoonJson(const StabilityAnalysis& st) {
+  Json p{{"actuator_lag_s", st.lag_s}, {"model", st.platoon_transfer.model}};
+  if (!st.platoon_note.empty()) {
+    p["model"] = nullptr;
+    p["note"] = st.platoon_note;
+    return p;
+  }
+  p["numerator"] = st.platoon_transfer.num;
+  p["denominator"] = st.platoon_transfer.den;
+  p["poles"] = EigenJson(st.platoon_poles);
+  p["local_stable"] = st.platoon_local_stable;
+  const auto gain = [&](double x) { return st.platoon_local_stable ? Num(x) : Json(nullptr); };
+  p["peak_gain"] = gain(st.platoon_peak.gain);
+  p["peak_omega_radps"] = gain(st.platoon_peak.omega);
+  p["string_stable"] = st.platoon_string_stable;
+  p["note"] = st.platoon_transfer.note;
+  return p;
+}
+
 Json StabilityJson(const StabilityAnalysis& st, Json& entry) {
   const VehicleLinearisation& lin = st.vehicle;
   const AttackedEquilibrium& eq = lin.equilibrium;
@@ -202,6 +258,7 @@ Json StabilityJson(const StabilityAnalysis& st, Json& entry) {
     entry["homogeneous_peak_omega_radps"] = nullptr;
   }
   entry["stability_note"] = lin.note;
+  if (st.platoon_shown) entry["platoon_string"] = PlatoonJson(st);
   Json mixed;
   if (st.mixed_available) {
     Json followers = Json::array();
@@ -335,6 +392,19 @@ std::string StabilityLine(const StabilityAnalysis& st) {
     }
   }
   if (!lin.note.empty()) out += "; note: " + lin.note;
+  return out;
+}
+
+std::string PlatoonLine(const StabilityAnalysis& st) {
+  if (!st.platoon_shown) return "";
+  std::string out = "platoon string (actuatorLag " + FormatShort(st.lag_s) + " s): ";
+  if (!st.platoon_note.empty()) return out + st.platoon_note;
+  out += st.platoon_transfer.model + "; ";
+  if (!st.platoon_local_stable) return out + "not locally stable (string-unstable)";
+  out += "sup|H| = " + FormatShort(st.platoon_peak.gain);
+  if (st.platoon_peak.omega > 0) out += " at " + FormatShort(st.platoon_peak.omega) + " rad/s";
+  out += st.platoon_string_stable ? ": string-stable" : ": string-unstable";
+  if (!st.platoon_transfer.note.empty()) out += "; " + st.platoon_transfer.note;
   return out;
 }
 
@@ -568,12 +638,9 @@ void NoteModeSwitch(const CarFollowingLaw& law, const VehicleLinearisation& lin,
 
 }  // namespace
 
-CheckReport CheckAttacks(const AttackSet& attacks, const Experiment* exp, const CheckOptions& opt) {
-  opt.Validate();
-  CheckReport r;
-  r.attacks_file = attacks.file.string();
-  r.options = opt;
-  if (exp) r.experiment_file = exp->file.string();
+namespace {
+// The analysis speed: --speed, else the experiment's referenceSpeed, else the default.
+void SetSpeed(CheckReport& r, const Experiment* exp, const CheckOptions& opt) {
   if (opt.speed) {
     r.speed = *opt.speed;
     r.speed_source = "--speed";
@@ -585,6 +652,16 @@ CheckReport CheckAttacks(const AttackSet& attacks, const Experiment* exp, const 
     r.speed_source = "default";
   }
   RequireIn("check", "speed", r.speed, kSpeedRange);
+}
+}  // namespace
+
+CheckReport CheckAttacks(const AttackSet& attacks, const Experiment* exp, const CheckOptions& opt) {
+  opt.Validate();
+  CheckReport r;
+  r.attacks_file = attacks.file.string();
+  r.options = opt;
+  if (exp) r.experiment_file = exp->file.string();
+  SetSpeed(r, exp, opt);
 
   VehicleString vs;
   if (exp) {
@@ -607,6 +684,7 @@ CheckReport CheckAttacks(const AttackSet& attacks, const Experiment* exp, const 
   r.nominal.vehicle = LineariseVehicle(nominal.controller->law(), nullptr, r.speed,
                                        nominal.controller->sensor_range_m(), opt);
   AnalyseStability(r.nominal);
+  AnalysePlatoon(r.nominal, nominal.controller->law(), nominal.controller->limits().lag_s, nullptr);
   if (exp) AnalyseMixedString(r.nominal, vs, nullptr, r.speed, opt);
 
   for (size_t i = 0; i < attacks.attacks.size(); ++i) {
@@ -642,6 +720,7 @@ CheckReport CheckAttacks(const AttackSet& attacks, const Experiment* exp, const 
     NoteModeSwitch(ctl.controller->law(), c.stability.vehicle, c);
     NoteNonFiniteAttackedLaw(c, ctl.controller->law(), a, r.speed, opt);
     AnalyseStability(c.stability);
+    AnalysePlatoon(c.stability, ctl.controller->law(), ctl.controller->limits().lag_s, &a);
     if (exp) AnalyseMixedString(c.stability, vs, &a, r.speed, opt);
     r.attacks.push_back(std::move(c));
   }
@@ -728,6 +807,7 @@ std::string FormatCheckReport(const CheckReport& r) {
   out << "speed:      v = " << FormatShort(r.speed) << " m/s (" << r.speed_source << ")\n";
   out << "nominal:    " << StabilityLine(r.nominal) << "\n";
   if (const std::string m = MixedLine(r.nominal); !m.empty()) out << "            " << m << "\n";
+  if (const std::string m = PlatoonLine(r.nominal); !m.empty()) out << "            " << m << "\n";
   if (r.attacks.empty()) {
     out << "\nno attacks in " << r.attacks_file << "\n";
     return out.str();
@@ -762,6 +842,7 @@ std::string FormatCheckReport(const CheckReport& r) {
     }
     out << "  " << StabilityLine(c.stability) << "\n";
     if (const std::string m = MixedLine(c.stability); !m.empty()) out << "  " << m << "\n";
+    if (const std::string m = PlatoonLine(c.stability); !m.empty()) out << "  " << m << "\n";
     for (const auto& n : c.notes) out << "  note: " << n << "\n";
     for (const FunctionScan* s : {&c.set.g1, &c.set.g2}) {
       if (s->present && s->untrusted_samples > 0) {

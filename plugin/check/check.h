@@ -50,6 +50,19 @@ struct StabilityAnalysis {
   bool string_stable = false;
   PeakGain homogeneous_peak;  // closed-form sup |G(j omega)| of a string of such vehicles
 
+  // The platoon's string stability with the controller's engine lag (actuatorLag) in the plant
+  // and the law's own dynamics (CarFollowingLaw::PlatoonTransfer: memory, acceleration and
+  // platoon-leader terms), docs/check.md. Shown when it is not the plain partials' G above (a
+  // lag, or a law with its own transfer or a beacon-acceleration term).
+  bool platoon_shown = false;
+  std::string platoon_note;  // why it is not analysed, when shown but not analysed
+  double lag_s = 0.0;
+  FollowerTransfer platoon_transfer;
+  std::vector<std::complex<double>> platoon_poles;  // roots of the transfer's denominator
+  bool platoon_local_stable = false;
+  PeakGain platoon_peak;
+  bool platoon_string_stable = false;  // locally stable and sup |H| <= 1
+
   bool mixed_available = false;
   std::string mixed_note;
   std::string mixed_head;

@@ -34,4 +34,15 @@ CfPartials CarFollowingLaw::LineariseCooperative(const Observation& obs, double 
   throw InvalidInput("no cooperative partials for the car-following law " + Name());
 }
 
+FollowerTransfer CarFollowingLaw::PlatoonTransfer(const Observation& eq, double lag_s) const {
+  if (!UsesV2v()) {
+    const RdcPartials r = Linearise(eq);
+    return LaggedFollowerTransfer(GainsOf({r.f_s, r.f_dv, r.f_v, 0.0, 0.0}), lag_s, "partials");
+  }
+  const CfPartials d = LineariseCooperative(eq, eq.v + eq.dv);
+  return LaggedFollowerTransfer(GainsOf(d), lag_s,
+                                d.f_al != 0.0 ? "partials with the beacon's acceleration"
+                                              : "partials");
+}
+
 }  // namespace accattack

@@ -6,6 +6,7 @@
 
 #include "model/observation.h"
 #include "model/partials.h"
+#include "model/string_transfer.h"
 #include "model/v2v.h"
 
 namespace accattack {
@@ -106,6 +107,12 @@ class CarFollowingLaw {
   // A cooperative law's partials at a radar observation and a beacon leader speed vl [m/s]
   // (f_vl separate; al = 0). The default (a law that reads no beacon) throws InvalidInput.
   virtual CfPartials LineariseCooperative(const Observation& obs, double vl) const;
+  // The platoon's string transfer of this law at the equilibrium `eq` behind an engine lag of
+  // lag_s [s] (model/string_transfer.h; check's platoon string stability). The default is the
+  // memoryless law's from its partials (a cooperative law's with the beacon agreeing with the
+  // radar, its acceleration term f_al included); a law with memory, an own-acceleration term or
+  // platoon-leader terms gives its own.
+  virtual FollowerTransfer PlatoonTransfer(const Observation& eq, double lag_s) const;
   // A piecewise law's spacing error at `obs` [m], whose zero is a mode boundary its equilibria
   // lie on (SUMO's ACC and CACC); NaN for a law without one.
   virtual double ModeBoundaryError(const Observation& obs) const {

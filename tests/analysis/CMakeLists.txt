@@ -9,6 +9,7 @@ accattack_add_gtest(analysis_tests
     check_cli_test.cpp
     profile_check_test.cpp
     open_law_test.cpp
+    platoon_string_test.cpp
   LABELS unit)
 
 if(ACC_ATTACK_WITH_SUMO)

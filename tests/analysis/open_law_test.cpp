@@ -194,10 +194,10 @@ TEST(OpenLaw, AnUnknownModelListsEveryRegisteredLaw) {
     EXPECT_EQ(std::string(e.what()),
               (dir / "pid.xml").string() +
                   ":3: <controller> attribute model=\"PID\": expected OVRV, IDM, ACC, CACC, "
-                  "linear, expression, PlexeACC, Ploeg, PATH, Flatbed or test-gap");
+                  "linear, expression, PlexeACC, Ploeg, PATH, Flatbed, Consensus or test-gap");
   }
   EXPECT_EQ(LawNamesText(), "OVRV, IDM, ACC, CACC, linear, expression, PlexeACC, Ploeg, PATH, "
-            "Flatbed or test-gap");
+            "Flatbed, Consensus or test-gap");
 }
 
 TEST(OpenLaw, RegisteringATakenNameIsRefused) {

@@ -52,6 +52,16 @@ CfPartials FlatbedLaw::LineariseCooperative(const Observation& obs, double vl) c
   return d;
 }
 
+FollowerTransfer FlatbedLaw::PlatoonTransfer(const Observation& eq, double lag_s) const {
+  (void)eq;  // a linear law
+  FollowerGains k;
+  k.k_s = p_.kp;
+  k.k_v = -p_.kv - p_.kp * p_.h;
+  k.k_p = p_.kv;
+  k.k_a = -p_.ka;
+  return LaggedFollowerTransfer(k, lag_s, "Flatbed, the platoon leader's term cancelled");
+}
+
 std::string FlatbedLaw::Describe() const {
   return "Flatbed ka=" + FormatNumber(p_.ka) + " kv=" + FormatNumber(p_.kv) +
          " kp=" + FormatNumber(p_.kp) + " h=" + FormatNumber(p_.h) + " d=" + FormatNumber(p_.d) +

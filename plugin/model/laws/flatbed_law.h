@@ -59,6 +59,9 @@ class FlatbedLaw final : public CarFollowingLaw {
   std::string Describe() const override;
   RdcPartials Linearise(const Observation& obs) const override;
   CfPartials LineariseCooperative(const Observation& obs, double vl) const override;
+  // u = -ka a + kv (v_p - v) + kp (s - minGap - d - h (v - v_L)): k_s = kp, k_v = -kv - kp h,
+  // k_p = kv, k_a = -ka (the platoon leader's kp h v_L cancels) behind the lag tau.
+  FollowerTransfer PlatoonTransfer(const Observation& eq, double lag_s) const override;
   const FlatbedParams& params() const { return p_; }
 
  private:

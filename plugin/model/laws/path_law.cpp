@@ -73,6 +73,17 @@ CfPartials PathLaw::LineariseCooperative(const Observation& obs, double vl) cons
   return d;
 }
 
+FollowerTransfer PathLaw::PlatoonTransfer(const Observation& eq, double lag_s) const {
+  (void)eq;  // a linear law
+  const PathGains g = PathGainsOf(p_);
+  FollowerGains k;
+  k.k_s = -g.a5;
+  k.k_v = g.a3 + g.a4;
+  k.k_p = -g.a3;
+  k.k_pa = g.a1;
+  return LaggedFollowerTransfer(k, lag_s, "Rajamani 2012 eq. 7.41, the platoon leader's terms cancelled");
+}
+
 std::string PathLaw::Describe() const {
   return "PATH C1=" + FormatNumber(p_.c1) + " xi=" + FormatNumber(p_.xi) +
          " omegaN=" + FormatNumber(p_.omega_n) + " spacing=" + FormatNumber(p_.spacing) +

@@ -68,6 +68,9 @@ class PathLaw final : public CarFollowingLaw {
   CfPartials LineariseCooperative(const Observation& obs, double vl) const override;
   std::shared_ptr<const CarFollowingLaw> WithLargerGaps(double extra_gap_m,
                                                        double extra_time_gap_s) const override;
+  // Rajamani eq. 7.41's spacing-error transfer with the platoon leader's terms cancelled
+  // (k_s = -a5, k_v = a3 + a4, k_p = -a3, k_pa = a1) behind the lag tau.
+  FollowerTransfer PlatoonTransfer(const Observation& eq, double lag_s) const override;
   const PathParams& params() const { return p_; }
 
  private:

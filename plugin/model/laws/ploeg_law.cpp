@@ -1,5 +1,10 @@
 #include "model/laws/ploeg_law.h"
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
 #include "model/laws/plexe_acc_law.h"
 #include "util/error.h"
 
@@ -10,6 +15,35 @@ double PloegLaw::Step(const LawInput& in, LawState* state) const {
   if (s == nullptr) return PloegSteadyCommand(in.obs, in.own_accel, in.v2v, p_);
   s->u = PloegCommand(in.obs, in.own_accel, in.v2v, s->u, p_);
   return s->u;
+}
+
+double PloegMinH(double kp, double kd, double tau) {
+  if (!(tau > 0.0)) return 0.0;
+  double worst = 0.0;
+  constexpr int kPoints = 4001;
+  for (int i = 0; i < kPoints; ++i) {
+    const double w = std::pow(10.0, -4.0 + 6.0 * i / (kPoints - 1));
+    const double w2 = w * w;
+    const double re = kp - w2, im = kd * w - tau * w2 * w;
+    worst = std::max(worst, (2 * kd * tau * w2 - tau * tau * w2 * w2) / (re * re + im * im));
+  }
+  return std::sqrt(worst);
+}
+
+FollowerTransfer PloegLaw::PlatoonTransfer(const Observation& eq, double lag_s) const {
+  (void)eq;  // a linear law
+  const double h = p_.h, kp = p_.kp, kd = p_.kd, tau = lag_s;
+  FollowerTransfer t;
+  t.num = {1.0, kd, kp};
+  t.den = {h * tau, h + tau, h * kd + 1.0, h * kp + kd, kp};  // (h p + 1)(tau p^3 + ...)
+  t.model = "Ploeg et al. 2011, the predecessor's realised acceleration as feed-forward";
+  const double h_min = PloegMinH(kp, kd, tau);
+  char bound[32];
+  std::snprintf(bound, sizeof bound, "%.4g", h_min);
+  t.note = "string-stable iff ploegH >= " + std::string(bound) + " s (behind actuatorLag " +
+           FormatNumber(tau) + " s with ploegKp " + FormatNumber(kp) + ", ploegKd " +
+           FormatNumber(kd) + "); ploegH is " + FormatNumber(h);
+  return t;
 }
 
 std::string PloegLaw::Describe() const {

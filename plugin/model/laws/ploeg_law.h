@@ -47,11 +47,23 @@ class PloegLaw final : public CarFollowingLaw {
   }
   std::shared_ptr<const CarFollowingLaw> WithLargerGaps(double extra_gap_m,
                                                        double extra_time_gap_s) const override;
+  // Ploeg et al. 2011's closed loop with the predecessor's realised acceleration as the
+  // feed-forward (what the beacons carry) behind the lag tau:
+  //   Gamma(p) = (p^2 + kd p + kp) / ((h p + 1)(tau p^3 + p^2 + kd p + kp))
+  // (1 / (h p + 1) without a lag); its note gives the smallest string-stable h (PloegMinH).
+  FollowerTransfer PlatoonTransfer(const Observation& eq, double lag_s) const override;
   const PloegParams& params() const { return p_; }
 
  private:
   PloegParams p_;
 };
+
+// The smallest h for which |Gamma(j w)| <= 1 at every w (PlatoonTransfer's Gamma) with gains
+// kp, kd behind the lag tau [s]: h_min^2 = max_w (2 kd tau w^2 - tau^2 w^4) / ((kp - w^2)^2 +
+// (kd w - tau w^3)^2) (expand |Gamma|^2 <= 1); 0 without a lag. The max is taken over a
+// logarithmic grid of 4001 w in [1e-4, 1e2] rad/s (the numerator is negative above
+// w^2 = 2 kd / tau).
+double PloegMinH(double kp, double kd, double tau);
 
 // model="Ploeg": ploegH, ploegKp, ploegKd, standstillGap, minGap, the cruise control's
 // attributes (no leader); the V2V receiver.
