@@ -170,7 +170,7 @@ TEST(ExperimentLoader, RejectsWhatItDoesNotUnderstand) {
   EXPECT_NE(e.find("k2 = -1"), std::string::npos) << e;
   e = ExperimentError(std::string(g).replace(g.find("model=\"OVRV\""), 12, "model=\"PID\""));
   EXPECT_NE(e.find("model=\"PID\": expected OVRV, IDM, ACC, CACC, linear, expression, PlexeACC, "
-                   "Ploeg, PATH or Flatbed"),
+                   "Ploeg, PATH, Flatbed or Consensus"),
             std::string::npos)
       << e;
   e = ExperimentError(std::string(g).replace(g.find("asvEnd=\"200\""), 12, "asvEnd=\"20\""));
