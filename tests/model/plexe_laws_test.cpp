@@ -60,6 +60,9 @@ struct Platoon {
   // Platoon b's law receives the platoon leader's (b0's) beacons; false: its predecessor's in
   // their place (a negative control for a law that reads the platoon leader).
   bool leader_beacons = true;
+  // Consensus (controller 5): SUMO's default 8-car topology (every member's data fed, each
+  // follower at its own index) instead of a platoon of two headed by the predecessor.
+  bool consensus_default_topology = false;
 };
 
 std::string Routes(const Platoon& o) {
@@ -117,8 +120,9 @@ void SetUpCcPlatoon(const Platoon& o) {
     if (o.controller == 5) {
       // Consensus: a_i is vehicle 1 of a platoon of two headed by its predecessor (the topology
       // the law's predecessor link feeds; docs/laws.md, "Consensus").
-      libsumo::Vehicle::setParameter(id, "carFollowModel.ccps", "2");
-      libsumo::Vehicle::setParameter(id, "carFollowModel.ccvp", "1");
+      const bool all = o.consensus_default_topology;
+      libsumo::Vehicle::setParameter(id, "carFollowModel.ccps", all ? "8" : "2");
+      libsumo::Vehicle::setParameter(id, "carFollowModel.ccvp", all ? std::to_string(i) : "1");
     }
   }
 }
@@ -127,19 +131,30 @@ void SetUpCcPlatoon(const Platoon& o) {
 // acceleration, x, y, time, controller acceleration, vx, vy, angle (MSCFModel_CC::setParameter,
 // "ccpsa" and "cclsa"; Ploeg and the ACC read no leader data).
 // Consensus' vehicle data (MSCFModel_CC::setParameter, "ccvd"): index, speed, acceleration, x,
-// y, time, length, controller acceleration, vx, vy, angle; a_i's vehicle 0 is its predecessor.
-void FeedConsensusData(double t) {
+// y, time, length, controller acceleration, vx, vy, angle; a_i's vehicle 0 is its predecessor,
+// or, in SUMO's default topology, every a_j is vehicle j.
+std::string ConsensusData(int index, const std::string& id, double t) {
+  const double v = libsumo::Vehicle::getSpeed(id);
+  const double a = libsumo::Vehicle::getAcceleration(id);
+  const libsumo::TraCIPosition x = libsumo::Vehicle::getPosition(id);
+  const double heading = libsumo::Vehicle::getAngle(id) * std::numbers::pi / 180.0;
+  return std::to_string(index) + ":" + Num(v) + ":" + Num(a) + ":" + Num(x.x) + ":" + Num(x.y) +
+         ":" + Num(t) + ":" + Num(kLength) + ":" + Num(a) + ":" + Num(v * std::sin(heading)) +
+         ":" + Num(v * std::cos(heading)) + ":" + Num(libsumo::Vehicle::getAngle(id));
+}
+
+void FeedConsensusData(const Platoon& o, double t) {
   for (int i = 1; i <= kFollowers; ++i) {
-    const std::string pred = Id("a", i - 1);
-    const double v = libsumo::Vehicle::getSpeed(pred);
-    const double a = libsumo::Vehicle::getAcceleration(pred);
-    const libsumo::TraCIPosition x = libsumo::Vehicle::getPosition(pred);
-    const double heading = libsumo::Vehicle::getAngle(pred) * std::numbers::pi / 180.0;
-    libsumo::Vehicle::setParameter(
-        Id("a", i), "carFollowModel.ccvd",
-        "0:" + Num(v) + ":" + Num(a) + ":" + Num(x.x) + ":" + Num(x.y) + ":" + Num(t) + ":" +
-            Num(kLength) + ":" + Num(a) + ":" + Num(v * std::sin(heading)) + ":" +
-            Num(v * std::cos(heading)) + ":" + Num(libsumo::Vehicle::getAngle(pred)));
+    if (!o.consensus_default_topology) {
+      libsumo::Vehicle::setParameter(Id("a", i), "carFollowModel.ccvd",
+                                     ConsensusData(0, Id("a", i - 1), t));
+      continue;
+    }
+    for (int j = 0; j <= kFollowers; ++j) {
+      if (j != i) {
+        libsumo::Vehicle::setParameter(Id("a", i), "carFollowModel.ccvd", ConsensusData(j, Id("a", j), t));
+      }
+    }
   }
 }
 
@@ -173,7 +188,7 @@ Outcome RunPlatoons(const Platoon& o, const CarFollowingLaw& law) {
   for (double t = kDt; t < kEnd; t += kDt) {
     for (const char* leader : {"a0", "b0"}) libsumo::Vehicle::setSpeed(leader, Profile(t));
     FeedPredecessors(libsumo::Simulation::getTime());
-    if (o.controller == 5) FeedConsensusData(libsumo::Simulation::getTime());
+    if (o.controller == 5) FeedConsensusData(o, libsumo::Simulation::getTime());
     for (int i = 1; i <= kFollowers; ++i) {
       const std::string id = Id("b", i);
       const std::string pred = Id("b", i - 1);
@@ -356,6 +371,13 @@ TEST(PlexeLaws, ConsensusDrivesLikeSumosCcModelOnASinusoidAndAHardBrake) {
   const Outcome blind = RunPlatoons(o, law);
   Print("Consensus without beacons", blind);
   EXPECT_GT(blind.worst, 0.05);
+  // SUMO's default 8-car topology (K[i][0] = 80 on the distance to the head for i >= 2, which
+  // no beacon of ours can feed: docs/laws.md, "Consensus") is another controller.
+  o.beacons = true;
+  o.consensus_default_topology = true;
+  const Outcome full = RunPlatoons(o, law);
+  Print("Consensus against SUMO's default 8-car topology", full);
+  EXPECT_GT(full.worst, 0.05);
 }
 
 }  // namespace
