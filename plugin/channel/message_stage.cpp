@@ -6,8 +6,9 @@ namespace accattack {
 
 const std::vector<Beacon>& MessageStage::Update(long k, double t, double dt, bool sends,
                                                 double speed_mps, std::uint64_t key,
-                                                double accel_mps2) {
-  const std::vector<Beacon>& radio = radio_->Update(k, t, dt, sends, speed_mps, key, accel_mps2);
+                                                double accel_mps2, PlanePoint pos) {
+  const std::vector<Beacon>& radio =
+      radio_->Update(k, t, dt, sends, speed_mps, key, accel_mps2, pos);
   out_.clear();
   switch (attack_.kind) {
     case MessageAttack::Kind::kDelay:
@@ -48,6 +49,7 @@ Beacon MessageStage::Resent(const Beacon& b, const Beacon& source) {
   Beacon out = b;
   out.leader_speed_mps = source.leader_speed_mps;
   out.leader_accel_mps2 = source.leader_accel_mps2;
+  out.pos = source.pos;
   return out;
 }
 

@@ -26,6 +26,7 @@ struct MessageSwitch {
 //          age grows by D); at the switch-off what is held back arrives at once.
 //   jam:   each beacon the radio delivered is lost with probability messageLoss (1: every one),
 //          drawn per beacon from the link's key and its send step.
+//   (the payload: speed, acceleration and position; the stamps: sent_k, sent_s)
 //   freeze: each beacon the radio delivers carries the payload of the last one it delivered
 //          before the onset (none: the first after it), with its own stamps (as if fresh).
 //   replay: each beacon the radio delivers carries the payload of the newest one sent at
@@ -37,7 +38,7 @@ class MessageStage final : public LinkStage {
       : radio_(std::move(radio)), attack_(attack), on_(std::move(on)) {}
 
   const std::vector<Beacon>& Update(long k, double t, double dt, bool sends, double speed_mps,
-                                    std::uint64_t key, double accel_mps2) override;
+                                    std::uint64_t key, double accel_mps2, PlanePoint pos) override;
 
  private:
   struct Held {
@@ -48,7 +49,7 @@ class MessageStage final : public LinkStage {
   void Jam(const std::vector<Beacon>& radio, std::uint64_t key);
   void Freeze(const std::vector<Beacon>& radio);
   void Replay(const std::vector<Beacon>& radio);
-  // `b` with the payload of `source` (its speed and acceleration), b's stamps.
+  // `b` with the payload of `source` (its speed, acceleration and position), b's stamps.
   static Beacon Resent(const Beacon& b, const Beacon& source);
 
   std::unique_ptr<LinkStage> radio_;

@@ -74,7 +74,9 @@ const LinkSpec& V2vChannel::Spec(int receiver, int link) const {
 void V2vChannel::Step(int receiver, long k, double t, double dt, const Heard& ahead,
                       const Heard* head) {
   Receiver& r = receivers_[static_cast<size_t>(receiver)];
-  const Heard none;
+  Heard none;  // a platoon leader's link without one: no sender, the receiver as `ahead` says
+  none.own_speed_mps = ahead.own_speed_mps;
+  none.own_pos = ahead.own_pos;
   for (size_t i = 0; i < r.links.size(); ++i) {
     const bool leader_link = r.links[i].spec.kind == LinkSpec::Kind::kLaw &&
                              r.links[i].spec.topology == LinkTopology::kPlatoonLeader;
@@ -86,11 +88,13 @@ void V2vChannel::Step(int receiver, long k, double t, double dt, const Heard& ah
 void V2vChannel::StepLink(Receiver& r, size_t i, long k, double t, double dt, const Heard& ahead) {
   Link& l = r.links[i];
   std::vector<Beacon>& arrived = r.received[i].arrived;
+  r.received[i].receiver_pos = ahead.own_pos;
   if (l.spec.kind == LinkSpec::Kind::kObserver) {
     // Every vehicle ahead sends a CAM. Its speed as the receiver's truth frames it, v + dv
     // (bit for bit the crosscheck detector's payload before the channel).
     const double speed = ahead.own_speed_mps + (ahead.speed_mps - ahead.own_speed_mps);
-    arrived = l.stage->Update(k, t, dt, ahead.in_range, speed, l.spec.key, ahead.accel_mps2);
+    arrived = l.stage->Update(k, t, dt, ahead.in_range, speed, l.spec.key, ahead.accel_mps2,
+                              ahead.pos);
     return;
   }
   // A law's link: a new sender is a new link, nothing of the old one's carries over.
@@ -101,7 +105,7 @@ void V2vChannel::StepLink(Receiver& r, size_t i, long k, double t, double dt, co
     l.newest.reset();
   }
   arrived = l.stage->Update(k, t, dt, ahead.cooperative, ahead.speed_mps, l.spec.key,
-                            ahead.accel_mps2);
+                            ahead.accel_mps2, ahead.pos);
   if (!arrived.empty()) l.newest = arrived.back();
   V2vInput in;
   if (l.newest && t - l.newest->sent_s <= l.spec.timeout_s + 1e-9) {

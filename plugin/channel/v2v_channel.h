@@ -44,6 +44,9 @@ struct ReceivedBeacons {
   std::vector<Beacon> arrived;
   double latency_s = 0.0;  // the link's
   double noise_mps = 0.0;  // the link's beacon noise (the fusion's sigma)
+  // The receiver's own front bumper at this step, in the beacons' frame (Beacon::pos) [m]: a
+  // reader compares a beacon's position with it (and with its radar's range and spacing).
+  PlanePoint receiver_pos;
 };
 
 // What the receiver's engine state says of one sender at one step: the vehicle ahead (its
@@ -55,7 +58,9 @@ struct Heard {
   double speed_mps = 0.0;     // its speed (of the vehicle ahead: as the engine reports the
                               // receiver's leader) [m/s]
   double accel_mps2 = 0.0;    // its realised acceleration (0 at its first sample) [m/s^2]
+  PlanePoint pos;             // its front bumper (engine/engine.h, VehicleState::x) [m]
   double own_speed_mps = 0.0;  // the receiver's speed [m/s]
+  PlanePoint own_pos;          // the receiver's front bumper [m]
 };
 
 // The V2V channel: every link of the run (sender slot -> receiver slot) and, each step, each

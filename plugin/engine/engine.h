@@ -33,6 +33,7 @@ enum ReadBits : unsigned {
   kReadLeader = 4,   // leader, spacing, leader speed (ACC vehicles, trajectories.csv rows)
   kReadControl = 8,  // next signal; with kReadPlace the distance to the lane's end (ACC vehicles)
   kReadEdge = 16,    // the edge (an attack triggered on an edge)
+  kReadPosition = 32,  // x, y in the network's frame (the V2V channel's beacons)
 };
 
 struct SlotRead {
@@ -57,6 +58,10 @@ struct VehicleState {
   double spacing = 0.0;       // [m]
   double leader_speed = 0.0;  // [m/s]
   std::string edge;  // kReadEdge
+  // kReadPosition: the front bumper's centre in the network's Cartesian frame [m] (SUMO's
+  // getPosition; the ODE engine: the same point of its lane's shape at pos).
+  double x = 0.0;
+  double y = 0.0;
   // kReadControl
   double to_lane_end = 0.0;  // [m] from the front bumper to the end of its lane
   bool internal_lane = false;  // inside an intersection

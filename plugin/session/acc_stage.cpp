@@ -20,6 +20,14 @@ void RequireFiniteAccel(const AccController& own, const std::string& vehicle, do
   if (!c.nonfinite_accel || own.nonfinite_accel() == NonFiniteAccel::kHold) return;
   throw SimulationError(NonFiniteAccelError(t, vehicle, d.controller->law(), c, d.input, own_accel));
 }
+
+// The V2V channel has links only for a law that reads beacons and for detectors (observer
+// links): then every vehicle's position is read, as a beacon's sender or its receiver.
+unsigned PositionReads(const Experiment& exp) {
+  bool v2v = !exp.detectors.empty();
+  for (const auto& [id, spec] : exp.controllers) v2v = v2v || spec.controller->law().UsesV2v();
+  return v2v ? kReadPosition : 0u;
+}
 }  // namespace
 
 VehicleStages::VehicleStages(const Experiment& exp, const RunPlan& plan, Engine& engine,
@@ -31,6 +39,7 @@ VehicleStages::VehicleStages(const Experiment& exp, const RunPlan& plan, Engine&
       step_(plan.step),
       junctions_(engine.HasJunctions()),
       may_override_(engine.MayOverrideCommands()),
+      position_reads_(PositionReads(exp)),
       assign_(exp.attacks) {
   if (engine.ShowsMarks()) marks_.emplace(engine);
 }
@@ -114,7 +123,7 @@ void VehicleStages::Depart(const std::string& id) {
   order_.insert(pos, slot);
   engine_.Admit(slot, id);
   std::string type = engine_.TypeOf(slot);
-  unsigned what = kReadMotion;
+  unsigned what = kReadMotion | position_reads_;
   if (const AccAssignment* rule = exp_.AccRuleFor(id, type)) {
     AssignAcc(s, slot, *rule, type);
     what |= AccReads(s);
@@ -251,7 +260,7 @@ void VehicleStages::Read() {
   const bool rows = plan_.RowsAt(k_);
   for (const int slot : order_) {
     const Slot& s = slots_[static_cast<size_t>(slot)];
-    unsigned what = kReadMotion;
+    unsigned what = kReadMotion | position_reads_;
     const bool acc = s.acc.controller != nullptr;
     if (acc) what |= AccReads(s);
     if (rows && (acc || plan_.filter == TrajectoryFilter::kAll)) what |= kReadPlace | kReadLeader;
@@ -413,10 +422,12 @@ void VehicleStages::Receive(int slot, const VehicleState& st) {
   ahead.in_range = st.has_leader;
   ahead.speed_mps = st.leader_speed;
   ahead.own_speed_mps = st.speed;
+  ahead.own_pos = {st.x, st.y};
   if (ahead.sender >= 0) {
     const Slot& l = slots_[static_cast<size_t>(ahead.sender)];
     const VehicleState& ls = states_[static_cast<size_t>(ahead.sender)];
     ahead.cooperative = l.sends_beacons && ls.present && ls.valid;
+    ahead.pos = {ls.x, ls.y};
     // Its realised acceleration, 0 where the engine's figure is not one (first sample).
     ahead.accel_mps2 = k_ > l.depart_k ? ls.accel : 0.0;
   }
@@ -430,12 +441,14 @@ void VehicleStages::Receive(int slot, const VehicleState& st) {
   Heard head;
   head.sender = channel_.SenderSlot(slot, head_slot, identity, LinkTopology::kPlatoonLeader);
   head.own_speed_mps = st.speed;
+  head.own_pos = ahead.own_pos;
   if (head.sender >= 0) {
     const Slot& l = slots_[static_cast<size_t>(head.sender)];
     const VehicleState& ls = states_[static_cast<size_t>(head.sender)];
     head.in_range = true;
     head.cooperative = true;  // the chain holds only beacon senders with a usable state
     head.speed_mps = ls.speed;
+    head.pos = {ls.x, ls.y};
     head.accel_mps2 = k_ > l.depart_k ? ls.accel : 0.0;
   }
   channel_.Step(slot, k_, t_, step_, ahead, &head);

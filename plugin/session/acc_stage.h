@@ -164,6 +164,9 @@ class VehicleStages final : public StageLaw {
   const double step_;
   const bool junctions_;  // engine_.HasJunctions()
   const bool may_override_;  // engine_.MayOverrideCommands()
+  // kReadPosition for every vehicle when the run's V2V channel may have links (a law that
+  // reads beacons, or a detector): the beacons' and the receivers' positions; else 0.
+  const unsigned position_reads_;
   std::optional<MarkSink> marks_;  // engines that show marks
   RunRecorder* rec_ = nullptr;
   std::unique_ptr<DetectionMonitor> detection_;

@@ -8,12 +8,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <iostream>
 #include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "channel/v2v_channel.h"
 #include "engine/engine_factory.h"
 #include "io/attack_loader.h"
 #include "io/experiment.h"
@@ -46,10 +49,11 @@ constexpr const char* kPath =
     "model=\"PATH\" c1=\"0.5\" xi=\"1\" omegaN=\"0.2\" constSpacing=\"5\" minGap=\"2.5\"";
 
 // The platoon of scenarios/platoon/experiment.xml with `law` on a 0.1 s law link (timeout 1 s),
-// the crosscheck detector and `attacks` (an attack file's path; empty: none).
-std::string PlatoonXml(const std::filesystem::path& attacks, const char* law = kCacc) {
+// the crosscheck detector and `attacks` (an attack file's path; empty: none), on `config`.
+std::string PlatoonXml(const std::filesystem::path& attacks, const char* law = kCacc,
+                       const std::filesystem::path& config = Platoon() / "platoon.sumocfg") {
   return "<experiment>\n"
-         "  <sumo config=\"" + (Platoon() / "platoon.sumocfg").string() +
+         "  <sumo config=\"" + config.string() +
          "\" step-length=\"0.1\" end=\"120\"/>\n"
          "  <controller id=\"cacc\" " + law + " accelMax=\"3\" decelMax=\"9\" speedMax=\"30\" "
          "sensorRange=\"250\" beaconRate=\"10\" beaconLatency=\"0.1\" beaconLoss=\"0\"/>\n"
@@ -65,6 +69,7 @@ std::string PlatoonXml(const std::filesystem::path& attacks, const char* law = k
 struct Sample {
   double speed = 0.0;
   double accel = 0.0;           // its realised acceleration (what a beacon of it carries)
+  double pos = 0.0;             // its front bumper along the lane [m]
   bool active = false;          // its attack was on
   V2vInput fed;                 // what its law was fed
   V2vInput head;                // what its law was fed from its platoon leader
@@ -83,6 +88,7 @@ Trace RunTrace(const Experiment& exp, EngineKind kind) {
     Sample s;
     s.speed = r.speed;
     s.accel = r.accel;
+    s.pos = r.pos;
     if (r.control) {
       s.active = r.control->attack_active;
       s.fed = r.control->v2v_perceived;
@@ -102,14 +108,15 @@ Trace RunTrace(const Experiment& exp, EngineKind kind) {
   return trace;
 }
 
-Experiment PlatoonWith(const TempDir& dir, const std::string& attack, const char* law = kCacc) {
+Experiment PlatoonWith(const TempDir& dir, const std::string& attack, const char* law = kCacc,
+                       const std::filesystem::path& config = Platoon() / "platoon.sumocfg") {
   std::filesystem::path attacks;
   if (!attack.empty()) {
     attacks = dir.path() / "attacks.xml";
     WriteText(attacks, "<attacks>\n  " + attack + "\n</attacks>\n");
   }
   const auto file = dir.path() / "e.xml";
-  WriteText(file, PlatoonXml(attacks, law));
+  WriteText(file, PlatoonXml(attacks, law, config));
   return LoadExperiment(file);
 }
 
@@ -350,6 +357,120 @@ TEST(MessageAttackRun, ReplayResendsTheSendersStateTSecondsEarlierAsFresh) {
       EXPECT_NEAR(p4[k].fed.age_s, 0.1, 1e-9) << at;
     }
   }
+}
+
+// Every beacon p4 receives carries p3's position at the send step, in SUMO's x, y frame: on
+// the platoon's straight road (lane shape 0,-1.6 -> 8000,-1.6) x is p3's lane position and y
+// is -1.6 on every engine, and the three engines' positions are equal.
+TEST(BeaconPosition, EveryBeaconCarriesTheSendersPositionAtTheSendStepOnEveryEngine) {
+  TempDir dir("beacon-pos");
+  const Experiment exp = PlatoonWith(dir, "");
+  std::map<EngineKind, std::vector<PlanePoint>> seen;
+  for (const EngineKind kind : kEngines) {
+    const Trace trace = RunTrace(exp, kind);
+    const std::vector<Sample>& p4 = trace.at("p4");
+    const std::vector<Sample>& p3 = trace.at("p3");
+    for (size_t k = 1; k < p4.size(); ++k) {
+      const std::string at = " at k " + std::to_string(k) + " on " + ToString(kind);
+      ASSERT_EQ(p4[k].arrived.size(), 1u) << at;
+      const Beacon& b = p4[k].arrived[0];
+      ASSERT_EQ(b.sent_k, static_cast<long>(k) - 1) << at;
+      EXPECT_NEAR(b.pos.x, p3[k - 1].pos, 1e-9) << at;
+      EXPECT_NEAR(b.pos.y, -1.6, 1e-12) << at;
+      seen[kind].push_back(b.pos);
+    }
+    EXPECT_GT(seen[kind].back().x - seen[kind].front().x, 1000.0) << "p3 drives on";
+  }
+  for (const EngineKind kind : {EngineKind::kTraci, EngineKind::kOde}) {
+    ASSERT_EQ(seen[kind].size(), seen[EngineKind::kSumo].size());
+    for (size_t i = 0; i < seen[kind].size(); ++i) {
+      EXPECT_NEAR(seen[kind][i].x, seen[EngineKind::kSumo][i].x, 1e-6) << i << " " << ToString(kind);
+      EXPECT_NEAR(seen[kind][i].y, seen[EngineKind::kSumo][i].y, 1e-6) << i << " " << ToString(kind);
+    }
+  }
+}
+
+// The frame is the network's, not the lane's: on a copy of the platoon road whose lane bends
+// (shape 100,200 -> 1100,200 -> 5900,6600: 1000 m east, then 8000 m north-east, 9000 m of shape
+// for the lane's 8000 m, so SUMO scales lane positions by 9/8), the ODE engine's beacon positions
+// equal SUMO's getPosition (embedded and over TraCI), before and after the bend.
+TEST(BeaconPosition, TheOdeEngineReproducesSumosPositionOnABentLane) {
+  TempDir dir("beacon-bent");
+  std::ifstream in(SourceDir() / "scenarios" / "paper" / "paper.net.xml");
+  std::string net((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string straight = "shape=\"0.00,-1.60 8000.00,-1.60\"";
+  ASSERT_NE(net.find(straight), std::string::npos);
+  net.replace(net.find(straight), straight.size(), "shape=\"100.00,200.00 1100.00,200.00 5900.00,6600.00\"");
+  WriteText(dir.path() / "bent.net.xml", net);
+  WriteText(dir.path() / "bent.sumocfg",
+            "<configuration><input><net-file value=\"bent.net.xml\"/><route-files value=\"" +
+                (Platoon() / "platoon.rou.xml").string() +
+                "\"/></input><time><begin value=\"0\"/><step-length value=\"0.1\"/></time>"
+                "<processing><collision.mingap-factor value=\"0\"/><collision.action "
+                "value=\"warn\"/></processing></configuration>\n");
+  const Experiment exp = PlatoonWith(dir, "", kCacc, dir.path() / "bent.sumocfg");
+  std::map<EngineKind, std::vector<PlanePoint>> seen;
+  for (const EngineKind kind : kEngines) {
+    const Trace trace = RunTrace(exp, kind);
+    for (size_t k = 1; k < trace.at("p4").size(); ++k) {
+      ASSERT_EQ(trace.at("p4")[k].arrived.size(), 1u) << k << " " << ToString(kind);
+      seen[kind].push_back(trace.at("p4")[k].arrived[0].pos);
+    }
+  }
+  const std::vector<PlanePoint>& sumo = seen[EngineKind::kSumo];
+  // p3 departs at 723.5 m (813.9 m of shape: on the first segment, y = 200) and is past the
+  // bend (889 m of lane) at the end.
+  EXPECT_NEAR(sumo.front().y, 200.0, 1e-9);
+  EXPECT_GT(sumo.back().y, 1000.0);
+  for (const EngineKind kind : {EngineKind::kTraci, EngineKind::kOde}) {
+    ASSERT_EQ(seen[kind].size(), sumo.size());
+    double worst = 0.0;
+    for (size_t i = 0; i < sumo.size(); ++i) {
+      worst = std::max({worst, std::abs(seen[kind][i].x - sumo[i].x), std::abs(seen[kind][i].y - sumo[i].y)});
+    }
+    std::cout << ToString(kind) << " vs sumo on the bent lane: largest position difference "
+              << std::scientific << worst << " m\n";
+    EXPECT_LT(worst, 1e-6) << ToString(kind);
+  }
+}
+
+// A reader of a link gets the receiver's own position with the beacons (ReceivedBeacons::
+// receiver_pos), on an observer link and on a law link of each topology, beside the beacon's
+// sender position (the session fills Heard from the engine's x, y: the runs above).
+TEST(BeaconPosition, EveryLinkGivesItsReadersTheReceiversOwnPosition) {
+  V2vChannel ch;
+  ch.Open(0);
+  LinkSpec observer;
+  observer.kind = LinkSpec::Kind::kObserver;
+  const int o = ch.AddLink(0, observer);
+  V2vLinkParams p;
+  p.latency_s = 0.0;
+  const int law = ch.AddLawLink(0, p, 1);
+  const int head = ch.AddLawLink(0, p, 2, {}, LinkTopology::kPlatoonLeader);
+  ASSERT_EQ(ch.SenderSlot(0, 1, 11), 1);
+  ASSERT_EQ(ch.SenderSlot(0, 2, 12, LinkTopology::kPlatoonLeader), 2);
+  Heard ahead;
+  ahead.sender = 1;
+  ahead.in_range = ahead.cooperative = true;
+  ahead.speed_mps = 20.0;
+  ahead.pos = {120.0, -1.6};
+  ahead.own_speed_mps = 19.0;
+  ahead.own_pos = {100.0, -1.6};
+  Heard leader = ahead;
+  leader.sender = 2;
+  leader.pos = {160.0, -1.6};
+  ch.Step(0, 0, 0.0, 0.1, ahead, &leader);
+  for (const int link : {o, law, head}) {
+    const ReceivedBeacons& rx = ch.Received(0)[static_cast<size_t>(link)];
+    EXPECT_EQ(rx.receiver_pos.x, 100.0) << link;
+    EXPECT_EQ(rx.receiver_pos.y, -1.6) << link;
+    ASSERT_EQ(rx.arrived.size(), 1u) << link;
+    EXPECT_EQ(rx.arrived[0].pos.x, link == head ? 160.0 : 120.0) << link;
+    EXPECT_EQ(rx.arrived[0].pos.y, -1.6) << link;
+  }
+  // Without a platoon leader (none heard) its link still reports where the receiver is.
+  ch.Step(0, 1, 0.1, 0.1, ahead);
+  EXPECT_EQ(ch.Received(0)[static_cast<size_t>(head)].receiver_pos.x, 100.0);
 }
 
 // Each refusal names the file and line, the value and what was expected.

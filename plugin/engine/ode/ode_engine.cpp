@@ -333,6 +333,11 @@ void OdeEngine::Read(const std::vector<SlotRead>& requests, std::vector<VehicleS
     s.lane = sc_.lane_id;
     s.edge = sc_.edge_id;
     s.pos = y_[i];
+    if (r.what & kReadPosition) {
+      const std::array<double, 2> xy = LanePoint(sc_, s.pos);
+      s.x = xy[0];
+      s.y = xy[1];
+    }
     const Observation truth = dyn_->Observe(i, y_);
     s.has_leader = truth.has_leader;
     s.spacing = truth.s;

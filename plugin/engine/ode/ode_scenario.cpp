@@ -105,7 +105,39 @@ struct Lane {
   std::string id;
   double length = 0.0;
   double speed = 0.0;
+  std::vector<std::array<double, 2>> shape;
 };
+
+// A lane's shape="x,y x,y ...": at least two points (SUMO writes one for every lane).
+std::vector<std::array<double, 2>> ReadShape(const XmlFile& net, const pugi::xml_node& lane) {
+  std::vector<std::array<double, 2>> out;
+  const std::string text = lane.attribute("shape").value();
+  size_t at = 0;
+  bool ok = true;
+  while (ok && at < text.size()) {
+    const size_t end = std::min(text.find(' ', at), text.size());
+    const std::string point = text.substr(at, end - at);
+    at = end + 1;
+    if (point.empty()) continue;
+    const size_t comma = point.find(',');
+    const auto x = ParseNumber(point.substr(0, comma));
+    // A third coordinate (z) is ignored: the frame is the plane's.
+    const size_t comma2 = comma == std::string::npos ? comma : point.find(',', comma + 1);
+    const auto y = comma == std::string::npos
+                       ? std::nullopt
+                       : ParseNumber(point.substr(comma + 1, comma2 == std::string::npos
+                                                                 ? std::string::npos
+                                                                 : comma2 - comma - 1));
+    ok = x && y;
+    if (ok) out.push_back({*x, *y});
+  }
+  if (!ok || out.size() < 2) {
+    throw InvalidInput(net.Where(lane) + ": lane '" + std::string(lane.attribute("id").value()) +
+                       "' needs shape=\"x,y x,y ...\" with at least two points, got \"" + text +
+                       "\"");
+  }
+  return out;
+}
 
 Lane ReadLane(const std::filesystem::path& net_file, const std::string& edge_id,
               const std::string& who) {
@@ -131,6 +163,7 @@ Lane ReadLane(const std::filesystem::path& net_file, const std::string& edge_id,
     }
     out.length = *length;
     out.speed = *speed;
+    out.shape = ReadShape(net, lanes[0]);
     return out;
   }
   throw InvalidInput(who + ": edge '" + edge_id + "' is not in the net file " + net_file.string());
@@ -551,6 +584,29 @@ void OrderFrontToBack(OdeScenario& out) {
 
 }  // namespace
 
+std::array<double, 2> LanePoint(const OdeScenario& sc, double pos) {
+  const std::vector<std::array<double, 2>>& shape = sc.lane_shape;
+  if (shape.size() < 2) return {pos, 0.0};  // a scenario built without a net file
+  const auto dist = [](const std::array<double, 2>& a, const std::array<double, 2>& b) {
+    return std::hypot(b[0] - a[0], b[1] - a[1]);
+  };
+  double shape_length = 0.0;
+  for (size_t i = 1; i < shape.size(); ++i) shape_length += dist(shape[i - 1], shape[i]);
+  // SUMO: pos * max(POSITION_EPS, shape length) / lane length, then PositionVector's offset.
+  const double offset = pos * (std::max(0.1, shape_length) / sc.lane_length_m);
+  double seen = 0.0;
+  for (size_t i = 0; i + 1 < shape.size(); ++i) {
+    const double next = dist(shape[i], shape[i + 1]);
+    if (seen + next > offset) {
+      const double f = (offset - seen) / next;
+      return {shape[i][0] + (shape[i + 1][0] - shape[i][0]) * f,
+              shape[i][1] + (shape[i + 1][1] - shape[i][1]) * f};
+    }
+    seen += next;
+  }
+  return shape.back();
+}
+
 OdeScenario LoadOdeScenario(const Experiment& exp) {
   // Read once by the experiment loader (no additional files here: refused below).
   const SumoScenario sc = exp.scenario ? *exp.scenario : LoadSumoScenario(exp.sumo_config);
@@ -563,6 +619,7 @@ OdeScenario LoadOdeScenario(const Experiment& exp) {
   out.lane_id = lane.id;
   out.lane_length_m = lane.length;
   out.lane_speed_mps = lane.speed;
+  out.lane_shape = lane.shape;
   for (const SumoVehicle& v : sc.vehicles) {
     OdeVehicle veh = ReadDeparture(v, lane);
     const SumoVType* vtype = VTypeOf(exp, sc, facts, v, veh);

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -49,8 +50,16 @@ struct OdeScenario {
   std::string lane_id;
   double lane_length_m = 0.0;
   double lane_speed_mps = 0.0;
+  // The lane's shape in the network's frame (its `shape` attribute) [m], >= 2 points.
+  std::vector<std::array<double, 2>> lane_shape;
   std::vector<OdeVehicle> vehicles;  // front to back: vehicles[i - 1] leads vehicles[i]
 };
+
+// The point at `pos` [m] along the lane (the front bumper's centre) in the network's frame, as
+// SUMO's getPosition computes it: pos scaled by the shape's length over the lane's length, then
+// that offset along the shape's segments (MSLane::geometryPositionAtOffset). Without a shape
+// (a scenario built in code): (pos, 0).
+std::array<double, 2> LanePoint(const OdeScenario& sc, double pos);
 
 // Sensor range of the human drivers: SUMO's car-following sees the leader on the same lane
 // at any distance.

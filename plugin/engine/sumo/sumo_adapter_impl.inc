@@ -136,6 +136,7 @@ class ApiAdapter final : public SumoAdapter {
     std::vector<int> vars{libsumo::VAR_SPEED, libsumo::VAR_ACCELERATION, libsumo::VAR_TIMELOSS};
     if (what & kReadPlace) vars.insert(vars.end(), {libsumo::VAR_LANE_ID, libsumo::VAR_LANEPOSITION});
     if (what & kReadEdge) vars.push_back(libsumo::VAR_ROAD_ID);
+    if (what & kReadPosition) vars.push_back(libsumo::VAR_POSITION);
     libsumo::TraCIResults params;
     if (what & kReadLeader) {
       vars.insert(vars.end(), {libsumo::VAR_MINGAP, libsumo::VAR_LEADER});
@@ -165,6 +166,11 @@ class ApiAdapter final : public SumoAdapter {
       s.pos = Double(res, libsumo::VAR_LANEPOSITION);
     }
     if (what & kReadEdge) s.edge = res.at(libsumo::VAR_ROAD_ID)->getString();
+    if (what & kReadPosition) {
+      const auto* p = dynamic_cast<const libsumo::TraCIPosition*>(res.at(libsumo::VAR_POSITION).get());
+      s.x = p != nullptr ? p->x : libsumo::INVALID_DOUBLE_VALUE;
+      s.y = p != nullptr ? p->y : libsumo::INVALID_DOUBLE_VALUE;
+    }
     s.has_leader = false;
     if (what & kReadLeader) {
       const auto* leader =
@@ -184,6 +190,11 @@ class ApiAdapter final : public SumoAdapter {
       if (what & kReadPlace) s.lane = api::Vehicle::getLaneID(id);
       if (what & kReadEdge) s.edge = api::Vehicle::getRoadID(id);
       if (what & kReadPlace) s.pos = api::Vehicle::getLanePosition(id);
+      if (what & kReadPosition) {
+        const libsumo::TraCIPosition p = api::Vehicle::getPosition(id);
+        s.x = p.x;
+        s.y = p.y;
+      }
       s.speed = api::Vehicle::getSpeed(id);
       s.accel = api::Vehicle::getAcceleration(id);
       s.time_loss = api::Vehicle::getTimeLoss(id);
