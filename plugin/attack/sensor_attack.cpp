@@ -257,6 +257,24 @@ std::optional<Expression> SensorAttack::Effective(Measurement which, const Attac
       gp->text(), var);
 }
 
+namespace {
+// The parameters of a content falsification or a ghost ("" for the other kinds).
+std::string DescribeMessageContent(const MessageAttack& m) {
+  using K = MessageAttack::Kind;
+  const auto pair = [](double x, double y) { return FormatNumber(x) + "," + FormatNumber(y) + " m"; };
+  switch (m.kind) {
+    case K::kConstSpeed: case K::kConstSpeedOffset: return " " + FormatNumber(m.value) + " m/s";
+    case K::kRandomSpeed: case K::kRandomSpeedOffset: return " " + FormatNumber(m.range) + " m/s";
+    case K::kConstPos: case K::kConstPosOffset: return " " + pair(m.value, m.value_y);
+    case K::kRandomPos: case K::kRandomPosOffset: return " " + pair(m.range, m.range_y);
+    case K::kGhost:
+      return " gap " + FormatNumber(m.ghost_gap_m) + " m, decel " + FormatNumber(m.ghost_decel) +
+             " m/s^2" + (m.ghost_replace ? ", replacing" : "");
+    default: return "";
+  }
+}
+}  // namespace
+
 std::string SensorAttack::Describe() const {
   // A V2V attack names only the functions it has ("leaderSpeed = vl+2", not "g1 = none, ...").
   const bool v2v_only = (FalsifiesV2v() || message_) && !g1_ && !g2_ && !consistent_;
@@ -276,6 +294,7 @@ std::string SensorAttack::Describe() const {
     if (message_->kind == MessageAttack::Kind::kJam && message_->loss < 1.0) {
       out += " " + FormatNumber(message_->loss);
     }
+    out += DescribeMessageContent(*message_);
     if (message_->from == MessageAttack::From::kPredecessor) out += " from predecessor";
     if (message_->from == MessageAttack::From::kPlatoonLeader) out += " from platoonLeader";
   }

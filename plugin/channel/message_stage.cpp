@@ -1,5 +1,8 @@
 #include "channel/message_stage.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "util/seeded_hash.h"
 
 namespace accattack {
@@ -22,6 +25,12 @@ const std::vector<Beacon>& MessageStage::Update(long k, double t, double dt, boo
       break;
     case MessageAttack::Kind::kReplay:
       Replay(radio);
+      break;
+    case MessageAttack::Kind::kGhost:
+      Ghost(radio);
+      break;
+    default:  // eventualStop and the speed and position falsifications
+      Rewrite(radio, key);
       break;
   }
   return out_;
@@ -53,6 +62,18 @@ Beacon MessageStage::Resent(const Beacon& b, const Beacon& source) {
   return out;
 }
 
+// While on, with `radio` not empty: the last beacon delivered before the onset, else the first.
+const Beacon& MessageStage::Anchor(const std::vector<Beacon>& radio) {
+  if (!frozen_) {
+    frozen_ = last_ ? *last_ : radio.front();
+    const double dx = frozen_->pos.x - on_->receiver_pos.x;
+    const double dy = frozen_->pos.y - on_->receiver_pos.y;
+    const double d = std::hypot(dx, dy);
+    ghost_dir_ = d > 1e-9 ? PlanePoint{dx / d, dy / d} : PlanePoint{1.0, 0.0};
+  }
+  return *frozen_;
+}
+
 void MessageStage::Freeze(const std::vector<Beacon>& radio) {
   if (!on_->on) {
     frozen_.reset();
@@ -60,10 +81,81 @@ void MessageStage::Freeze(const std::vector<Beacon>& radio) {
     out_ = radio;
     return;
   }
-  for (const Beacon& b : radio) {
-    if (!frozen_) frozen_ = last_ ? *last_ : b;
-    out_.push_back(Resent(b, *frozen_));
+  for (const Beacon& b : radio) out_.push_back(Resent(b, Anchor(radio)));
+}
+
+void MessageStage::Rewrite(const std::vector<Beacon>& radio, std::uint64_t key) {
+  if (!on_->on) {
+    frozen_.reset();
+    if (!radio.empty()) last_ = radio.back();
+    out_ = radio;
+    return;
   }
+  for (const Beacon& b : radio) {
+    if (attack_.kind != MessageAttack::Kind::kEventualStop) {
+      out_.push_back(Falsified(b, key));
+      continue;
+    }
+    Beacon stop = b;
+    stop.leader_speed_mps = 0.0;
+    stop.leader_accel_mps2 = 0.0;
+    stop.pos = Anchor(radio).pos;
+    out_.push_back(stop);
+  }
+}
+
+// Channels 10 and 11 of the link's key: independent of the radio's (7, 8) and jam's (9).
+Beacon MessageStage::Falsified(const Beacon& b, std::uint64_t key) const {
+  using K = MessageAttack::Kind;
+  const MessageAttack& m = attack_;
+  const auto u = [&](unsigned channel) { return UniformDraw(key, b.sent_k, channel); };
+  Beacon out = b;
+  double& v = out.leader_speed_mps;
+  switch (m.kind) {
+    case K::kConstSpeed: v = m.value; break;
+    case K::kConstSpeedOffset: v += m.value; break;
+    case K::kRandomSpeed: v = m.range * u(10); break;
+    case K::kRandomSpeedOffset: v += m.range * (2.0 * u(10) - 1.0); break;
+    case K::kConstPos: out.pos = {m.value, m.value_y}; break;
+    case K::kConstPosOffset: out.pos = {b.pos.x + m.value, b.pos.y + m.value_y}; break;
+    case K::kRandomPos: out.pos = {m.range * u(10), m.range_y * u(11)}; break;
+    case K::kRandomPosOffset:
+      out.pos = {b.pos.x + m.range * (2.0 * u(10) - 1.0), b.pos.y + m.range_y * (2.0 * u(11) - 1.0)};
+      break;
+    default: break;
+  }
+  v = std::max(0.0, v);  // a speed, not a velocity
+  return out;
+}
+
+void MessageStage::Ghost(const std::vector<Beacon>& radio) {
+  if (!on_->on) {
+    frozen_.reset();
+    if (!radio.empty()) last_ = radio.back();
+    out_ = radio;
+    return;
+  }
+  for (const Beacon& b : radio) {
+    (void)Anchor(radio);
+    if (!attack_.ghost_replace) out_.push_back(b);
+    out_.push_back(GhostBeacon(b));
+  }
+}
+
+Beacon MessageStage::GhostBeacon(const Beacon& b) const {
+  const Beacon& a = *frozen_;
+  const double tau = std::max(0.0, b.sent_s - a.sent_s);
+  const double v0 = a.leader_speed_mps;
+  const double d = attack_.ghost_decel;
+  // Braking at d until it stands (at v0 / d), then standing.
+  const double driving = d > 0.0 ? std::min(tau, v0 / d) : tau;
+  const double x = v0 * driving - 0.5 * d * driving * driving;
+  Beacon g = b;
+  g.leader_speed_mps = v0 - d * driving;
+  g.leader_accel_mps2 = d > 0.0 && tau < v0 / d ? -d : 0.0;
+  const double along = attack_.ghost_gap_m + x;
+  g.pos = {a.pos.x + ghost_dir_.x * along, a.pos.y + ghost_dir_.y * along};
+  return g;
 }
 
 void MessageStage::Replay(const std::vector<Beacon>& radio) {

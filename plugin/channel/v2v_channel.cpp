@@ -22,6 +22,7 @@ std::unique_ptr<LinkStage> V2vChannel::Start(const LinkSpec& spec) {
 
 int V2vChannel::AddLink(int receiver, LinkSpec spec) {
   Receiver& r = receivers_.at(static_cast<size_t>(receiver));
+  if (spec.kind == LinkSpec::Kind::kObserver && !spec.decorate) spec.decorate = r.observer_decorate;
   ReceivedBeacons rx;
   rx.latency_s = spec.latency_s;
   rx.noise_mps = spec.noise_mps;

@@ -72,8 +72,13 @@ class V2vChannel {
  public:
   // A receiver departs: its old links (of a vehicle that had the slot before) are dropped.
   void Open(int receiver);
-  // Declares a link to `receiver`; returns its index in Received(receiver).
+  // Declares a link to `receiver`; returns its index in Received(receiver). An observer link
+  // without its own `decorate` takes the receiver's (DecorateObservers).
   int AddLink(int receiver, LinkSpec spec);
+  // The message attack on the observer links `receiver` declares after this (until Open).
+  void DecorateObservers(int receiver, decltype(LinkSpec::decorate) decorate) {
+    receivers_.at(static_cast<size_t>(receiver)).observer_decorate = std::move(decorate);
+  }
   // Its cooperative law's link of `topology`, declared at most once per topology and departure,
   // the predecessor's first (link 0 then); `decorate`: a message attack on it (LinkSpec::decorate).
   int AddLawLink(int receiver, const V2vLinkParams& p, std::uint64_t key,
@@ -141,6 +146,7 @@ class V2vChannel {
     std::vector<Link> links;
     std::vector<ReceivedBeacons> received;
     int law = -1;  // the predecessor law link
+    decltype(LinkSpec::decorate) observer_decorate;  // DecorateObservers
     Source sources[2];  // by Index(LinkTopology)
   };
   static size_t Index(LinkTopology t) { return t == LinkTopology::kPredecessor ? 0u : 1u; }

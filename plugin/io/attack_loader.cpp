@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <set>
 #include <span>
@@ -236,19 +237,136 @@ void RequireFiniteTable(const ElementReader& r, const std::optional<Expression>&
   }
 }
 
-// message="delay" (messageDelay, messageDelayRate), "jam" (messageLoss), "freeze" or "replay"
-// (messageDelay), and messageFrom: the message attack on the receiver's law links (attack/message_attack.h); none without message=.
+// The message attack attributes (ReadAttack's list and ReadMessage's "needs message=").
+constexpr const char* kMessageAttributes[] = {"messageDelay", "messageDelayRate", "messageLoss",
+                                             "messageFrom", "messageValue", "messageRange",
+                                             "ghostGap", "ghostDecel", "ghostMode"};
+
+// message= names, in ToString's spelling.
+constexpr MessageAttack::Kind kMessageKinds[] = {
+    MessageAttack::Kind::kDelay,           MessageAttack::Kind::kJam,
+    MessageAttack::Kind::kFreeze,          MessageAttack::Kind::kReplay,
+    MessageAttack::Kind::kEventualStop,    MessageAttack::Kind::kConstSpeed,
+    MessageAttack::Kind::kConstSpeedOffset, MessageAttack::Kind::kRandomSpeed,
+    MessageAttack::Kind::kRandomSpeedOffset, MessageAttack::Kind::kConstPos,
+    MessageAttack::Kind::kConstPosOffset,  MessageAttack::Kind::kRandomPos,
+    MessageAttack::Kind::kRandomPosOffset, MessageAttack::Kind::kGhost};
+
+bool SpeedKind(MessageAttack::Kind k) {
+  using K = MessageAttack::Kind;
+  return k == K::kConstSpeed || k == K::kConstSpeedOffset || k == K::kRandomSpeed ||
+         k == K::kRandomSpeedOffset;
+}
+bool PosKind(MessageAttack::Kind k) {
+  using K = MessageAttack::Kind;
+  return k == K::kConstPos || k == K::kConstPosOffset || k == K::kRandomPos || k == K::kRandomPosOffset;
+}
+bool ValueKind(MessageAttack::Kind k) {
+  using K = MessageAttack::Kind;
+  return k == K::kConstSpeed || k == K::kConstSpeedOffset || k == K::kConstPos || k == K::kConstPosOffset;
+}
+
+MessageAttack::Kind ReadMessageKind(const ElementReader& r) {
+  const std::string kind = r.String("message");
+  for (const MessageAttack::Kind k : kMessageKinds) {
+    if (kind == ToString(k)) return k;
+  }
+  std::string names;
+  for (const MessageAttack::Kind k : kMessageKinds) {
+    names += std::string(names.empty() ? "" : k == MessageAttack::Kind::kGhost ? " or " : ", ") + ToString(k);
+  }
+  r.Fail("message=\"" + kind + "\": expected " + names);
+}
+
+// "x,y" [m]: two finite numbers.
+std::pair<double, double> ReadPair(const ElementReader& r, const char* attr) {
+  const std::string text = r.String(attr);
+  const size_t comma = text.find(',');
+  const auto number = [](const std::string& t) -> std::optional<double> {
+    char* end = nullptr;
+    const double x = std::strtod(t.c_str(), &end);
+    if (t.empty() || end != t.c_str() + t.size() || !std::isfinite(x)) return std::nullopt;
+    return x;
+  };
+  const auto x = comma == std::string::npos ? std::nullopt : number(text.substr(0, comma));
+  const auto y = comma == std::string::npos ? std::nullopt : number(text.substr(comma + 1));
+  if (!x || !y) r.Fail(std::string(attr) + "=\"" + text + "\": expected a position \"x,y\" [m] (two finite numbers)");
+  return {*x, *y};
+}
+
+// messageValue / messageRange of the speed and position falsifications.
+void ReadFalsification(const ElementReader& r, MessageAttack& m) {
+  using K = MessageAttack::Kind;
+  const char* attr = ValueKind(m.kind) ? "messageValue" : "messageRange";
+  if (!r.Has(attr)) {
+    r.Fail("message=\"" + std::string(ToString(m.kind)) + "\" needs " + attr +
+           (SpeedKind(m.kind) ? " [m/s]" : " \"x,y\" [m]"));
+  }
+  if (SpeedKind(m.kind)) {
+    const double x = r.Double(attr);
+    if (m.kind == K::kConstSpeed && !(x >= 0.0 && x <= 100.0)) {
+      r.Fail("messageValue=" + FormatNumber(x) + ": expected a speed in [0, 100] [m/s]");
+    }
+    if (m.kind == K::kConstSpeedOffset && !(x != 0.0 && std::abs(x) <= 100.0)) {
+      r.Fail("messageValue=" + FormatNumber(x) + ": expected an offset in [-100, 100] [m/s], not 0");
+    }
+    if (!ValueKind(m.kind) && !(x > 0.0 && x <= 100.0)) {
+      r.Fail("messageRange=" + FormatNumber(x) + ": expected a range in (0, 100] [m/s]");
+    }
+    (ValueKind(m.kind) ? m.value : m.range) = x;
+    return;
+  }
+  const auto [x, y] = ReadPair(r, attr);
+  if (ValueKind(m.kind)) {
+    if (m.kind == K::kConstPosOffset && x == 0.0 && y == 0.0) r.Fail("messageValue=\"0,0\" offsets nothing");
+    m.value = x;
+    m.value_y = y;
+    return;
+  }
+  if (!(x >= 0.0 && y >= 0.0) || (x == 0.0 && y == 0.0)) {
+    r.Fail(std::string("messageRange=\"") + r.String(attr) + "\": expected ranges >= 0 [m], not both 0");
+  }
+  m.range = x;
+  m.range_y = y;
+}
+
+void ReadGhost(const ElementReader& r, MessageAttack& m) {
+  m.ghost_gap_m = r.Double("ghostGap", 0.0, ValueRange{-1000.0, 1000.0, false, false, "m"});
+  m.ghost_decel = r.Double("ghostDecel", 0.0, ValueRange{0.0, 20.0, false, false, "m/s^2"});
+  const std::string mode = r.OptionalString("ghostMode").value_or("add");
+  if (mode != "add" && mode != "replace") r.Fail("ghostMode=\"" + mode + "\": expected add or replace");
+  m.ghost_replace = mode == "replace";
+}
+
+// Each attribute belongs to some kinds: any other kind's is refused.
+void RefuseOtherKindsAttributes(const ElementReader& r, const MessageAttack& m) {
+  const auto only_for = [&](const char* attr, bool fits, const char* kinds) {
+    if (r.Has(attr) && !fits) r.Fail(std::string(attr) + " is for message=" + kinds + " only");
+  };
+  using K = MessageAttack::Kind;
+  only_for("messageDelay", m.kind == K::kDelay || m.kind == K::kReplay, "\"delay\" or \"replay\"");
+  only_for("messageDelayRate", m.kind == K::kDelay, "\"delay\"");
+  only_for("messageLoss", m.kind == K::kJam, "\"jam\"");
+  only_for("messageValue", ValueKind(m.kind),
+           "\"constSpeed\", \"constSpeedOffset\", \"constPos\" or \"constPosOffset\"");
+  only_for("messageRange", (SpeedKind(m.kind) || PosKind(m.kind)) && !ValueKind(m.kind),
+           "\"randomSpeed\", \"randomSpeedOffset\", \"randomPos\" or \"randomPosOffset\"");
+  for (const char* a : {"ghostGap", "ghostDecel", "ghostMode"}) only_for(a, m.kind == K::kGhost, "\"ghost\"");
+}
+
+// message= (attack/message_attack.h) and its attributes; messageFrom: the receiver's links it
+// takes. None without message=.
 std::optional<MessageAttack> ReadMessage(const ElementReader& r) {
   if (!r.Has("message")) {
-    for (const char* a : {"messageDelay", "messageDelayRate", "messageLoss", "messageFrom"}) {
+    for (const char* a : kMessageAttributes) {
       if (r.Has(a)) r.Fail(std::string(a) + " needs message=");
     }
     return std::nullopt;
   }
   MessageAttack m;
-  const std::string kind = r.String("message");
-  if (kind == "delay") {
-    m.kind = MessageAttack::Kind::kDelay;
+  m.kind = ReadMessageKind(r);
+  using K = MessageAttack::Kind;
+  if (m.kind == K::kDelay) {
     if (!r.Has("messageDelay")) r.Fail("message=\"delay\" needs messageDelay [s]");
     m.delay_s = r.Double("messageDelay", kDelayRange);
     m.delay_rate = r.Double("messageDelayRate", 0.0);
@@ -259,28 +377,20 @@ std::optional<MessageAttack> ReadMessage(const ElementReader& r) {
     if (!(m.delay_s > 0.0 || m.delay_rate > 0.0)) {
       r.Fail("message=\"delay\" with messageDelay=0 and no messageDelayRate delays nothing");
     }
-  } else if (kind == "jam") {
-    m.kind = MessageAttack::Kind::kJam;
+  } else if (m.kind == K::kJam) {
     m.loss = r.Double("messageLoss", 1.0);
     if (!(m.loss > 0.0 && m.loss <= 1.0)) {
       r.Fail("messageLoss=" + FormatNumber(m.loss) + ": expected a probability in (0, 1]");
     }
-  } else if (kind == "freeze") {
-    m.kind = MessageAttack::Kind::kFreeze;
-  } else if (kind == "replay") {
-    m.kind = MessageAttack::Kind::kReplay;
+  } else if (m.kind == K::kReplay) {
     if (!r.Has("messageDelay")) r.Fail("message=\"replay\" needs messageDelay [s] (the recording's age)");
     m.delay_s = r.Double("messageDelay", kDurationRange);
-  } else {
-    r.Fail("message=\"" + kind + "\": expected delay, jam, freeze or replay");
+  } else if (SpeedKind(m.kind) || PosKind(m.kind)) {
+    ReadFalsification(r, m);
+  } else if (m.kind == K::kGhost) {
+    ReadGhost(r, m);
   }
-  const auto only_for = [&](const char* attr, bool fits, const char* kinds) {
-    if (r.Has(attr) && !fits) r.Fail(std::string(attr) + " is for message=" + kinds + " only");
-  };
-  using K = MessageAttack::Kind;
-  only_for("messageDelay", m.kind == K::kDelay || m.kind == K::kReplay, "\"delay\" or \"replay\"");
-  only_for("messageDelayRate", m.kind == K::kDelay, "\"delay\"");
-  only_for("messageLoss", m.kind == K::kJam, "\"jam\"");
+  RefuseOtherKindsAttributes(r, m);
   if (r.Has("messageFrom")) {
     const std::string from = r.String("messageFrom");
     if (from == "predecessor") {
@@ -408,7 +518,8 @@ void ReadAttack(const XmlFile& xml, pugi::xml_node node,
                    "leaderSpeed", "leaderAccel", "rampIn", "rampOut", "rampShape", "weight", "vehicles", "vType", "share",
                    "count", "seed", "begin", "end", "period", "duty", "meanOn", "meanOff",
                    "triggerEdge", "triggerSpacingBelow", "triggerSpeedBelow", "duration", "message",
-                   "messageDelay", "messageDelayRate", "messageLoss", "messageFrom"});
+                   "messageDelay", "messageDelayRate", "messageLoss", "messageFrom", "messageValue",
+                   "messageRange", "ghostGap", "ghostDecel", "ghostMode"});
   RejectUnknownChildren(xml, node, {});
   const std::string id = r.String("id");
   if (!ids.insert(id).second) r.Fail("duplicate attack id '" + id + "'");
@@ -434,7 +545,7 @@ void ReadAttack(const XmlFile& xml, pugi::xml_node node,
   RequireSomewhereFinite(r, g4, "leaderAccel", -10.0, 10.0);
   if (!g1 && !g2 && !g3 && !g4 && !message) {
     r.Fail("falsifies nothing: give spacing=\"g1(s)\", relativeSpeed=\"g2(dv)\", "
-           "leaderSpeed=\"g3(vl)\", leaderAccel=\"g4(al)\" and/or message=\"delay|jam|freeze|replay\"");
+           "leaderSpeed=\"g3(vl)\", leaderAccel=\"g4(al)\" and/or message=\"...\" (a message attack)");
   }
   const TimeProfile profile = ReadProfile(r, constants);
   if (message_only && !profile.Identity()) {

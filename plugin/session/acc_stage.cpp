@@ -182,6 +182,8 @@ void VehicleStages::AssignAcc(Slot& s, int slot, const AccAssignment& rule, std:
                         MessageDecorator(a, LinkTopology::kPlatoonLeader),
                         LinkTopology::kPlatoonLeader);
   }
+  // A detector's observer link hears the vehicle ahead: the predecessor's message attack.
+  channel_.DecorateObservers(slot, MessageDecorator(a, LinkTopology::kPredecessor));
   if (detection_) a.detectors.emplace(detection_->NewBank(s.id, &channel_, slot));
   if (exp_.mitigation) {
     FusionSigmas sigmas = fusion_sigmas_;  // the beacons' noise: that of the link fusion reads
@@ -359,7 +361,7 @@ void VehicleStages::DriveAcc(int slot, TrajectoryRow& row, const VehicleState& s
   const bool on = a.activation && a.activation->Update(t_, st.edge, row.truth);
   const AttackClock clock = on ? a.activation->Clock(t_) : AttackClock{};
   const NoiseDraw noise = exp_.noise.enabled() ? exp_.noise.Draw(a.noise_key, k_) : NoiseDraw{};
-  if (a.message) *a.message = {on && !a.offsets, on ? clock.since_onset : 0.0};
+  if (a.message) *a.message = {on && !a.offsets, on ? clock.since_onset : 0.0, {st.x, st.y}};
   if (channel_.Listens(slot)) Receive(slot, st);
   Perception p = Perceive(*a.controller, row.truth, noise, a.attack, on,
                           a.offsets ? &*a.offsets : nullptr, clock, channel_.LawInput(slot));

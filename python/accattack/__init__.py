@@ -50,8 +50,11 @@ class Attack:
     Window [begin, end) in s; schedules: period + duty, or mean_on + mean_off (+ seed), or a
     trigger (trigger_edge, trigger_spacing_below, trigger_speed_below) + duration.
     Message attacks on the V2V channel: message "delay" (message_delay, message_delay_rate),
-    "jam" (message_loss), "freeze" or "replay" (message_delay), and message_from
-    ("predecessor" or "platoonLeader").
+    "jam" (message_loss), "freeze" or "replay" (message_delay), "eventualStop", the speed and
+    position falsifications "constSpeed", "constSpeedOffset", "constPos", "constPosOffset"
+    (message_value) and "randomSpeed", "randomSpeedOffset", "randomPos", "randomPosOffset"
+    (message_range; a position's as an (x, y) pair or "x,y"), "ghost" (ghost_gap, ghost_decel,
+    ghost_mode), and message_from ("predecessor" or "platoonLeader").
     Numbers are int or float (not bool, not str); count and seed are int.
     """
 
@@ -60,7 +63,8 @@ class Attack:
              "vehicles", "vtype", "share", "count", "seed", "begin", "end", "period", "duty",
              "mean_on", "mean_off", "trigger_edge", "trigger_spacing_below", "trigger_speed_below",
              "duration", "message", "message_delay", "message_delay_rate", "message_loss",
-             "message_from")
+             "message_from", "message_value", "message_range", "ghost_gap", "ghost_decel",
+             "ghost_mode")
 
     def __init__(self, id, type="additive", *, spacing=None, relative_speed=None, spacing_table=None,
                  relative_speed_table=None, leader_speed=None, leader_accel=None, ramp_in=None,
@@ -68,7 +72,8 @@ class Attack:
                  count=None, seed=None, begin=0.0, end=None, period=None, duty=None, mean_on=None,
                  mean_off=None, trigger_edge=None, trigger_spacing_below=None,
                  trigger_speed_below=None, duration=None, message=None, message_delay=None,
-                 message_delay_rate=None, message_loss=None, message_from=None):
+                 message_delay_rate=None, message_loss=None, message_from=None, message_value=None,
+                 message_range=None, ghost_gap=None, ghost_decel=None, ghost_mode=None):
         self.id, self.type = id, type
         self.spacing, self.relative_speed = spacing, relative_speed
         self.spacing_table, self.relative_speed_table = spacing_table, relative_speed_table
@@ -81,6 +86,8 @@ class Attack:
         self.trigger_spacing_below, self.trigger_speed_below = trigger_spacing_below, trigger_speed_below
         self.message, self.message_delay, self.message_delay_rate = message, message_delay, message_delay_rate
         self.message_loss, self.message_from = message_loss, message_from
+        self.message_value, self.message_range = message_value, message_range
+        self.ghost_gap, self.ghost_decel, self.ghost_mode = ghost_gap, ghost_decel, ghost_mode
 
     def _as_dict(self):
         return {k: getattr(self, k) for k in self._keys}

@@ -151,7 +151,7 @@ Expression FromCallable(const py::object& f, const std::string& name, const std:
 
 // The <attack> attribute each accattack.Attack keyword stands for, and the kind of value it
 // takes (docs/python.md): the attack is then built by the attack file's own loader.
-enum class Kind { kText, kFunction, kKnots, kNumber, kInteger, kIds };
+enum class Kind { kText, kFunction, kKnots, kNumber, kInteger, kIds, kNumberOrPair };
 struct Keyword {
   const char* python;
   const char* xml;
@@ -190,6 +190,11 @@ constexpr Keyword kKeywords[] = {
     {"message_delay_rate", "messageDelayRate", Kind::kNumber},
     {"message_loss", "messageLoss", Kind::kNumber},
     {"message_from", "messageFrom", Kind::kText},
+    {"message_value", "messageValue", Kind::kNumberOrPair},
+    {"message_range", "messageRange", Kind::kNumberOrPair},
+    {"ghost_gap", "ghostGap", Kind::kNumber},
+    {"ghost_decel", "ghostDecel", Kind::kNumber},
+    {"ghost_mode", "ghostMode", Kind::kText},
 };
 
 // The name the loader's messages give the Python attacks ("<name>:<line>: <attack> ...").
@@ -253,6 +258,17 @@ std::string KnotsText(const py::handle& value, const std::string& key) {
   return out;
 }
 
+// messageValue= / messageRange=: a number (a speed's), an (x, y) pair or "x,y" (a position's).
+std::string NumberOrPairText(const py::handle& value, const std::string& key) {
+  if (py::isinstance<py::str>(value)) return Text(value, key);
+  if (!py::isinstance<py::sequence>(value)) return NumberText(value, key);
+  const py::sequence pair = value.cast<py::sequence>();
+  if (py::len(pair) != 2) {
+    throw InvalidInput(key + ": " + py::repr(value).cast<std::string>() + " is not an (x, y) pair");
+  }
+  return NumberText(pair[0], key) + "," + NumberText(pair[1], key);
+}
+
 // vehicles= as "v1 v2" or a sequence of ids (each a str without blanks).
 std::string IdsText(const py::handle& value, const std::string& key) {
   if (py::isinstance<py::str>(value)) return Text(value, key);
@@ -308,6 +324,7 @@ std::string AttackLine(const py::dict& a, const std::string& id, std::map<std::s
       case Kind::kInteger: text = IntegerText(v, w.python); break;
       case Kind::kKnots: text = KnotsText(v, w.python); break;
       case Kind::kIds: text = IdsText(v, w.python); break;
+      case Kind::kNumberOrPair: text = NumberOrPairText(v, w.python); break;
       case Kind::kFunction:
         if (py::isinstance<py::str>(v)) {
           text = Text(v, w.python);

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <fstream>
 #include <iterator>
 #include <iostream>
@@ -359,6 +360,309 @@ TEST(MessageAttackRun, ReplayResendsTheSendersStateTSecondsEarlierAsFresh) {
   }
 }
 
+// Equal results: TraCI's run is embedded SUMO's, the ODE engine's the same platoon (speeds).
+void ExpectEqualOnEveryEngine(const std::map<EngineKind, Trace>& traces, const std::string& what) {
+  for (const EngineKind kind : {EngineKind::kTraci, EngineKind::kOde}) {
+    double worst = 0.0;
+    for (const auto& [id, v] : traces.at(EngineKind::kSumo)) {
+      const std::vector<Sample>& w = traces.at(kind).at(id);
+      ASSERT_EQ(v.size(), w.size()) << id;
+      for (size_t k = 0; k < v.size(); ++k) worst = std::max(worst, std::abs(v[k].speed - w[k].speed));
+    }
+    std::cout << what << ": " << ToString(kind) << " vs sumo: largest speed difference "
+              << std::scientific << worst << " m/s\n";
+    EXPECT_LT(worst, 1e-6) << what << " " << ToString(kind);
+  }
+}
+
+// The largest difference of p4's speed from the attack-free run's in [from, to) (the attack
+// changed the driving: a check on its beacons is not vacuous).
+double Effect(const Trace& t, const Trace& clean, size_t from, size_t to) {
+  double off = 0.0;
+  for (size_t k = from; k < to; ++k) off = std::max(off, std::abs(t.at("p4")[k].speed - clean.at("p4")[k].speed));
+  return off;
+}
+
+// eventualStop on p4 from 40 s to 50 s: every beacon p4 receives in the window claims that p3
+// stands (speed 0, acceleration 0) where its last beacon before the onset put it (sent at step
+// 398), with fresh stamps; p4's law is fed speed 0 and brakes; from 50 s p3's own beacons again.
+TEST(MessageAttackRun, EventualStopClaimsTheSenderStoodStillAtTheOnsetOnEveryEngine) {
+  TempDir dir("msg-stop");
+  const Experiment exp =
+      PlatoonWith(dir, R"(<attack id="s" message="eventualStop" vehicles="p4" begin="40" end="50"/>)");
+  TempDir dir0("msg-stop-clean");
+  const Experiment base = PlatoonWith(dir0, "");
+  std::map<EngineKind, Trace> traces;
+  for (const EngineKind kind : kEngines) {
+    const Trace trace = RunTrace(exp, kind);
+    const std::vector<Sample>& p4 = trace.at("p4");
+    const std::vector<Sample>& p3 = trace.at("p3");
+    for (size_t k = 390; k < 600; ++k) {
+      const std::string at = " at k " + std::to_string(k) + " on " + ToString(kind);
+      const bool on = k >= 400 && k < 500;
+      ASSERT_EQ(p4[k].arrived.size(), 1u) << at;
+      const Beacon& b = p4[k].arrived[0];
+      EXPECT_EQ(b.sent_k, static_cast<long>(k) - 1) << at;
+      EXPECT_EQ(b.leader_speed_mps, on ? 0.0 : p3[k - 1].speed) << at;
+      EXPECT_EQ(b.leader_accel_mps2, on ? 0.0 : p3[k - 1].accel) << at;
+      EXPECT_NEAR(b.pos.x, p3[on ? 398 : k - 1].pos, 1e-9) << at;
+      EXPECT_EQ(p4[k].fed.leader_speed, b.leader_speed_mps) << at;
+    }
+    EXPECT_GT(Effect(trace, RunTrace(base, kind), 400, 500), 1.0) << ToString(kind);
+    traces[kind] = trace;
+  }
+  ExpectEqualOnEveryEngine(traces, "eventualStop");
+}
+
+// One content falsification on p4 from 40 s to 100 s: for every beacon p4 receives in the
+// window (the one p3 sent at step k - 1), `expect` checks it against p3's true state of that
+// step; outside the window p3's own beacons. Returns the traces of the three engines.
+using Check = std::function<void(const Beacon& got, const Sample& truth, const std::string& at)>;
+std::map<EngineKind, Trace> FalsificationRun(const std::string& attack, const Check& expect) {
+  TempDir dir("msg-falsify");
+  const Experiment exp = PlatoonWith(dir, attack);
+  std::map<EngineKind, Trace> traces;
+  for (const EngineKind kind : kEngines) {
+    const Trace trace = RunTrace(exp, kind);
+    const std::vector<Sample>& p4 = trace.at("p4");
+    const std::vector<Sample>& p3 = trace.at("p3");
+    for (size_t k = 390; k < 1100; ++k) {
+      const std::string at = " at k " + std::to_string(k) + " on " + ToString(kind);
+      EXPECT_EQ(p4[k].arrived.size(), 1u) << at;
+      if (p4[k].arrived.size() != 1) return traces;
+      const Beacon& b = p4[k].arrived[0];
+      EXPECT_EQ(b.sent_k, static_cast<long>(k) - 1) << at;
+      EXPECT_EQ(p4[k].fed.leader_speed, b.leader_speed_mps) << at;
+      if (k >= 400 && k < 1000) {
+        expect(b, p3[k - 1], at);
+        EXPECT_EQ(b.leader_accel_mps2, p3[k - 1].accel) << at;  // untouched
+      } else {
+        EXPECT_EQ(b.leader_speed_mps, p3[k - 1].speed) << at;
+        EXPECT_NEAR(b.pos.x, p3[k - 1].pos, 1e-9) << at;
+      }
+    }
+    traces[kind] = trace;
+  }
+  ExpectEqualOnEveryEngine(traces, attack);
+  return traces;
+}
+
+// The beacons p4 received in the window, on one engine.
+std::vector<Beacon> WindowBeacons(const Trace& t) {
+  std::vector<Beacon> out;
+  for (size_t k = 400; k < 1000; ++k) out.push_back(t.at("p4")[k].arrived.at(0));
+  return out;
+}
+
+// The random draws are the same on every engine, and spread over their range.
+void ExpectSameDraws(const std::map<EngineKind, Trace>& traces, bool speed) {
+  const std::vector<Beacon> sumo = WindowBeacons(traces.at(EngineKind::kSumo));
+  for (const EngineKind kind : {EngineKind::kTraci, EngineKind::kOde}) {
+    const std::vector<Beacon> other = WindowBeacons(traces.at(kind));
+    for (size_t i = 0; i < sumo.size(); ++i) {
+      EXPECT_NEAR(speed ? other[i].leader_speed_mps : other[i].pos.y,
+                  speed ? sumo[i].leader_speed_mps : sumo[i].pos.y, 1e-6) << i << " " << ToString(kind);
+    }
+  }
+}
+
+TEST(MessageAttackRun, ConstSpeedSendsTheValueOnEveryEngine) {
+  (void)FalsificationRun(
+      R"(<attack id="c" message="constSpeed" messageValue="30" vehicles="p4" begin="40" end="100"/>)",
+      [](const Beacon& b, const Sample& truth, const std::string& at) {
+        EXPECT_EQ(b.leader_speed_mps, 30.0) << at;
+        EXPECT_NEAR(b.pos.x, truth.pos, 1e-9) << at;
+      });
+}
+
+TEST(MessageAttackRun, ConstSpeedOffsetAddsTheValueOnEveryEngine) {
+  (void)FalsificationRun(
+      R"(<attack id="c" message="constSpeedOffset" messageValue="-3" vehicles="p4" begin="40" end="100"/>)",
+      [](const Beacon& b, const Sample& truth, const std::string& at) {
+        EXPECT_NEAR(b.leader_speed_mps, std::max(0.0, truth.speed - 3.0), 1e-12) << at;
+      });
+}
+
+// Uniform in [0, 20] m/s: over 600 beacons the mean is 10 within 4 standard errors
+// (20 / sqrt(12 * 600) = 0.24 m/s).
+TEST(MessageAttackRun, RandomSpeedDrawsEachBeaconsSpeedInTheRangeOnEveryEngine) {
+  const auto traces = FalsificationRun(
+      R"(<attack id="r" message="randomSpeed" messageRange="20" vehicles="p4" begin="40" end="100"/>)",
+      [](const Beacon& b, const Sample&, const std::string& at) {
+        EXPECT_GE(b.leader_speed_mps, 0.0) << at;
+        EXPECT_LE(b.leader_speed_mps, 20.0) << at;
+      });
+  double sum = 0.0;
+  for (const Beacon& b : WindowBeacons(traces.at(EngineKind::kSumo))) sum += b.leader_speed_mps;
+  EXPECT_NEAR(sum / 600.0, 10.0, 4 * 0.24);
+  ExpectSameDraws(traces, true);
+}
+
+// speed + uniform in [-2, 2] m/s (p3 drives 15-25 m/s: never clamped at 0); mean offset 0
+// within 4 standard errors (4 / sqrt(12 * 600) = 0.047 m/s).
+TEST(MessageAttackRun, RandomSpeedOffsetAddsADrawInTheRangeOnEveryEngine) {
+  std::vector<double> offsets;
+  const auto traces = FalsificationRun(
+      R"(<attack id="r" message="randomSpeedOffset" messageRange="2" vehicles="p4" begin="40" end="100"/>)",
+      [&](const Beacon& b, const Sample& truth, const std::string& at) {
+        EXPECT_LE(std::abs(b.leader_speed_mps - truth.speed), 2.0 + 1e-12) << at;
+        offsets.push_back(b.leader_speed_mps - truth.speed);
+      });
+  double sum = 0.0;
+  for (size_t i = 0; i < 600; ++i) sum += offsets[i];
+  EXPECT_NEAR(sum / 600.0, 0.0, 4 * 0.047);
+  ExpectSameDraws(traces, true);
+}
+
+TEST(MessageAttackRun, ConstPosSendsThePointOnEveryEngine) {
+  (void)FalsificationRun(
+      R"(<attack id="c" message="constPos" messageValue="100,-1.6" vehicles="p4" begin="40" end="100"/>)",
+      [](const Beacon& b, const Sample& truth, const std::string& at) {
+        EXPECT_EQ(b.pos.x, 100.0) << at;
+        EXPECT_EQ(b.pos.y, -1.6) << at;
+        EXPECT_EQ(b.leader_speed_mps, truth.speed) << at;
+      });
+}
+
+TEST(MessageAttackRun, ConstPosOffsetMovesThePositionOnEveryEngine) {
+  (void)FalsificationRun(
+      R"(<attack id="c" message="constPosOffset" messageValue="30,3.2" vehicles="p4" begin="40" end="100"/>)",
+      [](const Beacon& b, const Sample& truth, const std::string& at) {
+        EXPECT_NEAR(b.pos.x, truth.pos + 30.0, 1e-9) << at;
+        EXPECT_NEAR(b.pos.y, -1.6 + 3.2, 1e-12) << at;
+        EXPECT_EQ(b.leader_speed_mps, truth.speed) << at;
+      });
+}
+
+TEST(MessageAttackRun, RandomPosDrawsAPointInTheRangeOnEveryEngine) {
+  const auto traces = FalsificationRun(
+      R"(<attack id="r" message="randomPos" messageRange="8000,100" vehicles="p4" begin="40" end="100"/>)",
+      [](const Beacon& b, const Sample& truth, const std::string& at) {
+        EXPECT_GE(b.pos.x, 0.0) << at;
+        EXPECT_LE(b.pos.x, 8000.0) << at;
+        EXPECT_GE(b.pos.y, 0.0) << at;
+        EXPECT_LE(b.pos.y, 100.0) << at;
+        EXPECT_EQ(b.leader_speed_mps, truth.speed) << at;
+      });
+  ExpectSameDraws(traces, false);
+}
+
+TEST(MessageAttackRun, RandomPosOffsetAddsADrawInTheRangeOnEveryEngine) {
+  const auto traces = FalsificationRun(
+      R"(<attack id="r" message="randomPosOffset" messageRange="20,0" vehicles="p4" begin="40" end="100"/>)",
+      [](const Beacon& b, const Sample& truth, const std::string& at) {
+        EXPECT_LE(std::abs(b.pos.x - truth.pos), 20.0 + 1e-9) << at;
+        EXPECT_EQ(b.pos.y, -1.6) << at;  // a range of 0 in y
+      });
+  // x's draws (ExpectSameDraws compares y): the same on every engine too.
+  const std::vector<Beacon> sumo = WindowBeacons(traces.at(EngineKind::kSumo));
+  const std::vector<Beacon> ode = WindowBeacons(traces.at(EngineKind::kOde));
+  for (size_t i = 0; i < sumo.size(); ++i) EXPECT_NEAR(ode[i].pos.x, sumo[i].pos.x, 1e-6) << i;
+}
+
+// The ghost, anchored at p3's last beacon before 40 s (sent at step 398: speed v0, position
+// x0): each beacon sent at step j in the window comes from the ghost at x0 + gap + the distance
+// it drove since, at speed max(0, v0 - d tau), tau = (j - 398) 0.1 s.
+void ExpectGhost(const Beacon& g, const Beacon& anchor, long j, double gap, double decel,
+                 const std::string& at) {
+  const double tau = static_cast<double>(j - anchor.sent_k) * kDt;
+  const double v0 = anchor.leader_speed_mps;
+  const double driving = decel > 0.0 ? std::min(tau, v0 / decel) : tau;
+  EXPECT_EQ(g.sent_k, j) << at;
+  EXPECT_NEAR(g.leader_speed_mps, v0 - decel * driving, 1e-9) << at;
+  EXPECT_EQ(g.leader_accel_mps2, decel > 0.0 && tau < v0 / decel ? -decel : 0.0) << at;
+  EXPECT_NEAR(g.pos.x, anchor.pos.x + gap + v0 * driving - 0.5 * decel * driving * driving, 1e-9) << at;
+  EXPECT_NEAR(g.pos.y, anchor.pos.y, 1e-12) << at;
+}
+
+// ghost on p4 from 40 s to 100 s, 10 m behind p3 (between p4 and p3) at p3's speed at the
+// onset: at every step p4 receives p3's beacon and the ghost's after it, so its law follows
+// the ghost (its newest) and its crosscheck detector reads both; p3 brakes meanwhile.
+TEST(MessageAttackRun, GhostSendsItsOwnTrackBesideThePredecessorsBeaconsOnEveryEngine) {
+  TempDir dir("msg-ghost");
+  const Experiment exp = PlatoonWith(
+      dir, R"(<attack id="g" message="ghost" ghostGap="-10" vehicles="p4" begin="40" end="100"/>)");
+  std::map<EngineKind, Trace> traces;
+  for (const EngineKind kind : kEngines) {
+    const Trace trace = RunTrace(exp, kind);
+    const std::vector<Sample>& p4 = trace.at("p4");
+    const std::vector<Sample>& p3 = trace.at("p3");
+    const Beacon anchor = p4[399].arrived.at(0);
+    ASSERT_EQ(anchor.sent_k, 398);
+    for (size_t k = 400; k < 1100; ++k) {
+      const std::string at = " at k " + std::to_string(k) + " on " + ToString(kind);
+      const bool on = k < 1000;
+      ASSERT_EQ(p4[k].arrived.size(), on ? 2u : 1u) << at;
+      EXPECT_EQ(p4[k].arrived[0].leader_speed_mps, p3[k - 1].speed) << at;
+      EXPECT_NEAR(p4[k].arrived[0].pos.x, p3[k - 1].pos, 1e-9) << at;
+      if (!on) continue;
+      ExpectGhost(p4[k].arrived[1], anchor, static_cast<long>(k) - 1, -10.0, 0.0, at);
+      EXPECT_EQ(p4[k].fed.leader_speed, p4[k].arrived[1].leader_speed_mps) << at;
+    }
+    traces[kind] = trace;
+  }
+  ExpectEqualOnEveryEngine(traces, "ghost");
+}
+
+// ghostMode="replace" with ghostDecel="3": only the ghost's beacons arrive in the window; it
+// brakes at 3 m/s^2 from p3's speed at the onset (16.9 m/s) to a stand in 5.6 s, and stands
+// there; p4's law follows it down.
+TEST(MessageAttackRun, GhostReplacingThePredecessorBrakesOnItsOwnTrackOnEveryEngine) {
+  TempDir dir0("msg-ghost-clean");
+  const Experiment base = PlatoonWith(dir0, "");
+  TempDir dir("msg-ghost-replace");
+  const Experiment exp = PlatoonWith(
+      dir, R"(<attack id="g" message="ghost" ghostGap="5" ghostDecel="3" ghostMode="replace" vehicles="p4" begin="40" end="60"/>)");
+  std::map<EngineKind, Trace> traces;
+  for (const EngineKind kind : kEngines) {
+    const Trace trace = RunTrace(exp, kind);
+    const std::vector<Sample>& p4 = trace.at("p4");
+    const Beacon anchor = p4[399].arrived.at(0);
+    for (size_t k = 400; k < 600; ++k) {
+      const std::string at = " at k " + std::to_string(k) + " on " + ToString(kind);
+      ASSERT_EQ(p4[k].arrived.size(), 1u) << at;
+      ExpectGhost(p4[k].arrived[0], anchor, static_cast<long>(k) - 1, 5.0, 3.0, at);
+    }
+    EXPECT_EQ(p4[599].arrived[0].leader_speed_mps, 0.0) << ToString(kind);
+    // p4 follows the ghost down (its radar still sees p3: at 59.9 s 13.2 m/s, not 15).
+    EXPECT_LT(p4[599].speed, RunTrace(base, kind).at("p4")[599].speed - 1.0) << ToString(kind);
+    traces[kind] = trace;
+  }
+  ExpectEqualOnEveryEngine(traces, "ghost replace");
+}
+
+// A ghost reaches the detectors on an observer link too: p4 an ACC vehicle (its law reads no
+// beacons) whose crosscheck detector listens on its own link (rate 10 Hz, latency 0.1 s, noise
+// 0.1 m/s): in the window it reads the CAM of p3 and the ghost's after it.
+TEST(MessageAttackRun, GhostReachesADetectorsObserverLinkOnEveryEngine) {
+  TempDir dir("msg-ghost-observer");
+  const auto attacks = dir.path() / "attacks.xml";
+  WriteText(attacks, "<attacks>\n  <attack id=\"g\" message=\"ghost\" ghostGap=\"-10\" vehicles=\"p4\" begin=\"40\" end=\"100\"/>\n</attacks>\n");
+  std::string xml = PlatoonXml(attacks);
+  const std::string all = "<acc vehicles=\"p1 p2 p3 p4 p5 p6 p7\" controller=\"cacc\"/>";
+  ASSERT_NE(xml.find(all), std::string::npos);
+  xml.replace(xml.find(all), all.size(),
+              "<controller id=\"acc\" model=\"ACC\" tau=\"1.0\" minGap=\"2.5\" length=\"5\" accelMax=\"3\" "
+              "decelMax=\"9\" speedMax=\"30\" sensorRange=\"250\"/>\n"
+              "  <acc vehicles=\"p1 p2 p3 p5 p6 p7\" controller=\"cacc\"/>\n  <acc vehicles=\"p4\" controller=\"acc\"/>");
+  WriteText(dir.path() / "e.xml", xml);
+  const Experiment exp = LoadExperiment(dir.path() / "e.xml");
+  std::map<EngineKind, Trace> traces;
+  for (const EngineKind kind : kEngines) {
+    const Trace trace = RunTrace(exp, kind);
+    const std::vector<Sample>& p4 = trace.at("p4");
+    EXPECT_FALSE(p4[500].fed.received) << "an ACC law reads no beacons";
+    const Beacon anchor = p4[399].arrived.at(0);
+    for (size_t k = 400; k < 1100; ++k) {
+      const std::string at = " at k " + std::to_string(k) + " on " + ToString(kind);
+      ASSERT_EQ(p4[k].arrived.size(), k < 1000 ? 2u : 1u) << at;
+      if (k < 1000) ExpectGhost(p4[k].arrived[1], anchor, static_cast<long>(k) - 1, -10.0, 0.0, at);
+    }
+    traces[kind] = trace;
+  }
+  ExpectEqualOnEveryEngine(traces, "ghost observer");
+}
+
 // Every beacon p4 receives carries p3's position at the send step, in SUMO's x, y frame: on
 // the platoon's straight road (lane shape 0,-1.6 -> 8000,-1.6) x is p3's lane position and y
 // is -1.6 on every engine, and the three engines' positions are equal.
@@ -490,7 +794,30 @@ TEST(MessageAttackLoad, RefusesBadMessageAttributesWithFileAndLine) {
   };
   const std::string head = R"(<attack id="d" vehicles="p4" begin="40" end="100" )";
   refused(head + R"(message="delay"/>)", "message=\"delay\" needs messageDelay");
-  refused(head + R"(message="stall" messageDelay="1"/>)", "message=\"stall\": expected delay, jam, freeze or replay");
+  refused(head + R"(message="stall" messageDelay="1"/>)",
+          "message=\"stall\": expected delay, jam, freeze, replay, eventualStop, constSpeed, "
+          "constSpeedOffset, randomSpeed, randomSpeedOffset, constPos, constPosOffset, randomPos, "
+          "randomPosOffset or ghost");
+  refused(head + R"(message="constSpeed"/>)", "message=\"constSpeed\" needs messageValue [m/s]");
+  refused(head + R"(message="constSpeed" messageValue="-1"/>)", "messageValue=-1: expected a speed in [0, 100]");
+  refused(head + R"(message="constSpeedOffset" messageValue="0"/>)", "expected an offset in [-100, 100] [m/s], not 0");
+  refused(head + R"(message="randomSpeed" messageRange="0"/>)", "messageRange=0: expected a range in (0, 100]");
+  refused(head + R"(message="randomSpeedOffset"/>)", "needs messageRange [m/s]");
+  refused(head + R"(message="randomSpeed" messageRange="3" messageValue="3"/>)", "messageValue is for message=");
+  refused(head + R"(message="constSpeed" messageValue="3" messageRange="2"/>)", "messageRange is for message=");
+  refused(head + R"(message="constPos"/>)", "message=\"constPos\" needs messageValue \"x,y\" [m]");
+  refused(head + R"(message="constPos" messageValue="100"/>)", "messageValue=\"100\": expected a position \"x,y\"");
+  refused(head + R"(message="constPos" messageValue="1,nan"/>)", "expected a position \"x,y\" [m] (two finite numbers)");
+  refused(head + R"(message="constPosOffset" messageValue="0,0"/>)", "offsets nothing");
+  refused(head + R"(message="randomPos" messageRange="-1,2"/>)", "expected ranges >= 0 [m], not both 0");
+  refused(head + R"(message="randomPosOffset" messageRange="0,0"/>)", "not both 0");
+  refused(head + R"(message="eventualStop" messageValue="1"/>)", "messageValue is for message=");
+  refused(head + R"(message="eventualStop" ghostGap="1"/>)", "ghostGap is for message=\"ghost\" only");
+  refused(head + R"(message="ghost" ghostMode="swap"/>)", "ghostMode=\"swap\": expected add or replace");
+  refused(head + R"(message="ghost" ghostDecel="-1"/>)", "ghostDecel");
+  refused(head + R"(message="ghost" ghostGap="5000"/>)", "ghostGap");
+  refused(head + R"(ghostGap="5" leaderSpeed="2" type="additive"/>)", "ghostGap needs message=");
+  refused(head + R"(messageValue="5" leaderSpeed="2" type="additive"/>)", "messageValue needs message=");
   refused(head + R"(message="replay"/>)", "message=\"replay\" needs messageDelay");
   refused(head + R"(message="replay" messageDelay="0"/>)", "messageDelay");
   refused(head + R"(message="freeze" messageLoss="1"/>)", "messageLoss is for message=\"jam\" only");
@@ -514,6 +841,15 @@ TEST(MessageAttackLoad, RefusesBadMessageAttributesWithFileAndLine) {
   refused(head + R"(message="delay" messageDelay="0.5" leaderSpeed="2"/>)", "type");
   WriteText(file, "<attacks>\n  " + head + R"(message="jam" messageLoss="0.25" messageFrom="predecessor"/>)" + "\n</attacks>\n");
   EXPECT_EQ(LoadAttacks(file).attacks[0]->Describe(), "message = jam 0.25 from predecessor");
+  const auto described = [&](const std::string& attrs) {
+    WriteText(file, "<attacks>\n  " + head + attrs + "/>\n</attacks>\n");
+    return LoadAttacks(file).attacks[0]->Describe();
+  };
+  EXPECT_EQ(described(R"(message="eventualStop")"), "message = eventualStop");
+  EXPECT_EQ(described(R"(message="constSpeedOffset" messageValue="-3")"), "message = constSpeedOffset -3 m/s");
+  EXPECT_EQ(described(R"(message="randomPos" messageRange="10,2.5")"), "message = randomPos 10,2.5 m");
+  EXPECT_EQ(described(R"(message="ghost" ghostGap="-10" ghostDecel="3" ghostMode="replace")"),
+            "message = ghost gap -10 m, decel 3 m/s^2, replacing");
 }
 
 }  // namespace
