@@ -605,8 +605,8 @@ TEST(MessageAttackRun, GhostSendsItsOwnTrackBesideThePredecessorsBeaconsOnEveryE
 }
 
 // ghostMode="replace" with ghostDecel="3": only the ghost's beacons arrive in the window; it
-// brakes at 3 m/s^2 from p3's speed at the onset (16.9 m/s) to a stand in 5.6 s, and stands
-// there; p4's law follows it down.
+// brakes at 3 m/s^2 from p3's speed in its last beacon before the onset (about 17 m/s) to a
+// stand within 6 s, and stands there; p4's law follows it down.
 TEST(MessageAttackRun, GhostReplacingThePredecessorBrakesOnItsOwnTrackOnEveryEngine) {
   TempDir dir0("msg-ghost-clean");
   const Experiment base = PlatoonWith(dir0, "");

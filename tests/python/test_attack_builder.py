@@ -74,6 +74,16 @@ CASES = [
      'message="jam" messageLoss="0.5" vehicles="p4" begin="40" end="100"'),
     ("message_from", PLATOON, dict(message="freeze", message_from="predecessor", **V2V),
      'message="freeze" messageFrom="predecessor" vehicles="p4" begin="40" end="100"'),
+    ("message_value", PLATOON, dict(message="constSpeedOffset", message_value=-3, **V2V),
+     'message="constSpeedOffset" messageValue="-3" vehicles="p4" begin="40" end="100"'),
+    ("message_range", PLATOON, dict(message="randomSpeedOffset", message_range=2, **V2V),
+     'message="randomSpeedOffset" messageRange="2" vehicles="p4" begin="40" end="100"'),
+    ("eventual_stop", PLATOON, dict(message="eventualStop", vehicles="p4", begin=40, end=50),
+     'message="eventualStop" vehicles="p4" begin="40" end="50"'),
+    ("ghost_gap", PLATOON, dict(message="ghost", ghost_gap=-10, **V2V),
+     'message="ghost" ghostGap="-10" vehicles="p4" begin="40" end="100"'),
+    ("ghost_decel_mode", PLATOON, dict(message="ghost", ghost_decel=3, ghost_mode="replace", **V2V),
+     'message="ghost" ghostDecel="3" ghostMode="replace" vehicles="p4" begin="40" end="100"'),
 ]
 
 
@@ -106,7 +116,8 @@ def test_the_keywords_are_the_attack_files_attributes():
         "leader_speed", "leader_accel", "ramp_in", "ramp_out", "ramp_shape", "weight", "vehicles",
         "vtype", "share", "count", "seed", "begin", "end", "period", "duty", "mean_on", "mean_off",
         "trigger_edge", "trigger_spacing_below", "trigger_speed_below", "duration", "message",
-        "message_delay", "message_delay_rate", "message_loss", "message_from"}
+        "message_delay", "message_delay_rate", "message_loss", "message_from", "message_value",
+        "message_range", "ghost_gap", "ghost_decel", "ghost_mode"}
     covered = set()
     for _, _, keywords, _ in CASES:
         covered |= set(keywords)
@@ -128,7 +139,20 @@ BAD = [
      'relativeSpeed="consistent" relativeSpeedTable="0:0 1:1"'),
     (dict(type="sideways"), 'type="sideways"'),
     (dict(end=40), 'end="40"'),
+    (dict(message="constPos", message_value=100), 'message="constPos" messageValue="100"'),
+    (dict(message="ghost", ghost_mode="swap"), 'message="ghost" ghostMode="swap"'),
+    (dict(message="randomPos", message_range="-1,2"), 'message="randomPos" messageRange="-1,2"'),
 ]
+
+
+def test_a_position_is_an_x_y_pair_or_its_text():
+    """message_value / message_range of a position: (x, y) or "x,y", as messageValue="x,y"."""
+    for value in [(100, -1.6), [100, -1.6], "100,-1.6"]:
+        accattack.check([accattack.Attack("a", message="constPos", message_value=value, vehicles="p4",
+                                          begin=40, end=100)])
+    with pytest.raises(accattack.InvalidInput, match=r"message_value: \(1, 2, 3\) is not an \(x, y\) pair"):
+        accattack.check([accattack.Attack("a", message="constPos", message_value=(1, 2, 3), vehicles="p4",
+                                          begin=40, end=100)])
 
 
 @pytest.mark.parametrize("keywords, attributes", BAD, ids=[b[1] for b in BAD])
