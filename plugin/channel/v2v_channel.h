@@ -44,6 +44,9 @@ struct ReceivedBeacons {
   std::vector<Beacon> arrived;
   double latency_s = 0.0;  // the link's
   double noise_mps = 0.0;  // the link's beacon noise (the fusion's sigma)
+  // The receiver's own front bumper at this step, in the beacons' frame (Beacon::pos) [m]: a
+  // reader compares a beacon's position with it (and with its radar's range and spacing).
+  PlanePoint receiver_pos;
 };
 
 // What the receiver's engine state says of one sender at one step: the vehicle ahead (its
@@ -55,7 +58,9 @@ struct Heard {
   double speed_mps = 0.0;     // its speed (of the vehicle ahead: as the engine reports the
                               // receiver's leader) [m/s]
   double accel_mps2 = 0.0;    // its realised acceleration (0 at its first sample) [m/s^2]
+  PlanePoint pos;             // its front bumper (engine/engine.h, VehicleState::x) [m]
   double own_speed_mps = 0.0;  // the receiver's speed [m/s]
+  PlanePoint own_pos;          // the receiver's front bumper [m]
 };
 
 // The V2V channel: every link of the run (sender slot -> receiver slot) and, each step, each
@@ -67,8 +72,13 @@ class V2vChannel {
  public:
   // A receiver departs: its old links (of a vehicle that had the slot before) are dropped.
   void Open(int receiver);
-  // Declares a link to `receiver`; returns its index in Received(receiver).
+  // Declares a link to `receiver`; returns its index in Received(receiver). An observer link
+  // without its own `decorate` takes the receiver's (DecorateObservers).
   int AddLink(int receiver, LinkSpec spec);
+  // The message attack on the observer links `receiver` declares after this (until Open).
+  void DecorateObservers(int receiver, decltype(LinkSpec::decorate) decorate) {
+    receivers_.at(static_cast<size_t>(receiver)).observer_decorate = std::move(decorate);
+  }
   // Its cooperative law's link of `topology`, declared at most once per topology and departure,
   // the predecessor's first (link 0 then); `decorate`: a message attack on it (LinkSpec::decorate).
   int AddLawLink(int receiver, const V2vLinkParams& p, std::uint64_t key,
@@ -136,6 +146,7 @@ class V2vChannel {
     std::vector<Link> links;
     std::vector<ReceivedBeacons> received;
     int law = -1;  // the predecessor law link
+    decltype(LinkSpec::decorate) observer_decorate;  // DecorateObservers
     Source sources[2];  // by Index(LinkTopology)
   };
   static size_t Index(LinkTopology t) { return t == LinkTopology::kPredecessor ? 0u : 1u; }
