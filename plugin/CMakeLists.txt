@@ -31,6 +31,7 @@ add_library(accattack_core SHARED
   attack/profile.cpp
   attack/expression.cpp
   attack/sensor_attack.cpp
+  attack/beacon_story.cpp
   attack/activation.cpp
   pipeline/sensor.cpp
   pipeline/vehicle_pipeline.cpp

@@ -71,6 +71,7 @@ if(ACC_ATTACK_WITH_SUMO)
       pipeline/mitigation_run_test.cpp
       channel/v2v_channel_run_test.cpp
       channel/message_attack_run_test.cpp
+      channel/two_channel_run_test.cpp
       model/laws_run_test.cpp
       session/safety_run_test.cpp
       session/probe_run_test.cpp

@@ -183,6 +183,47 @@ Observation SensorAttack::Apply(const Observation& sensed, const AttackClock& cl
   return perceived;
 }
 
+void SensorAttack::SetConsistentBeacon(bool speed, bool accel) {
+  if ((speed || accel) && !consistent_ && !g2_) {
+    throw InvalidInput(std::string(speed ? "leaderSpeed" : "leaderAccel") +
+                       "=\"consistent\" follows the radar's relative-speed injection, and this "
+                       "attack falsifies no relative speed: give relativeSpeed, "
+                       "relativeSpeedTable or relativeSpeed=\"consistent\"");
+  }
+  if ((speed || accel) && message_) {
+    throw InvalidInput(std::string(speed ? "leaderSpeed" : "leaderAccel") +
+                       "=\"consistent\" with message=: a consistent beacon carries the radar's "
+                       "injection at its send time, which a message attack's delay, replay or "
+                       "freeze would detach from it; use one");
+  }
+  beacon_speed_consistent_ = speed;
+  beacon_accel_consistent_ = accel;
+}
+
+double SensorAttack::RelativeSpeedInjection(const Observation& sensed,
+                                            const AttackClock& clock) const {
+  if (!sensed.has_leader) return 0.0;
+  return Apply(sensed, clock).dv - sensed.dv;
+}
+
+double SensorAttack::InjectionRate(const Observation& sensed, const AttackClock& clock,
+                                   double own_accel, double leader_accel) const {
+  if (!sensed.has_leader) return 0.0;
+  constexpr double h = 1e-3;  // [s]
+  const auto at = [&](double d) {
+    Observation o = sensed;
+    o.s += sensed.dv * d;
+    o.dv += (leader_accel - own_accel) * d;
+    o.v += own_accel * d;
+    const AttackClock c{clock.since_onset + d, clock.until_off - d};
+    return RelativeSpeedInjection(o, c);
+  };
+  if (clock.since_onset < 2.0 * h) {  // one-sided, second order: w may not be defined before 0
+    return (-3.0 * at(0.0) + 4.0 * at(h) - at(2.0 * h)) / (2.0 * h);
+  }
+  return (at(h) - at(-h)) / (2.0 * h);
+}
+
 void SensorAttack::SetV2v(std::optional<Expression> g3, std::optional<Expression> g4) {
   g3_ = std::move(g3);
   g4_ = std::move(g4);
@@ -267,6 +308,8 @@ std::string SensorAttack::Describe() const {
   }
   if (g3_) out += (out.empty() ? "" : ", ") + std::string("leaderSpeed = ") + g3_->text();
   if (g4_) out += (out.empty() ? "" : ", ") + std::string("leaderAccel = ") + g4_->text();
+  if (beacon_speed_consistent_) out += ", leaderSpeed = consistent";
+  if (beacon_accel_consistent_) out += ", leaderAccel = consistent";
   if (message_) {
     out += (out.empty() ? "" : ", ") + std::string("message = ") + ToString(message_->kind);
     if (message_->kind == MessageAttack::Kind::kDelay || message_->kind == MessageAttack::Kind::kReplay) {

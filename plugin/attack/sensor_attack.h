@@ -109,6 +109,26 @@ class SensorAttack {
   const std::optional<Expression>& g4() const { return g4_; }
   bool FalsifiesRadar() const { return g1_.has_value() || g2_.has_value() || consistent_; }
   bool FalsifiesV2v() const { return g3_.has_value() || g4_.has_value(); }
+  // leaderSpeed="consistent", leaderAccel="consistent" (issue 33, the coordinated two-channel
+  // attack): the beacons the vehicle receives from its predecessor tell the radar's story. A
+  // beacon sent at step k_b gets the radar's relative-speed injection of that step added to its
+  // speed, Delta(k_b) = perceived dv - sensed dv (RelativeSpeedInjection), and its time
+  // derivative to its acceleration (InjectionRate), so v + perceived dv - received speed is what
+  // it would be without the attack (attack/beacon_story.h applies it). Throws InvalidInput
+  // unless the attack falsifies the relative speed (relativeSpeed, relativeSpeedTable or
+  // "consistent") and has no message attack.
+  void SetConsistentBeacon(bool speed, bool accel);
+  bool consistent_beacon_speed() const { return beacon_speed_consistent_; }
+  bool consistent_beacon_accel() const { return beacon_accel_consistent_; }
+  bool FollowsRadarOnBeacon() const { return beacon_speed_consistent_ || beacon_accel_consistent_; }
+  // Delta: the relative-speed injection at a sensed observation, Apply(sensed, clock).dv -
+  // sensed.dv (0 without a leader).
+  double RelativeSpeedInjection(const Observation& sensed, const AttackClock& clock) const;
+  // d Delta / dt along the motion at a sensed observation: ds/dt = dv, d dv/dt = al - a,
+  // dv_own/dt = a, d tau/dt = 1 (own realised acceleration a, the leader's al), a central
+  // difference over 1e-3 s (one-sided within 2e-3 s of the onset).
+  double InjectionRate(const Observation& sensed, const AttackClock& clock, double own_accel,
+                       double leader_accel) const;
   // A message attack on the receiver's law links (delay, ...: attack/message_attack.h), applied
   // by the channel stage (channel/message_stage.h); none: the beacons pass as the radio sends.
   void SetMessage(std::optional<MessageAttack> m) { message_ = m; }
@@ -186,6 +206,8 @@ class SensorAttack {
   AttackSchedule schedule_ = FixedSchedule{};
   TimeProfile profile_;
   bool consistent_ = false;
+  bool beacon_speed_consistent_ = false;  // leaderSpeed="consistent"
+  bool beacon_accel_consistent_ = false;  // leaderAccel="consistent"
 };
 
 // d g / d `variable` at p: a table's exact slope on `side` (+1 right, -1 left) in its own

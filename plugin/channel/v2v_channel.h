@@ -109,6 +109,11 @@ class V2vChannel {
   const std::vector<ReceivedBeacons>& Received(int receiver) const {
     return receivers_[static_cast<size_t>(receiver)].received;
   }
+  // The same, to be falsified in place after the step by a two-channel attack on the links
+  // that hear the receiver's predecessor (attack/beacon_story.h; the session's attack stage).
+  std::vector<ReceivedBeacons>& MutableReceived(int receiver) {
+    return receivers_[static_cast<size_t>(receiver)].received;
+  }
   // What its law is fed from `topology`'s sender before the attack stage: the newest beacon of
   // the current sender while at most timeout_s old (received = false without a link of that
   // topology). vehicle_pipeline's Perceive falsifies the predecessor's, also between samples.

@@ -428,11 +428,14 @@ void ReadAttack(const XmlFile& xml, pugi::xml_node node,
   RequireFiniteTable(r, g2, "relativeSpeedTable", -50.0, 50.0);
   RequireSomewhereFinite(r, g1, "spacing", 0.0, 500.0);
   RequireSomewhereFinite(r, g2, "relativeSpeed", -50.0, 50.0);
-  auto g3 = CompileAttr(r, "leaderSpeed", "vl", constants, code);
-  auto g4 = CompileAttr(r, "leaderAccel", "al", constants, code);
+  // leaderSpeed="consistent", leaderAccel="consistent": the beacon follows the radar (issue 33).
+  const bool speed_story = r.OptionalString("leaderSpeed") == std::optional<std::string>("consistent");
+  const bool accel_story = r.OptionalString("leaderAccel") == std::optional<std::string>("consistent");
+  auto g3 = speed_story ? std::nullopt : CompileAttr(r, "leaderSpeed", "vl", constants, code);
+  auto g4 = accel_story ? std::nullopt : CompileAttr(r, "leaderAccel", "al", constants, code);
   RequireSomewhereFinite(r, g3, "leaderSpeed", 0.0, 50.0);
   RequireSomewhereFinite(r, g4, "leaderAccel", -10.0, 10.0);
-  if (!g1 && !g2 && !g3 && !g4 && !message) {
+  if (!g1 && !g2 && !g3 && !g4 && !message && !speed_story && !accel_story) {
     r.Fail("falsifies nothing: give spacing=\"g1(s)\", relativeSpeed=\"g2(dv)\", "
            "leaderSpeed=\"g3(vl)\", leaderAccel=\"g4(al)\" and/or message=\"delay|jam|freeze|replay\"");
   }
@@ -456,6 +459,7 @@ void ReadAttack(const XmlFile& xml, pugi::xml_node node,
   try {
     set.attacks.back()->SetProfile(profile);
     set.attacks.back()->SetConsistent(consistent);
+    set.attacks.back()->SetConsistentBeacon(speed_story, accel_story);
   } catch (const InvalidInput& e) {
     r.Fail(e.what());
   }

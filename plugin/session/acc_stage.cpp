@@ -174,6 +174,7 @@ void VehicleStages::AssignAcc(Slot& s, int slot, const AccAssignment& rule, std:
                         LinkTopology::kPlatoonLeader);
   }
   if (detection_) a.detectors.emplace(detection_->NewBank(s.id, &channel_, slot));
+  PrepareStory(slot, a);
   if (exp_.mitigation) {
     FusionSigmas sigmas = fusion_sigmas_;  // the beacons' noise: that of the link fusion reads
     if (exp_.mitigation->action == FallbackKind::kFusion) {
@@ -357,6 +358,11 @@ void VehicleStages::DriveAcc(int slot, TrajectoryRow& row, const VehicleState& s
   p.platoon_leader = channel_.LawInput(slot, LinkTopology::kPlatoonLeader);
   // What the vehicle received: the same V2V value attack on the beacons that arrived.
   if (on && !a.offsets) channel_.ApplyValueAttack(slot, *a.attack, clock);
+  if (a.story) {
+    a.story->Record(k_, on && !a.offsets, p.sensed, p.perceived.dv - p.sensed.dv, clock, row.accel);
+    p.v2v_perceived = a.story->Falsify(p.v2v_perceived, p.v2v, k_, step_);
+  }
+  if (a.story || a.observed_link >= 0) TellStory(slot, a, row);
   a.offsets.reset();
   a.last_perceived = p.perceived;
   if (detection_) {
@@ -441,6 +447,47 @@ void VehicleStages::Receive(int slot, const VehicleState& st) {
   channel_.Step(slot, k_, t_, step_, ahead, &head);
 }
 
+// The newest beacon an observer link delivered counts as received for this long [s] (the law
+// links' default beaconTimeout).
+constexpr double kObservedBeaconTimeout = 1.0;
+
+// At departure, after its links: the two-channel attack's story, kept for as long as a beacon
+// of its links can be in flight or held (latency, plus beaconTimeout on a law's link); the
+// observer link whose beacons trajectories.csv shows on a vehicle whose law reads none.
+void VehicleStages::PrepareStory(int slot, AccState& a) {
+  if (channel_.law_link(slot) < 0 && a.detectors) {
+    for (const int link : a.detectors->link) {
+      if (link >= 0) {
+        a.observed_link = link;
+        break;
+      }
+    }
+  }
+  if (!a.attack || !a.attack->FollowsRadarOnBeacon()) return;
+  double horizon_s = 0.0;
+  for (size_t i = 0; i < channel_.Received(slot).size(); ++i) {
+    const LinkSpec& l = channel_.Spec(slot, static_cast<int>(i));
+    horizon_s = std::max(horizon_s, l.latency_s + (l.kind == LinkSpec::Kind::kLaw ? l.timeout_s : 0.0));
+  }
+  a.story.emplace(*a.attack, static_cast<long>(std::ceil(horizon_s / step_)) + 2);
+}
+
+void VehicleStages::TellStory(int slot, AccState& a, TrajectoryRow& row) {
+  std::vector<ReceivedBeacons>& received = channel_.MutableReceived(slot);
+  for (size_t i = 0; a.story && i < received.size(); ++i) {
+    const LinkSpec& l = channel_.Spec(slot, static_cast<int>(i));
+    if (l.kind == LinkSpec::Kind::kLaw && l.topology != LinkTopology::kPredecessor) continue;
+    for (Beacon& b : received[i].arrived) a.story->Falsify(b.sent_k, b.leader_speed_mps, b.leader_accel_mps2);
+  }
+  if (a.observed_link < 0) return;
+  const std::vector<Beacon>& arrived = received[static_cast<size_t>(a.observed_link)].arrived;
+  if (!arrived.empty()) a.observed_newest = arrived.back();
+  if (!a.observed_newest || t_ - a.observed_newest->sent_s > kObservedBeaconTimeout + 1e-9) return;
+  row.observed_beacon = {true, a.observed_newest->leader_speed_mps,
+                         a.observed_newest->leader_accel_mps2,
+                         static_cast<double>(k_ - a.observed_newest->sent_k) * step_};
+}
+
 // A slot's vehicle sends beacons and has a usable state this step.
 bool VehicleStages::SendsNow(int slot) const {
   const Slot& l = slots_[static_cast<size_t>(slot)];
@@ -521,6 +568,7 @@ double VehicleStages::Accel(int slot, double t, double schedule_t, const Observa
   Perception p =
       Perceive(*a.controller, truth, {}, a.attack, on, nullptr, clock, channel_.LawInput(slot));
   p.platoon_leader = channel_.LawInput(slot, LinkTopology::kPlatoonLeader);
+  if (a.story) p.v2v_perceived = a.story->Falsify(p.v2v_perceived, p.v2v, k_, step_);
   // A stage of the integrator: the law's memory moves at samples only.
   if (a.law_state) a.stage_state->CopyFrom(*a.law_state);
   const Decision d = Decide(*a.controller, p);

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "attack/activation.h"
+#include "attack/beacon_story.h"
 #include "channel/message_stage.h"
 #include "channel/v2v_channel.h"
 #include "detect/detection.h"
@@ -77,6 +78,12 @@ class VehicleStages final : public StageLaw {
     // Its message attack's switch (null: its attack has none), set each step before its links
     // run; the MessageStage of each attacked law link reads it.
     std::shared_ptr<MessageSwitch> message;
+    // Its two-channel attack (leaderSpeed/leaderAccel="consistent"; none: its attack has none).
+    std::optional<BeaconStory> story;
+    // A vehicle whose law reads no beacons: its first crosscheck's observer link (-1: none) and
+    // the newest beacon that link received (trajectories.csv's beacon columns).
+    int observed_link = -1;
+    std::optional<Beacon> observed_newest;
     bool supervised = false;        // supervisor="sumo"
     JunctionLimits junction;        // the vType's decel and emergencyDecel
     // The safe-speed and actuator stages' facts (its vType; its leader's decel, looked up when
@@ -144,6 +151,10 @@ class VehicleStages final : public StageLaw {
   void Command(int slot, AccState& a, TrajectoryRow& row, const VehicleState& st,
                const ControlStep& c);
   void Receive(int slot, const VehicleState& st);
+  // The two-channel attack's story on the beacons that arrived at this step on the links that
+  // hear the predecessor; the observed beacon of a vehicle whose law reads none.
+  void TellStory(int slot, AccState& a, TrajectoryRow& row);
+  void PrepareStory(int slot, AccState& a);
   const std::vector<std::uint8_t>* Detect(int slot, Slot& s, const TrajectoryRow& row,
                                           const Perception& p, const VehicleState& st);
   // The decision stage with <mitigation> (session/mitigation_stage.cpp).

@@ -171,9 +171,13 @@ void RunRecorder::WriteRow(const TrajectoryRow& row, const std::vector<std::uint
   line_ += ',';
   if (row.control) line_ += row.control->attack_active ? '1' : '0';
   AppendPair(line_, FedToLaw(row));
-  // The beacon the cooperative law was fed (after a V2V attack), empty when none.
-  if (row.control && row.control->v2v_perceived.received) {
-    const V2vInput& b = row.control->v2v_perceived;
+  // The beacon the cooperative law was fed (after a V2V attack), or on a vehicle whose law reads
+  // none the one its crosscheck's observer link received; empty when none.
+  const V2vInput* beacon = nullptr;
+  if (row.control && row.control->v2v_perceived.received) beacon = &row.control->v2v_perceived;
+  if (row.control && beacon == nullptr && row.observed_beacon.received) beacon = &row.observed_beacon;
+  if (beacon != nullptr) {
+    const V2vInput& b = *beacon;
     line_ += ',';
     AppendNumber(line_, b.leader_speed);
     line_ += ',';

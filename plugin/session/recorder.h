@@ -59,6 +59,9 @@ struct TrajectoryRow {
   // <detector>: the ACC vehicle's detectors after this step (null: none); what each read
   // (Detector::BeaconsRead) is valid during the step (RunOptions::on_row).
   const DetectorBank* detectors = nullptr;
+  // An ACC vehicle whose law reads no beacons: the newest beacon its crosscheck detector's
+  // observer link received, while at most kObservedBeaconTimeout old (not received: none).
+  V2vInput observed_beacon;
 };
 
 // Per ACC vehicle counters over the run.

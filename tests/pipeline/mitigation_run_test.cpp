@@ -360,8 +360,12 @@ TEST(MitigationRun, LawAndBeaconColumnsShowWhatTheLawWasFed) {
     long fallback_rows = 0, normal_rows = 0;
     std::string last_fb = "0";
     long since_switch = 0;
+    long v2_beacons = 0;
     for (const auto& row : t.rows) {
-      EXPECT_EQ(row[cb], "") << "OVRV reads no beacon";
+      // OVRV reads no beacon, but v2's crosscheck observer link receives them (issue 33: the
+      // columns show it); the humans receive none.
+      if (row[cv] == "v2") v2_beacons += row[cb].empty() ? 0 : 1;
+      if (row[cv] != "v2") EXPECT_EQ(row[cb], "") << "a human receives no beacon";
       if (row[cv] != "v2") {
         EXPECT_EQ(row[cls], "") << "a human runs no ACC law";
         continue;
@@ -391,6 +395,7 @@ TEST(MitigationRun, LawAndBeaconColumnsShowWhatTheLawWasFed) {
     }
     EXPECT_GT(fallback_rows, 100);
     EXPECT_GT(normal_rows, 100);
+    EXPECT_GT(v2_beacons, 1000);
   }
   // The V2V attack on the platoon: p4's received beacon says p3 drives 2 m/s faster during
   // [40, 100) s; the radar and so the perceived columns are untouched.
