@@ -7,6 +7,7 @@ target_sources(accattack_core PRIVATE
   linearization.cpp
   string_stability.cpp
   ../check/check.cpp
+  ../check/channel_verdict.cpp
   ../check/vehicle_string.cpp
   measured_stealth.cpp
 )

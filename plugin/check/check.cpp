@@ -643,6 +643,7 @@ CheckReport CheckAttacks(const AttackSet& attacks, const Experiment* exp, const 
     NoteNonFiniteAttackedLaw(c, ctl.controller->law(), a, r.speed, opt);
     AnalyseStability(c.stability);
     if (exp) AnalyseMixedString(c.stability, vs, &a, r.speed, opt);
+    c.channels = ChannelVerdictsIn(exp, a, ctl.controller->law().UsesV2v(), c.set.in_set);
     r.attacks.push_back(std::move(c));
   }
   return r;
@@ -709,6 +710,7 @@ nlohmann::ordered_json CheckReportToJson(const CheckReport& r) {
     e["controller"] = c.controller;
     StabilityJson(c.stability, e);
     e["notes"] = c.notes;
+    if (c.channels) e["channels"] = ChannelReportJson(*c.channels);
     list.push_back(e);
   }
   j["attacks"] = list;
@@ -763,6 +765,7 @@ std::string FormatCheckReport(const CheckReport& r) {
     out << "  " << StabilityLine(c.stability) << "\n";
     if (const std::string m = MixedLine(c.stability); !m.empty()) out << "  " << m << "\n";
     for (const auto& n : c.notes) out << "  note: " << n << "\n";
+    if (c.channels) out << ChannelReportText(*c.channels);
     for (const FunctionScan* s : {&c.set.g1, &c.set.g2}) {
       if (s->present && s->untrusted_samples > 0) {
         out << "  note: " << s->function << "' not reliably estimated at " << s->untrusted_samples

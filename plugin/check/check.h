@@ -10,6 +10,7 @@
 #include "analysis/linearization.h"
 #include "analysis/stealth_set.h"
 #include "analysis/string_stability.h"
+#include "check/channel_verdict.h"
 #include "check/vehicle_string.h"
 #include "io/attack_loader.h"
 #include "io/experiment.h"
@@ -83,6 +84,9 @@ struct AttackCheck {
   std::string controller;  // description of the analysed controller
   StabilityAnalysis stability;
   std::vector<std::string> notes;
+  // With an experiment that has detectors: the channels the attack touches and its verdict
+  // per detector (check/channel_verdict.h).
+  std::optional<ChannelReport> channels;
 };
 
 struct CheckReport {

@@ -7,6 +7,7 @@ accattack_add_gtest(analysis_tests
     string_stability_test.cpp
     measured_stealth_test.cpp
     check_cli_test.cpp
+    channel_verdict_test.cpp
     profile_check_test.cpp
     open_law_test.cpp
   LABELS unit)
