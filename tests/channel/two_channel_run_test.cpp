@@ -257,6 +257,42 @@ TEST(TwoChannelRun, CrosscheckResidualIsTheAttackFreeOneOverTwentyNoiseSeeds) {
   EXPECT_LT(largest_quiet, 10.0);
 }
 
+// scenarios/paper/attacks/undetected.xml against issue 33's Done-when, with experiment_detect.xml
+// and its noise seed set to each of 1-40 (seeds 21-40 were never used by any search): no alarm
+// from any of the four detectors, no collision, every attacked sample in C, ASV >= 4.0 m/s. On
+// the ODE engine (the same runs as embedded SUMO to 1e-6 m/s: the test above; measured on SUMO
+// for docs/synthesis.md), and embedded SUMO for seed 1.
+TEST(TwoChannelRun, UndetectedXmlStaysUnseenByAllFourDetectorsOverFortySeeds) {
+  TempDir dir("undetected");
+  const auto attacks = PaperDir() / "attacks" / "undetected.xml";
+  double asv_min = 1e9;
+  for (int seed = 1; seed <= 40; ++seed) {
+    SCOPED_TRACE(seed);
+    const Experiment e = LoadExperiment(DetectVariant(dir, "e" + std::to_string(seed) + ".xml",
+                                                      {{"seed=\"1\"", "seed=\"" + std::to_string(seed) + "\""}},
+                                                      attacks));
+    std::vector<EngineKind> engines = {EngineKind::kOde};
+    if (seed == 1) engines.push_back(EngineKind::kSumo);
+    for (const EngineKind kind : engines) {
+      EngineArgs args;
+      args.engine = kind;
+      const std::unique_ptr<Engine> engine = MakeEngine(e, args);
+      const RunOptions opt;
+      RunSession session(e, opt, *engine);
+      const auto s = session.Run();
+      EXPECT_TRUE(s["collisions"].empty()) << ToString(kind);
+      for (const char* d : {"consistency", "kalman", "rdc", "crosscheck"}) {
+        EXPECT_EQ(s["detection"][d]["alarms"].get<long>(), 0) << d << " on " << ToString(kind);
+      }
+      EXPECT_EQ(s["stealth"]["v2"]["fraction_in_set"].get<double>(), 1.0) << ToString(kind);
+      EXPECT_EQ(s["stealth"]["v2"]["attacked_steps"].get<long>(), 1601) << ToString(kind);
+      asv_min = std::min(asv_min, s["asv_mps"].get<double>());
+    }
+  }
+  std::cout << std::defaultfloat << "undetected.xml: smallest ASV over 40 seeds " << asv_min << " m/s\n";
+  EXPECT_GE(asv_min, 4.0);
+}
+
 // The attack file's refusals, with file:line.
 TEST(TwoChannelRun, ConsistentBeaconRefusals) {
   TempDir dir("two-channel-refuse");
