@@ -722,6 +722,7 @@ CheckReport CheckAttacks(const AttackSet& attacks, const Experiment* exp, const 
     AnalyseStability(c.stability);
     AnalysePlatoon(c.stability, ctl.controller->law(), ctl.controller->limits().lag_s, &a);
     if (exp) AnalyseMixedString(c.stability, vs, &a, r.speed, opt);
+    c.channels = ChannelVerdictsIn(exp, a, ctl.controller->law().UsesV2v(), c.set.in_set);
     r.attacks.push_back(std::move(c));
   }
   return r;
@@ -788,6 +789,7 @@ nlohmann::ordered_json CheckReportToJson(const CheckReport& r) {
     e["controller"] = c.controller;
     StabilityJson(c.stability, e);
     e["notes"] = c.notes;
+    if (c.channels) e["channels"] = ChannelReportJson(*c.channels);
     list.push_back(e);
   }
   j["attacks"] = list;
@@ -844,6 +846,7 @@ std::string FormatCheckReport(const CheckReport& r) {
     if (const std::string m = MixedLine(c.stability); !m.empty()) out << "  " << m << "\n";
     if (const std::string m = PlatoonLine(c.stability); !m.empty()) out << "  " << m << "\n";
     for (const auto& n : c.notes) out << "  note: " << n << "\n";
+    if (c.channels) out << ChannelReportText(*c.channels);
     for (const FunctionScan* s : {&c.set.g1, &c.set.g2}) {
       if (s->present && s->untrusted_samples > 0) {
         out << "  note: " << s->function << "' not reliably estimated at " << s->untrusted_samples
