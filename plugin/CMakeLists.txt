@@ -119,7 +119,8 @@ endif()
 # The CLI's sources; optional components append their subcommands to this list.
 set(ACC_ATTACK_CLI_SOURCES cli/main.cpp cli/engine_options.cpp cli/run_command.cpp cli/table_command.cpp
     cli/plot_command.cpp cli/reproduce_command.cpp cli/reproduce_mitigation.cpp cli/reproduce_laws.cpp
-    cli/reproduce_safety.cpp cli/roc_command.cpp)
+    cli/reproduce_safety.cpp cli/reproduce_platoon.cpp cli/reproduce_platoon_measure.cpp
+    cli/roc_command.cpp)
 
 # Optional components, each owning its folder and CMakeLists.txt. A component adds its
 # library sources with target_sources(accattack_core ...) or its own target, and CLI sources

@@ -67,6 +67,7 @@ if(ACC_ATTACK_WITH_SUMO)
       io/out_dir_test.cpp
       io/input_test.cpp
       report/report_test.cpp
+      report/platoon_reproduce_test.cpp
       detect/detection_test.cpp
       pipeline/mitigation_run_test.cpp
       channel/v2v_channel_run_test.cpp

@@ -17,6 +17,7 @@
 #include "report/report.h"
 #include "cli/reproduce_laws.h"
 #include "cli/reproduce_mitigation.h"
+#include "cli/reproduce_platoon.h"
 #include "cli/reproduce_safety.h"
 #include "util/error.h"
 #include "util/file_status.h"
@@ -75,6 +76,7 @@ struct Reproduction {
   fs::path experiment;
   std::vector<fs::path> cases;
   std::vector<Experiment> exps;
+  PlatoonPlan platoon;  // the sine/ folder's runs (issue 32; empty without one)
 };
 
 // Loads everything first: bad input stops the command before any run.
@@ -91,6 +93,7 @@ Reproduction LoadReproduction(const ReproduceArgs& args) {
   if (r.cases.empty()) throw InvalidInput(r.scenario.string() + ": no attacks/*.xml");
   FindGnuplot();  // say what to install before running anything
   for (const auto& c : r.cases) r.exps.push_back(LoadExperiment(r.experiment, c));
+  r.platoon = LoadPlatoonPlan(r.scenario);
   return r;
 }
 
@@ -102,6 +105,7 @@ OutDirRules PrepareOutDirs(const Reproduction& r, bool force) {
   for (const auto& e : r.exps) {
     for (const auto& f : ExperimentInputs(e)) rules.inputs.push_back(f);
   }
+  for (const auto& f : r.platoon.inputs) rules.inputs.push_back(f);
   CheckOutDir(r.out, OutKind::kReport, rules);
   for (const auto& c : r.cases) {  // every folder it will write, before the first run
     CheckOutDir(r.out / c.stem(), OutKind::kRun, rules);
@@ -197,6 +201,8 @@ int RunReproduce(const ReproduceArgs& args, const std::string& command_line) {
   // Laws (issue 23): with experiment_law_*.xml, each case under every law (kept in memory).
   const std::vector<LawCase> laws = RunLawCases(r.scenario, r.cases, command_line);
   if (!laws.empty()) detection += FormatLawSection(laws);
+  // Platoon (issue 32): with a sine/ folder, its controllers, jamming and message attacks.
+  detection += RunPlatoonSection(r.platoon, command_line);
   const FigureFiles figs =
       DrawFigures(c.runs, c.stealthy_runs, MakeOutDir(r.out / "figures", OutKind::kFigures, rules));
   const fs::path report = r.out / "report.md";

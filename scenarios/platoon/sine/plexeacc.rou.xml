@@ -1,0 +1,19 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- The sinusoidal-leader platoon of 8 (docs/platoon.md) for PlexeACC: p0 leads, p1-p7 depart at
+     PlexeACC's equilibrium spacing at 100 km/h, minGap 2.5 + 2 + 1.5 v (Plexe ACC headway 1.5 s) = 46.167 m bumper to bumper.
+     maxSpeed 36 m/s (the leader reaches 30.56 m/s), accel 5, decel and emergencyDecel 9 m/s^2
+     as in Plexe's and tests/model/plexe_laws_test.cpp's vType. SUMO only moves them. -->
+<routes>
+    <vType id="platoon" carFollowModel="Krauss" sigma="0" length="5" minGap="2.5" maxSpeed="36"
+           accel="5" decel="9" emergencyDecel="9" tau="0.6" speedFactor="1" speedDev="0"
+           collisionMinGapFactor="0"/>
+    <route id="road" edges="road"/>
+    <vehicle id="p0" type="platoon" route="road" depart="0" departPos="2000.000" departSpeed="27.7778" departLane="0"/>
+    <vehicle id="p1" type="platoon" route="road" depart="0" departPos="1948.833" departSpeed="27.7778" departLane="0"/>
+    <vehicle id="p2" type="platoon" route="road" depart="0" departPos="1897.667" departSpeed="27.7778" departLane="0"/>
+    <vehicle id="p3" type="platoon" route="road" depart="0" departPos="1846.500" departSpeed="27.7778" departLane="0"/>
+    <vehicle id="p4" type="platoon" route="road" depart="0" departPos="1795.333" departSpeed="27.7778" departLane="0"/>
+    <vehicle id="p5" type="platoon" route="road" depart="0" departPos="1744.167" departSpeed="27.7778" departLane="0"/>
+    <vehicle id="p6" type="platoon" route="road" depart="0" departPos="1693.000" departSpeed="27.7778" departLane="0"/>
+    <vehicle id="p7" type="platoon" route="road" depart="0" departPos="1641.833" departSpeed="27.7778" departLane="0"/>
+</routes>
