@@ -133,5 +133,40 @@ TEST(Reproduce, PlatoonScenarioReportsTheControllerJammingAndMessageAttackTables
   }
 }
 
+// A sine/ experiment without <metrics> (the window the string stability is measured over) is
+// refused before any run, naming the file; nothing is written.
+TEST(Reproduce, PlatoonSectionRefusesAnExperimentWithoutMetricsBeforeAnyRun) {
+  TempDir dir("reproduce-platoon-bad");
+  const auto platoon = testing::SourceDir() / "scenarios" / "platoon";
+  std::filesystem::create_directories(dir / "scenario" / "attacks");
+  std::filesystem::create_directories(dir / "scenario" / "sine");
+  auto absolute = [](std::string text, const std::string& cfg, const std::filesystem::path& to) {
+    const std::string attr = "config=\"" + cfg + "\"";
+    text.replace(text.find(attr), attr.size(), "config=\"" + to.string() + "\"");
+    return text;
+  };
+  testing::WriteText(dir / "scenario" / "experiment.xml",
+                     absolute(ReadText(platoon / "experiment.xml"), "platoon.sumocfg",
+                              platoon / "platoon.sumocfg"));
+  std::filesystem::copy_file(platoon / "attacks" / "baseline.xml",
+                             dir / "scenario" / "attacks" / "baseline.xml");
+  std::string sine = absolute(ReadText(platoon / "sine" / "experiment_ploeg.xml"), "sine.sumocfg",
+                              platoon / "sine" / "sine.sumocfg");
+  const std::string add = "additional=\"ploeg.rou.xml\"";
+  sine.replace(sine.find(add), add.size(),
+               "additional=\"" + (platoon / "sine" / "ploeg.rou.xml").string() + "\"");
+  const size_t m = sine.find("<metrics");
+  ASSERT_NE(m, std::string::npos);
+  sine.erase(m, sine.find("/>", m) + 2 - m);
+  testing::WriteText(dir / "scenario" / "sine" / "experiment_ploeg.xml", sine);
+  const auto r = RunCli("reproduce " + Q(dir / "scenario") + " --out " + Q(dir / "out"));
+  EXPECT_NE(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("experiment_ploeg.xml: the platoon section needs a <metrics> element"),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(r.output.find("ran "), std::string::npos) << r.output;  // before any run
+  EXPECT_FALSE(std::filesystem::exists(dir / "out" / "report.md"));
+}
+
 }  // namespace
 }  // namespace accattack
