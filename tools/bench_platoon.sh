@@ -45,13 +45,21 @@ timed() {  # timed NAME ARGS...: runs acc-attack ARGS, appends the wall time to 
 
 # 1. The platoon step per controller.
 laws=()
-for f in "$sine"/experiment_*.xml; do laws+=("$(basename "$f" .xml | sed 's/^experiment_//')"); done
+for f in "$sine"/experiment_*.xml; do
+  law="$(basename "$f" .xml | sed 's/^experiment_//')"
+  laws+=("$law")
+  # without <metrics> (its window ends after END_SHORT), the scenario's paths made absolute
+  sed -e "s|config=\"sine.sumocfg\"|config=\"$sine/sine.sumocfg\"|" \
+      -e "s|additional=\"\([a-z]*\.rou\.xml\)\"|additional=\"$sine/\1\"|" \
+      -e '/<metrics /d' "$f" > "$tmp/$law.xml"
+  grep -q "<metrics " "$tmp/$law.xml" && { echo "bench_platoon: could not drop <metrics> from $f" >&2; exit 1; }
+done
 steps=$(awk -v a="$end_long" -v b="$end_short" 'BEGIN { print 7 * (a - b) / 0.1 }')
 echo "platoon: ${laws[*]}; ends $end_short s and $end_long s ($steps follower-steps apart), $prep paired repetitions" >&2
 for r in $(seq "$prep"); do
   for law in "${laws[@]}"; do
     for end in "$end_short" "$end_long"; do
-      timed "$law.$end" run "$sine/experiment_$law.xml" --trajectories none --end "$end" --out "$tmp/out/p"
+      timed "$law.$end" run "$tmp/$law.xml" --trajectories none --end "$end" --out "$tmp/out/p"
     done
     # the per-repetition difference, so that each repetition is paired
     paste "$tmp/time/$law.$end_long" "$tmp/time/$law.$end_short" | tail -n 1 |

@@ -72,8 +72,10 @@ TEST(Reproduce, PlatoonScenarioReportsTheControllerJammingAndMessageAttackTables
   const auto platoon = testing::SourceDir() / "scenarios" / "platoon";
   const auto r = RunCli("reproduce " + Q(platoon) + " --out " + Q(dir / "out"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  const std::string report = ReadText(dir / "out" / "report.md");
-  ASSERT_NE(report.find("## Platoon (issue 32)"), std::string::npos) << report;
+  const std::string whole = ReadText(dir / "out" / "report.md");
+  const size_t section = whole.find("\n## Platoon (issue 32)");
+  ASSERT_NE(section, std::string::npos) << whole;
+  const std::string report = whole.substr(section);  // the rows below are the section's
   for (const char* t : {"### Sinusoidal leader, per controller", "### Jamming benchmark",
                         "### Message-attack catalogue"}) {
     EXPECT_NE(report.find(t), std::string::npos) << t;
