@@ -2,8 +2,9 @@
 # Cost of the platoon controllers (issue 32, docs/benchmarks.md "Platoon controllers"):
 #  1. a platoon step per vehicle-step for each controller of scenarios/platoon/sine/
 #     (experiment_*.xml: 7 followers behind the sinusoidal leader, embedded SUMO, no
-#     trajectory log), by difference: each controller run to END_LONG and to END_SHORT, the
-#     difference of the wall times divided by the 7 followers x (END_LONG - END_SHORT) / 0.1
+#     trajectory log; PLATOONS such platoons on the road at once, 750 m apart, for a larger
+#     signal), by difference: each controller run to END_LONG and to END_SHORT, the difference
+#     of the wall times divided by the 7 x PLATOONS followers x (END_LONG - END_SHORT) / 0.1
 #     steps, so that process start, SUMO's load and the first steps cancel. Ratios against CACC's
 #     step (SUMO's CACC: one beacon link each; PATH and Flatbed read two, PlexeACC none).
 #  2. the freeway benchmark (tools/bench_network.sh's acc-attack run: scenarios/freeway,
@@ -14,7 +15,7 @@
 # medians are printed. Run it under the build lock so that nothing else of yours runs meanwhile:
 #   flock /tmp/acc-build.lock tools/bench_platoon.sh 5 3
 #
-# Usage: tools/bench_platoon.sh [PLATOON_REPEATS=5] [FREEWAY_REPEATS=3] [END_SHORT=20] [END_LONG=200]
+# Usage: tools/bench_platoon.sh [PLATOON_REPEATS=5] [FREEWAY_REPEATS=3] [END_SHORT=20] [END_LONG=190] [PLATOONS=3]
 # Needs acc-attack: ACC_ATTACK=/path/to/acc-attack (default: build/acc-attack of this repo).
 # BENCH_KEEP=1 keeps the temporary folder. FREEWAY_REPEATS=0 skips the freeway part.
 set -euo pipefail
@@ -22,7 +23,8 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 prep="${1:-5}"
 frep="${2:-3}"
 end_short="${3:-20}"
-end_long="${4:-200}"
+end_long="${4:-190}"
+platoons="${5:-3}"
 bin="${ACC_ATTACK:-$root/build/acc-attack}"
 [ -x "$bin" ] || { echo "bench_platoon: $bin not found (build acc-attack, or set ACC_ATTACK)" >&2; exit 1; }
 sine="$root/scenarios/platoon/sine"
@@ -48,14 +50,35 @@ laws=()
 for f in "$sine"/experiment_*.xml; do
   law="$(basename "$f" .xml | sed 's/^experiment_//')"
   laws+=("$law")
-  # without <metrics> (its window ends after END_SHORT), the scenario's paths made absolute
+  # PLATOONS copies of the law's platoon on the road (leaders 750 m apart, so that no radar of
+  # 250 m sees the platoon ahead and each keeps its own platoon leader), the experiment naming
+  # them, without <metrics> (its window ends after END_SHORT), the scenario's paths absolute.
+  python3 - "$sine/$law.rou.xml" "$tmp/$law.rou.xml" "$platoons" <<'PY'
+import re, sys
+src, out, k = sys.argv[1], sys.argv[2], int(sys.argv[3])
+text = open(src).read()
+veh = re.findall(r'    <vehicle id="p(\d)" (.*?)departPos="([0-9.]+)"(.*)/>', text)
+head = text[:text.index('    <vehicle ')]
+lines = [head.rstrip()]
+for j in range(k):
+    for i, a, pos, b in veh:
+        lines.append('    <vehicle id="k%dp%s" %sdepartPos="%.3f"%s/>' % (j, i, a, float(pos) + 400 - 750 * j, b))
+open(out, 'w').write('\n'.join(lines) + '\n</routes>\n')
+PY
+  followers="$(for j in $(seq 0 $((platoons - 1))); do for i in 1 2 3 4 5 6 7; do printf 'k%dp%d ' "$j" "$i"; done; done)"
+  leaders="$(for j in $(seq 0 $((platoons - 1))); do printf 'k%dp0 ' "$j"; done)"
   sed -e "s|config=\"sine.sumocfg\"|config=\"$sine/sine.sumocfg\"|" \
-      -e "s|additional=\"\([a-z]*\.rou\.xml\)\"|additional=\"$sine/\1\"|" \
+      -e "s|additional=\"$law.rou.xml\"|additional=\"$tmp/$law.rou.xml\"|" \
+      -e "s|<acc vehicles=\"p1 p2 p3 p4 p5 p6 p7\"|<acc vehicles=\"${followers% }\"|" \
+      -e "s|<profile vehicles=\"p0\"|<profile vehicles=\"${leaders% }\"|" \
       -e '/<metrics /d' "$f" > "$tmp/$law.xml"
-  grep -q "<metrics " "$tmp/$law.xml" && { echo "bench_platoon: could not drop <metrics> from $f" >&2; exit 1; }
+  grep -q "<metrics \|\"p0\"\|\"p1 " "$tmp/$law.xml" && { echo "bench_platoon: could not rewrite $f" >&2; exit 1; }
 done
-steps=$(awk -v a="$end_long" -v b="$end_short" 'BEGIN { print 7 * (a - b) / 0.1 }')
+steps=$(awk -v a="$end_long" -v b="$end_short" -v k="$platoons" 'BEGIN { print 7 * k * (a - b) / 0.1 }')
 echo "platoon: ${laws[*]}; ends $end_short s and $end_long s ($steps follower-steps apart), $prep paired repetitions" >&2
+for law in "${laws[@]}"; do  # one untimed run each first: SUMO's files and the binary in the cache
+  "$bin" run "$tmp/$law.xml" --trajectories none --end "$end_short" --out "$tmp/out/p" > /dev/null 2>&1
+done
 for r in $(seq "$prep"); do
   for law in "${laws[@]}"; do
     for end in "$end_short" "$end_long"; do
