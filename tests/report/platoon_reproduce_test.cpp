@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <utility>
 #include <sstream>
 #include <vector>
 
@@ -42,8 +43,9 @@ std::vector<std::string> Cells(const std::string& row) {
   return cells;
 }
 
-// max_i A_i / A_{i-1} over p0..p7 from trajectories.csv: A_i = max |v_i - v*| on [40, 80) s.
-double SpeedGainFromTrajectories(const std::filesystem::path& csv) {
+// From trajectories.csv: {max_i A_i / A_{i-1}, A_7 / A_0} over p0..p7, A_i = max |v_i - v*| on
+// [40, 80) s.
+std::pair<double, double> SpeedGainsFromTrajectories(const std::filesystem::path& csv) {
   std::ifstream in(csv);
   std::string line;
   std::getline(in, line);  // header: time,vehicle,lane,pos_m,speed_mps,...
@@ -64,7 +66,7 @@ double SpeedGainFromTrajectories(const std::filesystem::path& csv) {
   for (int i = 1; i < 8; ++i) {
     gain = std::max(gain, amp["p" + std::to_string(i)] / amp["p" + std::to_string(i - 1)]);
   }
-  return gain;
+  return {gain, amp["p7"] / amp["p0"]};
 }
 
 TEST(Reproduce, PlatoonScenarioReportsTheControllerJammingAndMessageAttackTables) {
@@ -91,11 +93,13 @@ TEST(Reproduce, PlatoonScenarioReportsTheControllerJammingAndMessageAttackTables
   const auto run = RunCli("run " + Q(platoon / "sine" / "experiment_ploeg.xml") + " --out " +
                           Q(dir / "ploeg"));
   ASSERT_EQ(run.exit_code, 0) << run.output;
-  const double gain = SpeedGainFromTrajectories(dir / "ploeg" / "trajectories.csv");
+  const auto [gain, string_gain] = SpeedGainsFromTrajectories(dir / "ploeg" / "trajectories.csv");
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3f", gain);
   const auto ploeg = Cells(Row(report, "| Ploeg | 25.01–30.55 | "));
+  std::snprintf(buf, sizeof buf, "%.3f", gain);
   EXPECT_EQ(ploeg[3], buf);
+  std::snprintf(buf, sizeof buf, "%.3f", string_gain);
+  EXPECT_EQ(ploeg[4], buf);  // the string's order: p0 first (an in-memory run has no p0 position)
   EXPECT_GT(gain, 1.0);  // behind a 0.5 s engine lag, h = 0.5 s amplifies at 0.2 Hz
   // Jamming: PlexeACC reads no beacon, so every jamming row equals its attack-free row;
   // Ploeg's min spacing shrinks under the long jam (its fallback drops the feed-forward).
