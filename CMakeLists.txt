@@ -22,6 +22,9 @@ find_package(muparser REQUIRED CONFIG)
 find_package(pugixml REQUIRED CONFIG)
 find_package(CLI11 REQUIRED CONFIG)
 find_package(nlohmann_json 3.10 REQUIRED CONFIG)
+# GiNaC 1.8 (Debian libginac-dev): the attack functions' exact derivatives (attack/expression_derivative.h).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac>=1.8)
 find_package(ZLIB REQUIRED)  # SUMO reads .xml.gz; so does the scenario reader
 if(ACC_ATTACK_WITH_SUMO)
   find_package(SUMO REQUIRED CONFIG PATHS /usr/share/sumo/cmake)

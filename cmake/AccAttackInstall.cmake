@@ -78,7 +78,7 @@ set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 # Depends: dpkg-shlibdeps (Debian package dpkg-dev) derives the runtime libraries' packages
 # from the installed binaries (libc6, libstdc++6, libgcc-s1, libmuparser2v5, libpugixml1v5,
-# zlib1g, libnlopt0, libopenmpi3 on Debian 12). It skips libsumocpp.so and libtracicpp.so (the
+# zlib1g, libnlopt0, libopenmpi3, libginac11 on Debian 12). It skips libsumocpp.so and libtracicpp.so (the
 # package sumo ships them with unversioned SONAMEs, "can't extract name and version"), so sumo is
 # named here, pinned to the SUMO release the module was built against (1.15 on Debian 12).
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)

@@ -30,6 +30,7 @@ add_library(accattack_core SHARED
   detect/detection.cpp
   attack/profile.cpp
   attack/expression.cpp
+  attack/expression_derivative.cpp
   attack/sensor_attack.cpp
   attack/activation.cpp
   pipeline/sensor.cpp
@@ -84,7 +85,7 @@ target_compile_features(accattack_core PUBLIC cxx_std_20)
 target_compile_definitions(accattack_core PUBLIC ACC_ATTACK_VERSION="${PROJECT_VERSION}")
 target_link_libraries(accattack_core
   PUBLIC Eigen3::Eigen pugixml::pugixml nlohmann_json::nlohmann_json
-  PRIVATE muparser::muparser ZLIB::ZLIB ${CMAKE_DL_LIBS})
+  PRIVATE muparser::muparser PkgConfig::GINAC ZLIB::ZLIB ${CMAKE_DL_LIBS})
 # Versioned SONAMEs: libaccattack_core.so.0 (0.x: a minor release may change the ABI, so the
 # SONAME follows the major version only while it is 0 and every minor bumps PROJECT_VERSION).
 set_target_properties(accattack_core PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}

@@ -37,6 +37,7 @@ accattack_add_gtest(unit_tests
     model/actuator_test.cpp
     model/junction_test.cpp
     attack/expression_test.cpp
+    attack/expression_derivative_test.cpp
     attack/sensor_attack_test.cpp
     attack/attack_profile_test.cpp
     pipeline/acc_controller_test.cpp

@@ -8,6 +8,7 @@ packages=(
   dpkg-dev                             # cpack -G DEB: dpkg-shlibdeps for the Depends field
   lintian                              # the .deb test (install.deb): no lintian error
   sumo sumo-tools                      # SUMO 1.15: sumo, libsumocpp, libtracicpp, tools
+  libginac-dev                         # exact derivatives of the attack functions (GiNaC 1.8)
   libeigen3-dev libmuparser-dev libpugixml-dev libcli11-dev nlohmann-json3-dev zlib1g-dev
   libgtest-dev libbenchmark-dev        # tests and benchmarks
   gnuplot-nox                          # figures (optional at run time: plot, reproduce)

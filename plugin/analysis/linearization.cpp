@@ -82,6 +82,16 @@ PerceivedSlope PerceivedMeasurementSlope(const Expression* g, AttackType type, d
     out.trusted = std::isfinite(out.value) && std::isfinite(out.value_left);
     return out;
   }
+  if (const std::optional<double> exact = g->ExactDerivative(x); exact && std::isfinite(*exact)) {
+    // Exact (symbolic, or given with the function): no differences, no error.
+    out.derivative = *exact;
+    out.value = value_of(*exact);
+    out.error = 0.0;
+    out.trusted = std::isfinite(out.value);
+    out.derivative_left = out.derivative;
+    out.value_left = out.value;
+    return out;
+  }
   const ScalarFunction f = [g](double y) { return EvalOrThrow(*g, y); };
   const DerivativeEstimate d = Differentiate(f, x, lo, hi, opt);
   out.derivative = d.value;
@@ -123,6 +133,62 @@ double CrossPartial(const SensorAttack& attack, const AttackClock& clock, const 
   return d.value;
 }
 
+// d P / d y of a weighted perceived measurement P = x + w (x + g - x) or x + w (x g - x) in a
+// variable y other than x: w g_y (additive), w x g_y (multiplicative); 0 when g is absent or
+// does not read y. False when g reads y and has no finite exact partial there.
+bool WeightedCross(const std::optional<Expression>& g, AttackType type, double x,
+                   const AttackPoint& p, double w, const char* y, double& out) {
+  out = 0.0;
+  if (!g || !g->Uses(y)) return true;
+  const Expression* d = g->Partial(y);
+  if (d == nullptr) return false;
+  const double gy = d->At(p);
+  out = w * (type == AttackType::kAdditive ? gy : x * gy);
+  return std::isfinite(out);
+}
+
+// A partial of g's partial, 0 when either does not read the variable; false without one.
+bool SecondPartial(const Expression& g, const char* a, const char* b, const AttackPoint& p, double& out) {
+  out = 0.0;
+  if (!g.Uses(a)) return true;
+  const Expression* d = g.Partial(a);
+  if (d == nullptr) return false;
+  if (!d->Uses(b)) return true;
+  const Expression* dd = d->Partial(b);
+  if (dd == nullptr) return false;
+  out = dd->At(p);
+  return std::isfinite(out);
+}
+
+// The cross terms of AttackedLawPartials in closed form from the exact partials of g1, g2
+// (Expression::Partial): for the consistent pair P2 = dv + w' A + w (A_s dv + A_tau) with
+// A = g1(s, tau), dP2/ds = w' A_s + w (A_ss dv + A_taus) and the others 0; else the weighted
+// functions' partials. False (the caller differentiates numerically) when one is missing.
+bool ExactCrossTerms(const SensorAttack& attack, const AttackClock& clock, const Observation& truth,
+                     AttackedPartials& out) {
+  const AttackPoint p{truth.s, truth.dv, truth.v, clock.since_onset};
+  const TimeProfile& profile = attack.profile();
+  const double w = profile.Weight(clock);
+  if (attack.consistent()) {
+    const Expression& a = *attack.g1();
+    double a_s = 0.0, a_ss = 0.0, a_taus = 0.0;
+    if (a.Uses("s")) {
+      const Expression* d = a.Partial("s");
+      if (d == nullptr) return false;
+      a_s = d->At(p);
+    }
+    if (!SecondPartial(a, "s", "s", p, a_ss) || !SecondPartial(a, "tau", "s", p, a_taus)) return false;
+    out.p1_dv = out.p1_v = out.p2_v = 0.0;
+    out.p2_s = profile.Rate(clock) * a_s + w * (a_ss * truth.dv + a_taus);
+    return std::isfinite(out.p2_s);
+  }
+  const AttackType type = attack.type();
+  return WeightedCross(attack.g1(), type, truth.s, p, w, "dv", out.p1_dv) &&
+         WeightedCross(attack.g1(), type, truth.s, p, w, "v", out.p1_v) &&
+         WeightedCross(attack.g2(), type, truth.dv, p, w, "s", out.p2_s) &&
+         WeightedCross(attack.g2(), type, truth.dv, p, w, "v", out.p2_v);
+}
+
 }  // namespace
 
 AttackedPartials AttackedLawPartials(const CarFollowingLaw& law, const SensorAttack* attack,
@@ -151,10 +217,12 @@ AttackedPartials AttackedLawPartials(const CarFollowingLaw& law, const SensorAtt
   const RdcPartials base = LawPartials(law, out.perceived);
   if (attack != nullptr && truth.has_leader && attack->CrossCoupled()) {
     bool trusted = true;
-    out.p1_dv = CrossPartial(*attack, clock, truth, true, "dv", opt, trusted);
-    out.p1_v = CrossPartial(*attack, clock, truth, true, "v", opt, trusted);
-    out.p2_s = CrossPartial(*attack, clock, truth, false, "s", opt, trusted);
-    out.p2_v = CrossPartial(*attack, clock, truth, false, "v", opt, trusted);
+    if (!ExactCrossTerms(*attack, clock, truth, out)) {  // a table, code or no symbolic form
+      out.p1_dv = CrossPartial(*attack, clock, truth, true, "dv", opt, trusted);
+      out.p1_v = CrossPartial(*attack, clock, truth, true, "v", opt, trusted);
+      out.p2_s = CrossPartial(*attack, clock, truth, false, "s", opt, trusted);
+      out.p2_v = CrossPartial(*attack, clock, truth, false, "v", opt, trusted);
+    }
     out.partials.f_s = base.f_s * out.spacing.value + base.f_dv * out.p2_s;
     out.partials.f_dv = base.f_s * out.p1_dv + base.f_dv * out.relative_speed.value;
     out.partials.f_v = base.f_v + base.f_s * out.p1_v + base.f_dv * out.p2_v;

@@ -1,11 +1,14 @@
 #include "attack/expression.h"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <cctype>
 #include <optional>
 #include <set>
 #include <span>
 
+#include "attack/expression_derivative.h"
 #include "util/error.h"
 #include "util/formula.h"
 
@@ -20,6 +23,12 @@ struct Expression::Impl {
   std::vector<int> slots;              // each one's index in an AttackPoint (s, dv, v, tau)
   std::optional<PiecewiseLinear> table;  // Table
   std::function<double(double)> fn;      // FromFunction: evaluated instead of a formula
+  std::function<double(double)> dfn;     // FromFunction: its exact derivative, when given
+  std::map<std::string, double> constants;  // Compile: for the derivatives' formulas
+  unsigned used = 0;                     // bit k: reads the AttackPoint field of slot k
+  // Exact partials per slot (Partial), prepared on first use: null when there is none.
+  mutable std::array<std::unique_ptr<Expression>, 6> partial;
+  mutable std::array<bool, 6> prepared{};
 };
 
 namespace {
@@ -98,6 +107,7 @@ Expression Expression::Compile(const std::string& text, const std::string& varia
   for (const auto& name : impl->variables) impl->slots.push_back(SlotOf(name));
   impl->text = text;
   impl->variable = variable;
+  impl->constants = constants;
   return Expression(std::move(impl));
 }
 
@@ -124,7 +134,19 @@ Expression Expression::FromFunction(std::function<double(double)> f, const std::
   return Expression(std::move(impl));
 }
 
-Expression::Expression(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Expression Expression::FromFunction(std::function<double(double)> f, const std::string& text,
+                                    const std::string& variable,
+                                    std::function<double(double)> derivative) {
+  Expression e = FromFunction(std::move(f), text, variable);
+  e.impl_->dfn = std::move(derivative);
+  return e;
+}
+
+Expression::Expression(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {
+  for (int slot : impl_->slots) {
+    if (slot >= 0) impl_->used |= 1u << slot;
+  }
+}
 Expression::Expression(Expression&&) noexcept = default;
 Expression& Expression::operator=(Expression&&) noexcept = default;
 Expression::~Expression() = default;
@@ -150,7 +172,36 @@ double Expression::At(const AttackPoint& p) const {
   return (*impl_->formula)(std::span<const double>(values, n));
 }
 
+const Expression* Expression::Partial(const std::string& name) const {
+  const int slot = SlotOf(name);
+  if (slot < 0 || !impl_->formula) return nullptr;
+  if (!impl_->prepared[slot]) {
+    impl_->prepared[slot] = true;
+    const std::optional<SymbolicDerivative> d =
+        DifferentiateText(impl_->text, name, impl_->variables, impl_->constants);
+    if (d) {
+      try {
+        impl_->partial[slot] = std::make_unique<Expression>(
+            Compile(d->text, impl_->variable, d->constants, impl_->variables));
+      } catch (const std::exception&) {
+        impl_->partial[slot].reset();  // not muParser's: the numeric derivative stays
+      }
+    }
+  }
+  return impl_->partial[slot].get();
+}
+
+std::optional<double> Expression::ExactDerivative(double x) const {
+  if (impl_->dfn) return impl_->dfn(x);
+  if (impl_->fn || impl_->table || impl_->variables.size() != 1) return std::nullopt;
+  const Expression* d = Partial(impl_->variable);
+  if (d == nullptr) return std::nullopt;
+  return (*d)(x);
+}
+
 bool Expression::Uses(const std::string& name) const {
+  const int slot = SlotOf(name);
+  if (slot >= 0) return (impl_->used >> slot) & 1u;
   return std::find(impl_->variables.begin(), impl_->variables.end(), name) != impl_->variables.end();
 }
 

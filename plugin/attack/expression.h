@@ -3,6 +3,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -50,6 +51,11 @@ class Expression {
   static Expression FromFunction(std::function<double(double)> f, const std::string& text,
                                  const std::string& variable);
 
+  // The same with its exact derivative `derivative` (ExactDerivative).
+  static Expression FromFunction(std::function<double(double)> f, const std::string& text,
+                                 const std::string& variable,
+                                 std::function<double(double)> derivative);
+
   Expression(Expression&&) noexcept;
   Expression& operator=(Expression&&) noexcept;
   ~Expression();
@@ -59,6 +65,17 @@ class Expression {
   double operator()(double x) const;
   // Value at a point: the own variable and whichever others the expression reads.
   double At(const AttackPoint& p) const;
+
+  // The exact partial derivative in `name` (s, dv, v, tau, vl, al) of a muParser expression:
+  // derived symbolically on first use (attack/expression_derivative.h) and kept, a compiled
+  // expression of the same variables (it has partials of its own). Null when there is none: a
+  // table (its slopes are exact, table()), a function given as code, another name, or a text
+  // outside the symbolic translation (DifferentiateText's rule); callers then differentiate
+  // numerically (docs/synthesis.md "Exact derivatives").
+  const Expression* Partial(const std::string& name) const;
+  // A function of its own variable alone: its exact derivative at x (FromFunction's
+  // `derivative`, else Partial(variable())); nullopt when it has none. May be non-finite.
+  std::optional<double> ExactDerivative(double x) const;
 
   // Whether it reads `name` (s, dv, v or tau); its own variable always counts.
   bool Uses(const std::string& name) const;

@@ -47,6 +47,11 @@ double AttackPartial(const Expression& g, const std::string& variable, const Att
                      int side) {
   if (!g.Uses(variable)) return 0.0;
   if (const PiecewiseLinear* t = g.table()) return t->Slope(PointValue(p, variable), side);
+  if (const Expression* d = g.Partial(variable)) {
+    // The exact partial; where it is not finite (abs at 0, sqrt at 0) the differences below.
+    const double exact = d->At(p);
+    if (std::isfinite(exact)) return exact;
+  }
   const double x = PointValue(p, variable);
   // Central differences with steps h and h/2, extrapolated (Richardson): error O(h^4), and a
   // step large enough that rounding stays near 1e-13 of g.
@@ -235,7 +240,8 @@ std::optional<Expression> SensorAttack::Effective(Measurement which, const Attac
     // G2(dv) = w' A + w (A_s dv + A_tau): linear in dv, the slope side following the motion.
     return Expression::FromFunction(
         [=](double dv) { return rate * a + w * ((dv >= 0.0 ? right : left) * dv + a_tau); },
-        "consistent(" + g1->text() + ")", "dv");
+        "consistent(" + g1->text() + ")", "dv",
+        [=](double dv) { return w * (dv >= 0.0 ? right : left); });
   }
   const std::optional<Expression>& g = spacing ? g1_ : g2_;
   if (!g) return std::nullopt;
@@ -247,14 +253,19 @@ std::optional<Expression> SensorAttack::Effective(Measurement which, const Attac
     return Expression::Table(PiecewiseLinear(t->x(), std::move(y), t->outside(), gp->text()),
                              gp->text(), var);
   }
+  // The exact derivative when g has one (d/dx of w g and of 1 + w (g - 1): w g').
+  const Expression* d = gp->Partial(var);
   if (gp->OwnVariableOnly() && w == 1.0) {
-    return Expression::FromFunction([gp](double x) { return (*gp)(x); }, gp->text(), var);
+    if (d == nullptr) return Expression::FromFunction([gp](double x) { return (*gp)(x); }, gp->text(), var);
+    return Expression::FromFunction([gp](double x) { return (*gp)(x); }, gp->text(), var,
+                                    [d](double x) { return (*d)(x); });
   }
-  return Expression::FromFunction(
-      [gp, base, var, w, type](double x) {
-        return EffectiveValue(type, gp->At(WithValue(base, var, x)), w);
-      },
-      gp->text(), var);
+  const auto value = [gp, base, var, w, type](double x) {
+    return EffectiveValue(type, gp->At(WithValue(base, var, x)), w);
+  };
+  if (d == nullptr) return Expression::FromFunction(value, gp->text(), var);
+  return Expression::FromFunction(value, gp->text(), var,
+                                  [d, base, var, w](double x) { return w * d->At(WithValue(base, var, x)); });
 }
 
 std::string SensorAttack::Describe() const {
