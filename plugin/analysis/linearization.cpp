@@ -194,17 +194,23 @@ bool ExactCrossTerms(const SensorAttack& attack, const AttackClock& clock, const
 AttackedPartials AttackedLawPartials(const CarFollowingLaw& law, const SensorAttack* attack,
                                      const Observation& truth, const DerivativeOptions& opt,
                                      const MeasurementDomains& domains, const AttackClock& clock) {
-  AttackedPartials out;
-  out.perceived = truth;
-  const AttackType type = attack ? attack->type() : AttackType::kAdditive;
   std::optional<Expression> e1, e2;
   if (attack != nullptr && truth.has_leader) {
     // Without a leader the attack has nothing to falsify (SensorAttack::Falsify).
     e1 = attack->Effective(Measurement::kSpacing, clock, truth);
     e2 = attack->Effective(Measurement::kRelativeSpeed, clock, truth);
   }
-  const Expression* g1 = e1 ? &*e1 : nullptr;
-  const Expression* g2 = e2 ? &*e2 : nullptr;
+  return AttackedLawPartials(law, attack, truth, opt, domains, clock, e1 ? &*e1 : nullptr,
+                             e2 ? &*e2 : nullptr);
+}
+
+AttackedPartials AttackedLawPartials(const CarFollowingLaw& law, const SensorAttack* attack,
+                                     const Observation& truth, const DerivativeOptions& opt,
+                                     const MeasurementDomains& domains, const AttackClock& clock,
+                                     const Expression* g1, const Expression* g2) {
+  AttackedPartials out;
+  out.perceived = truth;
+  const AttackType type = attack ? attack->type() : AttackType::kAdditive;
   out.perceived.s = PerceivedMeasurement(g1, type, truth.s);
   out.perceived.dv = PerceivedMeasurement(g2, type, truth.dv);
   out.spacing = PerceivedMeasurementSlope(g1, type, truth.s, domains.s_lo, domains.s_hi, opt);

@@ -90,6 +90,13 @@ AttackedPartials AttackedLawPartials(const CarFollowingLaw& law, const SensorAtt
                                      const Observation& truth, const DerivativeOptions& opt = {},
                                      const MeasurementDomains& domains = {},
                                      const AttackClock& clock = AttackClock{});
+// The same with the effective functions already made: g1, g2 are `attack`'s
+// SensorAttack::Effective at `truth` and `clock` (null: absent, or no leader), so that a caller
+// that also needs them (the per-step stealth tally) makes them once.
+AttackedPartials AttackedLawPartials(const CarFollowingLaw& law, const SensorAttack* attack,
+                                     const Observation& truth, const DerivativeOptions& opt,
+                                     const MeasurementDomains& domains, const AttackClock& clock,
+                                     const Expression* g1, const Expression* g2);
 
 // Equilibrium of the attacked vehicle at speed v: spacings s in [s_lo, s_hi] with
 // F(s, 0, v) = 0, i.e. f(P1(s), P2(0), v) = 0. For OVRV (eq. 3.7) this is the perceived-spacing

@@ -142,7 +142,7 @@ void StealthTally::Add(const Observation& truth, const AttackClock& clock, const
   const Expression* g2 = e2 ? &*e2 : nullptr;
   // Spacing is never negative; relative speed has no natural bound.
   const AttackedPartials p =
-      AttackedLawPartials(*law_, attack_, truth, opt_.derivative, {}, clock);
+      AttackedLawPartials(*law_, attack_, truth, opt_.derivative, {}, clock, g1, g2);
   const bool ok1 = Tally(m_.g1, g1, m_.type, truth.s, p.spacing, opt_);
   bool ok2 = false;
   if (CrossesJumpInTau(truth, clock)) {
@@ -180,7 +180,7 @@ bool SampleMeetsStealthConditions(const SensorAttack& attack, const CarFollowing
   const std::optional<Expression> e2 = attack.Effective(Measurement::kRelativeSpeed, clock, truth);
   const Expression* g1 = e1 ? &*e1 : nullptr;
   const Expression* g2 = e2 ? &*e2 : nullptr;
-  const AttackedPartials p = AttackedLawPartials(law, &attack, truth, opt.derivative, {}, clock);
+  const AttackedPartials p = AttackedLawPartials(law, &attack, truth, opt.derivative, {}, clock, g1, g2);
   const bool ok1 = Tally(m1, g1, attack.type(), truth.s, p.spacing, opt);
   const bool ok2 = Tally(m2, g2, attack.type(), truth.dv, p.relative_speed, opt);
   return ok1 && ok2;

@@ -260,12 +260,16 @@ std::optional<Expression> SensorAttack::Effective(Measurement which, const Attac
     return Expression::FromFunction([gp](double x) { return (*gp)(x); }, gp->text(), var,
                                     [d](double x) { return (*d)(x); });
   }
-  const auto value = [gp, base, var, w, type](double x) {
-    return EffectiveValue(type, gp->At(WithValue(base, var, x)), w);
+  // The point with the measurement set to x, without naming it (no string compares per call).
+  const auto point = [base, spacing](double x) {
+    AttackPoint q = base;
+    (spacing ? q.s : q.dv) = x;
+    return q;
   };
+  const auto value = [gp, point, w, type](double x) { return EffectiveValue(type, gp->At(point(x)), w); };
   if (d == nullptr) return Expression::FromFunction(value, gp->text(), var);
   return Expression::FromFunction(value, gp->text(), var,
-                                  [d, base, var, w](double x) { return w * d->At(WithValue(base, var, x)); });
+                                  [d, point, w](double x) { return w * d->At(point(x)); });
 }
 
 std::string SensorAttack::Describe() const {
