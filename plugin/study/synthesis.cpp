@@ -1,5 +1,6 @@
 #include "study/synthesis.h"
 
+#include <malloc.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -1071,11 +1072,23 @@ std::string FrontierPlot(const SynthesisReport& report, const fs::path& dat) {
   return p.str();
 }
 
+// Thousands of runs in one process, each allocating its series and freeing them at its end:
+// glibc would hand the big blocks back to the kernel (munmap, trimming the heap) after every run
+// and fault fresh pages in for the next. Kept in the heap instead (issue 33: page faults and brk
+// were about 15 % of a search); the process's footprint is that of its largest run.
+namespace {
+void KeepRunMemory() {
+  mallopt(M_MMAP_THRESHOLD, 256 << 20);
+  mallopt(M_TRIM_THRESHOLD, 512 << 20);
+}
+}  // namespace
+
 SynthesisReport Synthesize(const Study& study, const SynthesisOptions& opt, const SynthesisRunFunction& run) {
   if (!study.synthesis) throw InvalidInput(study.file.string() + ": no <synthesize> element: nothing to synthesize");
   if (opt.jobs < 1) throw InvalidInput("--jobs " + std::to_string(opt.jobs) + ": expected >= 1");
   const SynthesisSpec& spec = *study.synthesis;
   RequireSynthesisGrid(study);
+  KeepRunMemory();
   SynthesisReport report;
   std::vector<TargetResult> targets = TargetsOf(study, spec);
   const Context ctx = MakeContext(study, spec, run, report);
