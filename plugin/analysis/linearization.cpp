@@ -82,7 +82,9 @@ PerceivedSlope PerceivedMeasurementSlope(const Expression* g, AttackType type, d
     out.trusted = std::isfinite(out.value) && std::isfinite(out.value_left);
     return out;
   }
-  if (const std::optional<double> exact = g->ExactDerivative(x); exact && std::isfinite(*exact)) {
+  const std::optional<double> exact =
+      x >= lo && x <= hi ? g->ExactDerivative(x) : std::nullopt;  // outside: untrusted, as before
+  if (exact && std::isfinite(*exact)) {
     // Exact (symbolic, or given with the function): no differences, no error.
     out.derivative = *exact;
     out.value = value_of(*exact);
@@ -166,6 +168,8 @@ bool SecondPartial(const Expression& g, const char* a, const char* b, const Atta
 // functions' partials. False (the caller differentiates numerically) when one is missing.
 bool ExactCrossTerms(const SensorAttack& attack, const AttackClock& clock, const Observation& truth,
                      AttackedPartials& out) {
+  // Ridders' differences are taken in s, v >= 0 only (untrusted outside): kept there as before.
+  if (!(truth.s >= 0.0 && truth.v >= 0.0)) return false;
   const AttackPoint p{truth.s, truth.dv, truth.v, clock.since_onset};
   const TimeProfile& profile = attack.profile();
   const double w = profile.Weight(clock);

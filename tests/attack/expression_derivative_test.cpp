@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -133,6 +134,19 @@ TEST(ExpressionDerivative, NonFiniteExactPartialUsesTheNumericOne) {
   EXPECT_FALSE(std::isfinite((*d)(0.0)));
   EXPECT_EQ(AttackPartial(g, "dv", {0, 0.0, 0, 0}), 0.0);
   EXPECT_EQ(AttackPartial(g, "dv", {0, -2.0, 0, 0}), -1.0);
+}
+
+// The perceived slope is exact inside the measurement's domain and, outside it (a spacing
+// below 0 after a collision, as in Case 6's run), untrusted as the numeric one was on main.
+TEST(ExpressionDerivative, OutsideTheDomainTheSlopeStaysUntrusted) {
+  const Expression g = Expression::Compile("sin(s) + 20*s", "s");
+  const double inf = std::numeric_limits<double>::infinity();
+  const PerceivedSlope in = PerceivedMeasurementSlope(&g, AttackType::kAdditive, 5.0, 0.0, inf);
+  EXPECT_TRUE(in.trusted);
+  EXPECT_EQ(in.error, 0.0);
+  EXPECT_DOUBLE_EQ(in.derivative, std::cos(5.0) + 20.0);
+  const PerceivedSlope out = PerceivedMeasurementSlope(&g, AttackType::kAdditive, -5.0, 0.0, inf);
+  EXPECT_FALSE(out.trusted);
 }
 
 // The consistent pair's cross term dP2/ds = w' A_s + w (A_ss dv + A_taus) in closed form equals
