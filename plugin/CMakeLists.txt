@@ -28,6 +28,7 @@ add_library(accattack_core SHARED
   channel/message_stage.cpp
   detect/detector.cpp
   detect/detection.cpp
+  detect/plausibility.cpp
   attack/profile.cpp
   attack/expression.cpp
   attack/sensor_attack.cpp

@@ -43,6 +43,7 @@ accattack_add_gtest(unit_tests
     pipeline/mitigation_test.cpp
     pipeline/v2v_test.cpp
     detect/detector_test.cpp
+    detect/plausibility_test.cpp
     metrics/metrics_test.cpp
     metrics/safety_test.cpp
     io/xml_loader_test.cpp

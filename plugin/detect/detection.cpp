@@ -15,6 +15,11 @@ double RoundTime(double t) { return std::round(t * 1e9) / 1e9; }
 void Max(double& m, double x) {
   if (std::isfinite(x) && !(m >= x)) m = x;
 }
+nlohmann::ordered_json ChecksJson(const CheckFailures& n) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::object();
+  for (size_t c = 0; c < kPlausibilityChecks; ++c) j[ToString(static_cast<PlausibilityCheck>(c))] = n[c];
+  return j;
+}
 }  // namespace
 
 DetectionMonitor::DetectionMonitor(std::vector<DetectorSpec> specs, long noise_seed)
@@ -26,13 +31,15 @@ DetectorBank DetectionMonitor::NewBank(const std::string& vehicle, V2vChannel* c
   for (const DetectorSpec& d : specs_) {
     pv.detectors.push_back(d.Make());
     // Observer link noise: seeded by the <noise> seed and the detector's own seed.
+    const ObserverLinkParams* reads = d.BeaconLink();
+    const long own_seed = reads != nullptr ? reads->seed : 0;
     const std::uint64_t seed = static_cast<std::uint64_t>(noise_seed_) * 0x9e3779b97f4a7c15ull ^
-                               static_cast<std::uint64_t>(d.crosscheck.seed + 1);
+                               static_cast<std::uint64_t>(own_seed + 1);
     pv.keys.push_back(NoiseKey(seed, vehicle));
     int link = -1;
-    if (channel != nullptr && d.type == DetectorType::kCrosscheck) {
+    if (channel != nullptr && reads != nullptr) {
       link = channel->law_link(receiver);
-      if (link < 0) link = channel->AddLink(receiver, d.crosscheck.ObserverLink(pv.keys.back()));
+      if (link < 0) link = channel->AddLink(receiver, reads->ObserverLink(pv.keys.back()));
     }
     pv.link.push_back(link);
   }
@@ -60,6 +67,10 @@ const std::vector<std::uint8_t>& DetectionMonitor::Update(
     if (received != nullptr && link >= 0) in.beacons = &(*received)[static_cast<size_t>(link)];
     const double stat = pv.detectors[j]->Update(in);
     Tally& tally = tallies_[j];
+    if (const CheckFailures* failed = pv.detectors[j]->FailedChecks()) {
+      CheckFailures& sum = in.attack_active ? tally.checks_attacked : tally.checks_attack_free;
+      for (size_t c = 0; c < kPlausibilityChecks; ++c) sum[c] += (*failed)[c];
+    }
     Max(pv.attack_started ? tally.max_statistic_attacked : tally.max_statistic, stat);
     const std::uint8_t on = stat > specs_[j].threshold ? 1 : 0;
     if (on && !pv.alarm[j]) {  // an onset
@@ -96,6 +107,10 @@ nlohmann::ordered_json DetectionMonitor::ToJson() const {
     d["vehicles_alarmed"] = t.vehicles_alarmed;
     d["max_statistic"] = NumOrNull(t.max_statistic);
     d["max_statistic_attacked"] = NumOrNull(t.max_statistic_attacked);
+    if (specs_[i].type == DetectorType::kPlausibility) {
+      d["checks_failed"] = ChecksJson(t.checks_attack_free);
+      d["checks_failed_attacked"] = ChecksJson(t.checks_attacked);
+    }
     j[specs_[i].id] = std::move(d);
   }
   return j;

@@ -32,8 +32,8 @@ class DetectionMonitor {
   const std::vector<DetectorSpec>& specs() const { return specs_; }
 
   // A fresh bank for ACC vehicle `vehicle` (its observer links' noise is seeded by the id).
-  // With a channel, each crosscheck detector reads `receiver`'s beacons there: its law's link
-  // when it has one (declare it first), else an observer link it declares now.
+  // With a channel, each crosscheck or plausibility detector reads `receiver`'s beacons there:
+  // its law's link when it has one (declare it first), else an observer link it declares now.
   DetectorBank NewBank(const std::string& vehicle, V2vChannel* channel = nullptr,
                        int receiver = -1) const;
   // One sample of the vehicle whose bank it is (in.k, in.t, ...; in.beacons is set
@@ -45,7 +45,9 @@ class DetectionMonitor {
   const std::vector<std::uint8_t>& Update(const std::string& vehicle, DetectorInput in);
 
   // summary.json "detection": {ID: {type, threshold, alarms, first_alarm_s, delay_s,
-  // false_alarms, vehicles_alarmed, max_statistic, max_statistic_attacked}}.
+  // false_alarms, vehicles_alarmed, max_statistic, max_statistic_attacked}}; a plausibility
+  // detector adds checks_failed and checks_failed_attacked: {check: failures} over the samples
+  // at which the vehicle's attack was off / on.
   nlohmann::ordered_json ToJson() const;
 
  private:
@@ -57,6 +59,8 @@ class DetectionMonitor {
     double first_alarm_after_attack_s = NAN;  // first onset at or after the first attack start
     double max_statistic = NAN;           // over samples before the vehicle's attack started
     double max_statistic_attacked = NAN;  // over attacked vehicles' samples from their attack on
+    // plausibility: failed checks at samples whose vehicle's attack was off / on.
+    CheckFailures checks_attack_free{}, checks_attacked{};
   };
   std::vector<DetectorSpec> specs_;
   long noise_seed_;

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "analysis/measured_stealth.h"
+#include "detect/plausibility.h"
 #include "attack/sensor_attack.h"
 #include "model/validate.h"
 #include "util/seeded_hash.h"
@@ -193,6 +194,51 @@ void RequireParamIn(const DetectorSpec& d, const char* name, double x, const Val
   }
 }
 
+void ValidateLink(const DetectorSpec& d, const ObserverLinkParams& l) {
+  RequireParamIn(d, "rate", l.Rate(), {0.0, 100.0, true, false, "Hz"});
+  RequireParamIn(d, "latency", l.Latency(), {0.0, 10.0, false, false, "s"});
+  RequireParamIn(d, "beaconNoise", l.BeaconNoise(), {0.0, 100.0, false, false, "m/s"});
+}
+
+// plausibility's thresholds (docs/detection.md, "Beacon plausibility").
+void ValidatePlausibility(const DetectorSpec& d, const PlausibilityParams& p) {
+  RequireParamIn(d, "window", p.window_s, {0.0, 3600.0, true, false, "s"});
+  RequireParamIn(d, "minInterval", p.min_interval_s, {0.0, 10.0, false, false, "s"});
+  RequireParamIn(d, "maxInterval", p.max_interval_s, {0.0, 60.0, true, false, "s"});
+  RequireParamIn(d, "maxAge", p.max_age_s, {0.0, 60.0, true, false, "s"});
+  RequireParamIn(d, "maxSpeed", p.max_speed_mps, kPositiveSpeedRange);
+  RequireParamIn(d, "maxAccel", p.max_accel_mps2, kAccelRange);
+  RequireParamIn(d, "maxDecel", p.max_decel_mps2, kAccelRange);
+  RequireParamIn(d, "speedTolerance", p.speed_tol_mps, {0.0, 100.0, false, false, "m/s"});
+  if (!(p.min_interval_s < p.max_interval_s)) {
+    throw InvalidInput(d.where + ": detector '" + d.id + "' minInterval=" +
+                       FormatNumber(p.min_interval_s) + " s is not below maxInterval=" +
+                       FormatNumber(p.max_interval_s) + " s");
+  }
+}
+
+// A link whose honest beacons fail plausibility's timing checks at every beacon: refused.
+// `what` names the link's rate and latency (an observer link's attributes, or a law's).
+void RequireHonestLinkPasses(const DetectorSpec& d, double rate_hz, double latency_s,
+                             const std::string& what) {
+  const PlausibilityParams& p = d.plausibility;
+  const double period = 1.0 / rate_hz;
+  std::string why;
+  if (period > p.max_interval_s + 1e-9) {
+    why = "its beacons come every " + FormatNumber(period) + " s, more than maxInterval=" +
+          FormatNumber(p.max_interval_s) + " s";
+  } else if (period < p.min_interval_s - 1e-9) {
+    why = "its beacons come every " + FormatNumber(period) + " s, less than minInterval=" +
+          FormatNumber(p.min_interval_s) + " s";
+  } else if (latency_s > p.max_age_s + 1e-9) {
+    why = "its latency " + FormatNumber(latency_s) + " s is more than maxAge=" +
+          FormatNumber(p.max_age_s) + " s";
+  }
+  if (why.empty()) return;
+  throw InvalidInput(d.where + ": detector '" + d.id + "' reads " + what + ": " + why +
+                     ", so every honest beacon would fail a check");
+}
+
 // The detectors' parameter ranges (docs/detection.md).
 constexpr ValueRange kWindowRange{0.0, 3600.0, true, false, "s"};
 constexpr ValueRange kSigmaRange{0.0, 100.0, true, false, "m/s"};
@@ -213,6 +259,8 @@ const char* ToString(DetectorType type) {
       return "rdc";
     case DetectorType::kCrosscheck:
       return "crosscheck";
+    case DetectorType::kPlausibility:
+      return "plausibility";
   }
   return "?";
 }
@@ -222,7 +270,9 @@ DetectorType ParseDetectorType(const std::string& name) {
   if (name == "kalman") return DetectorType::kKalman;
   if (name == "rdc") return DetectorType::kRdc;
   if (name == "crosscheck") return DetectorType::kCrosscheck;
-  throw InvalidInput("type=\"" + name + "\", expected consistency, kalman, rdc or crosscheck");
+  if (name == "plausibility") return DetectorType::kPlausibility;
+  throw InvalidInput("type=\"" + name +
+                     "\", expected consistency, kalman, rdc, crosscheck or plausibility");
 }
 
 void DetectorSpec::Validate() const {
@@ -251,17 +301,28 @@ void DetectorSpec::Validate() const {
       }
       break;
     case DetectorType::kCrosscheck:
-      RequireParamIn(*this, "rate", crosscheck.Rate(), {0.0, 100.0, true, false, "Hz"});
-      RequireParamIn(*this, "latency", crosscheck.Latency(), {0.0, 10.0, false, false, "s"});
-      RequireParamIn(*this, "beaconNoise", crosscheck.BeaconNoise(),
-                     {0.0, 100.0, false, false, "m/s"});
+      ValidateLink(*this, crosscheck);
       RequireParamIn(*this, "sigma", crosscheck.sigma_mps, kSigmaRange);
       RequireParamIn(*this, "drift", crosscheck.drift, kDriftRange);
+      break;
+    case DetectorType::kPlausibility:
+      ValidateLink(*this, plausibility);
+      ValidatePlausibility(*this, plausibility);
+      RequireHonestLinkPasses(*this, plausibility.Rate(), plausibility.Latency(),
+                              "an observer link (rate " + FormatNumber(plausibility.Rate()) +
+                                  " Hz, latency " + FormatNumber(plausibility.Latency()) +
+                                  " s) on a vehicle whose law reads no beacons");
       break;
   }
 }
 
-LinkSpec CrosscheckParams::ObserverLink(std::uint64_t key) const {
+const ObserverLinkParams* DetectorSpec::BeaconLink() const {
+  if (type == DetectorType::kCrosscheck) return &crosscheck;
+  if (type == DetectorType::kPlausibility) return &plausibility;
+  return nullptr;
+}
+
+LinkSpec ObserverLinkParams::ObserverLink(std::uint64_t key) const {
   LinkSpec l;
   l.kind = LinkSpec::Kind::kObserver;
   l.rate_hz = Rate();
@@ -274,19 +335,27 @@ LinkSpec CrosscheckParams::ObserverLink(std::uint64_t key) const {
 void DetectorSpec::CheckAgainstLawLink(const std::string& controller,
                                        const std::string& controller_where,
                                        const V2vLinkParams& law) const {
-  if (type != DetectorType::kCrosscheck) return;
+  const ObserverLinkParams* link = BeaconLink();
+  if (link == nullptr) return;
   const auto differs = [&](const char* name, const std::optional<double>& own, double law_value,
                            const char* law_name) {
     if (!own || *own == law_value) return;
     throw InvalidInput(where + ": detector '" + id + "' " + name + "=" + FormatNumber(*own) +
                        " differs from controller '" + controller + "' (" + controller_where +
                        ") " + law_name + "=" + FormatNumber(law_value) +
-                       ": on a vehicle whose law receives beacons the crosscheck reads that "
-                       "law's beacons; leave " + name + " out or give the law's value");
+                       ": on a vehicle whose law receives beacons the " + ToString(type) +
+                       " detector reads that law's beacons; leave " + name +
+                       " out or give the law's value");
   };
-  differs("rate", crosscheck.rate_hz, law.rate_hz, "beaconRate");
-  differs("latency", crosscheck.latency_s, law.latency_s, "beaconLatency");
-  differs("beaconNoise", crosscheck.beacon_noise_mps, 0.0, "beacon noise");
+  differs("rate", link->rate_hz, law.rate_hz, "beaconRate");
+  differs("latency", link->latency_s, law.latency_s, "beaconLatency");
+  differs("beaconNoise", link->beacon_noise_mps, 0.0, "beacon noise");
+  if (type == DetectorType::kPlausibility) {
+    RequireHonestLinkPasses(*this, law.rate_hz, law.latency_s,
+                            "controller '" + controller + "' (" + controller_where +
+                                ") law's link (beaconRate " + FormatNumber(law.rate_hz) +
+                                ", beaconLatency " + FormatNumber(law.latency_s) + ")");
+  }
 }
 
 std::unique_ptr<Detector> DetectorSpec::Make() const {
@@ -299,6 +368,8 @@ std::unique_ptr<Detector> DetectorSpec::Make() const {
       return std::make_unique<RdcDetector>(rdc);
     case DetectorType::kCrosscheck:
       return std::make_unique<CrosscheckDetector>(crosscheck);
+    case DetectorType::kPlausibility:
+      return MakePlausibilityDetector(plausibility);
   }
   return nullptr;
 }

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -45,6 +46,13 @@ struct DetectorInput {
 // One detector on one vehicle. Update returns the test statistic after the sample; the
 // detector alarms while statistic > threshold. The statistic never depends on the threshold
 // (no reset at an alarm), so one run gives the alarm of every threshold (ROC curves).
+// The checks of the plausibility detector (PlausibilityParams), in the order of summary.json's
+// "checks"; failures per check at one step.
+enum class PlausibilityCheck { kFrequency, kAge, kSpeed, kAccel, kSpeedChange, kCount };
+constexpr size_t kPlausibilityChecks = static_cast<size_t>(PlausibilityCheck::kCount);
+const char* ToString(PlausibilityCheck check);
+using CheckFailures = std::array<long, kPlausibilityChecks>;
+
 class Detector {
  public:
   virtual ~Detector() = default;
@@ -53,9 +61,11 @@ class Detector {
   // channel's), or null for a detector that reads none. The fusion fallback reads them
   // (pipeline/fallback.h), so both read the same beacons.
   virtual const std::vector<Beacon>* BeaconsRead() const { return nullptr; }
+  // The plausibility detector's failed checks at its last Update; null for the others.
+  virtual const CheckFailures* FailedChecks() const { return nullptr; }
 };
 
-enum class DetectorType { kConsistency, kKalman, kRdc, kCrosscheck };
+enum class DetectorType { kConsistency, kKalman, kRdc, kCrosscheck, kPlausibility };
 const char* ToString(DetectorType type);
 DetectorType ParseDetectorType(const std::string& name);  // throws InvalidInput
 
@@ -90,29 +100,59 @@ struct RdcParams {
   double window_s = 1.0;  // [s], in (0, 3600] (at least one step)
 };
 
-// crosscheck: a second source of the leader's speed, the V2X beacons the vehicle receives on
-// the V2V channel (channel/v2v_channel.h). Each received beacon (sent at t_b) is compared with
-// own speed + perceived relative speed at t_b; the difference normalised by `sigma_mps` feeds
-// a two-sided CUSUM. On a vehicle whose law reads beacons (CACC) it reads that law's beacons
-// (after a V2V value attack: what the vehicle received); on one whose law reads none it
-// declares an observer link in the channel: the leader's speed plus Gaussian noise
-// `beacon_noise_mps`, sent at `rate_hz`, received `latency_s` later (no loss). The fusion
-// fallback reads the same beacons.
-struct CrosscheckParams {
+// The observer link of a detector that reads beacons (crosscheck, plausibility) on a vehicle
+// whose law sends none: every vehicle ahead sends its speed plus Gaussian noise
+// `beacon_noise_mps` at `rate_hz`, received `latency_s` later (no loss).
+struct ObserverLinkParams {
   // The observer link; given (not nullopt) on a vehicle whose law has a link, they must equal
   // the law's (CheckAgainstLawLink). Rate(), Latency(), BeaconNoise(): with the defaults.
   std::optional<double> rate_hz;           // beacons per second, in (0, 100] (ETSI CAM: 1-10 Hz); 10
   std::optional<double> latency_s;         // [s], in [0, 10]; 0.1
   std::optional<double> beacon_noise_mps;  // [m/s], in [0, 100]; 0.1
-  double sigma_mps = 0.2;          // [m/s], in (0, 100]
-  double drift = 0.5;              // in units of sigma, in [0, 100]
-  long seed = 0;                   // of the observer link's noise
+  long seed = 0;                           // of the observer link's noise
   double Rate() const { return rate_hz.value_or(10.0); }
   double Latency() const { return latency_s.value_or(0.1); }
   double BeaconNoise() const { return beacon_noise_mps.value_or(0.1); }
   // The observer link of this detector on a vehicle whose law sends none (kObserver, key set
   // by DetectionMonitor).
   LinkSpec ObserverLink(std::uint64_t key) const;
+};
+
+// crosscheck: a second source of the leader's speed, the V2X beacons the vehicle receives on
+// the V2V channel (channel/v2v_channel.h). Each received beacon (sent at t_b) is compared with
+// own speed + perceived relative speed at t_b; the difference normalised by `sigma_mps` feeds
+// a two-sided CUSUM. On a vehicle whose law reads beacons (CACC) it reads that law's beacons
+// (after a V2V value attack: what the vehicle received); on one whose law reads none it
+// declares an observer link in the channel (ObserverLinkParams). The fusion fallback reads
+// the same beacons.
+struct CrosscheckParams : ObserverLinkParams {
+  double sigma_mps = 0.2;          // [m/s], in (0, 100]
+  double drift = 0.5;              // in units of sigma, in [0, 100]
+};
+
+// plausibility: F2MD's beacon plausibility checks (Kamel et al., F2MD / VeReMi) on the beacons
+// the vehicle receives (the same link as a crosscheck: its law's, or an observer link), one
+// verdict per check and beacon (docs/detection.md, "Beacon plausibility"):
+//   frequency: two beacons sent less than `min_interval_s` apart (or out of order); and, once
+//              the current radar track's sender was heard, no beacon for more than
+//              `max_interval_s` while the radar has that leader (one failure per gap);
+//   age: a beacon older than `max_age_s` on arrival;
+//   speed: a beacon speed below -speed_tol_mps or above max_speed_mps + speed_tol_mps;
+//   accel: a beacon acceleration above max_accel_mps2 or below -max_decel_mps2;
+//   speedChange: the speed change between successive beacons (at most max_interval_s apart)
+//                more than speed_tol_mps outside [min(a1, a2), max(a1, a2)] x their interval.
+// Statistic: the number of failed checks over the last `window_s` of steps. A link whose honest
+// beacons would fail at every beacon (a period beyond [min_interval_s, max_interval_s], a
+// latency beyond max_age_s) is refused at load (Validate, CheckAgainstLawLink).
+struct PlausibilityParams : ObserverLinkParams {
+  double window_s = 1.0;          // [s], in (0, 3600] (at least one step)
+  double min_interval_s = 0.05;   // [s], in [0, 10]
+  double max_interval_s = 1.0;    // [s], in (0, 60]
+  double max_age_s = 0.5;         // [s], in (0, 60]
+  double max_speed_mps = 70.0;    // [m/s], in (0, 100]
+  double max_accel_mps2 = 5.0;    // [m/s^2], in (0, 20]
+  double max_decel_mps2 = 10.0;   // [m/s^2], in (0, 20]
+  double speed_tol_mps = 1.0;     // [m/s], in [0, 100]
 };
 
 // <detector id="..." type="..." threshold="..." .../> of an experiment.
@@ -126,13 +166,18 @@ struct DetectorSpec {
   KalmanParams kalman;
   RdcParams rdc;
   CrosscheckParams crosscheck;
+  PlausibilityParams plausibility;
+  // The observer-link parameters of a detector that reads beacons (crosscheck, plausibility);
+  // null for the others.
+  const ObserverLinkParams* BeaconLink() const;
 
   // Throws InvalidInput naming the parameter, its value and what was expected.
   void Validate() const;
-  // A crosscheck on a vehicle of controller `controller` (declared at `controller_where`)
-  // whose law reads beacons over `law` reads that law's beacons: throws InvalidInput naming
-  // both when its rate, latency or beaconNoise is given and differs from the law's link
-  // (beaconRate, beaconLatency; the law's link is noise-free). Other detectors: nothing.
+  // A crosscheck or plausibility detector on a vehicle of controller `controller` (declared
+  // at `controller_where`) whose law reads beacons over `law` reads that law's beacons: throws
+  // InvalidInput naming both when its rate, latency or beaconNoise is given and differs from
+  // the law's link (beaconRate, beaconLatency; the law's link is noise-free). Other detectors:
+  // nothing.
   void CheckAgainstLawLink(const std::string& controller, const std::string& controller_where,
                            const V2vLinkParams& law) const;
   std::unique_ptr<Detector> Make() const;

@@ -379,7 +379,9 @@ ElementReader DetectorReader(const XmlFile& xml, pugi::xml_node node, DetectorTy
   } catch (const InvalidInput& e) {
     ElementReader(xml, node, {"id", "type", "threshold", "window", "sigma", "drift",
                               "sigmaSpacing", "sigmaRelativeSpeed", "accelNoise", "falseAlarm",
-                              "rate", "latency", "beaconNoise", "seed"})
+                              "rate", "latency", "beaconNoise", "seed", "minInterval",
+                              "maxInterval", "maxAge", "maxSpeed", "maxAccel", "maxDecel",
+                              "speedTolerance"})
         .Fail(e.what());
   }
   switch (type) {
@@ -390,6 +392,11 @@ ElementReader DetectorReader(const XmlFile& xml, pugi::xml_node node, DetectorTy
                                        "sigmaSpacing", "sigmaRelativeSpeed", "accelNoise"});
     case DetectorType::kRdc:
       return ElementReader(xml, node, {"id", "type", "threshold", "window"});
+    case DetectorType::kPlausibility:
+      return ElementReader(xml, node, {"id", "type", "threshold", "window", "rate", "latency",
+                                       "beaconNoise", "seed", "minInterval", "maxInterval",
+                                       "maxAge", "maxSpeed", "maxAccel", "maxDecel",
+                                       "speedTolerance"});
     case DetectorType::kCrosscheck:
       break;
   }
@@ -410,6 +417,26 @@ double KalmanThreshold(const ElementReader& r, const KalmanParams& k, double ste
   const double n = std::max(1.0, std::round(k.window_s / step_length));
   if (n > 100000) r.Fail("window=" + FormatNumber(k.window_s) + " s is more than 100000 steps");
   return Chi2QuantileEven(p, static_cast<int>(2 * n));
+}
+
+// The observer link's (ObserverLinkParams): given or not (a law's link is read where there is one).
+void ReadObserverLink(const ElementReader& r, ObserverLinkParams& l) {
+  l.rate_hz = r.OptionalDouble("rate");
+  l.latency_s = r.OptionalDouble("latency");
+  l.beacon_noise_mps = r.OptionalDouble("beaconNoise");
+  l.seed = r.Integer("seed", 0);
+}
+
+void ReadPlausibility(const ElementReader& r, PlausibilityParams& p) {
+  ReadObserverLink(r, p);
+  p.window_s = r.Double("window", p.window_s);
+  p.min_interval_s = r.Double("minInterval", p.min_interval_s);
+  p.max_interval_s = r.Double("maxInterval", p.max_interval_s);
+  p.max_age_s = r.Double("maxAge", p.max_age_s);
+  p.max_speed_mps = r.Double("maxSpeed", p.max_speed_mps);
+  p.max_accel_mps2 = r.Double("maxAccel", p.max_accel_mps2);
+  p.max_decel_mps2 = r.Double("maxDecel", p.max_decel_mps2);
+  p.speed_tol_mps = r.Double("speedTolerance", p.speed_tol_mps);
 }
 
 // The parameters of one detector; DetectorSpec::Validate() holds their ranges.
@@ -433,12 +460,13 @@ void ReadDetectorParams(const ElementReader& r, DetectorSpec& d, double step_len
       d.threshold = r.Double("threshold");
       break;
     case DetectorType::kCrosscheck:
-      d.crosscheck.rate_hz = r.OptionalDouble("rate");  // the observer link's (CrosscheckParams)
-      d.crosscheck.latency_s = r.OptionalDouble("latency");
-      d.crosscheck.beacon_noise_mps = r.OptionalDouble("beaconNoise");
+      ReadObserverLink(r, d.crosscheck);
       d.crosscheck.sigma_mps = r.Double("sigma", d.crosscheck.sigma_mps);
       d.crosscheck.drift = r.Double("drift", d.crosscheck.drift);
-      d.crosscheck.seed = r.Integer("seed", 0);
+      d.threshold = r.Double("threshold");
+      break;
+    case DetectorType::kPlausibility:
+      ReadPlausibility(r, d.plausibility);
       d.threshold = r.Double("threshold");
       break;
   }
@@ -462,7 +490,7 @@ void ReadDetector(ExperimentFile& f, pugi::xml_node node) {
   }
   ReadDetectorParams(r, d, exp.step_length);
   d.Validate();  // its messages start with file:line
-  for (const auto& [id, spec] : exp.controllers) {  // a law's link is the crosscheck's there
+  for (const auto& [id, spec] : exp.controllers) {  // a law's link is a beacon reader's there
     if (spec.controller->law().UsesV2v()) d.CheckAgainstLawLink(id, spec.where, spec.controller->v2v());
   }
   exp.detectors.push_back(std::move(d));

@@ -262,7 +262,7 @@ TEST(ExperimentLoader, NoiseAndDetectors) {
   e = ExperimentError(WithLine(R"(<detector id="c" type="consistency" threshold="5" rate="10"/>)"));
   EXPECT_NE(e.find("e.xml:7: <detector> unknown attribute 'rate'"), std::string::npos) << e;
   e = ExperimentError(WithLine(R"(<detector id="c" type="cusum" threshold="5"/>)"));
-  EXPECT_NE(e.find("type=\"cusum\", expected consistency, kalman, rdc or crosscheck"),
+  EXPECT_NE(e.find("type=\"cusum\", expected consistency, kalman, rdc, crosscheck or plausibility"),
             std::string::npos) << e;
   e = ExperimentError(WithLine(R"(<detector id="c" type="consistency" threshold="5" sigma="0"/>)"));
   EXPECT_NE(e.find("e.xml:7: detector 'c' sigma=0, expected a finite number > 0"), std::string::npos) << e;
