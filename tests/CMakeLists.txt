@@ -69,6 +69,7 @@ if(ACC_ATTACK_WITH_SUMO)
       io/input_test.cpp
       report/report_test.cpp
       detect/detection_test.cpp
+      detect/plausibility_run_test.cpp
       pipeline/mitigation_run_test.cpp
       channel/v2v_channel_run_test.cpp
       channel/message_attack_run_test.cpp

@@ -9,6 +9,8 @@
 #include <sstream>
 
 #include "analysis/stealth_set.h"
+#include "attack/message_attack.h"
+#include "attack/sensor_attack.h"
 #include "io/run_dir.h"
 #include "util/csv.h"
 #include "util/error.h"
@@ -85,10 +87,12 @@ Json Columns(const std::vector<std::string>& detectors) {
   add("perceived_rel_speed_mps", "m/s", "relative speed the controller was fed");
   add("speed_mps", "m/s", "own speed (not attacked, not noisy)");
   add("accel_mps2", "m/s^2", "realised acceleration over the step ending at t");
-  add("label", "0/1", "1 while the vehicle's attack was active (the ground truth)");
+  add("label", "0/1", "1 while the vehicle's attack was active, a message attack too (the ground truth)");
   add("attack_id", "-", "id of the vehicle's attack (empty: not attacked in this run)");
-  add("attack_type", "-", "additive or multiplicative (empty: not attacked)");
-  add("attack_in_set", "0/1", "1 if acc-attack check puts the attack in the stealthy set (C or D)");
+  add("attack_type", "-", "additive or multiplicative; a message attack alone: its kind (delay, "
+      "jam, freeze, replay); empty: not attacked");
+  add("attack_in_set", "0/1", "1 if acc-attack check puts the attack in the stealthy set (C or D) "
+      "(empty: not attacked, or a message attack alone, which check does not decide)");
   add("law_spacing_m", "m", "spacing the car-following law was fed (a fallback's input; empty: no law ran)");
   add("law_rel_speed_mps", "m/s", "relative speed the car-following law was fed");
   add("beacon_speed_mps", "m/s", "leader speed of the V2V beacon the law was fed (empty: none)");
@@ -142,26 +146,49 @@ Json OpenRun(const fs::path& run_dir, long index, std::ifstream& in) {
 
 // Attacks of a run: id, type, set verdict.
 struct RunAttacks {
-  std::map<std::string, std::pair<std::string, int>> attack_of;  // attack id -> (type, in set)
-  Json attacks = Json::array();                                  // the manifest's entries
+  // attack id -> (type, in set: "1", "0", or "" for a message attack alone, which check does
+  // not decide)
+  std::map<std::string, std::pair<std::string, std::string>> attack_of;
+  Json attacks = Json::array();  // the manifest's entries
 };
 
-// `verdicts` caches the stealth-set check by attack file + id + functions.
+// A message attack's manifest entry (attack/message_attack.h).
+Json MessageJson(const MessageAttack& m) {
+  Json j;
+  j["kind"] = ToString(m.kind);
+  j["from"] = m.from == MessageAttack::From::kEvery           ? "every"
+              : m.from == MessageAttack::From::kPredecessor ? "predecessor"
+                                                            : "platoonLeader";
+  if (m.kind == MessageAttack::Kind::kDelay || m.kind == MessageAttack::Kind::kReplay) {
+    j["delay_s"] = m.delay_s;
+  }
+  if (m.kind == MessageAttack::Kind::kDelay) j["delay_rate"] = m.delay_rate;
+  if (m.kind == MessageAttack::Kind::kJam) j["loss"] = m.loss;
+  return j;
+}
+
+// `verdicts` caches the stealth-set check by attack file + id + functions. An attack that is a
+// message attack alone (no radar or V2V value function) has its kind as type and no verdict:
+// its samples are attacked (label 1 while it is on) but set C is about radar functions.
 RunAttacks DescribeAttacks(const Experiment& exp, std::map<std::string, bool>& verdicts) {
   RunAttacks r;
   for (const auto& a : exp.attacks.attacks) {
+    const bool message_only = a->message() && !a->g1() && !a->g2() && !a->FalsifiesV2v();
     const std::string key = exp.attacks.file.string() + "#" + a->id() + "#" +
                             (a->g1() ? a->g1()->text() : "") + "#" + (a->g2() ? a->g2()->text() : "");
     auto it = verdicts.find(key);
     if (it == verdicts.end()) it = verdicts.emplace(key, CheckStealthSet(*a, StealthCheckOptions{}).in_set).first;
-    r.attack_of[a->id()] = {ToString(a->type()), it->second ? 1 : 0};
-    r.attacks.push_back({{"id", a->id()},
-                         {"type", ToString(a->type())},
-                         {"spacing", a->g1() ? Json(a->g1()->text()) : Json(nullptr)},
-                         {"relative_speed", a->g2() ? Json(a->g2()->text()) : Json(nullptr)},
-                         {"begin_s", a->window().begin},
-                         {"end_s", a->window().end},
-                         {"in_stealthy_set", it->second}});
+    const std::string type = message_only ? ToString(a->message()->kind) : ToString(a->type());
+    r.attack_of[a->id()] = {type, message_only ? "" : (it->second ? "1" : "0")};
+    Json entry = {{"id", a->id()},
+                  {"type", type},
+                  {"spacing", a->g1() ? Json(a->g1()->text()) : Json(nullptr)},
+                  {"relative_speed", a->g2() ? Json(a->g2()->text()) : Json(nullptr)},
+                  {"begin_s", a->window().begin},
+                  {"end_s", a->window().end},
+                  {"in_stealthy_set", message_only ? Json(nullptr) : Json(it->second)}};
+    if (a->message()) entry["message"] = MessageJson(*a->message());
+    r.attacks.push_back(std::move(entry));
   }
   return r;
 }
@@ -225,7 +252,7 @@ RunCounts WriteRunSamples(std::istream& in, const fs::path& traj, const Study& s
            c[col["rel_speed_mps"]] + "," + c[col["perceived_spacing_m"]] + "," +
            c[col["perceived_rel_speed_mps"]] + "," + c[col["speed_mps"]] + "," + c[col["accel_mps2"]] + "," +
            active + "," + CsvField(attack_id) + "," + (ao == attack_of.end() ? "" : ao->second.first) + "," +
-           (ao == attack_of.end() ? "" : std::to_string(ao->second.second));
+           (ao == attack_of.end() ? "" : ao->second.second);
     for (const size_t e : extra_cols) (out += ',') += c[e];
     for (size_t a : alarm_cols) out += "," + c[a];
     out += "\n";

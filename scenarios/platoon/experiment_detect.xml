@@ -1,6 +1,8 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- experiment.xml with radar noise and the four detectors of scenarios/paper/experiment_detect.xml
-     (same noise, same thresholds) on every CACC vehicle. The cross-check detector reads the
+     (same noise, same thresholds) on every CACC vehicle, and the beacon plausibility detector
+     (F2MD's checks on the beacons the law receives; docs/detection.md, "Beacon plausibility"):
+     it alarms at the first failed check. The cross-check detector reads the
      beacons the CACC law receives (the V2V channel's link: beaconRate 10, beaconLatency 0, no
      noise), after a V2V attack: a falsified beacon reaches it too (docs/laws.md, "V2V"). So it
      has no rate, latency or beaconNoise of its own here: given and different from the law's
@@ -27,4 +29,5 @@
               window="1" falseAlarm="1e-9"/>
     <detector id="rdc" type="rdc" window="1" threshold="0.5"/>
     <detector id="crosscheck" type="crosscheck" sigma="0.15" drift="1" threshold="10"/>
+    <detector id="plausibility" type="plausibility" window="1" threshold="0"/>
 </experiment>

@@ -1,0 +1,162 @@
+// The plausibility detector (issue 32) on real SUMO runs of scenarios/platoon: no false alarm
+// on the attack-free platoon over 20 noise seeds (on the CACC law's link, and on observer links
+// with beacon noise and latency), the replay message attack caught at its onset with the delay
+// measured, ROC curves of a sweep, and a labelled dataset that marks message attacks.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "test_util.h"
+
+namespace accattack {
+namespace {
+
+using testing::Q;
+using testing::ReadCsv;
+using testing::ReadText;
+using testing::RunCli;
+using testing::SourceDir;
+using testing::TempDir;
+using testing::WriteText;
+using Json = nlohmann::json;
+
+std::filesystem::path Platoon() { return SourceDir() / "scenarios" / "platoon"; }
+std::filesystem::path DetectExperiment() { return Platoon() / "experiment_detect.xml"; }
+
+// experiment_detect.xml with SUMO's ACC instead of CACC: its law reads no beacons, so the
+// crosscheck and plausibility detectors declare observer links (10 Hz, 0.1 s latency, 0.1 m/s
+// beacon noise, seeded by the <noise> seed); `plausibility` replaces the detector's line.
+std::string AccPlatoon(const std::string& plausibility) {
+  std::string xml = ReadText(DetectExperiment());
+  const auto replace = [&xml](const std::string& from, const std::string& to) {
+    const size_t at = xml.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) xml.replace(at, from.size(), to);
+  };
+  replace("model=\"CACC\" tau=\"0.6\" minGap=\"2.5\" length=\"5\" tauCACCToACC=\"1.0\"",
+          "model=\"ACC\" tau=\"0.6\" minGap=\"2.5\" length=\"5\"");
+  replace(" beaconRate=\"10\" beaconLatency=\"0\" beaconLoss=\"0\"", "");
+  replace("config=\"platoon.sumocfg\"", "config=\"" + (Platoon() / "platoon.sumocfg").string() + "\"");
+  replace("file=\"attacks/baseline.xml\"", "file=\"" + (Platoon() / "attacks" / "baseline.xml").string() + "\"");
+  replace("<detector id=\"plausibility\" type=\"plausibility\" window=\"1\" threshold=\"0\"/>", plausibility);
+  return xml;
+}
+
+// The replay attack of tests/channel: p4 receives p3's beacons of 2 s earlier, 40-100 s.
+std::filesystem::path WriteReplay(const TempDir& dir) {
+  WriteText(dir / "replay.xml",
+            "<attacks>\n  <attack id=\"replay\" message=\"replay\" messageDelay=\"2\" vehicles=\"p4\" "
+            "begin=\"40\" end=\"100\"/>\n</attacks>\n");
+  return dir / "replay.xml";
+}
+
+// A 20-seed attack-free sweep of `experiment`; its results.csv.
+testing::CsvTable Sweep20(const TempDir& dir, const std::string& name, const std::filesystem::path& experiment) {
+  const std::filesystem::path study = dir / ("study_" + name + ".xml");
+  WriteText(study, "<study experiment=\"" + experiment.string() +
+                       "\">\n  <noiseSeeds from=\"1\" count=\"20\"/>\n</study>\n");
+  const auto r = RunCli("sweep " + Q(study) + " --out " + Q(dir / name) +
+                        " --jobs 2 --no-progress");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  return ReadCsv(dir / name / "results.csv");
+}
+
+TEST(PlausibilityRun, NoFalseAlarmOnTheAttackFreePlatoonOverTwentyNoiseSeeds) {
+  TempDir dir("plaus-quiet");
+  WriteText(dir / "acc.xml", AccPlatoon("<detector id=\"plausibility\" type=\"plausibility\" threshold=\"0\"/>"));
+  for (const auto& [name, experiment] :
+       std::map<std::string, std::filesystem::path>{{"cacc", DetectExperiment()}, {"acc", dir / "acc.xml"}}) {
+    const auto t = Sweep20(dir, name, experiment);
+    ASSERT_EQ(t.rows.size(), 20u) << name;
+    for (const auto& row : t.rows) {
+      ASSERT_EQ(row[t.Column("status")], "ok");
+      EXPECT_EQ(row[t.Column("detection.plausibility.alarms")], "0") << name << " seed " << row[t.Column("noise_seed")];
+      EXPECT_EQ(row[t.Column("detection.plausibility.max_statistic")], "0") << name;
+    }
+  }
+  // Negative control: the observer links deliver beacons (the checks do run): with maxSpeed
+  // 20 m/s every vehicle's beacons of a 25 m/s leader fail the speed check.
+  WriteText(dir / "slow.xml", AccPlatoon("<detector id=\"plausibility\" type=\"plausibility\" "
+                                         "maxSpeed=\"20\" threshold=\"0\"/>"));
+  const auto r = RunCli("run " + Q(dir / "slow.xml") + " --out " + Q(dir / "slow") + " --no-progress");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const Json s = Json::parse(ReadText(dir / "slow" / "summary.json"))["detection"]["plausibility"];
+  EXPECT_EQ(s["vehicles_alarmed"], 7) << s;
+  EXPECT_EQ(s["first_alarm_s"], 0.1) << s;  // the first beacons arrive after the 0.1 s latency
+  EXPECT_GT(s["checks_failed"]["speed"].get<long>(), 1000) << s;
+}
+
+TEST(PlausibilityRun, CatchesReplayAtItsOnset) {
+  TempDir dir("plaus-replay");
+  const auto r = RunCli("run " + Q(DetectExperiment()) + " --attacks " + Q(WriteReplay(dir)) + " --out " +
+                        Q(dir / "out") + " --no-progress");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const Json s = Json::parse(ReadText(dir / "out" / "summary.json"))["detection"]["plausibility"];
+  // At 40 s p3 brakes out of its 1 m/s^2 manoeuvre: its beacon of 38 s says 1.9 m/s more than
+  // the 40 s one before it, against a reported deceleration (measured: 40.0 s, delay 0).
+  EXPECT_EQ(s["first_alarm_s"], 40.0) << s;
+  EXPECT_EQ(s["delay_s"], 0.0) << s;
+  EXPECT_EQ(s["false_alarms"], 0) << s;
+  EXPECT_EQ(s["vehicles_alarmed"], 1) << s;
+  EXPECT_GE(s["checks_failed_attacked"]["speedChange"].get<long>(), 1) << s;
+  EXPECT_EQ(s["checks_failed"]["speedChange"], 0) << s;
+  // The alarm column: p4 alarms first at 40 s, no other vehicle ever.
+  const auto t = ReadCsv(dir / "out" / "trajectories.csv");
+  double first = NAN;
+  for (const auto& row : t.rows) {
+    if (row[t.Column("alarm_plausibility")] != "1") continue;
+    EXPECT_EQ(row[t.Column("vehicle")], "p4");
+    if (std::isnan(first)) first = std::stod(row[t.Column("time")]);
+  }
+  EXPECT_NEAR(first, 40.0, 1e-9);
+}
+
+TEST(PlausibilityRun, RocAndDatasetLabelMessageAttacks) {
+  TempDir dir("plaus-dataset");
+  WriteText(dir / "study.xml",
+            "<study experiment=\"" + DetectExperiment().string() + "\">\n  <attackFiles values=\"" +
+                (Platoon() / "attacks" / "baseline.xml").string() + " " + WriteReplay(dir).string() +
+                "\"/>\n  <noiseSeeds values=\"1 2\"/>\n</study>\n");
+  const auto r = RunCli("dataset " + Q(dir / "study.xml") + " --out " + Q(dir / "ds") + " --jobs 2 --no-progress");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const Json m = Json::parse(ReadText(dir / "ds" / "manifest.json"));
+  std::map<long, std::string> attack;
+  for (const auto& run : m["runs"]) {
+    const long i = run["run"].get<long>();
+    attack[i] = run["attacks"].empty() ? "" : run["attacks"][0]["id"].get<std::string>();
+    if (attack[i] == "replay") {
+      EXPECT_EQ(run["attacks"][0]["type"], "replay");
+      EXPECT_TRUE(run["attacks"][0]["in_stealthy_set"].is_null());
+      EXPECT_EQ(run["attacks"][0]["message"]["kind"], "replay");
+      EXPECT_EQ(run["attacks"][0]["message"]["delay_s"], 2.0);
+      EXPECT_EQ(run["attacked_samples"], 600);  // p4 in [40, 100) s at 0.1 s
+    }
+  }
+  const auto t = ReadCsv(dir / "ds" / "samples.csv");
+  std::map<long, long> attacked;
+  for (const auto& row : t.rows) {
+    const long run = std::stol(row[t.Column("run")]);
+    const double time = std::stod(row[t.Column("t")]);
+    const bool in_window = row[t.Column("vehicle")] == "p4" && time >= 40.0 - 1e-9 && time < 100.0 - 1e-9;
+    const bool replayed = attack[run] == "replay";
+    EXPECT_EQ(row[t.Column("label")], replayed && in_window ? "1" : "0") << run << " " << time;
+    if (replayed && row[t.Column("vehicle")] == "p4") {
+      EXPECT_EQ(row[t.Column("attack_type")], "replay");
+      EXPECT_EQ(row[t.Column("attack_in_set")], "");  // check does not decide a message attack
+    }
+    attacked[run] += row[t.Column("label")] == "1";
+  }
+  ASSERT_EQ(attacked.size(), 4u);
+  // ROC of the same folder: the plausibility detector separates replay from the attack-free
+  // runs (largest statistic 0 without attack, 1 with it).
+  const auto roc = RunCli("roc " + Q(dir / "ds"));
+  ASSERT_EQ(roc.exit_code, 0) << roc.output;
+  const std::string md = ReadText(dir / "ds" / "roc" / "roc.md");
+  EXPECT_NE(md.find("| plausibility | replay | 2 | 2 | 1 | 1 | 0 |"), std::string::npos) << md;
+}
+
+}  // namespace
+}  // namespace accattack
