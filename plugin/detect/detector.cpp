@@ -210,6 +210,10 @@ void ValidatePlausibility(const DetectorSpec& d, const PlausibilityParams& p) {
   RequireParamIn(d, "maxAccel", p.max_accel_mps2, kAccelRange);
   RequireParamIn(d, "maxDecel", p.max_decel_mps2, kAccelRange);
   RequireParamIn(d, "speedTolerance", p.speed_tol_mps, {0.0, 100.0, false, false, "m/s"});
+  RequireParamIn(d, "positionTolerance", p.position_tol_m, {0.0, 1000.0, false, false, "m"});
+  RequireParamIn(d, "rangeTolerance", p.range_tol_m, {0.0, 1000.0, false, false, "m"});
+  RequireParamIn(d, "length", p.length_m, {0.0, 100.0, false, false, "m"});
+  RequireParamIn(d, "appearanceRange", p.appearance_range_m, {0.0, 10000.0, false, false, "m"});
   if (!(p.min_interval_s < p.max_interval_s)) {
     throw InvalidInput(d.where + ": detector '" + d.id + "' minInterval=" +
                        FormatNumber(p.min_interval_s) + " s is not below maxInterval=" +

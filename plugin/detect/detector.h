@@ -48,7 +48,9 @@ struct DetectorInput {
 // (no reset at an alarm), so one run gives the alarm of every threshold (ROC curves).
 // The checks of the plausibility detector (PlausibilityParams), in the order of summary.json's
 // "checks"; failures per check at one step.
-enum class PlausibilityCheck { kFrequency, kAge, kSpeed, kAccel, kSpeedChange, kCount };
+enum class PlausibilityCheck {
+  kFrequency, kAge, kSpeed, kAccel, kSpeedChange, kPosition, kRange, kAppearance, kCount
+};
 constexpr size_t kPlausibilityChecks = static_cast<size_t>(PlausibilityCheck::kCount);
 const char* ToString(PlausibilityCheck check);
 using CheckFailures = std::array<long, kPlausibilityChecks>;
@@ -140,7 +142,15 @@ struct CrosscheckParams : ObserverLinkParams {
 //   speed: a beacon speed below -speed_tol_mps or above max_speed_mps + speed_tol_mps;
 //   accel: a beacon acceleration above max_accel_mps2 or below -max_decel_mps2;
 //   speedChange: the speed change between successive beacons (at most max_interval_s apart)
-//                more than speed_tol_mps outside [min(a1, a2), max(a1, a2)] x their interval.
+//                more than speed_tol_mps outside [min(a1, a2), max(a1, a2)] x their interval;
+//   position: the distance between successive beacons' positions (at most max_interval_s
+//             apart) more than position_tol_m from (v1 + v2) / 2 x their interval;
+//   range: the distance from the receiver's front bumper to the beacon's position (both at the
+//          send step) more than range_tol_m from the radar's spacing + length_m then (only
+//          while the radar had a leader then, and the step is at most max_age_s old);
+//   appearance: the first beacon of the current radar track, arriving more than
+//               max_interval_s after the track began, claims a position within
+//               appearance_range_m (a sender that would have been heard before).
 // Statistic: the number of failed checks over the last `window_s` of steps. A link whose honest
 // beacons would fail at every beacon (a period beyond [min_interval_s, max_interval_s], a
 // latency beyond max_age_s) is refused at load (Validate, CheckAgainstLawLink).
@@ -148,11 +158,15 @@ struct PlausibilityParams : ObserverLinkParams {
   double window_s = 1.0;          // [s], in (0, 3600] (at least one step)
   double min_interval_s = 0.05;   // [s], in [0, 10]
   double max_interval_s = 1.0;    // [s], in (0, 60]
-  double max_age_s = 0.5;         // [s], in (0, 60]
+  double max_age_s = 0.3;         // [s], in (0, 60]
   double max_speed_mps = 70.0;    // [m/s], in (0, 100]
   double max_accel_mps2 = 5.0;    // [m/s^2], in (0, 20]
   double max_decel_mps2 = 10.0;   // [m/s^2], in (0, 20]
   double speed_tol_mps = 1.0;     // [m/s], in [0, 100]
+  double position_tol_m = 1.0;    // [m], in [0, 1000]
+  double range_tol_m = 2.0;       // [m], in [0, 1000]
+  double length_m = 5.0;          // the sender's length [m], in [0, 100]
+  double appearance_range_m = 100.0;  // [m], in [0, 10000] (0: never)
 };
 
 // <detector id="..." type="..." threshold="..." .../> of an experiment.

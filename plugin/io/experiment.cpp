@@ -381,7 +381,8 @@ ElementReader DetectorReader(const XmlFile& xml, pugi::xml_node node, DetectorTy
                               "sigmaSpacing", "sigmaRelativeSpeed", "accelNoise", "falseAlarm",
                               "rate", "latency", "beaconNoise", "seed", "minInterval",
                               "maxInterval", "maxAge", "maxSpeed", "maxAccel", "maxDecel",
-                              "speedTolerance"})
+                              "speedTolerance", "positionTolerance", "rangeTolerance", "length",
+                              "appearanceRange"})
         .Fail(e.what());
   }
   switch (type) {
@@ -396,7 +397,8 @@ ElementReader DetectorReader(const XmlFile& xml, pugi::xml_node node, DetectorTy
       return ElementReader(xml, node, {"id", "type", "threshold", "window", "rate", "latency",
                                        "beaconNoise", "seed", "minInterval", "maxInterval",
                                        "maxAge", "maxSpeed", "maxAccel", "maxDecel",
-                                       "speedTolerance"});
+                                       "speedTolerance", "positionTolerance",
+                                       "rangeTolerance", "length", "appearanceRange"});
     case DetectorType::kCrosscheck:
       break;
   }
@@ -437,6 +439,10 @@ void ReadPlausibility(const ElementReader& r, PlausibilityParams& p) {
   p.max_accel_mps2 = r.Double("maxAccel", p.max_accel_mps2);
   p.max_decel_mps2 = r.Double("maxDecel", p.max_decel_mps2);
   p.speed_tol_mps = r.Double("speedTolerance", p.speed_tol_mps);
+  p.position_tol_m = r.Double("positionTolerance", p.position_tol_m);
+  p.range_tol_m = r.Double("rangeTolerance", p.range_tol_m);
+  p.length_m = r.Double("length", p.length_m);
+  p.appearance_range_m = r.Double("appearanceRange", p.appearance_range_m);
 }
 
 // The parameters of one detector; DetectorSpec::Validate() holds their ranges.

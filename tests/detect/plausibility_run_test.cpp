@@ -8,6 +8,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "test_util.h"
 
@@ -95,14 +96,16 @@ TEST(PlausibilityRun, CatchesReplayAtItsOnset) {
                         Q(dir / "out") + " --no-progress");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const Json s = Json::parse(ReadText(dir / "out" / "summary.json"))["detection"]["plausibility"];
-  // At 40 s p3 brakes out of its 1 m/s^2 manoeuvre: its beacon of 38 s says 1.9 m/s more than
-  // the 40 s one before it, against a reported deceleration (measured: 40.0 s, delay 0).
+  // At 40 s p3 ends its 1 m/s^2 braking: its replayed beacon of 38 s says ~2 m/s more than the
+  // one before it against a reported deceleration (speedChange), and a position ~35 m behind
+  // where p4's radar sees it (range), at every replayed beacon.
   EXPECT_EQ(s["first_alarm_s"], 40.0) << s;
   EXPECT_EQ(s["delay_s"], 0.0) << s;
   EXPECT_EQ(s["false_alarms"], 0) << s;
   EXPECT_EQ(s["vehicles_alarmed"], 1) << s;
-  EXPECT_GE(s["checks_failed_attacked"]["speedChange"].get<long>(), 1) << s;
-  EXPECT_EQ(s["checks_failed"]["speedChange"], 0) << s;
+  EXPECT_EQ(s["checks_failed_attacked"]["speedChange"], 1) << s;
+  EXPECT_GT(s["checks_failed_attacked"]["range"].get<long>(), 500) << s;  // of 600 beacons
+  EXPECT_EQ(s["checks_failed"]["range"], 0) << s;
   // The alarm column: p4 alarms first at 40 s, no other vehicle ever.
   const auto t = ReadCsv(dir / "out" / "trajectories.csv");
   double first = NAN;
@@ -112,6 +115,40 @@ TEST(PlausibilityRun, CatchesReplayAtItsOnset) {
     if (std::isnan(first)) first = std::stod(row[t.Column("time")]);
   }
   EXPECT_NEAR(first, 40.0, 1e-9);
+}
+
+// The other message attacks of main, each on p4 from its onset: the first alarm as the checks'
+// rules give it (noise seed 1).
+TEST(PlausibilityRun, FirstAlarmOfEachMessageAttack) {
+  TempDir dir("plaus-messages");
+  struct Case {
+    std::string attack;
+    double first_s;
+    const char* check;
+  };
+  const std::vector<Case> cases = {
+      // p3 at a steady 25 m/s: no speed says anything, its 2 s old position does (50 m behind).
+      {"message=\"replay\" messageDelay=\"2\" begin=\"110\" end=\"140\"", 110.0, "range"},
+      // the 39.9 s position repeated: 0 m travelled in 0.1 s at ~15 m/s.
+      {"message=\"freeze\" begin=\"40\" end=\"100\"", 40.0, "position"},
+      // the first beacon held back arrives at 40.5 s, 0.5 s old (maxAge 0.3 s).
+      {"message=\"delay\" messageDelay=\"0.5\" begin=\"40\" end=\"100\"", 40.5, "age"},
+      // the last beacon arrived at 39.9 s: the silence exceeds maxInterval 1 s at 41.0 s.
+      {"message=\"jam\" begin=\"40\" end=\"100\"", 41.0, "frequency"},
+  };
+  for (size_t i = 0; i < cases.size(); ++i) {
+    const auto file = dir / ("a" + std::to_string(i) + ".xml");
+    WriteText(file, "<attacks>\n  <attack id=\"m\" " + cases[i].attack + " vehicles=\"p4\"/>\n</attacks>\n");
+    const auto out = dir / ("out" + std::to_string(i));
+    const auto r = RunCli("run " + Q(DetectExperiment()) + " --attacks " + Q(file) + " --out " + Q(out) +
+                          " --trajectories none --no-progress");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const Json s = Json::parse(ReadText(out / "summary.json"))["detection"]["plausibility"];
+    SCOPED_TRACE(cases[i].attack);
+    EXPECT_NEAR(s["first_alarm_s"].get<double>(), cases[i].first_s, 1e-9) << s;
+    EXPECT_EQ(s["vehicles_alarmed"], 1) << s;
+    EXPECT_GE(s["checks_failed_attacked"][cases[i].check].get<long>(), 1) << s;
+  }
 }
 
 TEST(PlausibilityRun, RocAndDatasetLabelMessageAttacks) {

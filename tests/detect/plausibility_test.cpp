@@ -29,24 +29,43 @@ DetectorSpec Plausibility(double threshold = 0.0) {
 }
 
 // A sender that brakes at 2 m/s^2 from 25 m/s, beaconing every step with no latency: beacon k
-// carries v_k and the realised acceleration over the step ending at k (as the channel's).
+// carries v_k, the realised acceleration over the step ending at k and its front bumper, moved
+// as SUMO moves it (x_k = x_{k-1} + v_k dt) along x (as the channel's).
+constexpr double kBrake = -2.0;
+double SpeedAt(long k) { return 25.0 + kBrake * static_cast<double>(k) * kDt; }
+double XAt(long k) {
+  double x = 100.0;
+  for (long j = 1; j <= k; ++j) x += SpeedAt(j) * kDt;
+  return x;
+}
 Beacon Honest(long k) {
-  const double a = -2.0;
-  return {k, static_cast<double>(k) * kDt, 25.0 + a * static_cast<double>(k) * kDt, a};
+  return {k, static_cast<double>(k) * kDt, SpeedAt(k), kBrake, {XAt(k), 0.0}};
+}
+// The receiver 20 m behind the sender's back (length 5 m), its radar saying so.
+constexpr double kSpacing = 20.0;
+PlanePoint ReceiverAt(long k) { return {XAt(k) - kSpacing - 5.0, 0.0}; }
+DetectorInput At(long k, const ReceivedBeacons* rx, bool has_leader = true) {
+  DetectorInput in;
+  in.k = k;
+  in.t = static_cast<double>(k) * kDt;
+  in.dt = kDt;
+  in.has_leader = has_leader;
+  in.s = kSpacing;
+  in.beacons = rx;
+  return in;
 }
 
 struct Feed {
-  std::unique_ptr<Detector> det = Plausibility().Make();
+  std::unique_ptr<Detector> det;
   ReceivedBeacons rx;
+  double spacing_error = 0.0;  // added to the radar's spacing
+  explicit Feed(DetectorSpec d = Plausibility()) : det(d.Make()) {}
   double Step(long k, std::vector<Beacon> arrived, bool has_leader = true, bool new_track = false) {
     rx.arrived = std::move(arrived);
-    DetectorInput in;
-    in.k = k;
-    in.t = static_cast<double>(k) * kDt;
-    in.dt = kDt;
-    in.has_leader = has_leader;
+    rx.receiver_pos = ReceiverAt(k);
+    DetectorInput in = At(k, &rx, has_leader);
+    in.s += spacing_error;
     in.new_track = new_track;
-    in.beacons = &rx;
     return det->Update(in);
   }
   long Failed(PlausibilityCheck c) const { return (*det->FailedChecks())[static_cast<size_t>(c)]; }
@@ -86,10 +105,10 @@ TEST(Plausibility, EachFaultFailsItsCheck) {
   // -1.01 is not.
   {
     Feed f;
-    f.Step(0, {{0, 0.0, 0.0, 0.0}});
-    f.Step(1, {{1, 0.1, -0.99, 0.0}});
+    f.Step(0, {{0, 0.0, 0.0, 0.0, {}}});
+    f.Step(1, {{1, 0.1, -0.99, 0.0, {}}});
     EXPECT_EQ(f.Failed(C::kSpeed), 0);
-    f.Step(2, {{2, 0.2, -1.01, 0.0}});
+    f.Step(2, {{2, 0.2, -1.01, 0.0, {}}});
     EXPECT_EQ(f.Failed(C::kSpeed), 1);
   }
   // Acceleration beyond maxAccel 5 / maxDecel 10 (the speed change lies within the tolerance
@@ -100,7 +119,7 @@ TEST(Plausibility, EachFaultFailsItsCheck) {
   only(fault(10, [](Beacon& b) { b.leader_speed_mps += 1.5; }), C::kSpeedChange, 1);
   // Within the tolerance: 0.9 m/s.
   only(fault(10, [](Beacon& b) { b.leader_speed_mps += 0.9; }), C::kSpeedChange, 0);
-  // Stale: every beacon arrives 0.6 s after it was sent (maxAge 0.5 s), still 0.1 s apart.
+  // Stale: every beacon arrives 0.6 s after it was sent (maxAge 0.3 s), still 0.1 s apart.
   {
     Feed f;
     for (long k = 0; k < 10; ++k) {
@@ -151,13 +170,62 @@ TEST(Plausibility, ASilenceCountsOnceAndANewTrackStartsAfresh) {
   // A new track (another leader): its first beacon is not compared with the old sender's.
   Feed h;
   for (long k = 0; k < 10; ++k) h.Step(k, {Honest(k)});
-  Beacon other{10, 1.0, 12.0, 0.0};
+  Beacon other{10, 1.0, 12.0, 0.0, {XAt(10), 0.0}};
   h.Step(10, {other}, true, /*new_track=*/true);
   EXPECT_EQ(h.Failed(PlausibilityCheck::kSpeedChange), 0);
   Feed same;  // the same beacon on the same track: a 10 m/s jump
   for (long k = 0; k < 10; ++k) same.Step(k, {Honest(k)});
   same.Step(10, {other});
   EXPECT_EQ(same.Failed(PlausibilityCheck::kSpeedChange), 1);
+}
+
+TEST(Plausibility, PositionRangeAndSuddenAppearance) {
+  using C = PlausibilityCheck;
+  // A position 3 m ahead of and 5 m beside the sender's track at one beacon: it moved 7.3 m
+  // where its speeds say 2.3 m (and 5 m back at the next), and it claims 28.4 m from the
+  // receiver where the radar's spacing + length say 25 m. (The checks compare
+  // distances: a jump back along the road by twice the distance travelled would pass the
+  // position check; the range check sees it.)
+  {
+    Feed f;
+    for (long k = 0; k < 30; ++k) {
+      Beacon b = Honest(k);
+      if (k == 10) b.pos = {b.pos.x + 3.0, 5.0};
+      f.Step(k, {b});
+      EXPECT_EQ(f.Failed(C::kPosition), k == 10 || k == 11 ? 1 : 0) << k;
+      EXPECT_EQ(f.Failed(C::kRange), k == 10 ? 1 : 0) << k;
+    }
+  }
+  // The radar says 2.5 m more than the beacons (rangeTolerance 2 m): range only; 1.5 m: none.
+  for (const double error : {2.5, 1.5}) {
+    Feed f;
+    f.spacing_error = error;
+    long range = 0, others = 0;
+    for (long k = 0; k < 30; ++k) {
+      f.Step(k, {Honest(k)});
+      range += f.Failed(C::kRange);
+      for (size_t c = 0; c < kPlausibilityChecks; ++c) others += (*f.det->FailedChecks())[c];
+    }
+    EXPECT_EQ(range, error > 2.0 ? 30 : 0) << error;
+    EXPECT_EQ(others, range) << error;
+  }
+  // A track seen by the radar for 2 s with no beacon, then a sender 25 m ahead: a sudden
+  // appearance (appearanceRange 100 m); heard at 0.5 s it is not; appearanceRange 0: never.
+  const auto appearing = [](long first_k, double range_m) {
+    DetectorSpec d = Plausibility();
+    d.plausibility.appearance_range_m = range_m;
+    Feed f(d);
+    long n = 0;
+    for (long k = 0; k < 40; ++k) {
+      f.Step(k, k >= first_k ? std::vector<Beacon>{Honest(k)} : std::vector<Beacon>{});
+      n += f.Failed(C::kAppearance);
+    }
+    return n;
+  };
+  EXPECT_EQ(appearing(20, 100.0), 1);
+  EXPECT_EQ(appearing(20, 20.0), 0);  // 25 m front to front: beyond 20 m
+  EXPECT_EQ(appearing(5, 100.0), 0);
+  EXPECT_EQ(appearing(20, 0.0), 0);
 }
 
 TEST(Plausibility, StatisticCountsFailuresOverTheWindow) {
@@ -187,11 +255,8 @@ TEST(Plausibility, SummaryCountsChecksByAttackState) {
     Beacon b = Honest(k);
     if (k == 5 || k == 20) b.leader_speed_mps = 80.0;
     links[0].arrived = {b};
-    DetectorInput in;
-    in.k = k;
-    in.t = static_cast<double>(k) * kDt;
-    in.dt = kDt;
-    in.has_leader = true;
+    links[0].receiver_pos = ReceiverAt(k);
+    DetectorInput in = At(k, nullptr);
     in.attack_active = k >= 15;
     mon.Update(bank, in, &links);
   }
@@ -201,6 +266,8 @@ TEST(Plausibility, SummaryCountsChecksByAttackState) {
   EXPECT_EQ(j["checks_failed_attacked"]["speed"], 1);
   EXPECT_EQ(j["checks_failed"]["speedChange"], 2);  // into 80 m/s and back out
   EXPECT_EQ(j["checks_failed_attacked"]["speedChange"], 2);
+  EXPECT_EQ(j["checks_failed"]["position"], 2);  // 80 m/s would have moved it 5 m in 0.1 s
+  EXPECT_EQ(j["checks_failed"]["range"], 0);
   EXPECT_EQ(j["alarms"], 2);
   EXPECT_EQ(j["false_alarms"], 1);
 }
@@ -237,7 +304,13 @@ TEST(Plausibility, ThresholdsAreValidatedWithTheParameterNamed) {
   refused(d, "its beacons come every 2 s, more than maxInterval=1 s");
   d = Plausibility();
   d.plausibility.latency_s = 0.8;
-  refused(d, "its latency 0.8 s is more than maxAge=0.5 s");
+  refused(d, "its latency 0.8 s is more than maxAge=0.3 s");
+  d = Plausibility();
+  d.plausibility.range_tol_m = -0.5;
+  refused(d, "rangeTolerance=-0.5");
+  d = Plausibility();
+  d.plausibility.length_m = 101.0;
+  refused(d, "length=101");
   // A law's link: its rate and latency against the thresholds.
   V2vLinkParams law;
   law.latency_s = 0.6;
@@ -246,7 +319,7 @@ TEST(Plausibility, ThresholdsAreValidatedWithTheParameterNamed) {
     ADD_FAILURE() << "accepted a law link older than maxAge";
   } catch (const InvalidInput& e) {
     EXPECT_NE(std::string(e.what()).find("controller 'cacc' (e.xml:3) law's link (beaconRate 10, "
-                                         "beaconLatency 0.6): its latency 0.6 s is more than maxAge=0.5 s"),
+                                         "beaconLatency 0.6): its latency 0.6 s is more than maxAge=0.3 s"),
               std::string::npos)
         << e.what();
   }
