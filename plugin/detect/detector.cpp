@@ -312,10 +312,6 @@ void DetectorSpec::Validate() const {
     case DetectorType::kPlausibility:
       ValidateLink(*this, plausibility);
       ValidatePlausibility(*this, plausibility);
-      RequireHonestLinkPasses(*this, plausibility.Rate(), plausibility.Latency(),
-                              "an observer link (rate " + FormatNumber(plausibility.Rate()) +
-                                  " Hz, latency " + FormatNumber(plausibility.Latency()) +
-                                  " s) on a vehicle whose law reads no beacons");
       break;
   }
 }
@@ -334,6 +330,14 @@ LinkSpec ObserverLinkParams::ObserverLink(std::uint64_t key) const {
   l.noise_mps = BeaconNoise();
   l.key = key;
   return l;
+}
+
+void DetectorSpec::CheckObserverLink() const {
+  if (type != DetectorType::kPlausibility) return;
+  RequireHonestLinkPasses(*this, plausibility.Rate(), plausibility.Latency(),
+                          "an observer link (rate " + FormatNumber(plausibility.Rate()) +
+                              " Hz, latency " + FormatNumber(plausibility.Latency()) +
+                              " s) on a vehicle whose law reads no beacons");
 }
 
 void DetectorSpec::CheckAgainstLawLink(const std::string& controller,

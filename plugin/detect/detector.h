@@ -153,7 +153,7 @@ struct CrosscheckParams : ObserverLinkParams {
 //               appearance_range_m (a sender that would have been heard before).
 // Statistic: the number of failed checks over the last `window_s` of steps. A link whose honest
 // beacons would fail at every beacon (a period beyond [min_interval_s, max_interval_s], a
-// latency beyond max_age_s) is refused at load (Validate, CheckAgainstLawLink).
+// latency beyond max_age_s) is refused at load (CheckAgainstLawLink, CheckObserverLink).
 struct PlausibilityParams : ObserverLinkParams {
   double window_s = 1.0;          // [s], in (0, 3600] (at least one step)
   double min_interval_s = 0.05;   // [s], in [0, 10]
@@ -194,6 +194,10 @@ struct DetectorSpec {
   // nothing.
   void CheckAgainstLawLink(const std::string& controller, const std::string& controller_where,
                            const V2vLinkParams& law) const;
+  // A plausibility detector on a vehicle whose law reads no beacons reads its observer link:
+  // throws InvalidInput when that link's honest beacons would fail a check at every beacon.
+  // Other detectors: nothing.
+  void CheckObserverLink() const;
   std::unique_ptr<Detector> Make() const;
 };
 

@@ -497,7 +497,11 @@ void ReadDetector(ExperimentFile& f, pugi::xml_node node) {
   ReadDetectorParams(r, d, exp.step_length);
   d.Validate();  // its messages start with file:line
   for (const auto& [id, spec] : exp.controllers) {  // a law's link is a beacon reader's there
-    if (spec.controller->law().UsesV2v()) d.CheckAgainstLawLink(id, spec.where, spec.controller->v2v());
+    if (spec.controller->law().UsesV2v()) {
+      d.CheckAgainstLawLink(id, spec.where, spec.controller->v2v());
+    } else {
+      d.CheckObserverLink();  // its vehicles' detectors declare observer links
+    }
   }
   exp.detectors.push_back(std::move(d));
 }

@@ -151,6 +151,32 @@ TEST(PlausibilityRun, FirstAlarmOfEachMessageAttack) {
   }
 }
 
+// Bad thresholds are refused at load with file:line, the value and what was expected; nothing
+// is written.
+TEST(PlausibilityRun, RefusedAtLoadWithFileAndLine) {
+  TempDir dir("plaus-refused");
+  const std::string xml = ReadText(DetectExperiment());
+  const std::string line = "<detector id=\"plausibility\" type=\"plausibility\" window=\"1\" threshold=\"0\"/>";
+  const auto refused = [&](const std::string& attributes, const std::string& message) {
+    std::string e = xml;
+    e.replace(e.find(line), line.size(), "<detector id=\"plausibility\" type=\"plausibility\" " + attributes + "/>");
+    WriteText(Platoon() / "plausibility_refused_test.xml", e);  // beside platoon.sumocfg
+    const auto r = RunCli("run " + Q(Platoon() / "plausibility_refused_test.xml") + " --out " + Q(dir / "out") +
+                          " --no-progress");
+    std::filesystem::remove(Platoon() / "plausibility_refused_test.xml");
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find("plausibility_refused_test.xml:32: "), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(message), std::string::npos) << r.output;
+    EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+  };
+  refused("threshold=\"0\" sigma=\"1\"", "unknown attribute 'sigma'");
+  refused("threshold=\"0\" maxDecel=\"0\"", "maxDecel=0, expected a finite number > 0 and <= 20 [m/s^2]");
+  refused("threshold=\"-1\"", "threshold=-1");
+  // The law's link (10 Hz) against maxInterval 0.05 s: every honest gap would fail.
+  refused("threshold=\"0\" minInterval=\"0.01\" maxInterval=\"0.05\"",
+          "law's link (beaconRate 10, beaconLatency 0): its beacons come every 0.1 s, more than maxInterval=0.05 s");
+}
+
 TEST(PlausibilityRun, RocAndDatasetLabelMessageAttacks) {
   TempDir dir("plaus-dataset");
   WriteText(dir / "study.xml",

@@ -299,12 +299,25 @@ TEST(Plausibility, ThresholdsAreValidatedWithTheParameterNamed) {
   d.plausibility.min_interval_s = 0.5;
   d.plausibility.max_interval_s = 0.4;
   refused(d, "minInterval=0.5 s is not below maxInterval=0.4 s");
+  // An observer link (a vehicle whose law reads no beacons) every 2 s against maxInterval 1 s;
+  // 0.8 s late against maxAge 0.3 s.
+  const auto observer_refused = [](DetectorSpec d, const std::string& what) {
+    d.Validate();
+    try {
+      d.CheckObserverLink();
+      ADD_FAILURE() << "accepted; expected " << what;
+    } catch (const InvalidInput& e) {
+      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+    }
+  };
   d = Plausibility();
-  d.plausibility.rate_hz = 0.5;  // an observer link every 2 s against maxInterval 1 s
-  refused(d, "its beacons come every 2 s, more than maxInterval=1 s");
+  d.plausibility.rate_hz = 0.5;
+  observer_refused(d, "reads an observer link (rate 0.5 Hz, latency 0.1 s) on a vehicle whose law "
+                      "reads no beacons: its beacons come every 2 s, more than maxInterval=1 s");
   d = Plausibility();
   d.plausibility.latency_s = 0.8;
-  refused(d, "its latency 0.8 s is more than maxAge=0.3 s");
+  observer_refused(d, "its latency 0.8 s is more than maxAge=0.3 s");
+  Plausibility().CheckObserverLink();
   d = Plausibility();
   d.plausibility.range_tol_m = -0.5;
   refused(d, "rangeTolerance=-0.5");
