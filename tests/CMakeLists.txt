@@ -44,6 +44,7 @@ accattack_add_gtest(unit_tests
     pipeline/mitigation_test.cpp
     pipeline/v2v_test.cpp
     detect/detector_test.cpp
+    detect/plausibility_test.cpp
     metrics/metrics_test.cpp
     metrics/safety_test.cpp
     io/xml_loader_test.cpp
@@ -70,6 +71,7 @@ if(ACC_ATTACK_WITH_SUMO)
       report/report_test.cpp
       report/platoon_reproduce_test.cpp
       detect/detection_test.cpp
+      detect/plausibility_run_test.cpp
       pipeline/mitigation_run_test.cpp
       channel/v2v_channel_run_test.cpp
       channel/message_attack_run_test.cpp
