@@ -117,7 +117,7 @@ TEST(PlausibilityRun, CatchesReplayAtItsOnset) {
   EXPECT_NEAR(first, 40.0, 1e-9);
 }
 
-// The other message attacks of main, each on p4 from its onset: the first alarm as the checks'
+// The other message attacks (issue 32), each on p4 from its onset: the first alarm as the checks'
 // rules give it (noise seed 1).
 TEST(PlausibilityRun, FirstAlarmOfEachMessageAttack) {
   TempDir dir("plaus-messages");
@@ -135,6 +135,15 @@ TEST(PlausibilityRun, FirstAlarmOfEachMessageAttack) {
       {"message=\"delay\" messageDelay=\"0.5\" begin=\"40\" end=\"100\"", 40.5, "age"},
       // the last beacon arrived at 39.9 s: the silence exceeds maxInterval 1 s at 41.0 s.
       {"message=\"jam\" begin=\"40\" end=\"100\"", 41.0, "frequency"},
+      // p3 "stopped" where it was at 39.9 s: at 40.0 s the radar sees it ~1.5 m further on.
+      {"message=\"eventualStop\" begin=\"40\" end=\"100\"", 40.0, "range"},
+      // a Sybil predecessor 10 m closer beside the true one: two beacons a step (minInterval).
+      {"message=\"ghost\" ghostGap=\"-10\" ghostMode=\"add\" begin=\"40\" end=\"100\"", 40.0,
+       "frequency"},
+      // the ghost instead of p3, 10 m closer, braking at 3 m/s^2: its position against the radar.
+      {"message=\"ghost\" ghostGap=\"-10\" ghostDecel=\"3\" ghostMode=\"replace\" begin=\"40\" "
+       "end=\"100\"",
+       40.0, "range"},
   };
   for (size_t i = 0; i < cases.size(); ++i) {
     const auto file = dir / ("a" + std::to_string(i) + ".xml");
@@ -160,10 +169,16 @@ TEST(PlausibilityRun, RefusedAtLoadWithFileAndLine) {
   const auto refused = [&](const std::string& attributes, const std::string& message) {
     std::string e = xml;
     e.replace(e.find(line), line.size(), "<detector id=\"plausibility\" type=\"plausibility\" " + attributes + "/>");
-    WriteText(Platoon() / "plausibility_refused_test.xml", e);  // beside platoon.sumocfg
-    const auto r = RunCli("run " + Q(Platoon() / "plausibility_refused_test.xml") + " --out " + Q(dir / "out") +
+    // In the test's own folder (never the source tree), the SUMO config named by its absolute path.
+    const std::string config = "config=\"platoon.sumocfg\"";
+    e.replace(e.find(config), config.size(), "config=\"" + (Platoon() / "platoon.sumocfg").string() + "\"");
+    const std::string attacks = "file=\"attacks/baseline.xml\"";
+    if (const size_t at = e.find(attacks); at != std::string::npos) {
+      e.replace(at, attacks.size(), "file=\"" + (Platoon() / "attacks" / "baseline.xml").string() + "\"");
+    }
+    WriteText(dir / "plausibility_refused_test.xml", e);
+    const auto r = RunCli("run " + Q(dir / "plausibility_refused_test.xml") + " --out " + Q(dir / "out") +
                           " --no-progress");
-    std::filesystem::remove(Platoon() / "plausibility_refused_test.xml");
     EXPECT_EQ(r.exit_code, 2) << r.output;
     EXPECT_NE(r.output.find("plausibility_refused_test.xml:32: "), std::string::npos) << r.output;
     EXPECT_NE(r.output.find(message), std::string::npos) << r.output;
