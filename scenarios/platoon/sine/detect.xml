@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- The message-attack catalogue's experiment (docs/platoon.md): experiment_cacc.xml with the
-     sensor noise and the four detectors of scenarios/platoon/experiment_detect.xml (same noise,
+     sensor noise and the five detectors of scenarios/platoon/experiment_detect.xml (same noise,
      same thresholds) on every CACC vehicle; reproduce runs it under every messages/*.xml.
      Plexe's sinusoidal-leader platoon (docs/platoon.md): 8 vehicles, p0 at 100 km/h, from 10 s
      100 km/h +- 10 km/h at 0.2 Hz (27.78 +- 2.78 m/s, peak acceleration 3.49 m/s^2), sending
@@ -22,4 +22,5 @@
               window="1" falseAlarm="1e-9"/>
     <detector id="rdc" type="rdc" window="1" threshold="0.5"/>
     <detector id="crosscheck" type="crosscheck" sigma="0.15" drift="1" threshold="10"/>
+    <detector id="plausibility" type="plausibility" window="1" threshold="0"/>
 </experiment>
