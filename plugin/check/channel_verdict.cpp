@@ -51,6 +51,13 @@ DetectorRequirement RequirementOf(const DetectorSpec& d) {
       r.condition = "the received leader speed follows v + the perceived relative speed: each beacon "
                     "carries the radar's relative-speed injection of its send time";
       break;
+    case DetectorType::kPlausibility:
+      r.channels = "beacon (radar for its range check)";
+      r.condition = "every beacon is plausible: its interval and age, its speed and acceleration, its "
+                    "speed change against the reported accelerations, its position against the previous "
+                    "beacon's and the speeds, and against own position + perceived spacing + length "
+                    "(rangeTolerance " + FormatNumber(d.plausibility.range_tol_m) + " m)";
+      break;
   }
   return r;
 }
@@ -154,6 +161,36 @@ ChannelVerdict Crosscheck(const SensorAttack& a, const AttackChannels& ch, const
   return {req, "not visible", "the attack touches neither the relative speed nor the beacons"};
 }
 
+// A run decides in most cases; the verdict names the check that sees it (docs/detection.md,
+// "Beacon plausibility").
+ChannelVerdict Plausibility(const SensorAttack& a, const AttackChannels& ch, const DetectorRequirement& req,
+                            const PlausibilityParams& p) {
+  if (a.message()) {
+    using K = MessageAttack::Kind;
+    const MessageAttack& m = *a.message();
+    if (m.kind == K::kDelay && m.delay_s > p.max_age_s) {
+      return {req, "visible", "message delay " + FormatNumber(m.delay_s) + " s > maxAge " +
+                                  FormatNumber(p.max_age_s) + " s: the age check"};
+    }
+    if (m.kind == K::kJam && m.loss >= 1.0 && a.window().end - a.window().begin > p.max_interval_s) {
+      return {req, "visible", "barrage jam longer than maxInterval " + FormatNumber(p.max_interval_s) +
+                                  " s: a silence while the radar sees the leader (the frequency check)"};
+    }
+    return {req, "depends", std::string("message ") + ToString(m.kind) +
+                                ": its content against the speeds, the previous beacon's position and the radar's "
+                                "spacing; a run decides"};
+  }
+  if (ch.radar_spacing) {
+    return {req, "depends", "a spacing injection beyond rangeTolerance " + FormatNumber(p.range_tol_m) +
+                                " m puts the beacon's position off the radar's (the range check); a run decides"};
+  }
+  if (ch.beacon_values || ch.beacon_story) {
+    return {req, "depends", "falsified beacon speed or acceleration: the speed-change and speed checks; a run decides"};
+  }
+  if (ch.radar()) return {req, "not visible", "a relative-speed injection alone: the checks read no relative speed"};
+  return {req, "not visible", "the attack touches neither the radar nor the beacons"};
+}
+
 }  // namespace
 
 ChannelReport ChannelVerdicts(const SensorAttack& attack, const std::vector<DetectorSpec>& detectors,
@@ -175,6 +212,9 @@ ChannelReport ChannelVerdicts(const SensorAttack& attack, const std::vector<Dete
         break;
       case DetectorType::kCrosscheck:
         r.verdicts.push_back(Crosscheck(attack, ch, req, law_reads_beacons));
+        break;
+      case DetectorType::kPlausibility:
+        r.verdicts.push_back(Plausibility(attack, ch, req, d.plausibility));
         break;
     }
   }

@@ -695,6 +695,13 @@ CheckReport CheckAttacks(const AttackSet& attacks, const Experiment* exp, const 
     c.type = a.type();
     c.vehicles = a.vehicles();
     c.set = CheckStealthSet(a, opt.stealth);
+    if (a.message() && !a.FalsifiesRadar() && !a.FalsifiesV2v()) {
+      c.message_only = true;
+      c.set.set = "-";
+      c.set.verdict = std::string("message attack (") + ToString(a.message()->kind) +
+                      "): outside sets C and D, which are for value functions of the readings; its "
+                      "effect and its detection are measured by a run (docs/experiments.md, \"Message attacks\")";
+    }
     const ControllerChoice ctl = exp && !a.vehicles().empty() ? ControllerOf(*exp, a.vehicles().front())
                                                              : DefaultController();
     c.controller = ctl.description;
@@ -756,7 +763,7 @@ nlohmann::ordered_json CheckReportToJson(const CheckReport& r) {
     e["id"] = c.id;
     e["type"] = ToString(c.type);
     e["set"] = c.set.set;
-    e["stealthy"] = c.set.in_set;
+    e["stealthy"] = c.message_only ? Json(nullptr) : Json(c.set.in_set);
     e["verdict"] = c.set.verdict;
     e["where"] = c.where;
     e["vehicles"] = c.vehicles;
@@ -823,7 +830,7 @@ std::string FormatCheckReport(const CheckReport& r) {
     const auto& st = c.stability;
     const auto& eq = st.vehicle.equilibrium;
     rows.push_back(
-        {c.id, ToString(c.type), c.set.set, c.set.in_set ? "yes" : "no", Range(c.set.g1, c.type, tol),
+        {c.id, ToString(c.type), c.set.set, c.message_only ? "n/a" : c.set.in_set ? "yes" : "no", Range(c.set.g1, c.type, tol),
          Range(c.set.g2, c.type, tol), eq.exists ? FormatShort(eq.spacing) : "none",
          st.vehicle.available ? (st.local_stable ? "stable" : "unstable") : "-",
          st.vehicle.available ? (st.string_stable ? "stable" : "unstable") + std::string(" (") +

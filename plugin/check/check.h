@@ -85,6 +85,9 @@ struct AttackCheck {
   AttackType type = AttackType::kAdditive;
   std::vector<std::string> vehicles;
   StealthSetCheck set;
+  // A message attack without value functions (delay, jam, ...): outside sets C and D, which are
+  // for value functions of the readings; "stealthy" is not decided (JSON null, table "n/a").
+  bool message_only = false;
   // Attacks not of the paper's form at every instant (a time profile, functions of tau, v or
   // the other measurement, the consistent pair): their description, the profile time at which
   // equilibrium and stability are analysed (the steady one), and the attacked law's own

@@ -80,5 +80,27 @@ TEST(ChannelVerdict, RadarOnlyIsVisibleToTheCrosscheckTheConsistentTwoChannelAtt
   EXPECT_EQ(beacon.verdict.at("crosscheck"), "not visible");
 }
 
+// A message attack is outside sets C and D: check does not call it stealthy (JSON null, set
+// "-"); the plausibility detector of the platoon's experiment gets its verdict (a 0.5 s delay is
+// older than its maxAge 0.3 s: its age check).
+TEST(ChannelVerdict, AMessageAttackIsNotCalledStealthyAndThePlausibilityDetectorHasAVerdict) {
+  TempDir dir("channel-verdict-message");
+  const auto file = dir / "delay.xml";
+  WriteText(file, "<attacks>\n  <attack id=\"d\" message=\"delay\" messageDelay=\"0.5\" vehicles=\"p4\" "
+                  "begin=\"40\" end=\"60\"/>\n</attacks>\n");
+  const auto r = RunCli("check " + Q(file) + " --experiment " +
+                        Q(testing::SourceDir() / "scenarios" / "platoon" / "experiment_detect.xml") + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto a = nlohmann::json::parse(r.output)["attacks"][0];
+  EXPECT_TRUE(a["stealthy"].is_null()) << a["stealthy"];
+  EXPECT_EQ(a["set"], "-");
+  EXPECT_NE(a["verdict"].get<std::string>().find("message attack (delay)"), std::string::npos) << a["verdict"];
+  std::map<std::string, std::string> verdict;
+  for (const auto& d : a["channels"]["detectors"]) verdict[d["detector"]] = d["verdict"];
+  ASSERT_EQ(verdict.count("plausibility"), 1u) << a["channels"];
+  EXPECT_EQ(verdict.at("plausibility"), "visible");
+  EXPECT_EQ(verdict.at("crosscheck"), "not visible");
+}
+
 }  // namespace
 }  // namespace accattack
