@@ -301,10 +301,10 @@ TEST(Plausibility, ThresholdsAreValidatedWithTheParameterNamed) {
   refused(d, "minInterval=0.5 s is not below maxInterval=0.4 s");
   // An observer link (a vehicle whose law reads no beacons) every 2 s against maxInterval 1 s;
   // 0.8 s late against maxAge 0.3 s.
-  const auto observer_refused = [](DetectorSpec d, const std::string& what) {
-    d.Validate();
+  const auto observer_refused = [](DetectorSpec spec, const std::string& what) {
+    spec.Validate();
     try {
-      d.CheckObserverLink();
+      spec.CheckObserverLink();
       ADD_FAILURE() << "accepted; expected " << what;
     } catch (const InvalidInput& e) {
       EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();

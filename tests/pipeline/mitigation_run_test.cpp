@@ -365,7 +365,9 @@ TEST(MitigationRun, LawAndBeaconColumnsShowWhatTheLawWasFed) {
       // OVRV reads no beacon, but v2's crosscheck observer link receives them (issue 33: the
       // columns show it); the humans receive none.
       if (row[cv] == "v2") v2_beacons += row[cb].empty() ? 0 : 1;
-      if (row[cv] != "v2") EXPECT_EQ(row[cb], "") << "a human receives no beacon";
+      if (row[cv] != "v2") {
+        EXPECT_EQ(row[cb], "") << "a human receives no beacon";
+      }
       if (row[cv] != "v2") {
         EXPECT_EQ(row[cls], "") << "a human runs no ACC law";
         continue;
