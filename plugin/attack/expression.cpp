@@ -45,18 +45,7 @@ std::set<std::string> Identifiers(const std::string& text) {
       out.insert(text.substr(i, j - i));
       i = j;
     } else if (std::isdigit(c) || c == '.') {
-      // A number, with an exponent such as 1e-3 (whose 'e' is no identifier).
-      size_t j = i;
-      while (j < text.size() && (std::isdigit(static_cast<unsigned char>(text[j])) || text[j] == '.')) ++j;
-      if (j < text.size() && (text[j] == 'e' || text[j] == 'E')) {
-        size_t k = j + 1;
-        if (k < text.size() && (text[k] == '+' || text[k] == '-')) ++k;
-        if (k < text.size() && std::isdigit(static_cast<unsigned char>(text[k]))) {
-          j = k;
-          while (j < text.size() && std::isdigit(static_cast<unsigned char>(text[j]))) ++j;
-        }
-      }
-      i = j;
+      i = NumberEnd(text, i);  // a number, with an exponent such as 1e-3
     } else {
       ++i;
     }

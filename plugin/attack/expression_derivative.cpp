@@ -63,16 +63,7 @@ bool Translate(const std::string& text, const std::set<std::string>& names, std:
       }
       i = j;
     } else if (std::isdigit(c) || c == '.') {
-      size_t j = i;
-      while (j < text.size() && (std::isdigit(static_cast<unsigned char>(text[j])) || text[j] == '.')) ++j;
-      if (j < text.size() && (text[j] == 'e' || text[j] == 'E')) {
-        size_t k = j + 1;
-        if (k < text.size() && (text[k] == '+' || text[k] == '-')) ++k;
-        if (k < text.size() && std::isdigit(static_cast<unsigned char>(text[k]))) {
-          j = k;
-          while (j < text.size() && std::isdigit(static_cast<unsigned char>(text[j]))) ++j;
-        }
-      }
+      const size_t j = NumberEnd(text, i);
       const std::string lit = text.substr(i, j - i);
       const bool small_integer = lit.find_first_not_of("0123456789") == std::string::npos && lit.size() <= 9;
       if (small_integer) {

@@ -19,6 +19,13 @@ double PlexeCcAccel(double v, const PlexeCcParams& p) {
   return std::min(p.cc_accel, std::max(-p.cc_decel, -p.kp * (v - p.desired_speed)));
 }
 
+CfPartials PlexeCcPartials(double v, const PlexeCcParams& p) {
+  CfPartials d;
+  const double raw = -p.kp * (v - p.desired_speed);
+  if (raw < p.cc_accel && raw > -p.cc_decel) d.f_v = -p.kp;
+  return d;
+}
+
 void PlexeAccParams::Validate() const {
   RequirePositive("PlexeACC", "accHeadwayTime", headway_s);
   RequirePositive("PlexeACC", "lambda", lambda);
@@ -50,9 +57,7 @@ CfPartials PlexeAccPartials(const Observation& obs, const PlexeAccParams& p) {
     d.f_v = -p.lambda;
     return d;
   }
-  const double raw = -p.cc.kp * (obs.v - p.cc.desired_speed);
-  if (raw < p.cc.cc_accel && raw > -p.cc.cc_decel) d.f_v = -p.cc.kp;
-  return d;
+  return PlexeCcPartials(obs.v, p.cc);
 }
 
 double PlexeAccEquilibriumSpacing(double v, const PlexeAccParams& p) {

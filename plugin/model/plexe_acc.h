@@ -23,6 +23,9 @@ struct PlexeCcParams {
 
 // clamp(-kp (v - v_des), -cc_decel, cc_accel) [m/s^2].
 double PlexeCcAccel(double v, const PlexeCcParams& p);
+// Its partials: f_v = -kp while unclamped, else none (the cruise control of every Plexe law's
+// no-leader case).
+CfPartials PlexeCcPartials(double v, const PlexeCcParams& p);
 
 // Plexe's ACC (SUMO 1.15 MSCFModel_CC::_acc and the ACC case of _v; Rajamani 2012 eq. 6.18,
 // the constant-time-gap law): with gap = s - minGap (SUMO's gap2pred),

@@ -49,11 +49,7 @@ double PloegSteadyCommand(const Observation& obs, double own_accel, const V2vInp
 
 CfPartials PloegPartials(const Observation& obs, const PloegParams& p) {
   CfPartials d;
-  if (!obs.has_leader) {
-    const double raw = -p.cc.kp * (obs.v - p.cc.desired_speed);
-    if (raw < p.cc.cc_accel && raw > -p.cc.cc_decel) d.f_v = -p.cc.kp;
-    return d;
-  }
+  if (!obs.has_leader) return PlexeCcPartials(obs.v, p.cc);
   d.f_s = p.kp;
   d.f_dv = p.kd;
   d.f_v = -p.kp * p.h;

@@ -157,4 +157,19 @@ bool Formula::Uses(const std::string& variable) const {
 const std::string& Formula::text() const { return impl_->text; }
 const std::vector<std::string>& Formula::variables() const { return impl_->variables; }
 
+size_t NumberEnd(const std::string& text, size_t i) {
+  const auto digit = [&text](size_t k) { return k < text.size() && std::isdigit(static_cast<unsigned char>(text[k])); };
+  size_t j = i;
+  while (digit(j) || (j < text.size() && text[j] == '.')) ++j;
+  if (j < text.size() && (text[j] == 'e' || text[j] == 'E')) {
+    size_t k = j + 1;
+    if (k < text.size() && (text[k] == '+' || text[k] == '-')) ++k;
+    if (digit(k)) {
+      j = k;
+      while (digit(j)) ++j;
+    }
+  }
+  return j;
+}
+
 }  // namespace accattack

@@ -41,4 +41,8 @@ class Formula {
   std::unique_ptr<Impl> impl_;
 };
 
+// The end of the number that starts at text[i] (a digit or '.') in a muParser text: its digits
+// and dots, and an exponent such as e-3 when digits follow (1e-3's 'e' is no identifier).
+size_t NumberEnd(const std::string& text, size_t i);
+
 }  // namespace accattack

@@ -42,11 +42,7 @@ RdcPartials ConsensusLaw::Linearise(const Observation& obs) const {
 CfPartials ConsensusLaw::LineariseCooperative(const Observation& obs, double vl) const {
   (void)vl;  // the law is linear
   CfPartials d;
-  if (!obs.has_leader) {
-    const double raw = -p_.acc.cc.kp * (obs.v - p_.acc.cc.desired_speed);
-    if (raw < p_.acc.cc.cc_accel && raw > -p_.acc.cc.cc_decel) d.f_v = -p_.acc.cc.kp;
-    return d;
-  }
+  if (!obs.has_leader) return PlexeCcPartials(obs.v, p_.acc.cc);
   d.f_s = p_.k / 1000;
   d.f_v = -(p_.b + p_.k * p_.step_s) / 1000;
   d.f_vl = (p_.b + p_.k * (p_.step_s - p_.h)) / 1000;

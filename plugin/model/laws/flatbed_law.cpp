@@ -40,11 +40,7 @@ RdcPartials FlatbedLaw::Linearise(const Observation& obs) const {
 CfPartials FlatbedLaw::LineariseCooperative(const Observation& obs, double vl) const {
   (void)vl;  // the law is linear
   CfPartials d;
-  if (!obs.has_leader) {
-    const double raw = -p_.acc.cc.kp * (obs.v - p_.acc.cc.desired_speed);
-    if (raw < p_.acc.cc.cc_accel && raw > -p_.acc.cc.cc_decel) d.f_v = -p_.acc.cc.kp;
-    return d;
-  }
+  if (!obs.has_leader) return PlexeCcPartials(obs.v, p_.acc.cc);
   d.f_s = p_.kp;
   d.f_dv = p_.kp * p_.h;
   d.f_v = -p_.kv;

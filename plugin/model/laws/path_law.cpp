@@ -57,12 +57,7 @@ RdcPartials PathLaw::Linearise(const Observation& obs) const {
 // taken as the radar's v + dv.
 CfPartials PathLaw::LineariseCooperative(const Observation& obs, double vl) const {
   (void)vl;  // the law is linear
-  if (!obs.has_leader) {
-    CfPartials d;
-    const double raw = -p_.acc.cc.kp * (obs.v - p_.acc.cc.desired_speed);
-    if (raw < p_.acc.cc.cc_accel && raw > -p_.acc.cc.cc_decel) d.f_v = -p_.acc.cc.kp;
-    return d;
-  }
+  if (!obs.has_leader) return PlexeCcPartials(obs.v, p_.acc.cc);
   const PathGains g = PathGainsOf(p_);
   CfPartials d;
   d.f_s = -g.a5;
