@@ -17,13 +17,15 @@ command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DACC_ATTACK_SANITIZE=ON \
       -DACC_ATTACK_WITH_PYTHON=OFF "${launcher[@]}" \
       > "$build/configure.log" 2>&1 || { cat "$build/configure.log"; exit 1; }
-cmake --build "$build" -j"${JOBS:-2}"
-built=$(date +%s)
-
-# Child processes (the CLI run by the integration tests, sumo for TraCI) inherit these.
+# Child processes (the CLI run by the integration tests, sumo for TraCI) inherit these, and so
+# does the build: its gtest discovery runs each instrumented test binary (--gtest_list_tests),
+# where a third-party library's load-time allocation (lsan.supp: CLN) must be suppressed too.
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1}"
 export LSAN_OPTIONS="suppressions=$root/tests/sanitizers/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+cmake --build "$build" -j"${JOBS:-2}"
+built=$(date +%s)
+
 # The MPI tests' leak reports come from Open MPI components dlclose'd at exit: full (slow)
 # unwinding gives them stacks that lsan.supp's Open MPI entries match. Everything else runs with
 # the fast unwinder.
