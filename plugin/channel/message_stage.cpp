@@ -74,23 +74,21 @@ const Beacon& MessageStage::Anchor(const std::vector<Beacon>& radio) {
   return *frozen_;
 }
 
+bool MessageStage::PassedWhileOff(const std::vector<Beacon>& radio) {
+  if (on_->on) return false;
+  frozen_.reset();
+  if (!radio.empty()) last_ = radio.back();
+  out_ = radio;
+  return true;
+}
+
 void MessageStage::Freeze(const std::vector<Beacon>& radio) {
-  if (!on_->on) {
-    frozen_.reset();
-    if (!radio.empty()) last_ = radio.back();
-    out_ = radio;
-    return;
-  }
+  if (PassedWhileOff(radio)) return;
   for (const Beacon& b : radio) out_.push_back(Resent(b, Anchor(radio)));
 }
 
 void MessageStage::Rewrite(const std::vector<Beacon>& radio, std::uint64_t key) {
-  if (!on_->on) {
-    frozen_.reset();
-    if (!radio.empty()) last_ = radio.back();
-    out_ = radio;
-    return;
-  }
+  if (PassedWhileOff(radio)) return;
   for (const Beacon& b : radio) {
     if (attack_.kind != MessageAttack::Kind::kEventualStop) {
       out_.push_back(Falsified(b, key));
@@ -129,12 +127,7 @@ Beacon MessageStage::Falsified(const Beacon& b, std::uint64_t key) const {
 }
 
 void MessageStage::Ghost(const std::vector<Beacon>& radio) {
-  if (!on_->on) {
-    frozen_.reset();
-    if (!radio.empty()) last_ = radio.back();
-    out_ = radio;
-    return;
-  }
+  if (PassedWhileOff(radio)) return;
   for (const Beacon& b : radio) {
     (void)Anchor(radio);
     if (!attack_.ghost_replace) out_.push_back(b);

@@ -63,6 +63,9 @@ class MessageStage final : public LinkStage {
   };
   void Delay(const std::vector<Beacon>& radio, double t);
   void Jam(const std::vector<Beacon>& radio, std::uint64_t key);
+  // Off: the radio's beacons pass unchanged and the last one is kept (freeze's, eventualStop's
+  // and the ghost's anchor); returns whether it was off.
+  bool PassedWhileOff(const std::vector<Beacon>& radio);
   void Freeze(const std::vector<Beacon>& radio);
   void Replay(const std::vector<Beacon>& radio);
   // The payload kinds that rewrite each beacon while on (eventualStop, the falsifications).
